@@ -1,0 +1,1 @@
+"""Multibody deployment model, hinge laws, simulator and comparator of the origami twin."""

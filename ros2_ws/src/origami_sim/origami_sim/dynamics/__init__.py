@@ -1,0 +1,1 @@
+"""Spatial algebra, joints, articulated-body dynamics, loop closure and integrators (SI units)."""

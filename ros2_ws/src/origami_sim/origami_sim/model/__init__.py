@@ -1,0 +1,1 @@
+"""The prototype as data: geometry, mass properties, hinge frames, variants and initial states."""
