@@ -1,7 +1,8 @@
-"""ament_python package origami_msgs_py: built by colcon on a ROS 2 install, or pip-installed into a venv."""
+"""ament_python package: built by colcon on a ROS 2 install, or pip-installed into a venv."""
+
 from setuptools import find_packages, setup
 
-PACKAGE = 'origami_msgs_py'
+PACKAGE = "origami_msgs_py"
 
 setup(
     name=PACKAGE,
@@ -15,11 +16,10 @@ setup(
     zip_safe=True,
     maintainer="Origami twin maintainers",
     maintainer_email="maintainers@origami-twin.invalid",
-    description='Topic contract of the origami deployment twin: names, types, frames, units, QoS, data classes, converters and bag helpers.',
+    description="Topic contract of the origami deployment twin: names, types, frames, units,"
+        " QoS, data classes, converters and bag helpers.",
     license="Apache-2.0",
     entry_points={
-        "console_scripts": [
-            
-        ],
+        "console_scripts": [],
     },
 )

@@ -1,7 +1,8 @@
-"""ament_python package vicon_replay: built by colcon on a ROS 2 install, or pip-installed into a venv."""
+"""ament_python package: built by colcon on a ROS 2 install, or pip-installed into a venv."""
+
 from setuptools import find_packages, setup
 
-PACKAGE = 'vicon_replay'
+PACKAGE = "vicon_replay"
 
 setup(
     name=PACKAGE,
@@ -15,14 +16,17 @@ setup(
     zip_safe=True,
     maintainer="Origami twin maintainers",
     maintainer_email="maintainers@origami-twin.invalid",
-    description='Replays recorded Vicon motion-capture bags at their recorded timing with /clock; imports C3D, Nexus CSV and TRC files to bags.',
+    description=(
+        "Replays recorded Vicon motion-capture bags at their recorded timing with /clock;"
+        " imports C3D, Nexus CSV and TRC files to bags."
+    ),
     license="Apache-2.0",
     entry_points={
         "console_scripts": [
-            'vicon_replay = vicon_replay.nodes.replay_node:main',
-            'vicon_import = vicon_replay.cli.import_mocap:main',
-            'vicon_article = vicon_replay.cli.article:main',
-            'vicon_bag_check = vicon_replay.cli.bag_check:main'
+            "vicon_replay = vicon_replay.nodes.replay_node:main",
+            "vicon_import = vicon_replay.cli.import_mocap:main",
+            "vicon_article = vicon_replay.cli.article:main",
+            "vicon_bag_check = vicon_replay.cli.bag_check:main",
         ],
     },
 )

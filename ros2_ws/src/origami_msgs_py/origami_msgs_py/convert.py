@@ -1,0 +1,328 @@
+"""Converters between the contract's data classes and ROS 2 messages.
+
+One path serves bags and live topics alike: a sample becomes a ``rosbags`` message object
+(:func:`to_message`), which serializes to the CDR bytes a rosbag2 bag stores and rclpy publishes
+(:func:`serialize`); :func:`to_rclpy` turns those bytes into the rclpy message class. Reading is
+duck-typed: :func:`from_message` accepts a rosbags or an rclpy message, since both expose the
+same field names.
+
+Never published: a NaN or non-unit pose (:class:`InvalidSampleError`), or an occluded marker
+(left out of the ``MarkerArray``).
+"""
+
+from __future__ import annotations
+
+import importlib
+from functools import cache
+from typing import Any
+
+import numpy as np
+from rosbags.typesys import Stores, get_typestore
+from rosbags.typesys.store import Typestore
+
+from origami_msgs_py import contract
+from origami_msgs_py.samples import (
+    Energy,
+    HingeStates,
+    MarkerFrame,
+    Metrics,
+    PanelPose,
+    Pose,
+    Twist,
+)
+
+Sample = PanelPose | MarkerFrame | HingeStates | Twist | Energy | Metrics
+
+MARKER_DIAMETER_M = 0.014
+"""Diameter of the retro-reflective targets (14 mm), used as the marker sphere scale."""
+
+
+class InvalidSampleError(ValueError):
+    """A sample that must not be published (NaN, non-unit quaternion, wrong shape)."""
+
+
+@cache
+def typestore() -> Typestore:
+    """The ROS 2 Jazzy type store shared by every converter and bag helper."""
+    return get_typestore(Stores.ROS2_JAZZY)
+
+
+def new_message(msgtype: str, **fields: Any) -> Any:
+    """A rosbags message of ``msgtype`` with every field defaulted (0, "", empty) except ``fields``."""
+    store = typestore()
+    cls = store.types[msgtype]
+    _, defs = store.fielddefs[msgtype]
+    values = {name: _default(store, desc) for name, desc in defs if name not in fields}
+    return cls(**values, **fields)
+
+
+def _default(store: Typestore, desc: tuple[Any, Any]) -> Any:
+    kind, detail = desc
+    kind = int(kind)
+    if kind == 1:  # base type
+        base = detail[0]
+        if base == "string":
+            return ""
+        return False if base == "bool" else 0
+    if kind == 2:  # nested message
+        return new_message(detail)
+    if kind == 3:  # fixed-size array
+        (sub_kind, sub_detail), length = detail
+        if int(sub_kind) == 1 and sub_detail[0] not in ("string", "bool"):
+            return np.zeros(length, dtype=_NUMPY[sub_detail[0]])
+        return [_default(store, (sub_kind, sub_detail)) for _ in range(length)]
+    (sub_kind, sub_detail), _ = detail  # sequence
+    if int(sub_kind) == 1 and sub_detail[0] not in ("string", "bool"):
+        return np.zeros(0, dtype=_NUMPY[sub_detail[0]])
+    return []
+
+
+_NUMPY = {
+    "float64": np.float64,
+    "float32": np.float32,
+    "int8": np.int8,
+    "uint8": np.uint8,
+    "int16": np.int16,
+    "uint16": np.uint16,
+    "int32": np.int32,
+    "uint32": np.uint32,
+    "int64": np.int64,
+    "uint64": np.uint64,
+    "byte": np.uint8,
+    "char": np.uint8,
+    "octet": np.uint8,
+}
+
+
+def stamp_to_ns(stamp: Any) -> int:
+    """``builtin_interfaces/Time`` (rosbags or rclpy) to integer nanoseconds."""
+    return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
+
+
+def ns_to_stamp(stamp_ns: int) -> Any:
+    """Integer nanoseconds to a rosbags ``builtin_interfaces/msg/Time``."""
+    sec, nanosec = divmod(int(stamp_ns), 1_000_000_000)
+    return new_message("builtin_interfaces/msg/Time", sec=sec, nanosec=nanosec)
+
+
+def _header(stamp_ns: int, frame_id: str) -> Any:
+    return new_message("std_msgs/msg/Header", stamp=ns_to_stamp(stamp_ns), frame_id=frame_id)
+
+
+def _vector3(msgtype: str, values: np.ndarray) -> Any:
+    x, y, z = (float(v) for v in values)
+    return new_message(msgtype, x=x, y=y, z=z)
+
+
+def _quaternion(q: np.ndarray) -> Any:
+    x, y, z, w = (float(v) for v in q)
+    return new_message("geometry_msgs/msg/Quaternion", x=x, y=y, z=z, w=w)
+
+
+def _checked_pose(pose: Pose, what: str) -> Pose:
+    if not pose.is_valid:
+        raise InvalidSampleError(
+            f"{what}: not a valid pose (translation {pose.translation}, quaternion "
+            f"{pose.quaternion}); invalid samples are dropped, never published"
+        )
+    return pose
+
+
+def _transform_stamped(stamp_ns: int, child: str, pose: Pose) -> Any:
+    return new_message(
+        "geometry_msgs/msg/TransformStamped",
+        header=_header(stamp_ns, contract.WORLD_FRAME),
+        child_frame_id=child,
+        transform=new_message(
+            "geometry_msgs/msg/Transform",
+            translation=_vector3("geometry_msgs/msg/Vector3", pose.translation),
+            rotation=_quaternion(pose.quaternion),
+        ),
+    )
+
+
+def _pose_from_transform(transform: Any) -> Pose:
+    t, r = transform.translation, transform.rotation
+    return Pose(translation=[t.x, t.y, t.z], quaternion=[r.x, r.y, r.z, r.w])
+
+
+def _joint_state(states: HingeStates, frame_id: str) -> Any:
+    return new_message(
+        "sensor_msgs/msg/JointState",
+        header=_header(states.stamp_ns, frame_id),
+        name=list(states.names),
+        position=np.asarray(states.position, dtype=np.float64),
+        velocity=np.asarray(states.velocity, dtype=np.float64),
+        effort=np.asarray(states.effort, dtype=np.float64),
+    )
+
+
+def to_message(sample: Sample) -> Any:
+    """The rosbags message of ``sample``'s topic type (see :func:`msgtype_of`)."""
+    match sample:
+        case PanelPose():
+            pose = _checked_pose(sample.pose, f"panel {sample.panel}")
+            child = contract.panel_child_frame(sample.panel, sample.subject, sample.source)
+            return _transform_stamped(sample.stamp_ns, child, pose)
+        case MarkerFrame():
+            return _marker_array(sample)
+        case HingeStates():
+            if not np.all(np.isfinite(sample.position)):
+                raise InvalidSampleError(f"hinge states at {sample.stamp_ns} ns hold NaN")
+            return _joint_state(sample, contract.WORLD_FRAME)
+        case Twist():
+            return new_message(
+                "geometry_msgs/msg/TwistStamped",
+                header=_header(sample.stamp_ns, contract.WORLD_FRAME),
+                twist=new_message(
+                    "geometry_msgs/msg/Twist",
+                    linear=_vector3("geometry_msgs/msg/Vector3", sample.linear),
+                    angular=_vector3("geometry_msgs/msg/Vector3", sample.angular),
+                ),
+            )
+        case Energy():
+            return new_message(
+                "geometry_msgs/msg/Vector3Stamped",
+                header=_header(sample.stamp_ns, contract.WORLD_FRAME),
+                vector=_vector3(
+                    "geometry_msgs/msg/Vector3",
+                    np.array([sample.kinetic, sample.strain, sample.total]),
+                ),
+            )
+        case Metrics():
+            values = [
+                new_message("diagnostic_msgs/msg/KeyValue", key=key, value=repr(float(value)))
+                for key, value in sample.values.items()
+            ]
+            status = new_message(
+                "diagnostic_msgs/msg/DiagnosticStatus", name=sample.name, values=values
+            )
+            return new_message(
+                "diagnostic_msgs/msg/DiagnosticArray",
+                header=_header(sample.stamp_ns, contract.WORLD_FRAME),
+                status=[status],
+            )
+    raise TypeError(f"no contract message for {type(sample).__name__}")
+
+
+def _marker_array(frame: MarkerFrame) -> Any:
+    markers = []
+    for index, (label, position) in enumerate(zip(frame.labels, frame.positions, strict=True)):
+        if not np.all(np.isfinite(position)):
+            continue  # occluded: absent from the array, never a zero
+        subject, _, name = label.rpartition(":")
+        pose = new_message(
+            "geometry_msgs/msg/Pose",
+            position=_vector3("geometry_msgs/msg/Point", position),
+            orientation=_quaternion(np.array([0.0, 0.0, 0.0, 1.0])),
+        )
+        markers.append(
+            new_message(
+                "visualization_msgs/msg/Marker",
+                header=_header(frame.stamp_ns, contract.WORLD_FRAME),
+                ns=subject,
+                id=index,
+                type=2,  # SPHERE
+                action=0,  # ADD
+                pose=pose,
+                scale=_vector3("geometry_msgs/msg/Vector3", np.full(3, MARKER_DIAMETER_M)),
+                color=new_message("std_msgs/msg/ColorRGBA", r=0.9, g=0.9, b=0.9, a=1.0),
+                text=name,
+            )
+        )
+    # An all-occluded frame gives an empty array (no stamp): publishers skip it.
+    return new_message("visualization_msgs/msg/MarkerArray", markers=markers)
+
+
+def msgtype_of(sample: Sample) -> str:
+    """ROS 2 type name of the message a sample converts to."""
+    return {
+        PanelPose: "geometry_msgs/msg/TransformStamped",
+        MarkerFrame: "visualization_msgs/msg/MarkerArray",
+        HingeStates: "sensor_msgs/msg/JointState",
+        Twist: "geometry_msgs/msg/TwistStamped",
+        Energy: "geometry_msgs/msg/Vector3Stamped",
+        Metrics: "diagnostic_msgs/msg/DiagnosticArray",
+    }[type(sample)]
+
+
+def serialize(sample: Sample) -> bytes:
+    """CDR bytes of ``sample``, as stored in rosbag2 and accepted by ``Publisher.publish``."""
+    return bytes(typestore().serialize_cdr(to_message(sample), msgtype_of(sample)))
+
+
+def deserialize(data: bytes, msgtype: str) -> Any:
+    """A rosbags message from CDR bytes (a bag record or a raw subscription)."""
+    return typestore().deserialize_cdr(data, msgtype)
+
+
+def to_rclpy(sample: Sample) -> Any:
+    """The rclpy message of ``sample`` (imports rclpy and the interface package)."""
+    from rclpy.serialization import deserialize_message
+
+    return deserialize_message(serialize(sample), rclpy_class(msgtype_of(sample)))
+
+
+def rclpy_class(msgtype: str) -> Any:
+    """The rclpy message class of a ROS 2 type name such as ``sensor_msgs/msg/JointState``."""
+    package, kind, name = msgtype.split("/")
+    return getattr(importlib.import_module(f"{package}.{kind}"), name)
+
+
+def from_message(msg: Any, msgtype: str, *, panel: str | None = None) -> Sample:
+    """The data class of a rosbags or rclpy message of type ``msgtype``.
+
+    ``panel`` names the panel of a ``TransformStamped`` (from its topic); when omitted it is
+    taken from the child frame id (``<source>/<subject>/<panel>``, as vicon_bridge writes it).
+    """
+    if msgtype == "geometry_msgs/msg/TransformStamped":
+        parts = msg.child_frame_id.split("/")
+        source, subject = (parts[0], parts[1]) if len(parts) == 3 else ("vicon", contract.SUBJECT)
+        return PanelPose(
+            stamp_ns=stamp_to_ns(msg.header.stamp),
+            panel=panel or parts[-1],
+            pose=_pose_from_transform(msg.transform),
+            subject=subject,
+            source=source,
+        )
+    if msgtype == "visualization_msgs/msg/MarkerArray":
+        return _marker_frame(msg)
+    if msgtype == "sensor_msgs/msg/JointState":
+        return HingeStates(
+            stamp_ns=stamp_to_ns(msg.header.stamp),
+            names=tuple(msg.name),
+            position=np.asarray(msg.position, dtype=np.float64),
+            velocity=np.asarray(msg.velocity, dtype=np.float64),
+            effort=np.asarray(msg.effort, dtype=np.float64),
+        )
+    if msgtype == "geometry_msgs/msg/TwistStamped":
+        lin, ang = msg.twist.linear, msg.twist.angular
+        return Twist(
+            stamp_ns=stamp_to_ns(msg.header.stamp),
+            linear=[lin.x, lin.y, lin.z],
+            angular=[ang.x, ang.y, ang.z],
+        )
+    if msgtype == "geometry_msgs/msg/Vector3Stamped":
+        return Energy(
+            stamp_ns=stamp_to_ns(msg.header.stamp), kinetic=msg.vector.x, strain=msg.vector.y
+        )
+    if msgtype == "diagnostic_msgs/msg/DiagnosticArray":
+        status = msg.status[0]
+        return Metrics(
+            stamp_ns=stamp_to_ns(msg.header.stamp),
+            values={kv.key: float(kv.value) for kv in status.values},
+            name=status.name,
+        )
+    raise TypeError(f"{msgtype} is not a message type of the origami twin contract")
+
+
+def _marker_frame(msg: Any) -> MarkerFrame:
+    if not msg.markers:
+        raise InvalidSampleError("empty MarkerArray: no visible marker, no stamp")
+    labels = tuple(f"{m.ns}:{m.text}" if m.ns else m.text for m in msg.markers)
+    positions = np.array(
+        [[m.pose.position.x, m.pose.position.y, m.pose.position.z] for m in msg.markers]
+    )
+    return MarkerFrame(
+        stamp_ns=stamp_to_ns(msg.markers[0].header.stamp), labels=labels, positions=positions
+    )
