@@ -171,3 +171,19 @@ def ros_graph(tmp_path: Path) -> Iterator[RosGraph]:
             yield graph
         finally:
             graph.close()
+
+
+@pytest.fixture(scope="session", autouse=True)
+def no_process_left_behind() -> Iterator[None]:
+    """Fail the run if any test left a child process running."""
+    import psutil
+
+    yield
+    leftovers = [
+        p for p in psutil.Process().children(recursive=True)
+        if p.is_running() and p.status() != psutil.STATUS_ZOMBIE
+    ]
+    if leftovers:
+        for process in leftovers:
+            process.kill()
+        pytest.fail(f"tests left processes behind: {[p.cmdline() for p in leftovers]}")
