@@ -8,8 +8,18 @@ state, load and sign conventions). All inputs and outputs are SI.
 import numpy as np
 from numba import njit
 
-from origami_sim.hinges.kinds import SPRING_DAMPER
+from origami_sim.hinges.contact import contact_load
+from origami_sim.hinges.kinds import (
+    CONTACT_STOP,
+    PRIMARY_EQ5,
+    SECONDARY_EQ4,
+    SPRING_DAMPER,
+    TAPE_SPRING,
+)
+from origami_sim.hinges.primary_moment import eq5_load
+from origami_sim.hinges.secondary_loads import eq4_load
 from origami_sim.hinges.spring_damper import spring_damper_load
+from origami_sim.hinges.tape_spring import tape_spring_load
 
 
 @njit(cache=True)
@@ -43,6 +53,14 @@ def hinge_load(
         k = kinds[i]
         if k == SPRING_DAMPER:
             energy += spring_damper_load(p, q, qd, out)
+        elif k == PRIMARY_EQ5:
+            energy += eq5_load(p, q, qd, out)
+        elif k == SECONDARY_EQ4:
+            energy += eq4_load(p, q, qd, out)
+        elif k == TAPE_SPRING:
+            energy += tape_spring_load(p, q, qd, out)
+        elif k == CONTACT_STOP:
+            energy += contact_load(p, q, qd, out)
         else:
             raise ValueError("hinge_load: unknown hinge-law kind")
     return energy

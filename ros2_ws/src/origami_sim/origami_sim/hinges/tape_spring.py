@@ -1,0 +1,173 @@
+"""Physics-based tape-spring moment-rotation law (kind ``TAPE_SPRING``), from the tape geometry.
+
+Classical theory (Seffen & Pellegrino): a tape spring bent about its fold axis responds
+linearly (beam stiffness ``K = E I / L`` of the curved cross-section) until it snaps through at a
+peak moment, then folds at a steady propagation moment ``M* = (1 - nu) D alpha`` for
+equal-sense and ``(1 + nu) D alpha`` for opposite-sense bending, ``D = E t^3 / 12 (1 - nu^2)``,
+``alpha = arc length / radius``. The peak moments are not given by the theory in closed form:
+they are parameters.
+
+This law makes that response smooth and conservative. With the fold coordinate
+``x = angle_sign * theta1`` (rad, ``x > 0`` the equal-sense fold) and, per branch (equal
+sense for ``x >= 0``, opposite for ``x < 0``), the magnitude of the restoring moment is
+``|M|(u) = K u exp(-u^2 / 2 w^2) + M* tanh^2(u / w)`` with ``u = |x|``: the snap-through bump
+has initial stiffness ``K`` (identical on both branches, so ``M`` is C1 at the flat state) and
+``w`` is chosen so that the maximum equals the peak moment; at large ``u`` the moment settles
+to ``M*``. Potential: ``V = K w^2 (1 - exp(-u^2 / 2 w^2)) + M* (u - w tanh(u / w))`` (J).
+All values cover ``n_tapes`` identical tapes acting as one hinge.
+"""
+
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+from scipy.optimize import brentq, minimize_scalar
+
+from origami_sim.hinges import kinds
+from origami_sim.hinges.base import HingeLaw
+
+
+@dataclass(frozen=True)
+class TapeGeometry:
+    """One tape spring's material and geometry, SI (Pa, m). Defaults: MODEL.md Table 2."""
+
+    youngs_modulus: float = 200e9
+    poisson_ratio: float = 0.3
+    thickness: float = 0.15e-3
+    radius: float = 22.46e-3
+    arc_length: float = 29.21e-3
+    length: float = 150e-3
+
+    @property
+    def bending_stiffness(self) -> float:
+        """Plate bending stiffness ``D = E t^3 / 12 (1 - nu^2)`` (N·m)."""
+        nu = self.poisson_ratio
+        return self.youngs_modulus * self.thickness**3 / (12.0 * (1.0 - nu * nu))
+
+    @property
+    def subtended_angle(self) -> float:
+        """Cross-section angle ``alpha = arc length / radius`` (rad)."""
+        return self.arc_length / self.radius
+
+    def steady_moment(self, equal_sense: bool) -> float:
+        """Propagation moment of one tape (N·m): ``(1 -/+ nu) D alpha``."""
+        nu = self.poisson_ratio
+        return (1.0 - nu if equal_sense else 1.0 + nu) * self.bending_stiffness * self.subtended_angle
+
+    @property
+    def second_moment(self) -> float:
+        """Second moment of area (m^4) of the circular-arc section about its centroidal axis.
+
+        ``I = t R^3 (b + sin b cos b - 2 sin^2 b / b)`` with half-angle ``b = alpha / 2``.
+        """
+        b = 0.5 * self.subtended_angle
+        return self.thickness * self.radius**3 * (b + np.sin(b) * np.cos(b) - 2 * np.sin(b) ** 2 / b)
+
+    @property
+    def linear_stiffness(self) -> float:
+        """Pre-buckling rotational stiffness of one tape as a beam, ``E I / L`` (N·m/rad)."""
+        return self.youngs_modulus * self.second_moment / self.length
+
+
+@njit(cache=True)
+def _branch(k: float, w: float, m_steady: float, u: float) -> tuple[float, float]:
+    """(restoring moment magnitude N·m, potential J) of one branch at fold magnitude ``u``."""
+    g = np.exp(-0.5 * (u / w) ** 2)
+    th = np.tanh(u / w)
+    moment = k * u * g + m_steady * th * th
+    energy = k * w * w * (1.0 - g) + m_steady * (u - w * th)
+    return moment, energy
+
+
+@njit(cache=True)
+def tape_spring_load(p: np.ndarray, q: np.ndarray, qd: np.ndarray, out: np.ndarray) -> float:
+    """Add the tape-spring M01 (N·m) to ``out[0]``; return its potential (J).
+
+    Packed ``p = [angle_sign, K, w_equal, M*_equal, w_opposite, M*_opposite]`` (SI, all tapes).
+    """
+    sign = p[0]
+    x = sign * q[0]
+    if x >= 0.0:
+        m, e = _branch(p[1], p[2], p[3], x)
+        out[0] -= sign * m
+    else:
+        m, e = _branch(p[1], p[4], p[5], -x)
+        out[0] += sign * m
+    return e
+
+
+def _peak_of(k: float, w: float, m_steady: float) -> float:
+    """Maximum over u of the branch moment (N·m)."""
+    res = minimize_scalar(
+        lambda s: -float(_branch(k, w, m_steady, s * w)[0]), bounds=(0.0, 6.0), method="bounded"
+    )
+    return -float(res.fun)
+
+
+def _width_for_peak(k: float, m_steady: float, m_peak: float, name: str) -> float:
+    """The width ``w`` (rad) whose branch maximum equals ``m_peak``."""
+    if not m_peak > m_steady:
+        raise ValueError(f"{name}: peak moment {m_peak} N·m must exceed steady {m_steady} N·m")
+    lo, hi = 1e-9, 1.0
+    while _peak_of(k, hi, m_steady) < m_peak:
+        hi *= 2.0
+        if hi > 1e3:
+            raise ValueError(f"{name}: peak moment {m_peak} N·m unreachable with K={k} N·m/rad")
+    return float(brentq(lambda w: _peak_of(k, w, m_steady) - m_peak, lo, hi, xtol=1e-14))
+
+
+class TapeSpringLaw(HingeLaw):
+    """Smooth conservative Seffen-Pellegrino moment-rotation law of ``n_tapes`` identical tapes."""
+
+    kind = kinds.TAPE_SPRING
+    evaluate = staticmethod(tape_spring_load)
+
+    def __init__(
+        self,
+        geometry: TapeGeometry,
+        *,
+        peak_moment_equal: float,
+        peak_moment_opposite: float,
+        n_tapes: int = 2,
+        angle_sign: float = -1.0,
+        linear_stiffness: float | None = None,
+        name: str = "tape_spring",
+    ) -> None:
+        """Build from geometry.
+
+        Args:
+            geometry: one tape's material and cross-section (SI).
+            peak_moment_equal: snap-through peak moment of ONE tape, equal sense (N·m).
+            peak_moment_opposite: the same for opposite-sense bending (N·m).
+            n_tapes: identical tapes in parallel (the prototype hinge has 2).
+            angle_sign: fold coordinate x = angle_sign × theta1; x > 0 is the equal-sense fold.
+            linear_stiffness: pre-buckling stiffness of ONE tape (N·m/rad); default E I / L.
+            name: label used in messages.
+        """
+        if n_tapes < 1 or angle_sign not in (-1.0, 1.0):
+            raise ValueError(f"{name}: n_tapes must be >= 1 and angle_sign +1 or -1")
+        self.name = name
+        self.geometry = geometry
+        self.n_tapes = n_tapes
+        k1 = geometry.linear_stiffness if linear_stiffness is None else linear_stiffness
+        if not k1 > 0:
+            raise ValueError(f"{name}: linear stiffness must be > 0, got {k1}")
+        self.stiffness = n_tapes * k1
+        self.steady_equal = n_tapes * geometry.steady_moment(equal_sense=True)
+        self.steady_opposite = n_tapes * geometry.steady_moment(equal_sense=False)
+        self.peak_equal = n_tapes * peak_moment_equal
+        self.peak_opposite = n_tapes * peak_moment_opposite
+        w_e = _width_for_peak(self.stiffness, self.steady_equal, self.peak_equal, name)
+        w_o = _width_for_peak(self.stiffness, self.steady_opposite, self.peak_opposite, name)
+        self._params = np.array(
+            [angle_sign, self.stiffness, w_e, self.steady_equal, w_o, self.steady_opposite]
+        )
+
+    def params(self) -> np.ndarray:
+        """Packed ``[angle_sign, K, w_equal, M*_equal, w_opposite, M*_opposite]`` (SI)."""
+        return self._params
+
+    @property
+    def conservative(self) -> bool:
+        """The law is the gradient of its potential."""
+        return True
