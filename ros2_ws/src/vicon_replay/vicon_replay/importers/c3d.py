@@ -1,0 +1,163 @@
+"""C3D import through ezc3d (the pyomeca C3D library), into a :class:`MarkerRecording`.
+
+What is read, from the file's own parameters:
+
+* ``POINT:LABELS`` (+ ``LABELS2``...) and the 3-D point data. Points that the file lists as model
+  outputs of a non-length kind (``POINT:ANGLES``, ``FORCES``, ``MOMENTS``, ``POWERS``,
+  ``SCALARS``, ``REACTIONS``) are not positions and are left out (and reported); marker and
+  modelled-marker points (segment origins, centre of mass) are kept.
+* ``POINT:UNITS`` (per file, or per point as NDI writes it) for the scale to metres.
+* ``POINT:RATE`` (or the header's rate) and the header's first frame. ezc3d counts frames from
+  0; C3D numbers them from 1, and the recording keeps the C3D numbering (Nexus shows the same).
+* A negative residual (the C3D mark of an invalid sample) makes the sample missing.
+* ``POINT:X_SCREEN`` / ``Y_SCREEN``: ``Y_SCREEN`` is the lab's vertical axis (Vicon: ``+Z``).
+
+Analog channels, force plates and ``ROTATION`` matrices are not imported (a file with rotations
+but no points is refused).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import ezc3d
+import numpy as np
+
+from vicon_replay.importers.recording import MarkerRecording, MocapImportError, metres_per_unit
+
+NON_POSITION_TYPES = ("ANGLES", "FORCES", "MOMENTS", "POWERS", "SCALARS", "REACTIONS")
+"""``POINT`` parameters that list points which are not positions (deg, N, N.mm, W, ...)."""
+
+
+def _value(group: dict[str, Any], name: str) -> Any:
+    entry = group.get(name)
+    if not isinstance(entry, dict) or "value" not in entry:
+        return None
+    return entry["value"]
+
+
+def _strings(group: dict[str, Any], name: str) -> list[str]:
+    value = _value(group, name)
+    if value is None:
+        return []
+    return [str(v).strip() for v in np.asarray(value).reshape(-1)]
+
+
+def _labels(point: dict[str, Any], count: int) -> list[str]:
+    """``LABELS`` then ``LABELS2``, ``LABELS3``... (C3D splits lists longer than 255)."""
+    labels = _strings(point, "LABELS")
+    extra = 2
+    while len(labels) < count and _value(point, f"LABELS{extra}") is not None:
+        labels += _strings(point, f"LABELS{extra}")
+        extra += 1
+    labels = labels[:count]
+    labels += [""] * (count - len(labels))
+    # Unnamed points get a name by position, so that every column stays addressable.
+    return [lab or f"point_{i + 1}" for i, lab in enumerate(labels)]
+
+
+def read_c3d(path: str | Path) -> MarkerRecording:
+    """Read the 3-D points of a C3D file (any processor format ezc3d supports)."""
+    path = Path(path)
+    if not path.is_file():
+        raise MocapImportError(path, "no such file")
+    try:
+        c3d = ezc3d.c3d(str(path))
+    except Exception as error:  # ezc3d raises bare RuntimeError/IOError with C++ messages
+        raise MocapImportError(path, f"not a readable C3D file ({error})") from error
+    parameters = c3d["parameters"]
+    point = parameters.get("POINT", {})
+    data = c3d["data"]["points"]  # (4, M, F), units of POINT:UNITS
+    n_points, n_frames = data.shape[1], data.shape[2]
+    if n_points == 0:
+        rotations = c3d["data"].get("rotations")
+        what = ""
+        if rotations is not None and np.size(rotations):
+            what = f"; it holds {rotations.shape[2]} ROTATION matrices, which are not markers"
+        raise MocapImportError(path, f"the file has no 3-D points (POINT:USED = 0){what}")
+
+    labels = _labels(point, n_points)
+    header = c3d["header"]["points"]
+    rate = _value(point, "RATE")
+    rate_hz = float(np.asarray(rate).reshape(-1)[0]) if rate is not None and np.size(rate) else 0.0
+    if rate_hz <= 0:
+        rate_hz = float(header.get("frame_rate", 0.0))
+    if not rate_hz > 0:
+        raise MocapImportError(path, "no frame rate (POINT:RATE and the header rate are 0)")
+
+    notes: list[str] = []
+    defects: list[str] = []
+    skipped = {kind: set(_strings(point, kind)) & set(labels) for kind in NON_POSITION_TYPES}
+    skipped = {kind: names for kind, names in skipped.items() if names}
+    if skipped:
+        listed = ", ".join(f"{len(names)} {kind}" for kind, names in skipped.items())
+        notes.append(f"left out {sum(map(len, skipped.values()))} model-output points ({listed})")
+    not_positions = set().union(*skipped.values()) if skipped else set()
+    keep = [i for i, lab in enumerate(labels) if lab not in not_positions]
+    if not keep:
+        raise MocapImportError(path, "every 3-D point is a model output; no marker positions")
+
+    units = _strings(point, "UNITS")
+    if not units:
+        units = ["mm"]
+        notes.append("POINT:UNITS absent; millimetres assumed (the C3D default)")
+    if len(set(units)) > 1:
+        raise MocapImportError(path, f"POINT:UNITS mixes units {sorted(set(units))}")
+    scale = metres_per_unit(units[0], path)
+
+    positions = np.transpose(data[:3, keep, :], (2, 1, 0)) * scale  # (F, M, 3) m
+    residuals = c3d["data"]["meta_points"]["residuals"][0][keep, :].T  # (F, M)
+    positions[residuals < 0] = np.nan
+
+    seen: dict[str, int] = {}
+    kept_labels = []
+    for i in keep:
+        label = labels[i]
+        if label in seen:
+            seen[label] += 1
+            defects.append(f"duplicate label {label!r} renamed {label}#{seen[label]}")
+            label = f"{label}#{seen[label]}"
+        else:
+            seen[label] = 1
+        kept_labels.append(label)
+
+    x_screen = (_strings(point, "X_SCREEN") or [""])[0].upper()
+    y_screen = (_strings(point, "Y_SCREEN") or [""])[0].upper()
+    if y_screen in ("+X", "-X", "+Y", "-Y", "+Z", "-Z"):
+        up_axis: str | None = y_screen
+        axes = f"lab axes as recorded (POINT:X_SCREEN {x_screen or '?'}, Y_SCREEN {y_screen})"
+    else:
+        up_axis = None
+        axes = "lab axes as recorded (POINT:X_SCREEN/Y_SCREEN absent: vertical axis unknown)"
+
+    analogs = c3d["data"]["analogs"]
+    if analogs.size:
+        analog_rate = _value(parameters.get("ANALOG", {}), "RATE")
+        at = (
+            f" at {float(np.asarray(analog_rate).reshape(-1)[0]):g} Hz"
+            if np.size(analog_rate)
+            else ""
+        )
+        notes.append(f"{analogs.shape[1]} analog channels{at} not imported")
+    manufacturer = parameters.get("MANUFACTURER", {})
+    writer = _strings(manufacturer, "SOFTWARE") or _strings(manufacturer, "COMPANY")
+    if writer:
+        version = _strings(manufacturer, "VERSION_LABEL")
+        notes.append(f"written by {' '.join(writer + version[:1])}")
+
+    first_frame = int(header["first_frame"]) + 1  # ezc3d is 0-based, C3D frame numbers 1-based
+    return MarkerRecording(
+        source=path,
+        format="c3d",
+        labels=tuple(kept_labels),
+        rate_hz=rate_hz,
+        frames=np.arange(first_frame, first_frame + n_frames),
+        positions=positions,
+        units=f"{units[0]} (POINT:UNITS)",
+        axes=axes,
+        up_axis=up_axis,
+        subjects=tuple(_strings(parameters.get("SUBJECTS", {}), "NAMES")),
+        defects=defects,
+        notes=notes,
+    )

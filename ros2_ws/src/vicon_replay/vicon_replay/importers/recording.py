@@ -1,0 +1,219 @@
+"""The in-memory form of a motion-capture file: labelled marker trajectories in metres.
+
+Every importer (:mod:`~vicon_replay.importers.c3d`, :mod:`~vicon_replay.importers.nexus_csv`,
+:mod:`~vicon_replay.importers.trc`) returns a :class:`MarkerRecording`; the bag writer and the
+rigid fit only ever see this class.
+
+Conventions:
+
+* ``positions[i, j]`` is marker ``labels[j]`` at row ``i`` of the file, in metres, in the lab
+  (capture volume) axes exactly as recorded; nothing is rotated unless
+  :meth:`MarkerRecording.rotated_to_z_up` is called.
+* A missing sample (gap, occlusion, NaN of any spelling, blank cell, negative C3D residual) is a
+  row of three NaN, never a zero.
+* ``frames[i]`` is the file's own frame number of row ``i``; rows may skip frame numbers (TRC
+  files from OpenSim do). Time of row ``i`` is ``(frames[i] - first_frame) / rate_hz`` seconds
+  after the first frame.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.int64]
+
+LENGTH_UNITS_M: dict[str, float] = {
+    "m": 1.0,
+    "meter": 1.0,
+    "meters": 1.0,
+    "metre": 1.0,
+    "metres": 1.0,
+    "cm": 1e-2,
+    "mm": 1e-3,
+    "millimeter": 1e-3,
+    "millimeters": 1e-3,
+    "millimetre": 1e-3,
+    "millimetres": 1e-3,
+}
+"""Length unit spellings found in C3D, CSV and TRC headers, and their size in metres."""
+
+AXES = ("+X", "-X", "+Y", "-Y", "+Z", "-Z")
+
+
+class MocapImportError(ValueError):
+    """A motion-capture file that cannot be imported; the message names the file and the reason."""
+
+    def __init__(self, path: str | Path, reason: str) -> None:
+        self.path = Path(path)
+        self.reason = reason
+        super().__init__(f"{self.path}: {reason}")
+
+
+def metres_per_unit(unit: str, path: str | Path) -> float:
+    """Size of one ``unit`` (as spelled in a file header) in metres; refuses unknown units."""
+    key = unit.strip().lower()
+    if key not in LENGTH_UNITS_M:
+        raise MocapImportError(path, f"unknown length unit {unit!r} (expected mm, cm or m)")
+    return LENGTH_UNITS_M[key]
+
+
+@dataclass
+class MarkerRecording:
+    """Labelled marker trajectories read from one file.
+
+    Attributes:
+        source: The file read.
+        format: ``"c3d"``, ``"nexus_csv"`` or ``"trc"``.
+        labels: Marker labels as written in the file (``Subject:Marker`` or bare names).
+        rate_hz: Point (marker) sampling rate (Hz).
+        frames: File frame number of each row, strictly increasing, shape ``(F,)``.
+        positions: Marker positions (m), shape ``(F, M, 3)``, NaN rows = missing samples.
+        units: Length unit the file stated (``"mm"`` ...) and how it was found.
+        axes: The axis convention, as stated by the file or assumed (lab axes kept).
+        up_axis: The lab's vertical axis (``"+Z"`` ...) when the file states it, else ``None``.
+        subjects: Subject names the file declares (may be empty).
+        times_s: The file's own time column (s), when it has one (TRC), else ``None``.
+        defects: Inconsistencies found in the file that did not stop the import.
+        notes: Other facts worth printing (content not imported, assumptions made).
+    """
+
+    source: Path
+    format: str
+    labels: tuple[str, ...]
+    rate_hz: float
+    frames: IntArray
+    positions: FloatArray
+    units: str
+    axes: str
+    up_axis: str | None = None
+    subjects: tuple[str, ...] = ()
+    times_s: FloatArray | None = None
+    defects: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        self.source = Path(self.source)
+        self.labels = tuple(self.labels)
+        self.frames = np.asarray(self.frames, dtype=np.int64).reshape(-1)
+        self.positions = np.asarray(self.positions, dtype=np.float64)
+        n_frames, n_markers = self.frames.size, len(self.labels)
+        if self.positions.shape != (n_frames, n_markers, 3):
+            raise MocapImportError(
+                self.source,
+                f"positions have shape {self.positions.shape}, expected "
+                f"({n_frames}, {n_markers}, 3) for {n_frames} frames and {n_markers} labels",
+            )
+        if not (np.isfinite(self.rate_hz) and self.rate_hz > 0):
+            raise MocapImportError(self.source, f"no usable frame rate ({self.rate_hz!r} Hz)")
+        if n_frames == 0:
+            raise MocapImportError(self.source, "no frames of marker data")
+        if np.any(np.diff(self.frames) <= 0):
+            row = int(np.argmax(np.diff(self.frames) <= 0)) + 1
+            raise MocapImportError(
+                self.source,
+                f"frame numbers do not increase at row {row} "
+                f"({self.frames[row - 1]} then {self.frames[row]})",
+            )
+        if len(set(self.labels)) != n_markers:
+            raise MocapImportError(self.source, "duplicate marker labels")
+        # A sample is a point: one NaN coordinate makes the whole sample missing.
+        self.positions[~np.all(np.isfinite(self.positions), axis=2)] = np.nan
+        # Some exporters write gaps as an exact (0, 0, 0); no real marker sits there to 1e-12.
+        zeros = np.all(self.positions == 0.0, axis=2)
+        if np.any(zeros):
+            self.positions[zeros] = np.nan
+            self.defects.append(
+                f"{int(np.count_nonzero(zeros))} samples exactly at (0, 0, 0) read as missing"
+            )
+
+    @property
+    def first_frame(self) -> int:
+        """File frame number of the first row."""
+        return int(self.frames[0])
+
+    @property
+    def n_frames(self) -> int:
+        """Number of rows of marker data."""
+        return int(self.frames.size)
+
+    @property
+    def n_markers(self) -> int:
+        """Number of labelled markers."""
+        return len(self.labels)
+
+    @property
+    def visible(self) -> NDArray[np.bool_]:
+        """``(F, M)``: true where a marker was measured."""
+        return np.all(np.isfinite(self.positions), axis=2)
+
+    @property
+    def missing_samples(self) -> int:
+        """Number of marker x frame samples that are missing."""
+        return int(np.count_nonzero(~self.visible))
+
+    def time_s(self) -> FloatArray:
+        """Time of each row after the first frame (s), from the frame numbers and the rate."""
+        return (self.frames - self.first_frame) / self.rate_hz
+
+    def index(self, label: str) -> int:
+        """Column of ``label``; ``KeyError`` lists a few labels that do exist."""
+        try:
+            return self.labels.index(label)
+        except ValueError:
+            shown = ", ".join(self.labels[:8]) + (" ..." if self.n_markers > 8 else "")
+            raise KeyError(f"{self.source.name} has no marker {label!r} (it has {shown})") from None
+
+    def row(self, frame: int) -> int:
+        """Row of the file frame number ``frame``; ``KeyError`` gives the valid range."""
+        hits = np.flatnonzero(self.frames == frame)
+        if hits.size == 0:
+            raise KeyError(
+                f"{self.source.name} has no frame {frame} (frames {self.first_frame}"
+                f"..{int(self.frames[-1])})"
+            )
+        return int(hits[0])
+
+    def with_subject(self, subject: str) -> MarkerRecording:
+        """A copy whose bare labels are qualified as ``subject:label`` (prefixed ones kept)."""
+        labels = tuple(lab if ":" in lab else f"{subject}:{lab}" for lab in self.labels)
+        return replace(self, labels=labels, positions=self.positions.copy())
+
+    def rotated_to_z_up(self, up_axis: str | None = None) -> MarkerRecording:
+        """A copy rotated so that the lab's up axis (``up_axis`` or the file's) becomes +Z.
+
+        The rotation is the smallest one taking the up axis onto +Z (a quarter turn about a
+        lab axis, or a half turn about X for ``-Z``), so the axes stay right-handed.
+        """
+        up = up_axis or self.up_axis
+        if up is None:
+            raise MocapImportError(
+                self.source, "the file does not state its vertical axis; pass it explicitly"
+            )
+        rotation = rotation_to_z_up(up)
+        positions = self.positions @ rotation.T
+        axes = f"{self.axes}; rotated so that lab {up} is +Z"
+        return replace(self, positions=positions, axes=axes, up_axis="+Z")
+
+
+def rotation_to_z_up(up_axis: str) -> FloatArray:
+    """Rotation matrix R (3x3) with ``R @ up = +Z`` for a signed lab axis such as ``"+Y"``."""
+    key = up_axis.strip().upper()
+    if key in ("X", "Y", "Z"):
+        key = "+" + key
+    if key not in AXES:
+        raise ValueError(f"up axis must be one of {', '.join(AXES)}, got {up_axis!r}")
+    up = np.zeros(3)
+    up["XYZ".index(key[1])] = 1.0 if key[0] == "+" else -1.0
+    z = np.array([0.0, 0.0, 1.0])
+    if up @ z > 0.5:
+        return np.eye(3)
+    if up @ z < -0.5:
+        return np.diag([1.0, -1.0, -1.0])
+    axis = np.cross(up, z)  # unit, since up is perpendicular to z
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + k + k @ k  # Rodrigues for a quarter turn
