@@ -177,5 +177,5 @@ def _check_time_column(
             f"inconsistent rate: the Time column steps by {typical:g} s (median) where DataRate "
             f"{rate_hz:g} Hz and the frame numbers give {1.0 / rate_hz:g} s per frame "
             f"(largest disagreement {float(deviation.max()):.4g} s); stamps follow the frame "
-            "numbers unless the time column is chosen"
+            "numbers unless timing from the Time column is chosen"
         )

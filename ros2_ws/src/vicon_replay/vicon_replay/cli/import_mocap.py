@@ -1,0 +1,165 @@
+"""``vicon_import``: a C3D, Vicon Nexus CSV or TRC file to a rosbag2 bag in the topic contract.
+
+Example::
+
+    vicon_import trial.c3d -o bags/trial --article article.yaml --max-residual-mm 2
+
+writes labelled markers on ``/vicon/markers`` and, with a test-article description, the panel
+poses on ``/vicon/<subject>/<panel>``, then prints what it read and wrote. Exit status 0 on
+success, 1 when the file is refused (the message names the file and the reason), 2 for bad
+arguments. No ROS graph is needed; ``--ros-args -p name:=value`` is accepted as an alias of
+``--name value``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from collections.abc import Sequence
+from datetime import UTC, datetime
+from pathlib import Path
+
+from vicon_replay.importers import READERS, MocapImportError, read_recording
+from vicon_replay.importers.article import ArticleError, load_article
+from vicon_replay.importers.to_bag import DEFAULT_MAX_RESIDUAL_M, TIMINGS, recording_to_bag
+
+
+def ros_args_to_options(argv: Sequence[str]) -> list[str]:
+    """Turn ``--ros-args -p some_name:=value`` into ``--some-name value`` (other ROS args dropped)."""
+    out: list[str] = []
+    in_ros = False
+    items = iter(argv)
+    for item in items:
+        if item == "--ros-args":
+            in_ros = True
+        elif item == "--":
+            in_ros = False
+        elif in_ros and item in ("-p", "--param"):
+            name, sep, value = next(items, "").partition(":=")
+            if not sep:
+                raise SystemExit(f"--ros-args -p expects name:=value, got {name!r}")
+            flag = "--" + name.replace("_", "-")
+            out += [flag] if value.lower() == "true" else [flag, value]
+        elif in_ros and item in ("-r", "--remap", "--log-level", "-e", "--enclave"):
+            next(items, None)
+        elif not in_ros:
+            out.append(item)
+    return out
+
+
+def parse_start_time(text: str) -> int:
+    """``--start-time``: seconds since the Unix epoch, or ISO 8601 (UTC unless a zone is given)."""
+    try:
+        return round(float(text) * 1e9)
+    except ValueError:
+        pass
+    try:
+        when = datetime.fromisoformat(text.replace("Z", "+00:00"))
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is neither seconds since the epoch nor an ISO 8601 date-time"
+        ) from None
+    if when.tzinfo is None:
+        when = when.replace(tzinfo=UTC)
+    return round(when.timestamp() * 1e9)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The ``vicon_import`` argument parser."""
+    parser = argparse.ArgumentParser(
+        prog="vicon_import",
+        description=(
+            "Import a C3D, Vicon Nexus CSV (Trajectories) or TRC file to a rosbag2 bag (mcap, "
+            "metadata v9): labelled markers on /vicon/markers and, with --article, panel poses "
+            "on /vicon/<subject>/<panel> from a least-squares rigid fit."
+        ),
+        epilog=(
+            "Time: frame f is stamped START + (f - first_frame) / rate. Units come from the "
+            "file (mm -> m); lab axes are kept unless --z-up. Missing samples stay missing."
+        ),
+    )
+    parser.add_argument("file", type=Path, help="C3D, Nexus CSV or TRC file")
+    parser.add_argument("-o", "--output", type=Path, required=True, help="bag directory to create")
+    parser.add_argument(
+        "--format", choices=["auto", *READERS], default="auto", help="file format (default auto)"
+    )
+    parser.add_argument(
+        "--article", type=Path, help="test-article description (YAML); adds panel poses"
+    )
+    parser.add_argument(
+        "--subject",
+        help="Vicon subject: prefixes bare marker labels (SUBJECT:label) and names the pose "
+        "topics (default: the description's subject)",
+    )
+    parser.add_argument(
+        "--max-residual-mm",
+        type=float,
+        default=DEFAULT_MAX_RESIDUAL_M * 1e3,
+        help="largest RMS rigid-fit residual published as a pose, mm (default %(default)g)",
+    )
+    parser.add_argument(
+        "--start-time",
+        type=parse_start_time,
+        help="stamp of the first frame: seconds since the Unix epoch or ISO 8601 "
+        "(default: the file's modification time)",
+    )
+    parser.add_argument(
+        "--timing",
+        choices=TIMINGS,
+        default="frames",
+        help="stamp from the frame numbers and rate (default) or from the file's Time column",
+    )
+    parser.add_argument(
+        "--z-up",
+        nargs="?",
+        const="file",
+        metavar="AXIS",
+        help="rotate so that the lab's vertical axis becomes +Z: the file's own (C3D) or AXIS "
+        "(+Y, -X, ...)",
+    )
+    parser.add_argument(
+        "--strict",
+        action="store_true",
+        help="refuse a file with any defect instead of reporting it",
+    )
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of ``vicon_import``."""
+    args = build_parser().parse_args(ros_args_to_options(sys.argv[1:] if argv is None else argv))
+    try:
+        recording = read_recording(args.file, args.format)
+        if args.strict and recording.defects:
+            raise MocapImportError(args.file, "refused (--strict): " + "; ".join(recording.defects))
+        if args.subject:
+            recording = recording.with_subject(args.subject)
+        if args.z_up:
+            recording = recording.rotated_to_z_up(None if args.z_up == "file" else args.z_up)
+        article = None
+        if args.article:
+            article = load_article(args.article)
+            if args.subject:
+                article.subject = args.subject
+                article.validate(args.article)
+        start = args.start_time
+        if start is None:
+            start = os.stat(args.file).st_mtime_ns
+        summary = recording_to_bag(
+            recording,
+            args.output,
+            start_time_ns=start,
+            article=article,
+            max_residual_m=args.max_residual_mm * 1e-3,
+            timing=args.timing,
+        )
+    except (MocapImportError, ArticleError, ValueError) as error:
+        print(f"vicon_import: error: {error}", file=sys.stderr)
+        return 1
+    print("\n".join(summary.lines()))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
