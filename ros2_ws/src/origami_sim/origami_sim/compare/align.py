@@ -143,6 +143,11 @@ class StreamAligner:
         self._last_measured_ns: int | None = None
         self._last_predicted_ns: int | None = None
 
+    @property
+    def last_measured_ns(self) -> int | None:
+        """Stamp of the newest measured sample accepted."""
+        return self._last_measured_ns
+
     def add_measured(self, stamp_ns: int, value: FloatArray) -> list[Pair]:
         """Queue a measured sample; returns the pairs this makes decidable."""
         if self._last_measured_ns is not None and stamp_ns <= self._last_measured_ns:
