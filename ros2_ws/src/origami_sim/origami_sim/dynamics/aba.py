@@ -1,0 +1,91 @@
+"""Articulated-body forward dynamics (Featherstone's ABA) for a free-floating tree.
+
+Split in two so that the articulated inertias, which depend on the configuration only, are
+computed once per evaluation and reused for every extra right-hand side ``M^-1 tau`` (the
+constraint solve needs one per closure row):
+
+- :func:`articulated_inertias` (pass 2, inertia part) -> ``IA, Ia, U, Dinv``;
+- :func:`aba_solve` (passes 2 and 3, force part) -> joint-space accelerations and body
+  spatial accelerations for given bias forces ``pA``, velocity products ``c`` and
+  generalized forces ``tau`` (root part of ``tau``: spatial force on the root, root coordinates).
+
+Equation solved: ``M(q) v_dot + C(q, v) = tau + J^T f_ext`` (bias forces
+``pA_i = v_i ×* I_i v_i - f_ext_i``).
+"""
+
+import numpy as np
+from numba import njit
+
+from origami_sim.dynamics.spatial import crf
+from origami_sim.dynamics.system import System
+
+
+@njit(cache=True)
+def bias_forces(sys: System, vb: np.ndarray, f_ext: np.ndarray) -> np.ndarray:
+    """Initial articulated bias forces ``pA_i = v_i ×* I_i v_i - f_ext_i`` (N·m, N; body coords)."""
+    nb = sys.parent.shape[0]
+    pA = np.zeros((nb, 6))
+    for i in range(nb):
+        pA[i] = crf(vb[i]) @ (sys.inertia[i] @ vb[i]) - f_ext[i]
+    return pA
+
+
+@njit(cache=True)
+def articulated_inertias(
+    sys: System, Xup: np.ndarray, S: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Articulated inertias ``IA``, joint-reduced ``Ia``, ``U = IA S`` and ``Dinv = (S^T U)^-1``."""
+    nb = sys.parent.shape[0]
+    IA = sys.inertia.copy()
+    Ia = np.zeros((nb, 6, 6))
+    U = np.zeros((nb, 6, 6))
+    Dinv = np.zeros((nb, 6, 6))
+    for i in range(nb - 1, 0, -1):
+        n = sys.dof_count[i]
+        Si = S[i, :, :n].copy()
+        Ui = IA[i] @ Si
+        Di = np.linalg.inv(Si.T @ Ui)
+        U[i, :, :n] = Ui
+        Dinv[i, :n, :n] = Di
+        Ia[i] = IA[i] - Ui @ Di @ Ui.T
+        IA[sys.parent[i]] += Xup[i].T @ Ia[i] @ Xup[i]
+    return IA, Ia, U, Dinv
+
+
+@njit(cache=True)
+def aba_solve(
+    sys: System,
+    Xup: np.ndarray,
+    S: np.ndarray,
+    IA: np.ndarray,
+    Ia: np.ndarray,
+    U: np.ndarray,
+    Dinv: np.ndarray,
+    pA_in: np.ndarray,
+    c: np.ndarray,
+    tau: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Accelerations ``(v_dot[nv], a[nb, 6])`` for bias forces, velocity products and ``tau``."""
+    nb = sys.parent.shape[0]
+    nv = tau.shape[0]
+    pA = pA_in.copy()
+    u = np.zeros((nb, 6))
+    for i in range(nb - 1, 0, -1):
+        n = sys.dof_count[i]
+        s = sys.dof_start[i]
+        ui = tau[s : s + n] - S[i, :, :n].T @ pA[i]
+        u[i, :n] = ui
+        pa = pA[i] + Ia[i] @ c[i] + U[i, :, :n] @ (Dinv[i, :n, :n] @ ui)
+        pA[sys.parent[i]] += Xup[i].T @ pa
+    vd = np.zeros(nv)
+    a = np.zeros((nb, 6))
+    a[0] = np.linalg.solve(IA[0], tau[0:6] - pA[0])
+    vd[0:6] = a[0]
+    for i in range(1, nb):
+        n = sys.dof_count[i]
+        s = sys.dof_start[i]
+        ap = Xup[i] @ a[sys.parent[i]] + c[i]
+        qdd = Dinv[i, :n, :n] @ (u[i, :n] - U[i, :, :n].T @ ap)
+        vd[s : s + n] = qdd
+        a[i] = ap + S[i, :, :n] @ qdd
+    return vd, a

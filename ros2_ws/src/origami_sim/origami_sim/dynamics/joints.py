@@ -1,0 +1,74 @@
+"""The hinge joint: 1-2-3 Euler angles plus translation of frame A1 relative to frame A0.
+
+One joint model covers every joint of the vertex. Its full state is the hinge state of
+MODEL.md Eq. 1, ``q6 = [theta1, theta2, theta3 (rad), delta1, delta2, delta3 (m)]``:
+
+- orientation of A1 in A0: ``R = R1(theta1) R2(theta2) R3(theta3)`` (active rotations about the
+  current axes 1, 2, 3 in turn, i.e. intrinsic 1-2-3 Euler angles; axis 1 = a01, the fold axis);
+- origin of A1 in A0: ``delta`` (m), in A0 coordinates (A1 coincides with A0 when deployed).
+
+A joint frees a subset of the six components; the others are frozen at fixed values:
+revolute fold = ``[theta1]``; 4-DOF tape hinge = ``[theta1, theta2, delta2, delta3]``;
+general 6-DOF joint = all six. The joint rates are the hinge-state rates ``q6_dot``, so the
+generalized force of the joint is exactly the hinge load conjugate to ``q6`` (power = load · q6_dot).
+
+Motion subspace ``S`` (6x6, columns per component) and bias ``c_J = (d/dt S) q_dot`` are
+expressed in A1 coordinates with A1's origin as reference point (Featherstone's convention:
+``v_J = S q_dot``; the derivative is taken of A1-coordinates).
+"""
+
+import numpy as np
+from numba import njit
+
+from origami_sim.dynamics.spatial import rot_axis
+
+
+@njit(cache=True)
+def euler123(theta: np.ndarray) -> np.ndarray:
+    """``R1(theta1) R2(theta2) R3(theta3)``: orientation of A1 in A0 (rad in)."""
+    return rot_axis(0, theta[0]) @ rot_axis(1, theta[1]) @ rot_axis(2, theta[2])
+
+
+@njit(cache=True)
+def euler123_from_rot(R: np.ndarray) -> np.ndarray:
+    """1-2-3 Euler angles (rad) of ``R``; theta1, theta3 in (-pi, pi], theta2 in [-pi/2, pi/2]."""
+    th = np.zeros(3)
+    th[0] = np.arctan2(-R[1, 2], R[2, 2])
+    th[1] = np.arctan2(R[0, 2], np.sqrt(R[1, 2] ** 2 + R[2, 2] ** 2))
+    th[2] = np.arctan2(-R[0, 1], R[0, 0])
+    return th
+
+
+@njit(cache=True)
+def hinge_motion_subspace(q6: np.ndarray) -> np.ndarray:
+    """Motion subspace ``S`` (6x6): column k is the A1 spatial velocity per unit rate of ``q6[k]``."""
+    R2 = rot_axis(1, q6[1])
+    R3 = rot_axis(2, q6[2])
+    R = rot_axis(0, q6[0]) @ R2 @ R3
+    S = np.zeros((6, 6))
+    S[:3, 0] = R3.T @ R2.T[:, 0]
+    S[:3, 1] = R3.T[:, 1]
+    S[2, 2] = 1.0
+    for k in range(3):
+        S[3:, 3 + k] = R[k, :]  # (R^T e_k): delta_dot expressed in A1
+    return S
+
+
+@njit(cache=True)
+def hinge_bias(q6: np.ndarray, qd6: np.ndarray) -> np.ndarray:
+    """``c_J = (d/dt S) q_dot`` (6) in A1 coordinates (rad/s², m/s²)."""
+    R2 = rot_axis(1, q6[1])
+    R3 = rot_axis(2, q6[2])
+    R = rot_axis(0, q6[0]) @ R2 @ R3
+    e2 = np.array([0.0, 1.0, 0.0])
+    e3 = np.array([0.0, 0.0, 1.0])
+    s0 = R3.T @ R2.T[:, 0]
+    s1 = R3.T[:, 1]
+    # d/dt(R3^T R2^T e1) and d/dt(R3^T e2), using d(R_k^T)/dt = -[e_k×] R_k^T theta_k_dot
+    ds0 = -qd6[2] * np.cross(e3, s0) - qd6[1] * (R3.T @ np.cross(e2, R2.T[:, 0]))
+    ds1 = -qd6[2] * np.cross(e3, s1)
+    omega = s0 * qd6[0] + s1 * qd6[1] + e3 * qd6[2]
+    c = np.zeros(6)
+    c[:3] = ds0 * qd6[0] + ds1 * qd6[1]
+    c[3:] = -np.cross(omega, R.T @ qd6[3:])  # d/dt(R^T) delta_dot = -[omega×] R^T delta_dot
+    return c

@@ -1,0 +1,118 @@
+"""Tree kinematics: joint states, body poses, spatial velocities, velocity-product terms.
+
+All spatial quantities of body i are in body-i coordinates (origin = body frame origin). The
+body frames of the prototype are the flat-pattern frame (see :mod:`origami_sim.model`), so in
+the deployed state every panel frame coincides with the root's.
+"""
+
+import numpy as np
+from numba import njit
+
+from origami_sim.dynamics.joints import euler123, hinge_bias, hinge_motion_subspace
+from origami_sim.dynamics.spatial import crm, mrp_rate_matrix, mrp_to_rot, xform_from_pose
+from origami_sim.dynamics.system import System
+
+
+@njit(cache=True)
+def joint_state(sys: System, q: np.ndarray, i: int) -> np.ndarray:
+    """Full hinge state ``q6`` (rad, m) of body i's joint from the configuration ``q``."""
+    q6 = sys.q_frozen[i].copy()
+    s = sys.dof_start[i]
+    for k in range(sys.dof_count[i]):
+        q6[sys.dof_comp[i, k]] = q[s + k]
+    return q6
+
+
+@njit(cache=True)
+def joint_rates(sys: System, v: np.ndarray, i: int) -> np.ndarray:
+    """Hinge-state rates ``qd6`` (rad/s, m/s) of body i's joint (frozen components: 0)."""
+    qd6 = np.zeros(6)
+    s = sys.dof_start[i]
+    for k in range(sys.dof_count[i]):
+        qd6[sys.dof_comp[i, k]] = v[s + k]
+    return qd6
+
+
+@njit(cache=True)
+def forward_kinematics(
+    sys: System, q: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Body poses in world and the joint transforms.
+
+    Returns:
+        ``(R, p, Xup, S)``: R[nb,3,3] body axes in world, p[nb,3] body origins in world (m),
+        Xup[nb,6,6] motion transform body i <- parent (root: world), S[nb,6,6] joint motion
+        subspace in body coordinates (first ``dof_count[i]`` columns used; root: identity).
+    """
+    nb = sys.parent.shape[0]
+    R = np.zeros((nb, 3, 3))
+    p = np.zeros((nb, 3))
+    Xup = np.zeros((nb, 6, 6))
+    S = np.zeros((nb, 6, 6))
+    R[0] = mrp_to_rot(q[0:3])
+    p[0] = q[3:6]
+    Xup[0] = xform_from_pose(R[0], p[0])
+    S[0] = np.eye(6)
+    for i in range(1, nb):
+        q6 = joint_state(sys, q, i)
+        RJ = euler123(q6[:3])
+        Rp = sys.pred_rot[i]
+        RsT = sys.succ_rot[i].T.copy()
+        # child pose in parent: T_pred * T_joint * T_succ^-1
+        Rpc = Rp @ RJ @ RsT
+        ppc = sys.pred_pos[i] + Rp @ (q6[3:] - RJ @ (RsT @ sys.succ_pos[i]))
+        j = sys.parent[i]
+        R[i] = R[j] @ Rpc
+        p[i] = p[j] + R[j] @ ppc
+        Xup[i] = xform_from_pose(Rpc, ppc)
+        Sj = sys.X_succ[i] @ hinge_motion_subspace(q6)
+        for k in range(sys.dof_count[i]):
+            S[i, :, k] = Sj[:, sys.dof_comp[i, k]]
+    return R, p, Xup, S
+
+
+@njit(cache=True)
+def velocity_pass(
+    sys: System, q: np.ndarray, v: np.ndarray, Xup: np.ndarray, S: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Body spatial velocities ``vb[nb,6]`` and velocity-product accelerations ``c[nb,6]``.
+
+    ``c_i = X_succ c_J + v_i × v_J`` so that ``a_i = Xup_i a_parent + S_i qdd_i + c_i``.
+    """
+    nb = sys.parent.shape[0]
+    vb = np.zeros((nb, 6))
+    c = np.zeros((nb, 6))
+    vb[0] = v[0:6]
+    for i in range(1, nb):
+        s = sys.dof_start[i]
+        n = sys.dof_count[i]
+        vJ = S[i, :, :n] @ v[s : s + n]
+        vb[i] = Xup[i] @ vb[sys.parent[i]] + vJ
+        cJ = sys.X_succ[i] @ hinge_bias(joint_state(sys, q, i), joint_rates(sys, v, i))
+        c[i] = cJ + crm(vb[i]) @ vJ
+    return vb, c
+
+
+@njit(cache=True)
+def body_jacobians(sys: System, Xup: np.ndarray, S: np.ndarray) -> np.ndarray:
+    """Body Jacobians ``J[nb, 6, nv]``: ``v_i = J_i v`` in body-i coordinates."""
+    nb = sys.parent.shape[0]
+    nv = sys.dof_start[nb - 1] + sys.dof_count[nb - 1]
+    J = np.zeros((nb, 6, nv))
+    J[0, :, 0:6] = np.eye(6)
+    for i in range(1, nb):
+        J[i] = Xup[i] @ J[sys.parent[i]]
+        s = sys.dof_start[i]
+        n = sys.dof_count[i]
+        J[i, :, s : s + n] += S[i, :, :n]
+    return J
+
+
+@njit(cache=True)
+def configuration_rate(sys: System, q: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """``q_dot`` from ``v``: MRP kinematics and world velocity of the root origin; joints: v."""
+    qd = v.copy()
+    R0 = mrp_to_rot(q[0:3])
+    qd[0:3] = mrp_rate_matrix(q[0:3]) @ v[0:3]
+    qd[3:6] = R0 @ v[3:6]
+    return qd
