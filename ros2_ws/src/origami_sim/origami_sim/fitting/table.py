@@ -1,0 +1,115 @@
+"""Tabular hinge data: a CSV whose headers declare units, e.g. ``theta1 [deg]``, ``M01 [N*mm]``.
+
+Recognised columns: hinge states ``theta1..theta3`` (angle unit), ``delta1..delta3`` (length
+unit), loads ``M01..M03`` (moment unit), ``N01..N03`` (force unit), and an optional
+``weight`` (dimensionless, > 0). States and loads stay in the declared units: those become the
+table units of the fitted coefficients (written into the coefficient file), so coefficients
+read like the paper's. All angle columns must share one unit, likewise lengths, moments.
+"""
+
+import csv
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from origami_sim.hinges.secondary_loads import LOAD_NAMES, STATE_NAMES
+from origami_sim.hinges.units import UnitError, si_factor
+
+_HEADER = re.compile(r"^\s*([A-Za-z0-9_]+)\s*\[\s*([^\]]+?)\s*\]\s*$")
+
+
+class HingeDataError(ValueError):
+    """Unusable hinge data; the message names the file and the reason."""
+
+
+def quantity_of(column: str) -> str:
+    """The unit quantity of a state or load column name."""
+    if column.startswith("theta"):
+        return "angle"
+    if column.startswith("delta"):
+        return "length"
+    return "moment" if column.startswith("M") else "force"
+
+
+@dataclass
+class HingeTable:
+    """Hinge states and loads in the units declared by the CSV (the fit's table units)."""
+
+    source: str
+    states: np.ndarray
+    """(n, 6) table states, order theta1..delta3; absent columns are zero."""
+    present_states: tuple[str, ...]
+    loads: dict[str, np.ndarray]
+    """Load name -> (n,) values."""
+    units: dict[str, str]
+    """Quantity (angle, length, moment, force) -> unit as written in the header."""
+    weights: np.ndarray | None = None
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def n(self) -> int:
+        """Number of data points."""
+        return self.states.shape[0]
+
+
+def read_hinge_csv(path: str | Path) -> HingeTable:
+    """Read a unit-declaring hinge CSV; refuse unknown columns/units, NaN and mixed units."""
+    path = Path(path)
+    try:
+        with path.open(newline="") as fh:
+            rows = list(csv.reader(fh))
+    except OSError as err:
+        raise HingeDataError(f"{path}: cannot read: {err.strerror}") from err
+    rows = [r for r in rows if r and not r[0].lstrip().startswith("#")]
+    if len(rows) < 2:
+        raise HingeDataError(f"{path}: needs a header row and at least one data row")
+    columns: list[tuple[str, str | None]] = []
+    units: dict[str, str] = {}
+    for head in rows[0]:
+        if head.strip() == "weight":
+            columns.append(("weight", None))
+            continue
+        m = _HEADER.match(head)
+        if not m:
+            raise HingeDataError(f"{path}: header {head!r} is not 'name [unit]' (or 'weight')")
+        name, unit = m.group(1), m.group(2)
+        if name not in STATE_NAMES + LOAD_NAMES:
+            raise HingeDataError(
+                f"{path}: unknown column {name!r} (states {STATE_NAMES}, loads {LOAD_NAMES})"
+            )
+        quantity = quantity_of(name)
+        try:
+            si_factor(quantity, unit)
+        except UnitError as err:
+            raise HingeDataError(f"{path}: column {name!r}: {err}") from err
+        if units.setdefault(quantity, unit) != unit:
+            raise HingeDataError(
+                f"{path}: mixed {quantity} units ({units[quantity]!r} and {unit!r}); use one"
+            )
+        columns.append((name, unit))
+    names = [c[0] for c in columns]
+    if len(set(names)) != len(names):
+        raise HingeDataError(f"{path}: duplicate columns in {names}")
+    try:
+        data = np.array([[float(v) for v in r] for r in rows[1:]], dtype=float)
+    except ValueError as err:
+        raise HingeDataError(f"{path}: non-numeric value ({err})") from err
+    if data.shape[1] != len(columns):
+        raise HingeDataError(f"{path}: rows do not all have {len(columns)} values")
+    bad = ~np.isfinite(data)
+    if bad.any():
+        row, col = np.argwhere(bad)[0]
+        raise HingeDataError(f"{path}: non-finite value in column {names[col]!r}, row {row + 2}")
+    states = np.zeros((data.shape[0], 6))
+    present = tuple(s for s in STATE_NAMES if s in names)
+    for s in present:
+        states[:, STATE_NAMES.index(s)] = data[:, names.index(s)]
+    loads = {ld: data[:, names.index(ld)] for ld in LOAD_NAMES if ld in names}
+    if not present or not loads:
+        raise HingeDataError(f"{path}: needs at least one state column and one load column")
+    weights = data[:, names.index("weight")] if "weight" in names else None
+    if weights is not None and np.any(weights <= 0):
+        raise HingeDataError(f"{path}: weights must be > 0")
+    return HingeTable(str(path), states, present, loads, units, weights)
