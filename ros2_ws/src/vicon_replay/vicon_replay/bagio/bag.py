@@ -18,7 +18,7 @@ from __future__ import annotations
 import heapq
 import shutil
 import sys
-from collections.abc import Collection, Iterator
+from collections.abc import Collection, Generator
 from dataclasses import dataclass
 from pathlib import Path, PurePath
 from tempfile import TemporaryDirectory
@@ -262,7 +262,7 @@ class Bag:
         topics: Collection[str] | None = None,
         start_ns: int | None = None,
         stop_ns: int | None = None,
-    ) -> Iterator[BagMessage]:
+    ) -> Generator[BagMessage, None, None]:
         """Stream messages of ``topics`` (default all) in log-time order across split files.
 
         ``start_ns`` is inclusive, ``stop_ns`` exclusive. Memory stays bounded by one storage

@@ -1,0 +1,448 @@
+"""``vicon_replay``: replays a bag's recorded bytes at their recorded timing, with ``/clock``.
+
+Thin rclpy shell around the ROS-free core: :mod:`vicon_replay.bagio` reads the bag,
+:mod:`vicon_replay.player` keeps the deadlines, :mod:`vicon_replay.release` and
+:mod:`vicon_replay.hinge_states` turn the measured panel poses into the release announcement and
+measured hinge states. The replay loop runs in the main thread; services, parameters and
+``/clock`` are served by an executor thread.
+
+Run: ``vicon_replay --ros-args -p bag:=bags/trial.mcap -p rate:=2.0`` or
+``python -m vicon_replay.nodes.replay_node --ros-args -p bag:=...``.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import importlib
+import sys
+import threading
+from collections import deque
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import rclpy
+from origami_msgs_py import contract
+from origami_msgs_py.convert import InvalidSampleError, deserialize, from_message, serialize
+from origami_msgs_py.samples import HingeStates, PanelPose, Pose
+from rcl_interfaces.msg import ParameterDescriptor, ParameterType, SetParametersResult
+from rclpy.duration import Duration
+from rclpy.exceptions import ParameterUninitializedException
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from rosgraph_msgs.msg import Clock
+from std_srvs.srv import SetBool, Trigger
+
+from vicon_replay import hinge_states
+from vicon_replay.bagio import Bag, BagError, BagMessage, parse_remaps, select_topics
+from vicon_replay.player import Player
+from vicon_replay.qos import QosOverrideError, load_overrides, topic_qos
+from vicon_replay.release import Release, ReleaseDetector, relative_coordinates
+from vicon_replay.schedule import NS_PER_S, playback_window
+
+NODE_NAME = "vicon_replay"
+POSE_TYPE = "geometry_msgs/msg/TransformStamped"
+HINGE_HISTORY_NS = 2 * NS_PER_S
+"""Measured hinge states kept to report the state at the release instant (bag time, ns)."""
+
+
+def message_class(msgtype: str) -> Any:
+    """The rclpy class of ``pkg/msg/Name`` or a service event ``pkg/srv/Name_Event``.
+
+    Raises:
+        ImportError / AttributeError: The interface package is not installed.
+    """
+    package, kind, name = msgtype.split("/")
+    module = importlib.import_module(f"{package}.{kind}")
+    if kind == "srv" and name.endswith("_Event"):
+        return getattr(module, name.removesuffix("_Event")).Event
+    return getattr(module, name)
+
+
+@dataclass
+class Route:
+    """Where one recorded topic goes: its publisher, or why its messages are skipped."""
+
+    topic: str
+    output: str
+    publisher: Any = None
+    skip_reason: str | None = None
+    panel: str | None = None
+
+
+def _descriptor(description: str, kind: int) -> ParameterDescriptor:
+    return ParameterDescriptor(description=description, type=kind)
+
+
+class ReplayNode(Node):
+    """Publishes a bag's messages to absolute deadlines (see the module docstring)."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__(NODE_NAME, **kwargs)
+        self._declare_parameters()
+        p = self._param
+        self.bag = Bag(p("bag"))
+        self.bag.open()
+        for finding in self.bag.consistency.findings:
+            self.get_logger().warning(f"{self.bag.path}: {finding}")
+        if not self.bag.consistency.consistent:
+            self.get_logger().warning(f"{self.bag.path}: {self.bag.consistency.verdict()}")
+        self.topics = select_topics(self.bag.topics, p("topics") or (), p("topics_regex"))
+        time_range = self.bag.time_range
+        selected_count = sum(self.bag.topics[t].count for t in self.topics)
+        if time_range is None or selected_count == 0:
+            raise BagError(
+                f"{self.bag.path}: nothing to replay: the storage holds no message on "
+                f"{', '.join(self.topics) or 'any topic'}"
+            )
+        self.bag_start_ns = time_range[0]
+        self.window = playback_window(
+            self.bag_start_ns, p("start_offset"), p("duration"), p("until")
+        )
+        self.subject = p("subject")
+        self.routes = self._routes(parse_remaps(p("remap") or ()), p("qos_overrides"))
+        if all(r.publisher is None for r in self.routes.values()):
+            raise BagError(
+                f"{self.bag.path}: nothing to replay: "
+                + "; ".join(f"{r.topic}: {r.skip_reason}" for r in self.routes.values())
+            )
+        self._setup_measurement(p("derive_hinge_states"), p("model"))
+        self.player = Player(
+            lambda start, stop: self.bag.messages(self.topics, start, stop),
+            self.window,
+            self._publish,
+            check=self._check,
+            rate=p("rate"),
+            loop=p("loop"),
+            start_paused=p("start_paused"),
+        )
+        self._warm_up()
+        self._create_services()
+        self.add_on_set_parameters_callback(self._on_parameters)
+        self._clock_publisher = None
+        frequency = p("clock_frequency")
+        if frequency > 0.0:
+            self._clock_publisher = self.create_publisher(
+                Clock, contract.CLOCK.name, contract.CLOCK.qos.to_rclpy()
+            )
+            self.create_timer(1.0 / frequency, self._publish_clock)
+        self.get_logger().info(
+            f"replaying {self.bag.path} ({selected_count} messages on {len(self.topics)} topics, "
+            f"{self.bag.consistency.verdict()}) at rate {p('rate')}"
+        )
+
+    # Parameters.
+
+    def _declare_parameters(self) -> None:
+        double, string = ParameterType.PARAMETER_DOUBLE, ParameterType.PARAMETER_STRING
+        boolean = ParameterType.PARAMETER_BOOL
+        strings = ParameterType.PARAMETER_STRING_ARRAY
+        d = _descriptor
+        spec: list[tuple[str, Any, ParameterDescriptor]] = [
+            ("bag", "", d("Bag directory, storage file (.mcap, .db3) or ROS 1 .bag", string)),
+            ("rate", 1.0, d("Speed factor (1 = recorded timing, > 0); settable at run time", double)),
+            ("loop", False, d("Start over at the window's beginning after its end", boolean)),
+            ("start_offset", 0.0, d("Start this far into the bag (s of bag time)", double)),
+            ("duration", 0.0, d("Play at most this much bag time (s); 0 = to the end", double)),
+            ("until", 0.0, d("Stop at this bag time from the bag start (s); 0 = the end", double)),
+            ("start_paused", False, d("Wait for ~/resume or ~/step before playing", boolean)),
+            ("clock_frequency", 100.0, d("/clock rate (Hz of wall time); 0 = no /clock", double)),
+            ("topics", Parameter.Type.STRING_ARRAY, d("Topics to replay; empty = all", strings)),
+            ("topics_regex", "", d("Also replay topics matching this regex (re.search)", string)),
+            ("remap", Parameter.Type.STRING_ARRAY, d("Topic renames, each 'from:=to'", strings)),
+            ("qos_overrides", "", d("YAML file of QoS overrides (ros2 bag play format)", string)),
+            ("derive_hinge_states", True, d("Derive measured hinge states from poses", boolean)),
+            ("model", "", d("Model file with the hinge frames; empty = simulator default", string)),
+            ("subject", contract.SUBJECT, d("Vicon subject of the measured panels", string)),
+            ("seek_to", 0.0, d("Bag time (s from the bag start) for ~/seek; setting it seeks", double)),
+        ]
+        runtime = {"rate", "seek_to"}
+        for name, default, descriptor in spec:
+            descriptor.read_only = name not in runtime
+            self.declare_parameter(name, default, descriptor)
+
+    def _param(self, name: str) -> Any:
+        try:
+            return self.get_parameter(name).value
+        except ParameterUninitializedException:  # a list parameter declared without a default
+            return None
+
+    def _on_parameters(self, parameters: list[Parameter]) -> SetParametersResult:
+        for parameter in parameters:
+            if parameter.name == "rate":
+                if not parameter.value > 0.0:
+                    return SetParametersResult(successful=False, reason="rate must be > 0")
+                self.player.set_rate(float(parameter.value))
+            elif parameter.name == "seek_to":
+                self.player.seek(self.bag_start_ns + round(float(parameter.value) * NS_PER_S))
+        return SetParametersResult(successful=True)
+
+    # Publishers.
+
+    def _routes(self, remaps: dict[str, str], overrides_path: str) -> dict[str, Route]:
+        try:
+            overrides = load_overrides(overrides_path) if overrides_path else {}
+        except QosOverrideError as exc:
+            raise BagError(str(exc)) from exc
+        panels = {
+            contract.panel_pose_topic(panel, self.subject).name: panel for panel in contract.PANELS
+        }
+        routes: dict[str, Route] = {}
+        for topic in self.topics:
+            info = self.bag.topics[topic]
+            output = remaps.get(topic, topic)
+            panel = panels.get(topic) if info.msgtype == POSE_TYPE else None
+            route = Route(topic, output, panel=panel)
+            try:
+                cls = message_class(info.msgtype)
+            except (ImportError, AttributeError, ValueError):
+                route.skip_reason = f"no rclpy interface for {info.msgtype}"
+                self.get_logger().warning(f"{topic}: {route.skip_reason}: its messages are skipped")
+            else:
+                qos = topic_qos(output, info.offered_qos, overrides)
+                if topic in overrides and output not in overrides:
+                    qos = overrides[topic]
+                route.publisher = self.create_publisher(cls, output, qos.to_rclpy())
+            routes[topic] = route
+        return routes
+
+    def _setup_measurement(self, derive: bool, model_path: str) -> None:
+        """Release detection and, when the bag has panel poses but no hinge states, derivation."""
+        self.panel_topics = {r.panel: r for r in self.routes.values() if r.panel is not None}
+        self.poses: dict[str, tuple[int, Pose]] = {}
+        self._pending_pose: PanelPose | None = None  # vetted by _check, used by _publish
+        self.release_detector = ReleaseDetector()
+        self.hinge_history: deque[HingeStates] = deque()
+        self.deriver: hinge_states.HingeStateDeriver | None = None
+        latched = contract.RELEASE.qos.to_rclpy()
+        self.release_publisher = self.create_publisher(
+            message_class(contract.RELEASE.msgtype), contract.RELEASE.name, latched
+        )
+        recorded = contract.MEASURED_HINGE_STATES.name in self.bag.topics
+        self.hinge_publisher = None
+        if derive and not recorded and len(self.panel_topics) == len(contract.PANELS):
+            try:
+                self.deriver = hinge_states.HingeStateDeriver.from_model_file(model_path or None)
+            except hinge_states.HingeDerivationUnavailableError as exc:
+                self.get_logger().warning(f"measured hinge states not derived: {exc}")
+            else:
+                spec = contract.MEASURED_HINGE_STATES
+                self.hinge_publisher = self.create_publisher(
+                    message_class(spec.msgtype), spec.name, spec.qos.to_rclpy()
+                )
+
+    def _warm_up(self) -> None:
+        """Build rosbags' (de)serializers and import lazily loaded code before the first deadline,
+        so that the first messages are not late."""
+        if self.panel_topics:
+            route = next(iter(self.panel_topics.values()))
+            first = next(self.bag.messages([route.topic]), None)
+            if first is not None:
+                from_message(deserialize(first.data, POSE_TYPE), POSE_TYPE, panel=route.panel)
+            identity = Pose(np.zeros(3), np.array([0.0, 0.0, 0.0, 1.0]))
+            relative_coordinates({p: identity for p in contract.PANELS}, contract.PANELS[-1])
+        serialize(HingeStates(0, np.zeros(len(contract.HINGE_STATES))))
+
+    # Replay.
+
+    def _check(self, message: BagMessage) -> str | None:
+        """Runs while the message waits for its deadline: no decoding on the critical path."""
+        route = self.routes[message.topic]
+        if route.publisher is None:
+            return route.skip_reason
+        if route.panel is not None:
+            try:
+                sample = from_message(
+                    deserialize(message.data, POSE_TYPE), POSE_TYPE, panel=route.panel
+                )
+            except Exception:  # a payload rosbags cannot decode is not a pose we may publish
+                return "undecodable pose"
+            assert isinstance(sample, PanelPose)
+            if not sample.pose.is_valid:
+                return "invalid pose (NaN or non-unit quaternion)"
+            self._pending_pose = sample
+        return None
+
+    def _publish(self, message: BagMessage) -> None:
+        route = self.routes[message.topic]
+        route.publisher.publish(message.data)
+        if route.panel is not None and self._pending_pose is not None:
+            self._on_pose(self._pending_pose)
+            self._pending_pose = None
+        elif message.topic == contract.MEASURED_HINGE_STATES.name:
+            self._remember_hinge_states(message.data)
+
+    def _on_pose(self, pose: PanelPose) -> None:
+        self.poses[pose.panel] = (pose.stamp_ns, pose.pose)
+        stamps = {stamp for stamp, _ in self.poses.values()}
+        if len(self.poses) < len(contract.PANELS) or stamps != {pose.stamp_ns}:
+            return  # the capture frame is complete once every panel has this stamp
+        frame = {panel: p for panel, (_, p) in self.poses.items()}
+        if self.deriver is not None and self.hinge_publisher is not None:
+            try:
+                states = self.deriver.derive(pose.stamp_ns, frame)
+                self.hinge_publisher.publish(serialize(states))
+                self._keep(states)
+            except (InvalidSampleError, ValueError) as exc:
+                name = contract.MEASURED_HINGE_STATES.name
+                self.player.stats.skipped(name, f"not derived ({exc})")
+            else:
+                self.player.stats.published(contract.MEASURED_HINGE_STATES.name, None)
+        release = self.release_detector.update(
+            pose.stamp_ns, relative_coordinates(frame, contract.PANELS[-1])
+        )
+        if release is not None:
+            self._announce(release)
+
+    def _remember_hinge_states(self, data: bytes) -> None:
+        msgtype = contract.MEASURED_HINGE_STATES.msgtype
+        states = from_message(deserialize(data, msgtype), msgtype)
+        assert isinstance(states, HingeStates)
+        self._keep(states)
+
+    def _keep(self, states: HingeStates) -> None:
+        self.hinge_history.append(states)
+        while states.stamp_ns - self.hinge_history[0].stamp_ns > HINGE_HISTORY_NS:
+            self.hinge_history.popleft()
+
+    def _announce(self, release: Release) -> None:
+        """Latched release message: the instant, and the measured hinge states nearest to it."""
+        if self.hinge_history:
+            nearest = min(self.hinge_history, key=lambda s: abs(s.stamp_ns - release.stamp_ns))
+            state = HingeStates(release.stamp_ns, nearest.position, names=nearest.names)
+        else:
+            state = HingeStates(release.stamp_ns, np.empty(0), names=())
+        self.release_publisher.publish(serialize(state))
+        self.player.stats.event("release")
+        self.get_logger().info(
+            f"release at bag time {(release.stamp_ns - self.bag_start_ns) / NS_PER_S:.3f} s "
+            f"(stamp {release.stamp_ns} ns, confirmed "
+            f"{(release.detected_ns - release.stamp_ns) / 1e6:.0f} ms later)"
+        )
+
+    def _publish_clock(self) -> None:
+        assert self._clock_publisher is not None
+        sec, nanosec = divmod(self.player.bag_time_ns(), NS_PER_S)
+        message = Clock()
+        message.clock.sec, message.clock.nanosec = sec, nanosec
+        self._clock_publisher.publish(message)
+
+    # Services.
+
+    def _create_services(self) -> None:
+        def trigger(action: Any) -> Any:
+            def callback(_request: Any, response: Any) -> Any:
+                response.success, response.message = action()
+                return response
+
+            return callback
+
+        def pause() -> tuple[bool, str]:
+            self.player.pause()
+            return True, "paused"
+
+        def resume() -> tuple[bool, str]:
+            self.player.resume()
+            return True, "playing"
+
+        def toggle() -> tuple[bool, str]:
+            return True, "paused" if self.player.toggle_pause() else "playing"
+
+        def step() -> tuple[bool, str]:
+            if not self.player.paused:
+                return False, "step needs a paused replay (call ~/pause first)"
+            message = self.player.step()
+            if message is None:
+                return False, "no message left to step to"
+            offset = (message.stamp_ns - self.bag_start_ns) / NS_PER_S
+            return True, f"published {message.topic} at bag time {offset:.6f} s"
+
+        def seek() -> tuple[bool, str]:
+            target = float(self._param("seek_to"))
+            self.player.seek(self.bag_start_ns + round(target * NS_PER_S))
+            return True, f"seeking to {target:.6f} s"
+
+        for name, action in (("pause", pause), ("resume", resume), ("step", step), ("seek", seek)):
+            self.create_service(Trigger, f"~/{name}", trigger(action))
+        self.create_service(Trigger, "~/toggle_pause", trigger(toggle))
+
+        def set_paused(request: Any, response: Any) -> Any:
+            (self.player.pause if request.data else self.player.resume)()
+            response.success, response.message = True, "paused" if request.data else "playing"
+            return response
+
+        self.create_service(SetBool, "~/set_paused", set_paused)
+
+    # End.
+
+    def summary(self) -> str:
+        """The end-of-replay summary, with a warning if the storage yielded fewer messages."""
+        stats = self.player.stats
+        text = stats.format()
+        full_pass = (
+            self.window.end_ns is None
+            and self.window.begin_ns == self.bag_start_ns
+            and not stats.events.get("seek")
+            and not stats.events.get("loop")
+        )
+        if full_pass:
+            for topic in self.topics:
+                counts = stats.topics.get(topic)
+                seen = 0 if counts is None else counts.published + sum(counts.skipped.values())
+                expected = self.bag.topics[topic].count
+                if seen != expected:
+                    text += f"\n  SHORT READ {topic}: {seen} of {expected} stored messages"
+        return text
+
+    def linger(self, timeout_s: float = 3.0) -> None:
+        """Give reliable subscribers time to acknowledge the last messages before exit."""
+        for route in self.routes.values():
+            if route.publisher is not None:
+                route.publisher.wait_for_all_acked(Duration(seconds=timeout_s))
+
+    def destroy_node(self) -> None:
+        """Close the bag with the node."""
+        self.bag.close()
+        super().destroy_node()
+
+
+def main(args: list[str] | None = None) -> int:
+    """Console entry: ``vicon_replay --ros-args -p bag:=<path> [-p name:=value ...]``."""
+    rclpy.init(args=args)
+    try:
+        node = ReplayNode()
+    except (BagError, ValueError) as exc:
+        print(f"vicon_replay: error: {exc}", file=sys.stderr)
+        rclpy.try_shutdown()
+        return 1
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    node.context.on_shutdown(node.player.stop)  # SIGINT / SIGTERM: stop the loop, then summarize
+    spinner = threading.Thread(target=_spin, args=(executor,), daemon=True)
+    spinner.start()
+    code = 0
+    try:
+        node.player.run()
+    except BagError as exc:
+        node.get_logger().error(f"replay stopped: {exc}")
+        code = 1
+    summary = node.summary()
+    print(summary, flush=True)
+    node.get_logger().info(summary)
+    if rclpy.ok():
+        node.linger()
+    rclpy.try_shutdown()  # ends the executor's spin
+    spinner.join(timeout=5.0)
+    executor.shutdown(timeout_sec=1.0)
+    node.destroy_node()
+    return code
+
+
+def _spin(executor: SingleThreadedExecutor) -> None:
+    with contextlib.suppress(ExternalShutdownException):
+        executor.spin()
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,271 @@
+"""The replay loop: messages out at their absolute deadlines, with pause, step, seek and loop.
+
+ROS-free: the node hands in ``check`` (vet a message while it waits for its deadline) and
+``publish`` (send it at the deadline), and calls the thread-safe commands from its service and
+parameter callbacks; tests drive it with a fake clock. Waiting is a sleep until shortly before
+the deadline, then a short busy spin, so a message leaves within microseconds of its deadline,
+without a cumulative drift.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Callable, Generator
+from typing import Protocol
+
+from vicon_replay.bagio import BagMessage
+from vicon_replay.schedule import PlaybackWindow, Schedule
+from vicon_replay.summary import ReplayStats
+
+Check = Callable[[BagMessage], "str | None"]
+"""Vet a message before its deadline: ``None`` to publish it, else the reason to skip it."""
+
+Publish = Callable[[BagMessage], None]
+"""Send one vetted message (called at its deadline)."""
+
+OpenStream = Callable[[int, "int | None"], Generator[BagMessage, None, None]]
+"""Messages from bag time ``start_ns`` (inclusive) to ``stop_ns`` (exclusive), in time order."""
+
+
+class WallClock(Protocol):
+    """A monotonic clock that can wait for a deadline and be woken early."""
+
+    def now_ns(self) -> int:
+        """Current time (ns)."""
+        ...
+
+    def sleep_until(self, deadline_ns: int, wake: threading.Event) -> bool:
+        """Wait until ``deadline_ns``; ``False`` when ``wake`` was set first."""
+        ...
+
+
+class MonotonicClock:
+    """``time.monotonic_ns`` with sleep-then-spin waits.
+
+    Args:
+        spin_s: Busy-wait this long before each deadline (s); sleeping covers the rest.
+    """
+
+    def __init__(self, spin_s: float = 0.001) -> None:
+        self.spin_ns = round(spin_s * 1e9)
+
+    def now_ns(self) -> int:
+        """``time.monotonic_ns()``."""
+        return time.monotonic_ns()
+
+    def sleep_until(self, deadline_ns: int, wake: threading.Event) -> bool:
+        """Sleep (wakeable) until ``spin_s`` before the deadline, then spin to it."""
+        while True:
+            remaining = deadline_ns - time.monotonic_ns()
+            if remaining <= 0:
+                return True
+            if remaining > self.spin_ns:
+                if wake.wait((remaining - self.spin_ns) / 1e9):
+                    return False
+                continue
+            while time.monotonic_ns() < deadline_ns:
+                pass  # the last spin_s: a sleep would overshoot by the scheduler's slack
+            return True
+
+
+class Player:
+    """Plays a stream of bag messages to their deadlines (see the module docstring).
+
+    Args:
+        open_stream: Opens the message stream at a bag time (used again on seek and loop).
+        window: Bag-time window to play (start offset, duration / until).
+        publish: Sends one message at its deadline (see :data:`Publish`).
+        check: Vets each message as soon as it is read (see :data:`Check`); default: all pass.
+        rate: Speed factor (> 0).
+        loop: Start over at the window's beginning after its end.
+        start_paused: Wait for :meth:`resume` (or :meth:`step`) before the first message.
+        clock: Wall clock (default :class:`MonotonicClock`).
+    """
+
+    def __init__(
+        self,
+        open_stream: OpenStream,
+        window: PlaybackWindow,
+        publish: Publish,
+        *,
+        check: Check | None = None,
+        rate: float = 1.0,
+        loop: bool = False,
+        start_paused: bool = False,
+        clock: WallClock | None = None,
+    ) -> None:
+        self.open_stream = open_stream
+        self.window = window
+        self.publish = publish
+        self.check = check
+        self.loop = loop
+        self.clock: WallClock = clock or MonotonicClock()
+        self.stats = ReplayStats()
+        self._lock = threading.Lock()
+        self._wake = threading.Event()
+        self._commands: list[tuple[str, object]] = []
+        self._schedule = Schedule(rate, self.clock.now_ns(), window.begin_ns, paused=start_paused)
+        self.finished = threading.Event()
+
+    # Thread-safe commands (service and parameter callbacks call these).
+
+    def _command(self, name: str, arg: object = None) -> None:
+        with self._lock:
+            self._commands.append((name, arg))
+            self._wake.set()
+
+    def pause(self) -> None:
+        """Stop the bag time; the next message waits for :meth:`resume`."""
+        self._command("pause")
+
+    def resume(self) -> None:
+        """Continue from where the bag time stopped."""
+        self._command("resume")
+
+    def toggle_pause(self) -> bool:
+        """Pause if playing, resume if paused; returns the new paused state."""
+        paused = not self.paused
+        self._command("pause" if paused else "resume")
+        return paused
+
+    def seek(self, bag_ns: int) -> None:
+        """Continue at bag time ``bag_ns`` (clamped to the window); keeps the paused state."""
+        end = self.window.end_ns
+        self._command("seek", max(self.window.begin_ns, bag_ns if end is None else min(bag_ns, end)))
+
+    def set_rate(self, rate: float) -> None:
+        """Change the speed factor (> 0) without a jump in bag time."""
+        if not rate > 0.0:
+            raise ValueError(f"rate must be > 0, got {rate}")
+        self._command("rate", rate)
+
+    def step(self, timeout_s: float = 5.0) -> BagMessage | None:
+        """While paused: deliver the next message now; returns it (``None`` at the end or if
+        playing)."""
+        done: list[BagMessage | None] = []
+        event = threading.Event()
+        self._command("step", (done, event))
+        event.wait(timeout_s)
+        return done[0] if done else None
+
+    def stop(self) -> None:
+        """End :meth:`run` at the next opportunity."""
+        self._command("stop")
+
+    @property
+    def paused(self) -> bool:
+        """True while the bag time stands still."""
+        with self._lock:
+            return self._schedule.paused
+
+    def bag_time_ns(self) -> int:
+        """The current bag time (ns), for ``/clock``."""
+        with self._lock:
+            return self._schedule.bag_time(self.clock.now_ns())
+
+    # The loop.
+
+    def run(self) -> ReplayStats:
+        """Play until the window ends (and ``loop`` is off) or :meth:`stop`; returns the stats."""
+        try:
+            self._run()
+        finally:
+            self.finished.set()
+        return self.stats
+
+    def _run(self) -> None:
+        stream = self.open_stream(self.window.begin_ns, self.window.end_ns)
+        pending = next(stream, None)  # the first read (index, chunk) happens before the anchor
+        if pending is not None and self._skipped(pending):
+            pending = None
+        with self._lock:  # anchor now, not at construction: start-up time must not cause a burst
+            self._schedule.seek(self.window.begin_ns, self.clock.now_ns())
+        previous_ns: int | None = None
+        played_this_pass = False
+        steps: list[tuple[list[BagMessage | None], threading.Event]] = []
+        try:
+            while True:
+                with self._lock:
+                    commands, self._commands = self._commands, []
+                    self._wake.clear()
+                    now = self.clock.now_ns()
+                    for name, arg in commands:
+                        if name == "stop":
+                            return
+                        if name == "pause":
+                            self._schedule.pause(now)
+                        elif name == "resume":
+                            self._schedule.resume(now)
+                        elif name == "rate":
+                            self._schedule.set_rate(float(arg), now)  # type: ignore[arg-type]
+                        elif name == "seek":
+                            stream.close()
+                            target = int(arg)  # type: ignore[call-overload]
+                            stream = self.open_stream(target, self.window.end_ns)
+                            pending, previous_ns = None, None
+                            self._schedule.seek(target, now)
+                            self.stats.event("seek")
+                        elif name == "step":
+                            steps.append(arg)  # type: ignore[arg-type]
+                    paused = self._schedule.paused
+                if steps and not paused:
+                    _answer(steps, None)  # stepping is for a paused replay only
+                if pending is None:
+                    pending = next(stream, None)
+                    if pending is not None and self._skipped(pending):
+                        pending = None
+                        continue
+                    if pending is None:
+                        if not (self.loop and played_this_pass):
+                            _answer(steps, None)
+                            return
+                        stream = self.open_stream(self.window.begin_ns, self.window.end_ns)
+                        with self._lock:
+                            self._schedule.seek(self.window.begin_ns, self.clock.now_ns())
+                        previous_ns, played_this_pass = None, False
+                        self.stats.event("loop")
+                        continue
+                in_order = previous_ns is None or pending.stamp_ns >= previous_ns
+                if not in_order:
+                    self.stats.event("out_of_order")  # published at once, never reordered
+                if steps:
+                    self._deliver(pending, None)
+                    with self._lock:
+                        self._schedule.seek(pending.stamp_ns, self.clock.now_ns())
+                    done, event = steps.pop(0)
+                    done.append(pending)
+                    event.set()
+                elif paused:
+                    self._wake.wait()
+                    continue
+                else:
+                    with self._lock:
+                        deadline = self._schedule.deadline(pending.stamp_ns)
+                    if deadline is None or not self.clock.sleep_until(deadline, self._wake):
+                        continue
+                    error = self.clock.now_ns() - deadline
+                    self._deliver(pending, error if in_order else None)
+                previous_ns = pending.stamp_ns
+                played_this_pass = True
+                pending = None
+        finally:
+            stream.close()
+            _answer(steps, None)
+
+    def _skipped(self, message: BagMessage) -> bool:
+        reason = None if self.check is None else self.check(message)
+        if reason is not None:
+            self.stats.skipped(message.topic, reason)
+        return reason is not None
+
+    def _deliver(self, message: BagMessage, error_ns: int | None) -> None:
+        self.publish(message)
+        self.stats.published(message.topic, error_ns)
+
+
+def _answer(steps: list[tuple[list[BagMessage | None], threading.Event]], value: None) -> None:
+    while steps:
+        done, event = steps.pop(0)
+        done.append(value)
+        event.set()

@@ -1,0 +1,91 @@
+"""End-of-replay summary: per-topic counts and timing-error statistics (ROS-free).
+
+Timing error is the actual publish time minus the message's deadline (wall clock, ns), kept in a
+fixed 1 µs histogram (0 to 100 ms, plus an overflow bin) so memory does not grow with the bag.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field
+
+import numpy as np
+
+_BIN_NS = 1_000
+_BINS = 100_000  # 0 .. 100 ms at 1 µs
+
+
+@dataclass
+class TopicCounts:
+    """What happened to one topic's messages."""
+
+    published: int = 0
+    skipped: Counter[str] = field(default_factory=Counter)
+
+
+class ReplayStats:
+    """Counts per topic (published, skipped by reason) and timing errors of scheduled publishes."""
+
+    def __init__(self) -> None:
+        self.topics: dict[str, TopicCounts] = {}
+        self.events: Counter[str] = Counter()
+        self._histogram = np.zeros(_BINS + 1, dtype=np.int64)
+        self.timed = 0
+        self.max_error_ns = 0
+
+    def _topic(self, topic: str) -> TopicCounts:
+        return self.topics.setdefault(topic, TopicCounts())
+
+    def published(self, topic: str, error_ns: int | None) -> None:
+        """A message went out; ``error_ns`` is actual minus deadline, ``None`` for a step."""
+        self._topic(topic).published += 1
+        if error_ns is not None:
+            error_ns = max(error_ns, 0)
+            self._histogram[min(error_ns // _BIN_NS, _BINS)] += 1
+            self.timed += 1
+            self.max_error_ns = max(self.max_error_ns, error_ns)
+
+    def skipped(self, topic: str, reason: str, count: int = 1) -> None:
+        """``count`` messages of ``topic`` were not published, for ``reason``."""
+        self._topic(topic).skipped[reason] += count
+
+    def event(self, name: str) -> None:
+        """Count a bag-wide event (``loop``, ``seek``, ``out_of_order`` ...)."""
+        self.events[name] += 1
+
+    def error_quantile_ms(self, q: float) -> float:
+        """Quantile ``q`` of the timing error (ms, 1 µs resolution); NaN before any publish."""
+        if self.timed == 0:
+            return float("nan")
+        index = int(np.searchsorted(np.cumsum(self._histogram), q * self.timed, side="left"))
+        return min(index * _BIN_NS, self.max_error_ns) / 1e6
+
+    @property
+    def total_published(self) -> int:
+        """Messages published on all topics."""
+        return sum(t.published for t in self.topics.values())
+
+    @property
+    def total_skipped(self) -> int:
+        """Messages skipped on all topics, for any reason."""
+        return sum(sum(t.skipped.values()) for t in self.topics.values())
+
+    def format(self) -> str:
+        """The multi-line summary printed and logged at the end of a replay."""
+        lines = [
+            f"replay summary: {self.total_published} published, {self.total_skipped} skipped",
+            f"  timing error (actual - deadline): p50 {self.error_quantile_ms(0.5):.3f} ms, "
+            f"p99 {self.error_quantile_ms(0.99):.3f} ms, max {self.max_error_ns / 1e6:.3f} ms "
+            f"over {self.timed} scheduled messages",
+        ]
+        if self.events:
+            lines.append("  events: " + ", ".join(f"{k} {v}" for k, v in sorted(self.events.items())))
+        width = max((len(t) for t in self.topics), default=0)
+        for name in sorted(self.topics):
+            counts = self.topics[name]
+            skipped = ", ".join(f"{n} {reason}" for reason, n in sorted(counts.skipped.items()))
+            lines.append(
+                f"  {name:<{width}}  published {counts.published:>7}"
+                + (f"  skipped {skipped}" if skipped else "")
+            )
+        return "\n".join(lines)
