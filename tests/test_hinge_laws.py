@@ -105,7 +105,7 @@ def test_tape_law_follows_seffen_pellegrino_theory() -> None:
     assert m.max() == pytest.approx(2 * 3 * g.steady_moment(True), rel=1e-4)
     assert -m.min() == pytest.approx(2 * 3 * g.steady_moment(False), rel=1e-4)
     # pre-buckling stiffness at flat, the same from both sides
-    h = 1e-9  # the tanh^2 term adds M* h / w^2, negligible here
+    h = 1e-7  # the tanh^3 term adds M* h^2 / w^3, negligible here
     k_plus = law.load([-h, 0, 0, 0, 0, 0])[0] / h
     k_minus = -law.load([h, 0, 0, 0, 0, 0])[0] / h
     assert k_plus == pytest.approx(k_theory, rel=1e-6)

@@ -10,10 +10,11 @@ they are parameters.
 This law makes that response smooth and conservative. With the fold coordinate
 ``x = angle_sign * theta1`` (rad, ``x > 0`` the equal-sense fold) and, per branch (equal
 sense for ``x >= 0``, opposite for ``x < 0``), the magnitude of the restoring moment is
-``|M|(u) = K u exp(-u^2 / 2 w^2) + M* tanh^2(u / w)`` with ``u = |x|``: the snap-through bump
-has initial stiffness ``K`` (identical on both branches, so ``M`` is C1 at the flat state) and
-``w`` is chosen so that the maximum equals the peak moment; at large ``u`` the moment settles
-to ``M*``. Potential: ``V = K w^2 (1 - exp(-u^2 / 2 w^2)) + M* (u - w tanh(u / w))`` (J).
+``|M|(u) = K u exp(-u^2 / 2 w^2) + M* tanh^3(u / w)`` with ``u = |x|``: the snap-through bump
+has initial stiffness ``K`` (identical on both branches; with the cubic the moment is C2
+through the flat state) and ``w`` is chosen so that the maximum equals the peak moment; at
+large ``u`` the moment settles to ``M*``. Potential (J):
+``V = K w^2 (1 - exp(-u^2 / 2 w^2)) + M* w (ln cosh(u / w) - tanh^2(u / w) / 2)``.
 All values cover ``n_tapes`` identical tapes acting as one hinge.
 """
 
@@ -72,10 +73,12 @@ class TapeGeometry:
 @njit(cache=True)
 def _branch(k: float, w: float, m_steady: float, u: float) -> tuple[float, float]:
     """(restoring moment magnitude N·m, potential J) of one branch at fold magnitude ``u``."""
-    g = np.exp(-0.5 * (u / w) ** 2)
-    th = np.tanh(u / w)
-    moment = k * u * g + m_steady * th * th
-    energy = k * w * w * (1.0 - g) + m_steady * (u - w * th)
+    s = u / w
+    g = np.exp(-0.5 * s * s)
+    th = np.tanh(s)
+    log_cosh = s + np.log1p(np.exp(-2.0 * s)) - np.log(2.0)  # overflow-free for s >= 0
+    moment = k * u * g + m_steady * th * th * th
+    energy = k * w * w * (1.0 - g) + m_steady * w * (log_cosh - 0.5 * th * th)
     return moment, energy
 
 
