@@ -107,6 +107,8 @@ class Player:
         self._commands: list[tuple[str, object]] = []
         self._schedule = Schedule(rate, self.clock.now_ns(), window.begin_ns, paused=start_paused)
         self.finished = threading.Event()
+        self.completed = False
+        """True once the window was played to its end (not stopped early)."""
 
     # Thread-safe commands (service and parameter callbacks call these).
 
@@ -218,7 +220,7 @@ class Player:
                         continue
                     if pending is None:
                         if not (self.loop and played_this_pass):
-                            _answer(steps, None)
+                            self.completed = True
                             return
                         stream = self.open_stream(self.window.begin_ns, self.window.end_ns)
                         with self._lock:

@@ -70,6 +70,24 @@ class ReplayStats:
         """Messages skipped on all topics, for any reason."""
         return sum(sum(t.skipped.values()) for t in self.topics.values())
 
+    def as_dict(self) -> dict[str, object]:
+        """The summary as plain data (for a JSON file): counts per topic, timing in ms."""
+        return {
+            "published": self.total_published,
+            "skipped": self.total_skipped,
+            "timing_error_ms": {
+                "p50": self.error_quantile_ms(0.5),
+                "p99": self.error_quantile_ms(0.99),
+                "max": self.max_error_ns / 1e6,
+                "scheduled_messages": self.timed,
+            },
+            "events": dict(self.events),
+            "topics": {
+                name: {"published": c.published, "skipped": dict(c.skipped)}
+                for name, c in sorted(self.topics.items())
+            },
+        }
+
     def format(self) -> str:
         """The multi-line summary printed and logged at the end of a replay."""
         lines = [

@@ -14,6 +14,8 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from enum import Enum
 
+from rosbags.interfaces import Qos, QosTime
+
 from vicon_replay.bagio.metadata import BagMetadata
 from vicon_replay.bagio.storage import StorageTopic
 
@@ -52,7 +54,7 @@ class Finding:
 
     def __str__(self) -> str:
         where = f"{self.topic}: " if self.topic else ""
-        text = f"{where}{self.kind.value}: metadata {self.metadata}, storage {self.storage}"
+        text = f"{where}{self.kind.value}: metadata {self.metadata}; storage {self.storage}"
         return text + (" (plain rosbags yields 0 messages here)" if self.hides_messages else "")
 
 
@@ -111,11 +113,8 @@ def check(metadata: BagMetadata | None, storage: Mapping[str, StorageTopic]) -> 
                 )
             )
         if meta.offered_qos != stored.offered_qos:
-            findings.append(
-                Finding(
-                    Kind.QOS, name, _qos_text(meta.offered_qos), _qos_text(stored.offered_qos), hides
-                )
-            )
+            claimed, held = _qos_difference(meta.offered_qos, stored.offered_qos)
+            findings.append(Finding(Kind.QOS, name, claimed, held, hides))
         if meta.count != stored.count:
             findings.append(Finding(Kind.COUNT, name, str(meta.count), str(stored.count)))
     for name, stored in storage.items():
@@ -130,7 +129,22 @@ def check(metadata: BagMetadata | None, storage: Mapping[str, StorageTopic]) -> 
     return ConsistencyReport(tuple(findings))
 
 
-def _qos_text(profiles: tuple[object, ...]) -> str:
-    if not profiles:
-        return "none"
-    return f"{len(profiles)} profile(s) {profiles[0]!r}"[:160]
+def _qos_difference(claimed: tuple[Qos, ...], held: tuple[Qos, ...]) -> tuple[str, str]:
+    """Short texts of only what differs between two lists of offered QoS profiles."""
+    if len(claimed) != len(held) or not claimed:
+        return f"{len(claimed)} profile(s)", f"{len(held)} profile(s)"
+    left, right = [], []
+    for index, (a, b) in enumerate(zip(claimed, held, strict=True)):
+        for field in Qos._fields:
+            x, y = getattr(a, field), getattr(b, field)
+            if x != y:
+                prefix = f"[{index}]." if len(claimed) > 1 else ""
+                left.append(f"{prefix}{field}={_policy(x)}")
+                right.append(f"{prefix}{field}={_policy(y)}")
+    return ", ".join(left), ", ".join(right)
+
+
+def _policy(value: object) -> str:
+    if isinstance(value, QosTime):
+        return f"{value.sec}s{value.nsec}ns"
+    return value.name.lower() if isinstance(value, Enum) else str(value)

@@ -14,10 +14,12 @@ from __future__ import annotations
 
 import contextlib
 import importlib
+import json
 import sys
 import threading
 from collections import deque
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -155,6 +157,7 @@ class ReplayNode(Node):
             ("derive_hinge_states", True, d("Derive measured hinge states from poses", boolean)),
             ("model", "", d("Model file with the hinge frames; empty = simulator default", string)),
             ("subject", contract.SUBJECT, d("Vicon subject of the measured panels", string)),
+            ("summary_file", "", d("Also write the end-of-replay summary to this JSON file", string)),
             ("seek_to", 0.0, d("Bag time (s from the bag start) for ~/seek; setting it seeks", double)),
         ]
         runtime = {"rate", "seek_to"}
@@ -377,23 +380,42 @@ class ReplayNode(Node):
     # End.
 
     def summary(self) -> str:
-        """The end-of-replay summary, with a warning if the storage yielded fewer messages."""
+        """The end-of-replay summary (also written to ``summary_file`` when set)."""
+        text = self.player.stats.format()
+        short = self.short_reads()
+        text += "".join(
+            f"\n  SHORT READ {topic}: {seen} of {stored} stored messages"
+            for topic, (seen, stored) in short.items()
+        )
+        if path := self._param("summary_file"):
+            document = {
+                "bag": str(self.bag.path),
+                "consistency": self.bag.consistency.verdict(),
+                "findings": [str(f) for f in self.bag.consistency.findings],
+                "stored": {t: self.bag.topics[t].count for t in self.topics},
+                "short_reads": {t: {"read": a, "stored": b} for t, (a, b) in short.items()},
+                **self.player.stats.as_dict(),
+            }
+            Path(path).write_text(json.dumps(document, indent=2) + "\n")
+        return text
+
+    def short_reads(self) -> dict[str, tuple[int, int]]:
+        """Topics of which a full pass read fewer messages than the storage holds."""
         stats = self.player.stats
-        text = stats.format()
         full_pass = (
             self.window.end_ns is None
             and self.window.begin_ns == self.bag_start_ns
             and not stats.events.get("seek")
             and not stats.events.get("loop")
         )
-        if full_pass:
+        short: dict[str, tuple[int, int]] = {}
+        if full_pass and self.player.completed:
             for topic in self.topics:
                 counts = stats.topics.get(topic)
                 seen = 0 if counts is None else counts.published + sum(counts.skipped.values())
-                expected = self.bag.topics[topic].count
-                if seen != expected:
-                    text += f"\n  SHORT READ {topic}: {seen} of {expected} stored messages"
-        return text
+                if seen != self.bag.topics[topic].count:
+                    short[topic] = (seen, self.bag.topics[topic].count)
+        return short
 
     def linger(self, timeout_s: float = 3.0) -> None:
         """Give reliable subscribers time to acknowledge the last messages before exit."""
