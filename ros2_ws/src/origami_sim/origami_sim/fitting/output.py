@@ -50,6 +50,8 @@ def write_coefficient_file(
             "eps": float(eq5.eps),
             "coefficients": {k: float(v) for k, v in eq5.coefficients.items()},
             "fit": {b: _stats(f, units["moment"]) for b, f in fits.items() if f is not None},
+            # outside the fitted angle range the law is an extrapolation
+            "data_range_theta1": [float(eq5.x.min()), float(eq5.x.max())],
         })
     if eq4:
         eq4_units = dict(state_units)
