@@ -61,8 +61,12 @@ def eq5_integral_table(p: np.ndarray, x: float) -> float:
             xi *= x
             w += p[_N_HEAD + i] * xi * x / (i + 3)
         w += p[_N_HEAD + 5] * np.log((x + eps) / eps)
-        for n in range(2, 5):  # b_n [(x+eps)^(1-n) - eps^(1-n)] / (1-n)
-            w += p[_N_HEAD + 4 + n] * ((x + eps) ** (1 - n) - eps ** (1 - n)) / (1 - n)
+        inv, inv_eps = 1.0 / (x + eps), 1.0 / eps
+        inv_k, inv_eps_k = 1.0, 1.0
+        for n in range(2, 5):  # b_n [(x+eps)^(1-n) - eps^(1-n)] / (1-n), by products not pow
+            inv_k *= inv
+            inv_eps_k *= inv_eps
+            w += p[_N_HEAD + 4 + n] * (inv_k - inv_eps_k) / (1 - n)
         return w
     return p[_N_HEAD + 9] * x * x / 2.0 + p[_N_HEAD + 10] * x * x * x / 3.0
 

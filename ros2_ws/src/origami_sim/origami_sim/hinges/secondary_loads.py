@@ -29,7 +29,7 @@ _BLOCK = 2 + len(TERM_NAMES)  # component, unit scale, 27 coefficients
 
 
 @njit(cache=True)
-def eq4_polynomial(coef: np.ndarray, x: np.ndarray) -> float:
+def eq4_polynomial(coef: np.ndarray, x: tuple[float, ...] | np.ndarray) -> float:
     """``sum a_i x_i + sum_{j<=k} b_jk x_j x_k`` with ``coef`` in :data:`TERM_NAMES` order."""
     p = 0.0
     for i in range(6):
@@ -49,9 +49,9 @@ def eq4_load(p: np.ndarray, q: np.ndarray, qd: np.ndarray, out: np.ndarray) -> f
     Packed ``p = [sign(6), state_scale(6), n_loads, n_loads × (component, load_scale, 27 coef)]``
     where load_scale already holds ``load_sign × unit``.
     """
-    x = np.empty(6)
-    for i in range(6):
-        x[i] = p[i] * p[6 + i] * q[i]
+    # a tuple, not an array: no heap allocation inside the engine's step loop
+    x = (p[0] * p[6] * q[0], p[1] * p[7] * q[1], p[2] * p[8] * q[2],
+         p[3] * p[9] * q[3], p[4] * p[10] * q[4], p[5] * p[11] * q[5])
     n_loads = int(p[12])
     for j in range(n_loads):
         base = 13 + j * _BLOCK

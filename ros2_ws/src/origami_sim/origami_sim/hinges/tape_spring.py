@@ -75,8 +75,9 @@ def _branch(k: float, w: float, m_steady: float, u: float) -> tuple[float, float
     """(restoring moment magnitude N·m, potential J) of one branch at fold magnitude ``u``."""
     s = u / w
     g = np.exp(-0.5 * s * s)
-    th = np.tanh(s)
-    log_cosh = s + np.log1p(np.exp(-2.0 * s)) - np.log(2.0)  # overflow-free for s >= 0
+    e2 = np.exp(-2.0 * s)  # tanh and an overflow-free log cosh from one exponential (s >= 0)
+    th = (1.0 - e2) / (1.0 + e2)
+    log_cosh = s + np.log1p(e2) - np.log(2.0)
     moment = k * u * g + m_steady * th * th * th
     energy = k * w * w * (1.0 - g) + m_steady * w * (log_cosh - 0.5 * th * th)
     return moment, energy
