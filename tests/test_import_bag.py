@@ -1,0 +1,198 @@
+"""An imported C3D is a bag like any recorded one: plain rosbags reads it, vicon_replay replays it.
+
+Input: Vicon.c3d (the Vicon Nexus sample, SOURCES.md 2a), with a box description made from its
+frame 1. Bags are written to the test's tmp_path.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from origami_msgs_py import contract
+from origami_msgs_py.convert import deserialize, stamp_to_ns, typestore
+from rosbags.highlevel import AnyReader
+from vicon_replay.cli.import_mocap import main as import_main
+from vicon_replay.importers import read_recording
+from vicon_replay.importers.article import article_from_frame, save_article
+from vicon_replay.importers.to_bag import PROVENANCE_FILE
+
+VICON = "mocap/pyomeca__ezc3d-testFiles/e40a8f8/Vicon.c3d"
+START_S = 1_700_000_000
+BOX_TOPIC = "/vicon/boite/box"
+
+
+def _import(data: Path, tmp_path: Path, *extra: str, markers: list[str] | None = None) -> Path:
+    recording = read_recording(data / VICON)
+    box = markers or [label for label in recording.labels if label.startswith("boite:")]
+    save_article(article_from_frame(recording, 1, {"box": box}), tmp_path / "box.yaml")
+    bag = tmp_path / "vicon_bag"
+    argv = [str(data / VICON), "-o", str(bag), "--article", str(tmp_path / "box.yaml")]
+    assert import_main([*argv, "--start-time", str(START_S), *extra]) == 0
+    return bag
+
+
+def test_imported_c3d_reads_back_with_plain_rosbags(
+    external_data_dir: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    bag = _import(external_data_dir, tmp_path)
+    printed = capsys.readouterr().out
+    for line in ("markers:  51", "frames:   580", "at 100 Hz", "missing:  305 of 29580"):
+        assert line in printed
+    assert "panel box: 580 poses on /vicon/boite/box, refused none" in printed
+
+    metadata = yaml.safe_load((bag / "metadata.yaml").read_text())["rosbag2_bagfile_information"]
+    assert metadata["version"] == 9 and metadata["storage_identifier"] == "mcap"
+    recording = read_recording(external_data_dir / VICON)
+    expected_stamps = START_S * 10**9 + (recording.frames - 1) * 10_000_000
+
+    with AnyReader([bag], default_typestore=typestore()) as reader:
+        types = {c.topic: c.msgtype for c in reader.connections}
+        assert types == {
+            contract.MARKERS.name: contract.MARKERS.msgtype,
+            BOX_TOPIC: "geometry_msgs/msg/TransformStamped",
+        }
+        counts = {c.topic: c.msgcount for c in reader.connections}
+        assert counts == {contract.MARKERS.name: 580, BOX_TOPIC: 580}
+        markers = [c for c in reader.connections if c.topic == contract.MARKERS.name]
+        for row, (_, log_time, raw) in enumerate(reader.messages(connections=markers)):
+            msg = reader.deserialize(raw, contract.MARKERS.msgtype)
+            assert log_time == expected_stamps[row]
+            seen = np.flatnonzero(recording.visible[row])
+            assert [m.id for m in msg.markers] == list(seen)  # occluded markers left out
+            for m in msg.markers:
+                assert stamp_to_ns(m.header.stamp) == log_time
+                assert m.header.frame_id == contract.WORLD_FRAME and m.type == 2
+                assert f"{m.ns}:{m.text}" == recording.labels[m.id]  # labels kept
+                p = m.pose.position
+                assert [p.x, p.y, p.z] == list(recording.positions[row, m.id])  # metres
+        poses = [c for c in reader.connections if c.topic == BOX_TOPIC]
+        first = None
+        for row, (_, log_time, raw) in enumerate(reader.messages(connections=poses)):
+            msg = reader.deserialize(raw, "geometry_msgs/msg/TransformStamped")
+            assert log_time == expected_stamps[row] == stamp_to_ns(msg.header.stamp)
+            assert msg.child_frame_id == "vicon/boite/box"
+            q = msg.transform.rotation
+            assert np.linalg.norm([q.x, q.y, q.z, q.w]) == pytest.approx(1.0)
+            first = first or msg
+    reference = yaml.safe_load((tmp_path / "box.yaml").read_text())["created_from"]
+    origin = reference["panel_frames_in_world"]["box"]["origin_m"]
+    t = first.transform.translation
+    np.testing.assert_allclose([t.x, t.y, t.z], origin, atol=1e-6)  # frame 1 is the reference
+
+    provenance = yaml.safe_load((bag / PROVENANCE_FILE).read_text())
+    assert provenance["source"]["sha256"] and provenance["missing_samples"] == 305
+    assert provenance["article"]["panels"]["box"]["published"] == 580
+
+
+def test_frames_with_too_few_markers_get_no_pose(external_data_dir: Path, tmp_path: Path) -> None:
+    """A 3-marker panel including boite:droite_int, which is missing in 10 frames."""
+    three = ["boite:droite_int", "boite:avant_gauche", "boite:arriere_droit"]
+    bag = _import(external_data_dir, tmp_path, markers=three)
+    recording = read_recording(external_data_dir / VICON)
+    gaps = int(np.count_nonzero(~recording.visible[:, recording.index("boite:droite_int")]))
+    assert gaps == 10
+    with AnyReader([bag], default_typestore=typestore()) as reader:
+        counts = {c.topic: c.msgcount for c in reader.connections}
+    assert counts[BOX_TOPIC] == 580 - gaps
+    refused = yaml.safe_load((bag / PROVENANCE_FILE).read_text())["article"]["panels"]["box"]
+    assert refused["refused"]["too few markers"] == gaps
+
+
+def test_command_refusals(
+    external_data_dir: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    rotation = external_data_dir / "mocap/pyomeca__ezc3d-testFiles/e40a8f8/C3DRotationExample.c3d"
+    assert import_main([str(rotation), "-o", str(tmp_path / "rot")]) == 1
+    error = capsys.readouterr().err
+    assert "C3DRotationExample.c3d" in error and "no 3-D points" in error
+    assert not (tmp_path / "rot").exists()
+
+    truncated = external_data_dir / "mocap/pyomeca__pyomeca/3594512/tests/data/markers.trc"
+    assert import_main([str(truncated), "-o", str(tmp_path / "t"), "--strict"]) == 1
+    assert "refused (--strict): truncated" in capsys.readouterr().err
+    assert import_main([str(truncated), "-o", str(tmp_path / "t"), "--start-time", "0"]) == 0
+    assert "defect:   truncated: header declares NumFrames 652, the file holds 93 rows" in (
+        capsys.readouterr().out
+    )
+    assert import_main([str(truncated), "-o", str(tmp_path / "t")]) == 1  # exists
+    assert "already exists" in capsys.readouterr().err
+
+
+def test_ros_args_and_iso_start_time(external_data_dir: Path, tmp_path: Path) -> None:
+    path = external_data_dir / "mocap/opensim-org__opensim-core/0435b08/OpenSim/Common/Test"
+    argv = [str(path / "exampleFormat.trc"), "-o", str(tmp_path / "b"), "--ros-args", "-p"]
+    assert import_main([*argv, "start_time:=2024-01-01T00:00:00Z", "-p", "subject:=lab"]) == 0
+    with AnyReader([tmp_path / "b"], default_typestore=typestore()) as reader:
+        stamps = [t for _, t, _ in reader.messages()]
+        raw = next(iter(reader.messages()))[2]
+        msg = reader.deserialize(raw, contract.MARKERS.msgtype)
+    assert stamps[0] == 1_704_067_200 * 10**9 and np.diff(stamps).tolist() == [10_000_000] * 4
+    assert {m.ns for m in msg.markers} == {"lab"}  # bare labels qualified with --subject
+
+
+@pytest.mark.ros
+def test_imported_c3d_replays_through_vicon_replay(
+    external_data_dir: Path, tmp_path: Path, ros_graph
+) -> None:
+    try:
+        import vicon_replay.nodes.replay_node  # noqa: F401
+    except ImportError as error:
+        pytest.skip(f"vicon_replay node not importable yet: {error}")
+    from geometry_msgs.msg import TransformStamped
+    from std_srvs.srv import Trigger
+    from visualization_msgs.msg import MarkerArray
+
+    bag = _import(external_data_dir, tmp_path)
+    node = ros_graph.node("import_replay_probe")
+    received: dict[str, list[bytes]] = {"markers": [], "poses": []}
+    qos = contract.MARKERS.qos.to_rclpy()
+    # Raw CDR subscriptions: a Python callback must keep up with 2 x 400 messages/s.
+    node.create_subscription(
+        MarkerArray, contract.MARKERS.name, received["markers"].append, qos, raw=True
+    )
+    node.create_subscription(TransformStamped, BOX_TOPIC, received["poses"].append, qos, raw=True)
+    replay = ros_graph.start(
+        [
+            sys.executable,
+            "-m",
+            "vicon_replay.nodes.replay_node",
+            "--ros-args",
+            "-p",
+            f"bag:={bag}",
+            "-p",
+            "rate:=5.0",
+            "-p",
+            "start_paused:=true",
+            "-p",
+            "derive_hinge_states:=false",
+            "-p",
+            "subject:=boite",
+        ],
+        "replay",
+    )
+    resume = node.create_client(Trigger, "/vicon_replay/resume")
+    matched = ros_graph.spin_until(
+        lambda: (
+            resume.service_is_ready()
+            and node.count_publishers(contract.MARKERS.name) > 0
+            and node.count_publishers(BOX_TOPIC) > 0
+        ),
+        timeout=30.0,
+    )
+    assert matched, f"replay node not up:\n{ros_graph.log('replay')}"
+    ros_graph.spin_until(lambda: False, timeout=0.5)  # let the subscriptions match both ways
+    future = resume.call_async(Trigger.Request())
+    assert ros_graph.spin_until(future.done, timeout=10.0) and future.result().success
+    ros_graph.spin_until(lambda: min(map(len, received.values())) == 580, 30.0)
+    recording = read_recording(external_data_dir / VICON)
+    assert len(received["markers"]) == 580, ros_graph.log("replay")
+    assert len(received["poses"]) == 580
+    arrays = [deserialize(raw, contract.MARKERS.msgtype) for raw in received["markers"]]
+    assert sum(len(a.markers) for a in arrays) == int(recording.visible.sum())  # 29580 - 305
+    stamps = [stamp_to_ns(a.markers[0].header.stamp) for a in arrays]
+    assert stamps == sorted(stamps) and stamps[0] == START_S * 10**9  # in order, bag stamps
+    assert replay.wait(timeout=20.0) == 0, ros_graph.log("replay")
