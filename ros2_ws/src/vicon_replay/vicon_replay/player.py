@@ -35,8 +35,9 @@ class WallClock(Protocol):
         """Current time (ns)."""
         ...
 
-    def sleep_until(self, deadline_ns: int, wake: threading.Event) -> bool:
-        """Wait until ``deadline_ns``; ``False`` when ``wake`` was set first."""
+    def sleep_until(self, deadline_ns: int | None, wake: threading.Event) -> bool:
+        """Wait until ``deadline_ns`` (``None``: until woken); ``False`` when ``wake`` was set
+        first."""
         ...
 
 
@@ -54,8 +55,11 @@ class MonotonicClock:
         """``time.monotonic_ns()``."""
         return time.monotonic_ns()
 
-    def sleep_until(self, deadline_ns: int, wake: threading.Event) -> bool:
+    def sleep_until(self, deadline_ns: int | None, wake: threading.Event) -> bool:
         """Sleep (wakeable) until ``spin_s`` before the deadline, then spin to it."""
+        if deadline_ns is None:
+            wake.wait()
+            return False
         while True:
             remaining = deadline_ns - time.monotonic_ns()
             if remaining <= 0:
@@ -67,6 +71,19 @@ class MonotonicClock:
             while time.monotonic_ns() < deadline_ns:
                 pass  # the last spin_s: a sleep would overshoot by the scheduler's slack
             return True
+
+
+class StepRequest:
+    """A pending ``step``: ``done`` is set once answered; ``message`` is what was published."""
+
+    def __init__(self) -> None:
+        self.done = threading.Event()
+        self.message: BagMessage | None = None
+
+    def answer(self, message: BagMessage | None) -> None:
+        """Record the outcome and wake the requester."""
+        self.message = message
+        self.done.set()
 
 
 class Player:
@@ -142,14 +159,18 @@ class Player:
             raise ValueError(f"rate must be > 0, got {rate}")
         self._command("rate", rate)
 
+    def request_step(self) -> StepRequest:
+        """While paused: publish the next message now (answered through the request)."""
+        request = StepRequest()
+        self._command("step", request)
+        return request
+
     def step(self, timeout_s: float = 5.0) -> BagMessage | None:
-        """While paused: deliver the next message now; returns it (``None`` at the end or if
-        playing)."""
-        done: list[BagMessage | None] = []
-        event = threading.Event()
-        self._command("step", (done, event))
-        event.wait(timeout_s)
-        return done[0] if done else None
+        """:meth:`request_step` and wait; the message published, ``None`` at the end or when
+        not paused."""
+        request = self.request_step()
+        request.done.wait(timeout_s)
+        return request.message
 
     def stop(self) -> None:
         """End :meth:`run` at the next opportunity."""
@@ -185,7 +206,7 @@ class Player:
             self._schedule.seek(self.window.begin_ns, self.clock.now_ns())
         previous_ns: int | None = None
         played_this_pass = False
-        steps: list[tuple[list[BagMessage | None], threading.Event]] = []
+        steps: list[StepRequest] = []
         try:
             while True:
                 with self._lock:
@@ -209,10 +230,11 @@ class Player:
                             self._schedule.seek(target, now)
                             self.stats.event("seek")
                         elif name == "step":
-                            steps.append(arg)  # type: ignore[arg-type]
+                            assert isinstance(arg, StepRequest)
+                            steps.append(arg)
                     paused = self._schedule.paused
                 if steps and not paused:
-                    _answer(steps, None)  # stepping is for a paused replay only
+                    _answer(steps)  # stepping is for a paused replay only
                 if pending is None:
                     pending = next(stream, None)
                     if pending is not None and self._skipped(pending):
@@ -228,18 +250,16 @@ class Player:
                         previous_ns, played_this_pass = None, False
                         self.stats.event("loop")
                         continue
+                # A stamp older than its predecessor is published at once (its deadline has
+                # passed), never reordered, and counted.
                 in_order = previous_ns is None or pending.stamp_ns >= previous_ns
-                if not in_order:
-                    self.stats.event("out_of_order")  # published at once, never reordered
                 if steps:
                     self._deliver(pending, None)
                     with self._lock:
                         self._schedule.seek(pending.stamp_ns, self.clock.now_ns())
-                    done, event = steps.pop(0)
-                    done.append(pending)
-                    event.set()
+                    steps.pop(0).answer(pending)
                 elif paused:
-                    self._wake.wait()
+                    self.clock.sleep_until(None, self._wake)
                     continue
                 else:
                     with self._lock:
@@ -248,12 +268,14 @@ class Player:
                         continue
                     error = self.clock.now_ns() - deadline
                     self._deliver(pending, error if in_order else None)
+                if not in_order:
+                    self.stats.event("out_of_order")
                 previous_ns = pending.stamp_ns
                 played_this_pass = True
                 pending = None
         finally:
             stream.close()
-            _answer(steps, None)
+            _answer(steps)
 
     def _skipped(self, message: BagMessage) -> bool:
         reason = None if self.check is None else self.check(message)
@@ -266,8 +288,7 @@ class Player:
         self.stats.published(message.topic, error_ns)
 
 
-def _answer(steps: list[tuple[list[BagMessage | None], threading.Event]], value: None) -> None:
+def _answer(steps: list[StepRequest]) -> None:
+    """Answer every open step request with "nothing published"."""
     while steps:
-        done, event = steps.pop(0)
-        done.append(value)
-        event.set()
+        steps.pop(0).answer(None)
