@@ -42,6 +42,7 @@ def test_fitted_file_loads_and_gives_the_fitted_loads(tmp_path: Path) -> None:
     report = run_fit(read_hinge_csv(tmp_path / "data.csv"), tmp_path / "out",
                      FitOptions(name="mine", eq5_drop=("a4",)))
     model = load_hinge_model(report.coefficient_file)
+    assert "SYNTHETIC" in report.coefficient_file.read_text()  # provenance label carried over
     # hinge states from table states: deg -> rad, mm -> m, theta1 mirrored (default sign map)
     q = np.zeros((rows.shape[0], 6))
     q[:, 0] = -np.radians(rows[:, 0])

@@ -102,6 +102,12 @@ def test_energy_budget_flags_published_a1_and_passes_the_physical_law() -> None:
     assert a1.released_j == pytest.approx(4.3, abs=0.1)
     assert 11.0 < a1.rest_deg < 15.0
     assert not a1.plausible and "capacity" in a1.verdict
+    # the numerical work integral agrees with the law's closed-form potential
+    model = load_hinge_model("published-A1-rad")
+    q_start, q_rest = np.zeros(6), np.zeros(6)
+    q_start[0], q_rest[0] = -math.radians(179.0), -math.radians(a1.rest_deg)
+    assert a1.released_j == pytest.approx(model.potential(q_start) - model.potential(q_rest),
+                                          rel=1e-5)
     # the physical law releases its steady moment times the fold plus a small snap-through bump
     assert phys.plausible and phys.rest_deg == 0.0
     assert a1.capacity_equal_j < phys.released_j < 1.1 * a1.capacity_equal_j

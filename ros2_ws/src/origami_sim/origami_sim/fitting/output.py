@@ -33,6 +33,7 @@ def write_coefficient_file(
     eq5: Eq5Fit | None,
     eq4: Mapping[str, LinearFit] | None,
     options: Mapping[str, Any],
+    data_comments: list[str] | None = None,
 ) -> Path:
     """Write the fitted laws with their table units, sign map and fit statistics.
 
@@ -70,6 +71,7 @@ def write_coefficient_file(
     doc = {
         "name": name,
         "source": source,
+        "data_comments": list(data_comments or []),
         "created": dt.datetime.now(dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
         "fit_options": dict(options),
         "laws": laws,

@@ -91,6 +91,7 @@ def run_fit(table: HingeTable, out_dir: Path, options: FitOptions) -> FitReport:
         eq4=eq4, options={"eps": options.eps, "loss": options.loss, "f_scale": options.f_scale,
                           "weighted": weights is not None, "eq5_dropped": list(options.eq5_drop),
                           "eq4_terms": list(next(iter(eq4.values())).terms) if eq4 else []},
+        data_comments=table.comments,
     )
     written: list[Path] = []
     if options.plots:

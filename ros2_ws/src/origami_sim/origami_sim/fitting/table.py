@@ -46,7 +46,8 @@ class HingeTable:
     units: dict[str, str]
     """Quantity (angle, length, moment, force) -> unit as written in the header."""
     weights: np.ndarray | None = None
-    notes: list[str] = field(default_factory=list)
+    comments: list[str] = field(default_factory=list)
+    """The file's ``#`` comment lines (provenance, e.g. a SYNTHETIC label), kept for the output."""
 
     @property
     def n(self) -> int:
@@ -62,6 +63,8 @@ def read_hinge_csv(path: str | Path) -> HingeTable:
             rows = list(csv.reader(fh))
     except OSError as err:
         raise HingeDataError(f"{path}: cannot read: {err.strerror}") from err
+    comments = [",".join(r).lstrip("# ").strip() for r in rows
+                if r and r[0].lstrip().startswith("#")]
     rows = [r for r in rows if r and not r[0].lstrip().startswith("#")]
     if len(rows) < 2:
         raise HingeDataError(f"{path}: needs a header row and at least one data row")
@@ -112,4 +115,4 @@ def read_hinge_csv(path: str | Path) -> HingeTable:
     weights = data[:, names.index("weight")] if "weight" in names else None
     if weights is not None and np.any(weights <= 0):
         raise HingeDataError(f"{path}: weights must be > 0")
-    return HingeTable(str(path), states, present, loads, units, weights)
+    return HingeTable(str(path), states, present, loads, units, weights, comments)
