@@ -134,6 +134,17 @@ def test_ros_args_and_iso_start_time(external_data_dir: Path, tmp_path: Path) ->
     assert {m.ns for m in msg.markers} == {"lab"}  # bare labels qualified with --subject
 
 
+def test_default_start_time_is_the_file_modification_time(
+    external_data_dir: Path, tmp_path: Path
+) -> None:
+    source = external_data_dir / "mocap/opensim-org__opensim-core/0435b08/OpenSim/Common/Test"
+    source = source / "dataWithEformat.trc"
+    assert import_main([str(source), "-o", str(tmp_path / "b")]) == 0
+    with AnyReader([tmp_path / "b"], default_typestore=typestore()) as reader:
+        first = next(iter(reader.messages()))[1]
+    assert first == source.stat().st_mtime_ns
+
+
 @pytest.mark.ros
 def test_imported_c3d_replays_through_vicon_replay(
     external_data_dir: Path, tmp_path: Path, ros_graph

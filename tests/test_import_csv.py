@@ -54,6 +54,7 @@ def test_older_trajectories_layout(external_data_dir: Path) -> None:
     assert (recording.n_markers, recording.n_frames, recording.rate_hz) == (141, 275, 100.0)
     assert recording.missing_samples == 0
     assert "assumed" in recording.units
+    assert any("26 channels are named like model outputs" in note for note in recording.notes)
     c3d = read_recording(external_data_dir / PYCGM / "ROM" / "Sample_Static.c3d")
     columns = [recording.index(label) for label in c3d.labels]  # the C3D's 115 markers
     assert np.max(np.abs(recording.positions[:, columns] - c3d.positions)) < 1e-6

@@ -157,6 +157,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     except (MocapImportError, ArticleError, ValueError) as error:
         print(f"vicon_import: error: {error}", file=sys.stderr)
         return 1
+    except KeyboardInterrupt:
+        kept = " holds the frames written so far" if args.output.exists() else " was not started"
+        print(f"vicon_import: interrupted; the bag {args.output}{kept}", file=sys.stderr)
+        return 130
     print("\n".join(summary.lines()))
     return 0
 

@@ -194,7 +194,9 @@ def save_article(article: TestArticle, path: str | Path) -> None:
     if article.created_from:
         document["created_from"] = article.created_from
     header = "# Test-article description: marker coordinates in each panel's frame (m).\n"
-    Path(path).write_text(header + yaml.safe_dump(document, sort_keys=False, default_flow_style=None))
+    Path(path).write_text(
+        header + yaml.safe_dump(document, sort_keys=False, default_flow_style=None)
+    )
 
 
 def resolve_label(recording: MarkerRecording, label: str, subject: str | None = None) -> int:

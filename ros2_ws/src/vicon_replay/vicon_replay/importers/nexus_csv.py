@@ -40,16 +40,16 @@ SECTIONS = ("trajectories", "devices", "model outputs", "joints", "segments")
 """Section titles Nexus writes (compared in lower case)."""
 
 
+MODEL_OUTPUT_SUFFIXES = ("Angles", "Angle", "Force", "Moment", "Power")
+"""Plug-in Gait model-output names; the older layout mixes them in with the trajectories."""
+
+
 def _section_starts(rows: list[list[str]]) -> dict[str, int]:
+    """Line index of each section title (a known title alone on its line)."""
     starts: dict[str, int] = {}
     for i, row in enumerate(rows):
         first = row[0].strip().lower() if row else ""
-        rest_blank = all(not cell.strip() for cell in row[1:])
-        if (
-            first in SECTIONS
-            and rest_blank
-            and (i == 0 or is_blank(rows[i - 1]) or first == "trajectories")
-        ):
+        if first in SECTIONS and is_blank(row[1:]):
             starts.setdefault(first, i)
     return starts
 
@@ -170,6 +170,12 @@ def read_nexus_csv(path: str | Path) -> MarkerRecording:
     values = numeric_rows([[row[c] for c in columns] for row in padded], path, data_top + 1)
     positions = values.reshape(len(padded), len(labels), 3) * scales[None, :, None]
 
+    model_outputs = [lab for lab in labels if lab.split(":")[-1].endswith(MODEL_OUTPUT_SUFFIXES)]
+    if model_outputs:
+        notes.append(
+            f"{len(model_outputs)} channels are named like model outputs ({model_outputs[0]}...) "
+            "and were read as positions in the stated unit; the C3D export tells them apart"
+        )
     subjects = tuple(dict.fromkeys(lab.split(":", 1)[0] for lab in labels if ":" in lab))
     return MarkerRecording(
         source=path,

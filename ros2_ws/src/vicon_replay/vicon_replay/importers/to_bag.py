@@ -163,30 +163,30 @@ def recording_to_bag(
     stamps = stamps_ns(recording, start_time_ns, timing)
     tracks = fit_panels(recording, article, max_residual_m) if article is not None else {}
     subject = article.subject if article is not None else contract.SUBJECT
+    topics = {name: article.topic(name) for name in tracks} if article is not None else {}
     visible = recording.visible
-    marker_messages = 0
-    with ContractBagWriter(bag, subject=subject) as writer:
-        writer.connection(contract.MARKERS.name, contract.MARKERS.msgtype)
-        for name in tracks:
-            writer.connection(article.topic(name), "geometry_msgs/msg/TransformStamped")  # type: ignore[union-attr]
-        for row, stamp in enumerate(stamps):
-            stamp = int(stamp)
-            if visible[row].any():
-                writer.write(MarkerFrame(stamp, recording.labels, recording.positions[row]))
-                marker_messages += 1
-            for name, track in tracks.items():
-                fit = track.fits[row]
-                if fit is not None:
-                    writer.write(PanelPose(stamp, name, fit.pose(), subject=subject))
     summary = ImportSummary(
         recording=recording,
         bag=bag,
         start_time_ns=int(stamps[0]),
         duration_s=float(stamps[-1] - stamps[0]) / 1e9,
-        marker_messages=marker_messages,
+        marker_messages=0,
         empty_frames=int(np.count_nonzero(~visible.any(axis=1))),
-        panels=[_panel_report(n, article.topic(n), t) for n, t in tracks.items()],  # type: ignore[union-attr]
+        panels=[_panel_report(name, topics[name], track) for name, track in tracks.items()],
     )
+    # The writer closes the bag on any exit (Ctrl-C included): frames written so far stay readable.
+    with ContractBagWriter(bag, subject=subject) as writer:
+        writer.connection(contract.MARKERS.name, contract.MARKERS.msgtype)
+        for topic in topics.values():
+            writer.connection(topic, "geometry_msgs/msg/TransformStamped")
+        for row, stamp in enumerate(stamps.tolist()):
+            if visible[row].any():
+                writer.write(MarkerFrame(stamp, recording.labels, recording.positions[row]))
+                summary.marker_messages += 1
+            for name, track in tracks.items():
+                fit = track.fits[row]
+                if fit is not None:
+                    writer.write(PanelPose(stamp, name, fit.pose(), subject=subject))
     _write_provenance(summary, article, max_residual_m, timing)
     return summary
 
