@@ -3,6 +3,8 @@
 # `variant`: which multibody variant the set is meant for (1dof, 4dof or any).
 # `published: true` marks the paper's coefficient sets (reproduction runs, flagged by the
 # energy-budget check); the default, `physical`, is the one to trust for a new run.
+# The physical sets load only theta1 (M01): in the 4-DOF variant the closed loop slaves the
+# secondary states (theta2, delta2, delta3) to theta1, so they need no law of their own there.
 default: physical
 sets:
   physical:
