@@ -27,7 +27,8 @@ from enum import Enum
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.spatial.transform import Rotation
+
+from origami_sim.compare import quaternion
 
 FloatArray = NDArray[np.float64]
 
@@ -42,12 +43,7 @@ def lerp(a: FloatArray, b: FloatArray, w: float) -> FloatArray:
 
 def pose_lerp_slerp(a: FloatArray, b: FloatArray, w: float) -> FloatArray:
     """Interpolate poses packed as ``[x, y, z (m), qx, qy, qz, qw]``: lerp + slerp."""
-    qa, qb = a[3:], b[3:]
-    if float(np.dot(qa, qb)) < 0.0:  # same rotation, shortest arc
-        qb = -qb
-    relative = Rotation.from_quat(qa).inv() * Rotation.from_quat(qb)
-    between = Rotation.from_quat(qa) * Rotation.from_rotvec(w * relative.as_rotvec())
-    return np.concatenate([a[:3] + w * (b[:3] - a[:3]), between.as_quat()])
+    return np.concatenate([a[:3] + w * (b[:3] - a[:3]), quaternion.slerp(a[3:], b[3:], w)])
 
 
 class PairKind(Enum):

@@ -37,7 +37,8 @@ import rerun as rr
 import rerun.blueprint as rrb
 from numpy.typing import NDArray
 from origami_msgs_py.contract import HINGE_STATE_UNITS, HINGE_STATES, PANELS
-from scipy.spatial.transform import Rotation
+
+from origami_sim.compare import quaternion
 
 FloatArray = NDArray[np.float64]
 
@@ -127,7 +128,7 @@ class RerunLog:
         self.rec.set_sinks(*sinks, default_blueprint=blueprint())
         self.rec.send_recording_name(recording_name)
         self._buffers: dict[str, _Columns] = {}
-        self._last_root: dict[str, tuple[int, Rotation]] = {}
+        self._last_root: dict[str, tuple[int, FloatArray]] = {}
         self.rows_logged: dict[str, int] = {}
         self._closed = False
         self._log_static()
@@ -139,18 +140,18 @@ class RerunLog:
         self._push(f"/world/{source}/{panel}", "transform", stamp_ns, np.asarray(pose))
         if panel != "P4":
             return
-        rotation = Rotation.from_quat(pose[3:])
-        mrp = rotation.as_mrp()
+        q = np.asarray(pose[3:], dtype=np.float64)
+        mrp = quaternion.to_mrp(q)
         for k in range(3):
             self._scalar(f"/root/mrp/{k + 1}/{source}", stamp_ns, mrp[k])
         if source == "measured":
             previous = self._last_root.get(source)
             if previous is not None and stamp_ns > previous[0]:
                 dt = (stamp_ns - previous[0]) * 1e-9
-                omega = (previous[1].inv() * rotation).as_rotvec() / dt  # body frame, rad/s
+                omega = quaternion.rotvec(quaternion.relative(previous[1], q)) / dt  # body, rad/s
                 for axis, value in zip(AXES, omega, strict=True):
                     self._scalar(f"/root/rate/{axis}/{source}", stamp_ns, math.degrees(value))
-            self._last_root[source] = (stamp_ns, rotation)
+            self._last_root[source] = (stamp_ns, q)
 
     def root_twist(self, stamp_ns: int, angular_rad_s: FloatArray) -> None:
         """Predicted root angular rate in the P4 body frame (rad/s)."""
@@ -279,6 +280,7 @@ class RerunLog:
                         vertex_positions=mesh.vertices,
                         triangle_indices=mesh.triangles,
                         albedo_factor=(*COLORS[source], 160),
+                        face_rendering=rr.components.MeshFaceRendering.DoubleSided,
                     ),
                     static=True,
                 )

@@ -12,7 +12,8 @@ import numpy as np
 from numpy.typing import NDArray
 from origami_msgs_py.contract import HINGE_STATE_UNITS, HINGE_STATES
 from origami_msgs_py.samples import Pose
-from scipy.spatial.transform import Rotation
+
+from origami_sim.compare import quaternion
 
 FloatArray = NDArray[np.float64]
 
@@ -48,5 +49,4 @@ def pack_pose(pose: Pose) -> FloatArray:
 def pose_error(measured: FloatArray, predicted: FloatArray) -> tuple[float, float]:
     """Distance between the origins (m) and angle of the relative rotation (rad, in [0, pi])."""
     distance = float(np.linalg.norm(measured[:3] - predicted[:3]))
-    relative = Rotation.from_quat(measured[3:]).inv() * Rotation.from_quat(predicted[3:])
-    return distance, float(relative.magnitude())
+    return distance, quaternion.angle_between(measured[3:], predicted[3:])

@@ -136,8 +136,10 @@ class ComparisonSession:
             self.log.panel_pose(source, panel, sample.stamp_ns, packed)
         aligner = self.poses[panel]
         add = aligner.add_measured if source == "measured" else aligner.add_predicted
-        self._take_pose_pairs(panel, add(sample.stamp_ns, packed))
-        out += self._pose_outputs(final=False)
+        pairs = add(sample.stamp_ns, packed)
+        if pairs:
+            self._take_pose_pairs(panel, pairs)
+            out += self._pose_outputs(final=False)
 
     def _on_hinges(self, source: str, sample: HingeStates, out: list[Output]) -> None:
         position = in_contract_order(sample)
