@@ -7,15 +7,15 @@ rest, so the first ``reference_s`` of the recording give the rest configuration 
 measurement noise (scaled median absolute deviation, floored at ``min_noise``).
 
 Deployment is confirmed when the largest deviation from rest, in noise units, stays above
-``threshold`` for ``persist_s``. The onset is then found from the times ``t_lo`` and ``t_hi`` at
-which the deviation last crossed ``onset`` and ``threshold`` sigmas: a structure released from
-rest moves with a finite acceleration and zero velocity, so the deviation grows as ``(t - t0)^2``
-and ``t0 = (t_lo - r t_hi) / (1 - r)`` with ``r = sqrt(onset / threshold)``.
+``threshold`` for ``persist_s``. The onset is then dated from the excursion that led there (the
+run of samples above ``onset`` sigmas): a structure released from rest moves with a finite
+acceleration and zero velocity, so the deviation grows as ``(t - t0)^2`` and its square root is
+linear in time; a least-squares line through ``sqrt(deviation)`` of the excursion's first
+``fit_samples`` samples crosses zero at the release instant ``t0``.
 """
 
 from __future__ import annotations
 
-from collections import deque
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -37,6 +37,7 @@ class ReleaseConfig:
         onset: Lower deviation (sigmas) whose crossing, with ``threshold``'s, dates the onset.
         persist_s: How long the deviation must stay above ``threshold``.
         min_noise: Floor of the noise estimate (m or rad), for noiseless or quantized data.
+        fit_samples: Samples of the excursion used to extrapolate back to the onset.
     """
 
     reference_s: float = 0.2
@@ -44,6 +45,7 @@ class ReleaseConfig:
     onset: float = 4.0
     persist_s: float = 0.05
     min_noise: float = 1e-4
+    fit_samples: int = 6
 
 
 @dataclass(frozen=True)
@@ -73,10 +75,8 @@ class ReleaseDetector:
         self._first_ns: int | None = None
         self._rest: FloatArray | None = None
         self._noise: FloatArray | None = None
-        self._previous: tuple[int, float] | None = None
-        self._t_lo: float | None = None  # last upward crossing of `onset` (ns, interpolated)
-        self._t_hi: float | None = None  # last upward crossing of `threshold`
-        self._recent: deque[tuple[int, float]] = deque()
+        self._excursion: list[tuple[int, float]] = []  # first samples above `onset`
+        self._above_since: int | None = None  # start of the current run above `threshold`
 
     def update(self, stamp_ns: int, coordinates: FloatArray) -> Release | None:
         """Feed one sample (NaN samples are ignored); returns the release once, when confirmed."""
@@ -98,34 +98,37 @@ class ReleaseDetector:
             return None
         assert self._noise is not None
         deviation = float(np.max(np.abs(coordinates - self._rest) / self._noise))
-        if self._previous is not None:
-            self._cross(self._previous, (stamp_ns, deviation))
-        self._previous = (stamp_ns, deviation)
+        if deviation < cfg.onset:
+            self._excursion.clear()
+            self._above_since = None
+            return None
+        if len(self._excursion) < cfg.fit_samples:
+            self._excursion.append((stamp_ns, deviation))
         if deviation < cfg.threshold:
-            self._recent.clear()
+            self._above_since = None
             return None
-        self._recent.append((stamp_ns, deviation))
-        if stamp_ns - self._recent[0][0] < cfg.persist_s * 1e9:
+        if self._above_since is None:
+            self._above_since = stamp_ns
+        if stamp_ns - self._above_since < cfg.persist_s * 1e9:
             return None
-        t_hi = self._t_hi if self._t_hi is not None else float(self._recent[0][0])
-        t_lo = self._t_lo if self._t_lo is not None else t_hi
-        r = np.sqrt(cfg.onset / cfg.threshold)
-        t0 = (t_lo - r * t_hi) / (1.0 - r)
         reference_end = (self._first_ns or 0) + cfg.reference_s * 1e9
+        first = float(self._excursion[0][0])
         self.release = Release(
-            stamp_ns=round(min(max(t0, reference_end), t_lo)),
+            stamp_ns=round(min(max(self._extrapolated_onset(first), reference_end), first)),
             detected_ns=stamp_ns,
             rest=self._rest,
             noise=self._noise,
         )
         return self.release
 
-    def _cross(self, a: tuple[int, float], b: tuple[int, float]) -> None:
-        """Record upward crossings of the onset and threshold levels between samples a and b."""
-        for level, attr in ((self.config.onset, "_t_lo"), (self.config.threshold, "_t_hi")):
-            if a[1] < level <= b[1]:
-                fraction = (level - a[1]) / (b[1] - a[1])
-                setattr(self, attr, a[0] + fraction * (b[0] - a[0]))
+    def _extrapolated_onset(self, fallback: float) -> float:
+        """Zero crossing of the least-squares line through sqrt(deviation) of the excursion."""
+        if len(self._excursion) < 2:
+            return fallback
+        times = np.array([t for t, _ in self._excursion], dtype=np.float64)
+        roots = np.sqrt([d for _, d in self._excursion])
+        slope, intercept = np.polyfit(times - times[0], roots, 1)
+        return fallback if slope <= 0.0 else times[0] - intercept / slope
 
 
 def relative_coordinates(poses: Mapping[str, Pose], root: str) -> FloatArray:
