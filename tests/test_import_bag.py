@@ -134,6 +134,21 @@ def test_ros_args_and_iso_start_time(external_data_dir: Path, tmp_path: Path) ->
     assert {m.ns for m in msg.markers} == {"lab"}  # bare labels qualified with --subject
 
 
+def test_up_axis_rotation(external_data_dir: Path, tmp_path: Path) -> None:
+    """exampleFormat.trc states no axes: --z-up alone is refused, --up-axis +Y rotates Y onto Z."""
+    source = external_data_dir / "mocap/opensim-org__opensim-core/0435b08/OpenSim/Common/Test"
+    source = source / "exampleFormat.trc"
+    assert import_main([str(source), "-o", str(tmp_path / "a"), "--z-up"]) == 1
+    assert import_main([str(source), "-o", str(tmp_path / "b"), "--up-axis", "+Y"]) == 0
+    recording = read_recording(source)
+    with AnyReader([tmp_path / "b"], default_typestore=typestore()) as reader:
+        raw = next(iter(reader.messages()))[2]
+        marker = reader.deserialize(raw, contract.MARKERS.msgtype).markers[0]  # frame 1, marker2
+    x, y, z = recording.positions[0, marker.id]
+    p = marker.pose.position
+    assert [p.x, p.y, p.z] == pytest.approx([x, -z, y])
+
+
 def test_default_start_time_is_the_file_modification_time(
     external_data_dir: Path, tmp_path: Path
 ) -> None:

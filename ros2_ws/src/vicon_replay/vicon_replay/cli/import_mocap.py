@@ -112,11 +112,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     parser.add_argument(
         "--z-up",
-        nargs="?",
-        const="file",
-        metavar="AXIS",
-        help="rotate so that the lab's vertical axis becomes +Z: the file's own (C3D) or AXIS "
-        "(+Y, -X, ...)",
+        action="store_true",
+        help="rotate so that the lab's vertical axis (stated by a C3D, or --up-axis) becomes +Z",
+    )
+    parser.add_argument(
+        "--up-axis",
+        choices=["+X", "-X", "+Y", "-Y", "+Z", "-Z"],
+        help="the lab's vertical axis, for files that do not state it (implies --z-up)",
     )
     parser.add_argument(
         "--strict",
@@ -135,8 +137,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise MocapImportError(args.file, "refused (--strict): " + "; ".join(recording.defects))
         if args.subject:
             recording = recording.with_subject(args.subject)
-        if args.z_up:
-            recording = recording.rotated_to_z_up(None if args.z_up == "file" else args.z_up)
+        if args.z_up or args.up_axis:
+            recording = recording.rotated_to_z_up(args.up_axis)
         article = None
         if args.article:
             article = load_article(args.article)

@@ -192,7 +192,7 @@ class MarkerRecording:
         up = up_axis or self.up_axis
         if up is None:
             raise MocapImportError(
-                self.source, "the file does not state its vertical axis; pass it explicitly"
+                self.source, "the file does not state its vertical axis; name it (--up-axis)"
             )
         rotation = rotation_to_z_up(up)
         positions = self.positions @ rotation.T
