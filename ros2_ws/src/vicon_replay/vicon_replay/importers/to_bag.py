@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import hashlib
 from dataclasses import dataclass, field
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
 
@@ -79,7 +80,8 @@ class ImportSummary:
             f"axes:     {r.axes}",
             f"bag:      {self.bag} ({self.marker_messages} MarkerArray on "
             f"{contract.MARKERS.name}; {self.empty_frames} frames with no visible marker skipped)",
-            f"start:    {self.start_time_ns / 1e9:.9f} s since the Unix epoch",
+            f"start:    {self.start_time_ns / 1e9:.9f} s since the Unix epoch "
+            f"({datetime.fromtimestamp(self.start_time_ns / 1e9, UTC).isoformat()})",
         ]
         lines += [f"defect:   {d}" for d in r.defects] or ["defects:  none"]
         lines += [f"note:     {n}" for n in r.notes]
