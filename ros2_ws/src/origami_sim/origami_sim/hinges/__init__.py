@@ -7,6 +7,7 @@ kernel the engine calls with :meth:`HingeModel.pack`), and
 """
 
 from origami_sim.hinges.base import HingeLaw, HingeModel
+from origami_sim.hinges.energy_budget import EnergyBudget, energy_budget
 from origami_sim.hinges.loader import HingeFileError, load_hinge_file
 from origami_sim.hinges.registry import (
     HingeSetInfo,
@@ -16,11 +17,13 @@ from origami_sim.hinges.registry import (
 )
 
 __all__ = [
+    "EnergyBudget",
     "HingeFileError",
     "HingeLaw",
     "HingeModel",
     "HingeSetInfo",
     "default_hinge_set",
+    "energy_budget",
     "hinge_sets",
     "load_hinge_file",
     "load_hinge_model",
