@@ -19,7 +19,6 @@ from typing import Any
 import yaml
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
-from rosbags.rosbag2 import Reader
 
 from origami_sim.synthetic.recording import CaptureFrame
 
@@ -81,9 +80,12 @@ def read_truth(path: Path) -> dict[str, Any]:
 
 
 def read_label(path: Path) -> dict[str, str]:
-    """The bag's custom_data as rosbags reads it (empty when the bag has none)."""
-    with Reader(Path(path)) as reader:
-        return dict(reader.metadata.custom or {})
+    """The bag's ``custom_data`` (empty when it has none); rosbags has no public accessor."""
+    meta_path = Path(path) / "metadata.yaml"
+    if not meta_path.is_file():
+        raise FileNotFoundError(f"{meta_path}: no rosbag2 metadata (is {path} a bag?)")
+    info = (yaml.safe_load(meta_path.read_text()) or {}).get("rosbag2_bagfile_information", {})
+    return dict(info.get("custom_data") or {})
 
 
 def label_for(truth: dict[str, Any]) -> dict[str, str]:

@@ -42,14 +42,14 @@ def _trial_row(path: Path, truth: dict[str, Any]) -> str:
     p = truth["parameters"]
     d = truth["derived"]
     plan = truth["recording"]["plan"]
-    lines = ", ".join(f"{v:.3f}" for v in p["offload_line_lengths_m"])
     deploy = d["deployment_time_s"]
     deploy_text = f"{deploy:.3f}" if deploy is not None else "not reached"
     captured = round(p["duration_s"] * p["frame_rate_hz"])
     return (
         f"| `{p['trial_id']}` | {p['orientation']} | {math.degrees(p['initial_fold_rad']):.2f} | "
         f"{p['tape_stiffness_scale']:.3f} | {p['fold_4_3_damping_n_m_s_per_rad'] * 1e3:.2f} | "
-        f"{p['kapton_damping_n_m_s_per_rad'] * 1e3:.2f} | {lines} | {p['release_time_s']:.3f} | "
+        f"{p['kapton_damping_n_m_s_per_rad'] * 1e3:.2f} | {p['offload_line_length_m']:.3f} | "
+        f"{p['release_time_s']:.3f} | "
         f"{deploy_text} | {truth['recording']['frames_recorded']}/{captured} | "
         f"{len(plan['dropped_frames'])} | {len(plan['occlusions'])} | "
         f"{_dir_size(path) / 1024:.0f} | `{p['trial_seed']}` |"
@@ -132,7 +132,7 @@ def render(
         "captured (the difference are dropped frames).",
         "",
         "| trial | orientation | initial fold 4-3 (deg) | tape stiffness scale | damping 4-3 "
-        "| damping Kapton | offload lines P1..P4 (m) | release (s) | deployment time (s) "
+        "| damping Kapton | offload lines (m) | release (s) | deployment time (s) "
         "| frames | dropped | occlusions | size (kB) | trial seed |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
         *(_trial_row(path, truth) for path, truth in trials),

@@ -58,10 +58,13 @@ class CampaignDesign:
         }
     )
     tape_stiffness_scale: Scatter = Scatter(1.0, 0.06, 0.85, 1.15)
+    tape_peak_to_steady: float = 2.5
+    closure_preload_from_rad: float = 175.0 * DEG
+    closure_preload_stiffness_n_m_per_rad: float = 30.0
     fold_4_3_damping_n_m_s_per_rad: Scatter = Scatter(4.0e-3, 0.6e-3, 2.5e-3, 5.5e-3)
     kapton_damping_n_m_s_per_rad: Scatter = Scatter(1.0e-3, 0.2e-3, 0.5e-3, 1.5e-3)
-    stop_stiffness_n_m_per_rad: float = 40.0
-    stop_damping_n_m_s_per_rad: float = 0.15
+    stop_stiffness_n_m_per_rad: float = 400.0
+    stop_damping_n_m_s_per_rad: float = 0.5
     offload_line_length_m: Scatter = Scatter(1.83, 0.01, 1.80, 1.86)
     gravity_m_per_s2: float = 9.81
     rig_position_m: tuple[float, float, float] = (0.15, -0.40, 1.25)
@@ -91,9 +94,21 @@ class CampaignDesign:
                 "(~177 deg) than cup-down (~179 deg), as in the published campaign."
             ),
             "tape_stiffness_scale": (
-                "Trial-to-trial scatter of the tape springs' stiffness: multiplies the linear "
-                "stiffness, the steady and the peak moments of the truth tape law."
+                "Trial-to-trial scatter of the tape springs' stiffness: scales the tapes' Young's "
+                "modulus, hence the linear stiffness, the steady and the peak moments of the "
+                "Seffen-Pellegrino tape law."
             ),
+            "tape_peak_to_steady": (
+                "Snap-through peak moment of the truth tapes as a multiple of their steady "
+                "propagation moment (the twin's default hinge set assumes 3)."
+            ),
+            "closure_preload_from_rad": (
+                "Fold-closure preload: in the last degrees before flat-folded the tapes' fold "
+                "tightens and the hinge plates press together, a stiff spring engaged beyond "
+                "this fold angle. It makes the more closed cup-down starts store more energy "
+                "and deploy faster, as observed in the published campaign."
+            ),
+            "closure_preload_stiffness_n_m_per_rad": "Stiffness of the fold-closure preload.",
             "fold_4_3_damping_n_m_s_per_rad": (
                 "Viscous damping of the tape-spring hinge (absent from the paper's model), so the "
                 "structure settles after deployment."
@@ -107,9 +122,9 @@ class CampaignDesign:
             ),
             "stop_damping_n_m_s_per_rad": "Damping of the deployed-stop contact (impact losses).",
             "offload_line_length_m": (
-                "Gravity-offload lines: one per panel, hung at its centre of mass from an anchor "
-                "straight above the release position, counterweighted to the panel's weight "
-                "(a 1.83 m pendulum each, with gravity)."
+                "Gravity-offload lines (one length per trial, all four panels): each panel hangs "
+                "at its centre of mass from an anchor straight above its release position, "
+                "counterweighted to the panel's weight (a ~1.83 m pendulum each, with gravity)."
             ),
             "gravity_m_per_s2": "Gravity in the laboratory, along -z of the Vicon world frame.",
             "rig_position_m": (
@@ -138,11 +153,14 @@ class TrialTruth:
     trial_seed: int
     initial_fold_rad: float
     tape_stiffness_scale: float
+    tape_peak_to_steady: float
+    closure_preload_from_rad: float
+    closure_preload_stiffness_n_m_per_rad: float
     fold_4_3_damping_n_m_s_per_rad: float
     kapton_damping_n_m_s_per_rad: float
     stop_stiffness_n_m_per_rad: float
     stop_damping_n_m_s_per_rad: float
-    offload_line_lengths_m: tuple[float, float, float, float]
+    offload_line_length_m: float
     gravity_m_per_s2: float
     rig_position_m: tuple[float, float, float]
     rig_yaw_rad: float
@@ -211,10 +229,11 @@ def sample_trial(
     stiffness = design.tape_stiffness_scale.draw(rng)
     damping = design.fold_4_3_damping_n_m_s_per_rad.draw(rng)
     kapton = design.kapton_damping_n_m_s_per_rad.draw(rng)
-    lines = tuple(design.offload_line_length_m.draw(rng) for _ in range(4))
+    line = design.offload_line_length_m.draw(rng)
     position = np.asarray(design.rig_position_m) + rng.normal(0.0, design.rig_position_sd_m, 3)
     yaw = float(rng.normal(0.0, design.rig_yaw_sd_rad))
-    static = float(rng.uniform(*design.static_duration_s))
+    # The release falls on the truth integrator's 1 ms output grid, not on a camera frame.
+    static = round(float(rng.uniform(*design.static_duration_s)), 3)
     # Stamps: the session start, the trial's slot and a jitter with a sub-frame part, so the
     # 100 Hz grid of one trial is not aligned with whole seconds.
     start_s = design.session_start_utc_s[orientation] + (index - 1) * design.trial_spacing_s
@@ -227,11 +246,14 @@ def sample_trial(
         trial_seed=seed,
         initial_fold_rad=fold,
         tape_stiffness_scale=stiffness,
+        tape_peak_to_steady=design.tape_peak_to_steady,
+        closure_preload_from_rad=design.closure_preload_from_rad,
+        closure_preload_stiffness_n_m_per_rad=design.closure_preload_stiffness_n_m_per_rad,
         fold_4_3_damping_n_m_s_per_rad=damping,
         kapton_damping_n_m_s_per_rad=kapton,
         stop_stiffness_n_m_per_rad=design.stop_stiffness_n_m_per_rad,
         stop_damping_n_m_s_per_rad=design.stop_damping_n_m_s_per_rad,
-        offload_line_lengths_m=lines,  # type: ignore[arg-type]
+        offload_line_length_m=line,
         gravity_m_per_s2=design.gravity_m_per_s2,
         rig_position_m=tuple(float(v) for v in position),  # type: ignore[arg-type]
         rig_yaw_rad=yaw,
