@@ -15,6 +15,7 @@ from __future__ import annotations
 import contextlib
 import importlib
 import json
+import signal
 import sys
 import threading
 from collections import deque
@@ -33,6 +34,7 @@ from rclpy.exceptions import ParameterUninitializedException
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.parameter import Parameter
+from rclpy.signals import SignalHandlerOptions
 from rosgraph_msgs.msg import Clock
 from std_srvs.srv import SetBool, Trigger
 
@@ -430,8 +432,12 @@ class ReplayNode(Node):
 
 
 def main(args: list[str] | None = None) -> int:
-    """Console entry: ``vicon_replay --ros-args -p bag:=<path> [-p name:=value ...]``."""
-    rclpy.init(args=args)
+    """Console entry: ``vicon_replay --ros-args -p bag:=<path> [-p name:=value ...]``.
+
+    SIGINT / SIGTERM end the replay after the message being published, then the summary is
+    printed and reliable subscribers get time to acknowledge; a second signal ends at once.
+    """
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     try:
         node = ReplayNode()
     except (BagError, ValueError) as exc:
@@ -440,9 +446,17 @@ def main(args: list[str] | None = None) -> int:
         return 1
     executor = SingleThreadedExecutor()
     executor.add_node(node)
-    node.context.on_shutdown(node.player.stop)  # SIGINT / SIGTERM: stop the loop, then summarize
     spinner = threading.Thread(target=_spin, args=(executor,), daemon=True)
     spinner.start()
+
+    def on_signal(signum: int, _frame: object) -> None:
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, signal.SIG_DFL)
+        # From another thread: the handler runs in the replay thread, which may hold the lock.
+        threading.Thread(target=node.player.stop, daemon=True).start()
+
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, on_signal)
     code = 0
     try:
         node.player.run()
@@ -452,8 +466,7 @@ def main(args: list[str] | None = None) -> int:
     summary = node.summary()
     print(summary, flush=True)
     node.get_logger().info(summary)
-    if rclpy.ok():
-        node.linger()
+    node.linger()
     rclpy.try_shutdown()  # ends the executor's spin
     spinner.join(timeout=5.0)
     executor.shutdown(timeout_sec=1.0)

@@ -1,0 +1,253 @@
+"""The vicon_replay node in its own process, received in this one: counts, bytes, order, timing
+behaviours (rate, pause, step, seek, loop, offset, /clock), release and bad input.
+
+Test bags are synthetic, made here with ``ContractBagWriter`` (seeded): four panels at 100 Hz
+that stay folded and then deploy (fold angles growing as 0.5 * alpha * (t - t_r)^2 after the
+release at ``RELEASE_S``).
+"""
+
+from __future__ import annotations
+
+import json
+import signal
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+from origami_msgs_py import contract
+from origami_msgs_py.bag import ContractBagWriter
+from origami_msgs_py.convert import deserialize, rclpy_class, serialize, typestore
+from origami_msgs_py.samples import PanelPose, Pose
+from scipy.spatial.transform import Rotation
+from vicon_replay.bagio import Bag
+
+pytestmark = pytest.mark.ros
+
+T0 = 1_700_000_000_000_000_000
+PERIOD = 10_000_000
+RELEASE_S = 0.6
+NAN_FRAME = 25
+PANELS = contract.PANELS
+TOPICS = [contract.panel_pose_topic(p).name for p in PANELS]
+AXES = {"P1": [1.0, 0.0, 0.0], "P2": [0.0, 1.0, 0.0], "P3": [0.7071, 0.7071, 0.0]}
+
+
+def deployment_bag(path: Path, frames: int = 100, seed: int = 1) -> Path:
+    """Synthetic Vicon bag (see the module docstring); frame NAN_FRAME of P2 is NaN."""
+    rng = np.random.default_rng(seed)
+    store = typestore()
+    msgtype = "geometry_msgs/msg/TransformStamped"
+    with ContractBagWriter(path) as writer:
+        for k in range(frames):
+            t = k * PERIOD / 1e9
+            angle = 0.5 * 40.0 * max(t - RELEASE_S, 0.0) ** 2
+            stamp = T0 + k * PERIOD
+            for panel in PANELS:
+                axis = np.array(AXES.get(panel, [0.0, 0.0, 1.0]))
+                turn = angle if panel != "P4" else 0.0
+                rotation = Rotation.from_rotvec(axis * (0.3 + turn))
+                noise = Rotation.from_rotvec(rng.normal(scale=5e-4, size=3))
+                pose = Pose(
+                    rng.normal(scale=1e-4, size=3) + axis * 0.2, (rotation * noise).as_quat()
+                )
+                sample = PanelPose(stamp, panel, pose)
+                if panel == "P2" and k == NAN_FRAME:
+                    message = store.deserialize_cdr(serialize(sample), msgtype)
+                    message.transform.translation.x = float("nan")
+                    data = bytes(store.serialize_cdr(message, msgtype))
+                    writer.write_raw(contract.panel_pose_topic(panel).name, msgtype, stamp, data)
+                else:
+                    writer.write(sample)
+    return path
+
+
+def start_replay(ros_graph: Any, bag: Path, name: str = "replay", **params: Any) -> Any:
+    args = [sys.executable, "-m", "vicon_replay.nodes.replay_node", "--ros-args"]
+    for key, value in {"bag": str(bag), **params}.items():
+        text = json.dumps(value) if isinstance(value, list) else str(value)
+        args += ["-p", f"{key}:={text.lower() if isinstance(value, bool) else text}"]
+    return ros_graph.start(args, name)
+
+
+class Receiver:
+    """Raw subscriptions in the test's own context, with receive times."""
+
+    def __init__(self, ros_graph: Any, topics: dict[str, Any]) -> None:
+        self.node = ros_graph.node("replay_probe")
+        self.received: dict[str, list[tuple[float, bytes]]] = {t: [] for t in topics}
+        self.subscriptions = []
+        for topic, spec in topics.items():
+
+            def keep(data: bytes, topic: str = topic) -> None:
+                self.received[topic].append((time.monotonic(), data))
+
+            self.subscriptions.append(
+                self.node.create_subscription(
+                    rclpy_class(spec.msgtype), topic, keep, spec.qos.to_rclpy(), raw=True
+                )
+            )
+
+    def matched(self) -> bool:
+        return all(s.get_publisher_count() > 0 for s in self.subscriptions)
+
+    def call(self, ros_graph: Any, service: str, srv_type: Any = None, **fields: Any) -> Any:
+        from std_srvs.srv import Trigger
+
+        client = self.node.create_client(srv_type or Trigger, f"/vicon_replay/{service}")
+        assert ros_graph.spin_until(client.service_is_ready, timeout=20.0), service
+        request = (srv_type or Trigger).Request(**fields)
+        future = client.call_async(request)
+        assert ros_graph.spin_until(future.done, timeout=20.0), service
+        return future.result()
+
+    def set_parameter(self, ros_graph: Any, name: str, value: float) -> None:
+        from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
+        from rcl_interfaces.srv import SetParameters
+
+        client = self.node.create_client(SetParameters, "/vicon_replay/set_parameters")
+        assert ros_graph.spin_until(client.service_is_ready, timeout=20.0)
+        value_msg = ParameterValue(type=ParameterType.PARAMETER_DOUBLE, double_value=value)
+        future = client.call_async(
+            SetParameters.Request(parameters=[Parameter(name=name, value=value_msg)])
+        )
+        assert ros_graph.spin_until(future.done, timeout=20.0)
+        assert future.result().results[0].successful
+
+
+def pose_specs() -> dict[str, Any]:
+    return {t: contract.topic_by_name(t) for t in TOPICS}
+
+
+def stamps(
+    items: list[tuple[float, bytes]], msgtype: str = "geometry_msgs/msg/TransformStamped"
+) -> list[int]:
+    out = []
+    for _, data in items:
+        header = deserialize(data, msgtype).header.stamp
+        out.append(header.sec * 1_000_000_000 + header.nanosec)
+    return out
+
+
+def test_every_message_arrives_byte_equal_in_order_with_clock_and_release(
+    ros_graph, tmp_path
+) -> None:
+    bag = deployment_bag(tmp_path / "bag")
+    topics = {
+        **pose_specs(),
+        contract.MEASURED_HINGE_STATES.name: contract.MEASURED_HINGE_STATES,
+        contract.RELEASE.name: contract.RELEASE,
+        contract.CLOCK.name: contract.CLOCK,
+    }
+    receiver = Receiver(ros_graph, topics)
+    summary = tmp_path / "summary.json"
+    start_replay(ros_graph, bag, rate=2.0, start_paused=True, summary_file=str(summary))
+    assert ros_graph.spin_until(receiver.matched, timeout=30.0), ros_graph.log("replay")
+    assert receiver.call(ros_graph, "resume").success
+    assert ros_graph.spin_until(summary.exists, timeout=30.0), ros_graph.log("replay")
+    ros_graph.spin_until(lambda: False, timeout=0.5)
+    with Bag(bag) as b:
+        recorded = {t: [m.data for m in b.messages([t])] for t in TOPICS}
+    for topic in TOPICS:
+        got = [data for _, data in receiver.received[topic]]
+        expected = [
+            d
+            for d in recorded[topic]
+            if not (topic.endswith("P2") and d == recorded[topic][NAN_FRAME])
+        ]
+        assert got == expected, topic  # every valid message, byte for byte, in recorded order
+    assert len(receiver.received[TOPICS[1]]) == 99  # the NaN pose is not published
+    report = json.loads(summary.read_text())
+    assert report["topics"][TOPICS[1]]["skipped"] == {
+        "invalid pose (NaN or non-unit quaternion)": 1
+    }
+    # one derived hinge state per complete frame (the NaN frame is incomplete)
+    hinge = receiver.received[contract.MEASURED_HINGE_STATES.name]
+    assert len(hinge) == 99
+    # latched release, dated within one frame of the synthetic release instant
+    (release,) = receiver.received[contract.RELEASE.name]
+    (release_stamp,) = stamps([release], contract.RELEASE.msgtype)
+    assert abs((release_stamp - T0) / 1e9 - RELEASE_S) < 0.01
+    # /clock: monotonic, follows the bag time the messages carry
+    clock = [
+        deserialize(d, contract.CLOCK.msgtype).clock
+        for _, d in receiver.received[contract.CLOCK.name]
+    ]
+    clock_ns = np.array([c.sec * 1_000_000_000 + c.nanosec for c in clock])
+    assert len(clock_ns) > 20 and np.all(np.diff(clock_ns) >= 0)
+    assert clock_ns[0] >= T0 - PERIOD and clock_ns[-1] <= T0 + 100 * PERIOD
+    clock_times = np.array([t for t, _ in receiver.received[contract.CLOCK.name]])
+    p1 = receiver.received[TOPICS[0]]
+    for (received_at, _), stamp in zip(p1, stamps(p1), strict=True):
+        latest = np.searchsorted(clock_times, received_at) - 1
+        if latest >= 0:  # bag time announced just before this message: within 2 clock ticks
+            assert abs(clock_ns[latest] - stamp) < 2 * 2 * PERIOD + 5 * PERIOD
+
+
+def test_rate_two_plays_in_half_the_time(ros_graph, tmp_path) -> None:
+    bag = deployment_bag(tmp_path / "bag", frames=101)
+    receiver = Receiver(ros_graph, {TOPICS[0]: contract.topic_by_name(TOPICS[0])})
+    start_replay(ros_graph, bag, rate=2.0, start_paused=True, topics=[TOPICS[0]])
+    assert ros_graph.spin_until(receiver.matched, timeout=30.0)
+    receiver.call(ros_graph, "resume")
+    got = receiver.received[TOPICS[0]]
+    assert ros_graph.spin_until(lambda: len(got) == 101, timeout=30.0), ros_graph.log("replay")
+    span = got[-1][0] - got[0][0]
+    assert span == pytest.approx(0.5, abs=0.05)  # 1 s of bag time at rate 2
+
+
+def test_step_seek_pause_resume_by_services(ros_graph, tmp_path) -> None:
+    bag = deployment_bag(tmp_path / "bag")
+    topic = TOPICS[3]
+    receiver = Receiver(ros_graph, {topic: contract.topic_by_name(topic)})
+    start_replay(ros_graph, bag, start_paused=True, topics=[topic])
+    assert ros_graph.spin_until(receiver.matched, timeout=30.0)
+    got = receiver.received[topic]
+    for _ in range(3):
+        assert receiver.call(ros_graph, "step").success
+    assert ros_graph.spin_until(lambda: len(got) == 3, timeout=10.0)
+    assert ros_graph.spin_until(lambda: False, timeout=0.3) is False and len(got) == 3  # paused
+    assert stamps(got) == [T0, T0 + PERIOD, T0 + 2 * PERIOD]
+    receiver.set_parameter(ros_graph, "seek_to", 0.705)  # lands on the message at 0.71 s
+    assert receiver.call(ros_graph, "step").success
+    assert ros_graph.spin_until(lambda: len(got) == 4, timeout=10.0)
+    assert stamps(got)[-1] == T0 + 71 * PERIOD
+    assert receiver.call(ros_graph, "resume").success
+    assert ros_graph.spin_until(lambda: len(got) == 4 + 28, timeout=10.0), ros_graph.log("replay")
+    assert stamps(got)[4:] == [T0 + k * PERIOD for k in range(72, 100)]
+
+
+def test_loop_and_offset(ros_graph, tmp_path) -> None:
+    bag = deployment_bag(tmp_path / "bag", frames=40)
+    topic = TOPICS[0]
+    receiver = Receiver(ros_graph, {topic: contract.topic_by_name(topic)})
+    replay = start_replay(
+        ros_graph, bag, rate=4.0, loop=True, start_offset=0.2, start_paused=True, topics=[topic]
+    )
+    assert ros_graph.spin_until(receiver.matched, timeout=30.0)
+    receiver.call(ros_graph, "resume")
+    got = receiver.received[topic]
+    assert ros_graph.spin_until(lambda: len(got) >= 50, timeout=20.0), ros_graph.log("replay")
+    seen = stamps(got)
+    assert seen[:20] == [T0 + k * PERIOD for k in range(20, 40)]  # starts at the offset
+    assert seen[20:40] == seen[:20]  # and starts over there
+    assert ros_graph.interrupt(replay, signal.SIGTERM) == 0  # clean stop mid-run
+    assert "events: loop" in ros_graph.log("replay")
+
+
+@pytest.mark.parametrize(
+    ("params", "reason"),
+    [
+        ({"bag": "/nonexistent/bag"}, "no such bag"),
+        ({"topics": ["/vicon/origami/P9"]}, "expected topic"),
+        ({"until": 0.1, "start_offset": 0.5}, "until"),
+    ],
+    ids=["missing-bag", "missing-topic", "bad-window"],
+)
+def test_bad_input_is_refused_with_the_reason(ros_graph, tmp_path, params, reason) -> None:
+    bag = deployment_bag(tmp_path / "bag", frames=5)
+    replay = start_replay(ros_graph, params.pop("bag", bag), name="bad", **params)
+    assert replay.wait(timeout=30.0) == 1
+    assert reason in ros_graph.log("bad")
