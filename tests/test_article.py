@@ -183,3 +183,46 @@ def test_vicon_article_command(
     ]
     assert article_main(bad) == 1
     assert "no marker matches" in capsys.readouterr().err
+
+
+def test_averaging_a_static_stretch_halves_the_residual_power() -> None:
+    """Static plate with isotropic noise sigma, 60 seeded recordings (seed 14).
+
+    Fitting later frames to a description whose shape carries noise sigma_d gives
+    E[RMS^2] = (sigma^2 + sigma_d^2)(3N - 6)/N: twice the bare noise power for a description
+    from one frame, about once for one averaged over 100 frames.
+    """
+    rng = np.random.default_rng(14)
+    sigma, n = 0.3e-3, len(PLATE)
+    expected = sigma**2 * (3 * n - 6) / n
+    power: dict[int, list[float]] = {1: [], 100: []}
+    for _ in range(60):
+        recording = MarkerRecording(
+            source=Path("synthetic_static.trc"),
+            format="synthetic",
+            labels=("a", "b", "c", "d"),
+            rate_hz=100.0,
+            frames=np.arange(1, 121),
+            positions=PLATE[None] + rng.normal(0.0, sigma, (120, n, 3)),
+            units="m",
+            axes="synthetic",
+        )
+        for average in power:
+            article = article_from_frame(recording, 1, {"P": ["a", "b", "c", "d"]}, average=average)
+            model = article.panels["P"].coordinates_m
+            fits = [fit_rigid(model, recording.positions[j]) for j in range(100, 120)]
+            power[average] += [f.rms_residual_m**2 / expected for f in fits]
+    assert np.mean(power[1]) == pytest.approx(2.0, rel=0.2)
+    assert np.mean(power[100]) == pytest.approx(1.0, rel=0.1)
+
+
+def test_averaging_a_moving_stretch_is_refused() -> None:
+    recording, _ = _synthetic_recording(np.random.default_rng(15))
+    with pytest.raises(ValueError, match=r"panel P1 moves .* mm within the 3 frames"):
+        article_from_frame(recording, 1, {"P1": ["art:a0", "art:a1", "art:a2"]}, average=3)
+    with pytest.raises(ValueError, match="cannot average 50 frames"):
+        article_from_frame(recording, 1, {"P1": ["art:a0", "art:a1", "art:a2"]}, average=50)
+    with pytest.raises(ValueError, match="are not all on the panel"):
+        article_from_frame(
+            recording, 1, {"P1": ["art:a0", "art:a1", "art:a2"]}, axes={"P1": ("a0", "a1", "a3")}
+        )

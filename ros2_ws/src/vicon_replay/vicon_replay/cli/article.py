@@ -81,6 +81,13 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="NAME=m1,m2,m3",
         help="named axes for a panel: x from m1 to m2, z normal to m1 m2 m3 (default principal)",
     )
+    parser.add_argument(
+        "--average",
+        type=int,
+        default=1,
+        metavar="K",
+        help="average the K frames from --frame (they must be static to 2 mm; default 1)",
+    )
     parser.add_argument("--subject", help="Vicon subject of the poses (and of bare labels)")
     parser.add_argument("--format", choices=["auto", *READERS], default="auto")
     parser.add_argument("-o", "--output", type=Path, required=True, help="description to write")
@@ -108,7 +115,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             if name not in panels or len(markers) != 3:
                 raise ValueError(f"--axes {name}: needs a panel given by --panel and 3 markers")
             axes[name] = (markers[0], markers[1], markers[2])
-        article = article_from_frame(recording, args.frame, panels, axes=axes, subject=args.subject)
+        article = article_from_frame(
+            recording, args.frame, panels, axes=axes, subject=args.subject, average=args.average
+        )
         save_article(article, args.output)
         tracks = fit_panels(recording, article, args.max_residual_mm * 1e-3)
     except (MocapImportError, ArticleError, ValueError, KeyError) as error:

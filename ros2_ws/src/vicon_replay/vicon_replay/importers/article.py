@@ -200,7 +200,8 @@ def save_article(article: TestArticle, path: str | Path) -> None:
 
 
 def resolve_label(recording: MarkerRecording, label: str, subject: str | None = None) -> int:
-    """Column of ``label`` in ``recording``, also as ``subject:label`` or without its prefix."""
+    """Column of ``label`` in ``recording``: exact, as ``subject:label``, without its prefix,
+    or the one label ``<any subject>:label`` when that is unambiguous."""
     candidates = [label]
     if subject and ":" not in label:
         candidates.append(f"{subject}:{label}")
@@ -209,6 +210,9 @@ def resolve_label(recording: MarkerRecording, label: str, subject: str | None = 
     for candidate in candidates:
         if candidate in recording.labels:
             return recording.labels.index(candidate)
+    suffixed = [i for i, lab in enumerate(recording.labels) if lab.endswith(f":{label}")]
+    if len(suffixed) == 1:
+        return suffixed[0]
     return recording.index(label)  # raises KeyError naming the file and some labels
 
 
@@ -239,6 +243,37 @@ def named_axes(p1: FloatArray, p2: FloatArray, p3: FloatArray) -> FloatArray:
     return np.column_stack([x, np.cross(z, x), z])
 
 
+STATIC_TOLERANCE_M = 2e-3
+"""Largest distance of a marker from its mean over an averaging window of a static frame (m)."""
+
+
+def _static_points(
+    recording: MarkerRecording, frame: int, average: int, columns: list[int], panel: str
+) -> FloatArray:
+    """Mean marker positions (N, 3) over ``average`` frames from ``frame``, all seen and still."""
+    first = recording.row(frame)
+    if average < 1 or first + average > recording.n_frames:
+        raise ValueError(
+            f"{recording.source.name}: cannot average {average} frames from frame {frame} "
+            f"(the recording ends at frame {int(recording.frames[-1])})"
+        )
+    window = recording.positions[first : first + average][:, columns]
+    unseen = [recording.labels[c] for j, c in enumerate(columns) if np.isnan(window[:, j]).any()]
+    if unseen:
+        raise ValueError(
+            f"{recording.source.name} frame {frame}: panel {panel} markers not seen: "
+            f"{', '.join(unseen)}; pick a frame where all of them are visible"
+        )
+    mean = window.mean(axis=0)
+    moved = float(np.max(np.linalg.norm(window - mean, axis=2)))
+    if moved > STATIC_TOLERANCE_M:
+        raise ValueError(
+            f"{recording.source.name}: panel {panel} moves {moved * 1e3:.2f} mm within the "
+            f"{average} frames from frame {frame}; average over a static stretch"
+        )
+    return mean
+
+
 def article_from_frame(
     recording: MarkerRecording,
     frame: int,
@@ -246,6 +281,7 @@ def article_from_frame(
     *,
     axes: dict[str, tuple[str, str, str]] | None = None,
     subject: str | None = None,
+    average: int = 1,
 ) -> TestArticle:
     """Describe the panels from the marker positions of one static frame.
 
@@ -253,31 +289,25 @@ def article_from_frame(
         recording: The recording (lab axes, m).
         frame: File frame number of the static frame.
         panels: Panel name -> marker labels (as in the recording; ``subject:`` may be omitted).
-        axes: Panel name -> three labels (m1, m2, m3) for named axes; other panels get
-            principal axes.
+        axes: Panel name -> three of its marker labels (m1, m2, m3) for named axes; other
+            panels get principal axes.
         subject: Vicon subject of the poses; default: the common prefix of the labels, else
             the contract's default subject.
+        average: Average the positions over this many frames from ``frame`` (less noise); the
+            markers must stay within :data:`STATIC_TOLERANCE_M` of their mean.
     """
     axes = axes or {}
-    row = recording.row(frame)
     described: dict[str, Panel] = {}
     world_poses: dict[str, Any] = {}
     for name, wanted in panels.items():
         columns = [resolve_label(recording, label, subject) for label in wanted]
         labels = [recording.labels[c] for c in columns]
-        points = recording.positions[row, columns]
-        unseen = [lab for lab, p in zip(labels, points, strict=True) if not np.all(np.isfinite(p))]
-        if unseen:
-            raise ValueError(
-                f"{recording.source.name} frame {frame}: panel {name} markers not seen: "
-                f"{', '.join(unseen)}; pick a frame where all of them are visible"
-            )
+        points = _static_points(recording, frame, average, columns, name)
         if name in axes:
-            picks = [
-                points[labels.index(recording.labels[resolve_label(recording, m, subject)])]
-                for m in axes[name]
-            ]
-            rotation = named_axes(*picks)
+            axis_columns = [resolve_label(recording, m, subject) for m in axes[name]]
+            if not set(axis_columns) <= set(columns):
+                raise ValueError(f"axes of panel {name}: {axes[name]} are not all on the panel")
+            rotation = named_axes(*(points[columns.index(c)] for c in axis_columns))
             how = ",".join(axes[name])
         else:
             rotation = principal_axes(points)
@@ -299,6 +329,7 @@ def article_from_frame(
         created_from={
             "file": recording.source.name,
             "frame": int(frame),
+            "frames_averaged": int(average),
             "axes": recording.axes,
             "panel_frames_in_world": world_poses,
         },
