@@ -24,7 +24,8 @@ from origami_msgs_py.samples import (
     Pose,
     Twist,
 )
-from origami_sim.compare.rerun_log import RerunLog, SceneGeometry
+from origami_sim.compare.geometry import scene_geometry
+from origami_sim.compare.rerun_log import RerunLog
 from origami_sim.compare.rrd_read import read_rrd
 from origami_sim.compare.session import ComparisonSession
 from scipy.spatial.transform import Rotation
@@ -99,7 +100,7 @@ def synthetic_trial(
 
 
 def run_session(trial, rrd: Path | None = None) -> tuple[ComparisonSession, list]:
-    log = RerunLog(rrd, geometry=SceneGeometry()) if rrd else None
+    log = RerunLog(rrd, geometry=scene_geometry(None)) if rrd else None
     session = ComparisonSession(log=log)
     outputs = []
     for topic, sample in trial:

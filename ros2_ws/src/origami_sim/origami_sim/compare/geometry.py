@@ -3,17 +3,21 @@
 One definition: the panel outlines and hinge-frame placements come from
 :mod:`origami_sim.model` (the file the simulator and the replay's hinge-state derivation use);
 this module only turns them into :class:`~origami_sim.compare.rerun_log.SceneGeometry`.
-Outlines are convex polygons in the panel frame (m), drawn as triangle fans.
+Outlines are convex polygons in the panel frame (m), drawn as triangle fans; the hinge frames
+are drawn as axes.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from origami_sim.compare.rerun_log import HingeFrame, PanelMesh, SceneGeometry
+from origami_sim.model.hinge_states import FOLD_PANELS
+from origami_sim.model.prototype import PrototypeModel, load_model
 
 
 def fan_mesh(outline: np.ndarray) -> PanelMesh:
@@ -26,37 +30,38 @@ def fan_mesh(outline: np.ndarray) -> PanelMesh:
     return PanelMesh(vertices=outline, triangles=triangles)
 
 
-def geometry_from_model(model: Any) -> SceneGeometry:
-    """Meshes from ``model.panel_outlines()`` and frames from ``model.hinge_frames()``.
+def geometry_from_model(model: PrototypeModel, variant: str = "4dof") -> SceneGeometry:
+    """Panel meshes from ``model.outlines`` and the A0/A1 frames of every fold.
 
-    ``panel_outlines()`` maps a panel name to its outline vertices (m, panel frame);
-    ``hinge_frames()`` maps a frame name (e.g. ``fold_4_3/A0``) to ``(panel, translation (m),
-    quaternion (x, y, z, w))`` in that panel's frame.
+    The outlines are polygons in the pattern frame, which is each panel's body frame (the frame
+    whose pose the panel topics carry), so they are drawn at z = 0 of their panel. Each fold's
+    A0 sits on its inbound panel and A1 on its outbound one, at the same pattern-frame
+    placement (they coincide when deployed).
     """
-    outlines: Mapping[str, np.ndarray] = model.panel_outlines()
-    frames: Mapping[str, tuple[str, Any, Any]] = model.hinge_frames()
-    return SceneGeometry(
-        meshes={panel: fan_mesh(outline) for panel, outline in outlines.items()},
-        hinge_frames=tuple(
-            HingeFrame(
-                name, panel, np.asarray(t, dtype=np.float64), np.asarray(q, dtype=np.float64)
-            )
-            for name, (panel, t, q) in frames.items()
-        ),
-    )
+    meshes = {
+        panel: fan_mesh(np.column_stack([outline, np.zeros(len(outline))]))
+        for panel, outline in model.outlines.items()
+    }
+    frames: list[HingeFrame] = []
+    for fold, (inbound, outbound) in FOLD_PANELS.items():
+        frame = model.hinge_frame(fold, variant)
+        quaternion = Rotation.from_matrix(frame.rot).as_quat()
+        for name, panel in (("A0", inbound), ("A1", outbound)):
+            frames.append(HingeFrame(f"{fold}/{name}", panel, frame.origin, quaternion))
+    return SceneGeometry(meshes=meshes, hinge_frames=tuple(frames))
 
 
-def scene_geometry(model_path: str | None, warn: Callable[[str], Any] = print) -> SceneGeometry:
+def scene_geometry(
+    model_path: str | None, variant: str = "4dof", warn: Callable[[str], Any] = print
+) -> SceneGeometry:
     """The scene of the model file ``model_path`` (None: the default model).
 
     Without a loadable model the 3D view still shows the panel frames and markers; ``warn``
     says why the meshes are missing.
     """
     try:
-        from origami_sim.model import load_model
-
         model = load_model(model_path) if model_path else load_model()
-        return geometry_from_model(model)
-    except (ImportError, AttributeError, OSError, ValueError, KeyError, TypeError) as exc:
+        return geometry_from_model(model, variant)
+    except (OSError, ValueError, KeyError) as exc:
         warn(f"3D view without panel meshes: model {model_path or '(default)'} unusable ({exc})")
         return SceneGeometry()

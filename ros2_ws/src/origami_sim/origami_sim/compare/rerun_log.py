@@ -130,6 +130,8 @@ class RerunLog:
         self._buffers: dict[str, _Columns] = {}
         self._last_root: dict[str, tuple[int, FloatArray]] = {}
         self.rows_logged: dict[str, int] = {}
+        self.column_sends = 0
+        """``send_columns`` calls so far (each carries up to ``chunk_rows`` rows)."""
         self._closed = False
         self._log_static()
 
@@ -249,6 +251,7 @@ class RerunLog:
             data = rr.Points3D.columns(positions=positions, labels=labels).partition(lengths)
         self.rec.send_columns(entity, indexes=times, columns=data)
         self.rows_logged[entity] = self.rows_logged.get(entity, 0) + len(columns)
+        self.column_sends += 1
         columns.stamps.clear()
         columns.values.clear()
         columns.labels.clear()

@@ -86,7 +86,7 @@ class ComparatorNode(Node):
             metrics_period_ns=round(p("metrics_period_s") * NS_PER_S),
         )
         self.bag = ComparisonBag(self.bag_path, self.subject, overwrite=p("overwrite"))
-        geometry = scene_geometry(p("model") or None, warn=self.get_logger().warning)
+        geometry = scene_geometry(p("model") or None, p("variant"), warn=self.get_logger().warning)
         self.log = RerunLog(
             self.rrd_path,
             viewer_url=p("viewer_url") or None,
@@ -140,6 +140,7 @@ class ComparatorNode(Node):
             ),
             ("recording_name", "", string, "Recording name shown in Rerun; empty = the bag's name"),
             ("model", "", string, "Model file for panel meshes and hinge frames; empty = default"),
+            ("variant", "4dof", string, "Model variant whose hinge frames are drawn (1dof, 4dof)"),
             ("subject", contract.SUBJECT, string, "Vicon subject of the panel-pose topics"),
             ("exact_tolerance_s", 0.001, double, "Same grid point within this (s of bag time)"),
             (

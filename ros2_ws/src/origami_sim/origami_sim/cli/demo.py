@@ -1,0 +1,306 @@
+"""The main job (``make demo``): replay a deployment bag through the twin and review it.
+
+Starts the three executables as separate processes, exactly as a user would by hand, each with
+its own ``--ros-args -p ...``, on an isolated ROS domain (localhost discovery only):
+
+1. ``comparator`` (follows ``/clock``; writes the comparison bag, the ``.rrd``, the summary),
+2. ``origami_sim`` (follows ``/clock``; starts from the measured state at release),
+3. ``vicon_replay`` once both are on the graph, at ``--rate`` times the recorded speed.
+
+When the replay reaches the end of the bag the simulator and then the comparator are stopped
+with SIGINT (their clean-shutdown path), and the demo prints where the outputs are and how to
+open them. Ctrl-C stops everything cleanly at any moment; what was received is kept.
+
+Usage: ``python -m origami_sim.cli.demo --out out [--bag bags/<trial>] [--rate 1.0]``.
+Outputs in ``--out``: ``comparison.rrd``, ``comparison_bag/``, ``summary.json``,
+``logs/<process>.log``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import fcntl
+import json
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import IO
+
+REPO = Path(__file__).resolve().parents[5]
+"""Checkout root (``ros2_ws/src/origami_sim/origami_sim/cli/demo.py`` is five levels down)."""
+BAGS = REPO / "bags"
+DEFAULT_BAG_FILE = BAGS / "DEFAULT"
+"""One line naming the shipped default trial (written by the synthetic-campaign generator)."""
+DOMAIN_POOL = (*range(1, 101), *range(215, 233))
+"""ROS domain ids whose Fast DDS ports stay below the Linux ephemeral-port range."""
+LOCK_DIR = Path(os.environ.get("TMPDIR", "/tmp")) / "origami_twin_ros_domains"
+"""Shared with the test suite's ROS graph fixture, so a demo and the tests never collide."""
+
+
+class DemoError(RuntimeError):
+    """The demo cannot run (missing bag or executable, a process failed); the text says why."""
+
+
+def default_bag() -> Path:
+    """The shipped default trial: ``bags/DEFAULT`` names it, else the first trial in ``bags/``."""
+    if DEFAULT_BAG_FILE.is_file():
+        name = DEFAULT_BAG_FILE.read_text().strip()
+        path = (BAGS / name).resolve()
+        if path.exists():
+            return path
+        raise DemoError(f"{DEFAULT_BAG_FILE} names {name!r}, which is not in {BAGS}")
+    trials = (
+        sorted(p for p in BAGS.iterdir() if (p / "metadata.yaml").is_file())
+        if BAGS.is_dir()
+        else []
+    )
+    if not trials:
+        raise DemoError(f"no bag in {BAGS}: generate the synthetic campaign (see bags/README.md)")
+    return trials[0]
+
+
+@contextlib.contextmanager
+def claimed_domain(requested: int | None) -> Iterator[int]:
+    """A ROS_DOMAIN_ID held for the demo's lifetime (lock file per id), or ``requested``."""
+    if requested is not None:
+        yield requested
+        return
+    LOCK_DIR.mkdir(parents=True, exist_ok=True)
+    start = (os.getpid() * 7) % len(DOMAIN_POOL)
+    for offset in range(len(DOMAIN_POOL)):
+        domain = DOMAIN_POOL[(start + offset) % len(DOMAIN_POOL)]
+        handle = (LOCK_DIR / f"{domain}.lock").open("w")
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            handle.close()
+            continue
+        try:
+            yield domain
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
+            handle.close()
+        return
+    raise DemoError("no free ROS_DOMAIN_ID (every id of the pool is in use)")
+
+
+def executable(name: str) -> str:
+    """A console script of this venv (beside the running python), else one on PATH."""
+    candidate = Path(sys.executable).parent / name
+    if candidate.exists():
+        return str(candidate)
+    found = shutil.which(name)
+    if found is None:
+        raise DemoError(f"executable {name!r} not found beside {sys.executable} or on PATH")
+    return found
+
+
+@dataclass
+class Child:
+    """One started process and its log."""
+
+    name: str
+    process: subprocess.Popen[bytes]
+    log_path: Path
+    log: IO[bytes]
+
+    def stop(self, timeout_s: float = 30.0) -> int:
+        """SIGINT (the node's clean shutdown), then SIGKILL if it does not exit in time."""
+        if self.process.poll() is None:
+            with contextlib.suppress(ProcessLookupError):
+                self.process.send_signal(signal.SIGINT)
+            try:
+                self.process.wait(timeout=timeout_s)
+            except subprocess.TimeoutExpired:
+                self.process.kill()
+                self.process.wait()
+        self.log.close()
+        return int(self.process.returncode)
+
+
+def ros_args(parameters: dict[str, object]) -> list[str]:
+    """``--ros-args -p name:=value ...`` (booleans in ROS spelling)."""
+    args = ["--ros-args"]
+    for name, value in parameters.items():
+        text = str(value).lower() if isinstance(value, bool) else str(value)
+        args += ["-p", f"{name}:={text}"]
+    return args
+
+
+class Demo:
+    """Runs the three processes for one bag (see the module docstring)."""
+
+    def __init__(self, bag: Path, out: Path, rate: float, domain: int, viewer_url: str) -> None:
+        self.bag, self.out, self.rate, self.domain = bag, out, rate, domain
+        self.viewer_url = viewer_url
+        self.logs = out / "logs"
+        self.children: list[Child] = []
+        self.env = dict(os.environ)
+        self.env.update(
+            ROS_DOMAIN_ID=str(domain),
+            ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
+            PYTHONUNBUFFERED="1",
+        )
+        self.env.pop("ROS_LOCALHOST_ONLY", None)
+
+    def start(self, name: str, parameters: dict[str, object]) -> Child:
+        """Start ``name`` with its parameters; its output goes to ``logs/<name>.log``."""
+        self.logs.mkdir(parents=True, exist_ok=True)
+        command = [executable(name), *ros_args(parameters)]
+        log_path = self.logs / f"{name}.log"
+        log = log_path.open("wb")
+        log.write(("$ " + " ".join(command) + "\n").encode())
+        log.flush()
+        print("  $ " + " ".join(command), flush=True)
+        process = subprocess.Popen(command, env=self.env, stdout=log, stderr=subprocess.STDOUT)
+        child = Child(name, process, log_path, log)
+        self.children.append(child)
+        return child
+
+    def check_alive(self) -> None:
+        """Raise if a started process has already exited (its log says why)."""
+        for child in self.children:
+            code = child.process.poll()
+            if code is not None and child.name != "vicon_replay":
+                tail = child.log_path.read_text(errors="replace").strip().splitlines()[-15:]
+                raise DemoError(
+                    f"{child.name} exited with code {code}; last lines of {child.log_path}:\n"
+                    + "\n".join(tail)
+                )
+
+    def wait_for_graph(self, timeout_s: float = 60.0) -> None:
+        """Wait until the comparator and the simulator are subscribed (before replaying)."""
+        import rclpy
+        from origami_msgs_py import contract
+
+        context = rclpy.Context()
+        rclpy.init(context=context, domain_id=self.domain)
+        node = rclpy.create_node("origami_demo_probe", context=context)
+        deadline = time.monotonic() + timeout_s
+        try:
+            while time.monotonic() < deadline:
+                self.check_alive()
+                names = set(node.get_node_names())
+                comparator = node.count_subscribers(contract.PREDICTED_HINGE_STATES.name) >= 1
+                simulator = node.count_publishers(contract.PREDICTED_HINGE_STATES.name) >= 1
+                if {"comparator"} <= names and comparator and simulator:
+                    return
+                time.sleep(0.2)
+            raise DemoError(f"comparator and origami_sim not on the graph after {timeout_s:.0f} s")
+        finally:
+            node.destroy_node()
+            context.try_shutdown()
+
+    def run(self) -> int:
+        """The whole job; returns the exit status."""
+        self.out.mkdir(parents=True, exist_ok=True)
+        print(f"origami twin demo: {self.bag} at {self.rate}x, ROS_DOMAIN_ID={self.domain}")
+        comparator = self.start(
+            "comparator",
+            {
+                "use_sim_time": True,
+                "output_dir": self.out,
+                "overwrite": True,
+                "recording_name": self.bag.name,
+                "viewer_url": self.viewer_url,
+            },
+        )
+        simulator = self.start("origami_sim", {"use_sim_time": True})
+        self.wait_for_graph()
+        replay = self.start("vicon_replay", {"bag": self.bag, "rate": self.rate})
+        while replay.process.poll() is None:
+            self.check_alive()
+            time.sleep(0.2)
+        time.sleep(1.0)  # the last predictions and residuals still in flight
+        simulator.stop()
+        comparator_code = comparator.stop()
+        replay.stop()
+        if replay.process.returncode != 0:
+            raise DemoError(
+                f"vicon_replay failed (code {replay.process.returncode}), see {replay.log_path}"
+            )
+        if comparator_code != 0:
+            raise DemoError(
+                f"comparator failed (code {comparator_code}), see {comparator.log_path}"
+            )
+        self.report(comparator.log_path)
+        return 0
+
+    def stop_all(self) -> None:
+        """Stop every child still running (Ctrl-C, an error)."""
+        for child in reversed(self.children):
+            child.stop()
+
+    def report(self, comparator_log: Path) -> None:
+        """Print the summary table and how to open each output."""
+        text = comparator_log.read_text(errors="replace")
+        start = text.find("Comparison summary")
+        if start >= 0:
+            print("\n" + text[start:].split("\ncomparison bag:")[0].rstrip())
+        summary = self.out / "summary.json"
+        recorded = json.loads(summary.read_text()).get("recorded", {}) if summary.exists() else {}
+        rrd, bag = self.out / "comparison.rrd", self.out / "comparison_bag"
+        print(
+            f"\nOutputs in {self.out}/:\n"
+            f"  {rrd}   review:  rerun {rrd}\n"
+            f"  {bag}/   {sum(recorded.values())} messages on {len(recorded)} topics; "
+            f"inspect: ros2 bag info {bag} (on a ROS 2 install), or rosbags\n"
+            f"      replay it into any ROS tool:  vicon_replay --ros-args -p bag:={bag}\n"
+            f"  {summary}   the metrics (SI units, NaN as null)\n"
+            f"  {self.logs}/   one log per process"
+        )
+
+
+def replayed_counts(replay_log: str) -> dict[str, int]:
+    """Per-topic ``published`` counts from a ``vicon_replay`` end-of-replay summary."""
+    return {
+        m.group(1): int(m.group(2))
+        for m in re.finditer(r"^\s+(/\S+)\s+published\s+(\d+)", replay_log, re.MULTILINE)
+    }
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Command line (see the module docstring)."""
+    parser = argparse.ArgumentParser(description="Replay a deployment bag through the twin.")
+    parser.add_argument("--out", type=Path, default=Path("out"), help="output folder")
+    parser.add_argument("--bag", type=Path, help="trial bag (default: the shipped default)")
+    parser.add_argument("--rate", type=float, default=1.0, help="replay speed factor")
+    parser.add_argument("--domain-id", type=int, help="ROS_DOMAIN_ID (default: a free one)")
+    parser.add_argument(
+        "--viewer-url", default="", help="also stream to a viewer: rerun+http://HOST:PORT/proxy"
+    )
+    args = parser.parse_args(argv)
+    if not args.rate > 0.0:
+        parser.error(f"--rate must be positive, got {args.rate}")
+    demo: Demo | None = None
+    try:
+        bag = (args.bag or default_bag()).resolve()
+        if not bag.exists():
+            raise DemoError(f"{bag}: no such bag")
+        with claimed_domain(args.domain_id) as domain:
+            demo = Demo(bag, args.out.resolve(), args.rate, domain, args.viewer_url)
+            try:
+                return demo.run()
+            finally:
+                demo.stop_all()
+    except KeyboardInterrupt:
+        print("\ninterrupted: the processes were stopped cleanly; partial outputs are kept")
+        if demo is not None:
+            demo.stop_all()
+            demo.report(demo.logs / "comparator.log")
+        return 130
+    except DemoError as exc:
+        print(f"demo: error: {exc}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
