@@ -6,6 +6,7 @@ frame 1. Bags are written to the test's tmp_path.
 
 from __future__ import annotations
 
+import itertools
 import sys
 from pathlib import Path
 
@@ -132,6 +133,28 @@ def test_ros_args_and_iso_start_time(external_data_dir: Path, tmp_path: Path) ->
         msg = reader.deserialize(raw, contract.MARKERS.msgtype)
     assert stamps[0] == 1_704_067_200 * 10**9 and np.diff(stamps).tolist() == [10_000_000] * 4
     assert {m.ns for m in msg.markers} == {"lab"}  # bare labels qualified with --subject
+
+
+def test_marker_selection_and_gap_report(
+    external_data_dir: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    argv = [str(external_data_dir / VICON), "-o", str(tmp_path / "b"), "--markers", "boite:*"]
+    assert import_main([*argv, "--start-time", "0"]) == 0
+    printed = capsys.readouterr().out
+    assert "markers:  8" in printed and "kept 8 of 51 markers (boite:*)" in printed
+    recording = read_recording(external_data_dir / VICON).select(["boite:*"])
+    runs = []  # longest gap per marker, counted independently with groupby
+    for column in (~recording.visible).T:
+        runs.append(max((len(list(g)) for k, g in itertools.groupby(column) if k), default=0))
+    assert recording.longest_gap().tolist() == runs
+    worst = recording.labels[int(np.argmax(runs))]
+    assert f"longest: {worst} {max(runs)} frames" in printed
+    with AnyReader([tmp_path / "b"], default_typestore=typestore()) as reader:
+        arrays = [reader.deserialize(raw, c.msgtype) for c, _, raw in reader.messages()]
+    assert {m.ns for a in arrays for m in a.markers} == {"boite"}
+    assert sum(len(a.markers) for a in arrays) == 8 * 580 - recording.missing_samples
+    assert import_main([argv[0], "-o", str(tmp_path / "c"), "--markers", "nobody:*"]) == 1
+    assert "no marker label matches nobody:*" in capsys.readouterr().err
 
 
 def test_up_axis_rotation(external_data_dir: Path, tmp_path: Path) -> None:

@@ -88,6 +88,11 @@ def build_parser() -> argparse.ArgumentParser:
         "--article", type=Path, help="test-article description (YAML); adds panel poses"
     )
     parser.add_argument(
+        "--markers",
+        help="import only the markers matching these comma-separated labels or wildcards "
+        "(e.g. 'boite:*')",
+    )
+    parser.add_argument(
         "--subject",
         help="Vicon subject: prefixes bare marker labels (SUBJECT:label) and names the pose "
         "topics (default: the description's subject)",
@@ -135,6 +140,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         recording = read_recording(args.file, args.format)
         if args.strict and recording.defects:
             raise MocapImportError(args.file, "refused (--strict): " + "; ".join(recording.defects))
+        if args.markers:
+            recording = recording.select([m.strip() for m in args.markers.split(",") if m.strip()])
         if args.subject:
             recording = recording.with_subject(args.subject)
         if args.z_up or args.up_axis:

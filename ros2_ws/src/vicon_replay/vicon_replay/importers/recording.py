@@ -18,6 +18,7 @@ Conventions:
 
 from __future__ import annotations
 
+import fnmatch
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -177,6 +178,35 @@ class MarkerRecording:
                 f"..{int(self.frames[-1])})"
             )
         return int(hits[0])
+
+    def longest_gap(self) -> NDArray[np.int64]:
+        """Per marker, the longest run of consecutive rows in which it is missing."""
+        missing = ~self.visible
+        longest = np.zeros(self.n_markers, dtype=np.int64)
+        run = np.zeros(self.n_markers, dtype=np.int64)
+        for row in missing:
+            run = np.where(row, run + 1, 0)
+            longest = np.maximum(longest, run)
+        return longest
+
+    def select(self, patterns: list[str]) -> MarkerRecording:
+        """A copy with only the markers whose label matches one of the shell-style ``patterns``."""
+        keep = [
+            i
+            for i, label in enumerate(self.labels)
+            if any(fnmatch.fnmatchcase(label, pattern) for pattern in patterns)
+        ]
+        if not keep:
+            raise MocapImportError(self.source, f"no marker label matches {', '.join(patterns)}")
+        return replace(
+            self,
+            labels=tuple(self.labels[i] for i in keep),
+            positions=self.positions[:, keep].copy(),
+            notes=[
+                *self.notes,
+                f"kept {len(keep)} of {self.n_markers} markers ({', '.join(patterns)})",
+            ],
+        )
 
     def with_subject(self, subject: str) -> MarkerRecording:
         """A copy whose bare labels are qualified as ``subject:label`` (prefixed ones kept)."""

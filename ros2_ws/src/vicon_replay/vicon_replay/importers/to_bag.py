@@ -76,6 +76,7 @@ class ImportSummary:
             f"at {r.rate_hz:g} Hz, {self.duration_s:.3f} s",
             f"missing:  {r.missing_samples} of {total} marker samples "
             f"({100.0 * r.missing_samples / max(total, 1):.1f} %)",
+            *_gap_lines(r),
             f"units:    {r.units}, converted to m",
             f"axes:     {r.axes}",
             f"bag:      {self.bag} ({self.marker_messages} MarkerArray on "
@@ -93,6 +94,19 @@ class ImportSummary:
                 f"RMS residual mm {rms}"
             )
         return lines
+
+
+def _gap_lines(recording: MarkerRecording) -> list[str]:
+    """The marker with the longest gap, when any marker has one."""
+    gaps = recording.longest_gap()
+    if not gaps.any():
+        return []
+    worst = int(np.argmax(gaps))
+    missing = int(np.count_nonzero(~recording.visible[:, worst]))
+    return [
+        f"gaps:     {int(np.count_nonzero(gaps))} markers have gaps; longest: "
+        f"{recording.labels[worst]} {int(gaps[worst])} frames ({missing} missing in all)"
+    ]
 
 
 def stamps_ns(recording: MarkerRecording, start_time_ns: int, timing: str = "frames") -> np.ndarray:
