@@ -92,7 +92,7 @@ def test_imported_c3d_reads_back_with_plain_rosbags(
 def test_frames_with_too_few_markers_get_no_pose(external_data_dir: Path, tmp_path: Path) -> None:
     """A 3-marker panel including boite:droite_int, which is missing in 10 frames."""
     three = ["boite:droite_int", "boite:avant_gauche", "boite:arriere_droit"]
-    bag = _import(external_data_dir, tmp_path, markers=three)
+    bag = _import(external_data_dir, tmp_path, "--markers", "boite:*", markers=three)
     recording = read_recording(external_data_dir / VICON)
     gaps = int(np.count_nonzero(~recording.visible[:, recording.index("boite:droite_int")]))
     assert gaps == 10
