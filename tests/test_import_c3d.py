@@ -113,3 +113,17 @@ def test_not_a_c3d_is_refused(tmp_path: Path) -> None:
     other.write_text("hello")
     with pytest.raises(MocapImportError, match="unsupported format"):
         read_recording(other)
+
+
+def test_truncated_copy_is_reported(external_data_dir: Path, tmp_path: Path) -> None:
+    """A copy of Vicon.c3d cut at 200 kB (made here): ezc3d reads what is there, silently."""
+    cut = tmp_path / "cut.c3d"
+    cut.write_bytes((external_data_dir / EZC3D / "Vicon.c3d").read_bytes()[:200_000])
+    recording = read_c3d(cut)
+    assert 0 < recording.n_frames < 580
+    assert (
+        f"truncated: TRIAL declares frames 1..580 (580), the file holds {recording.n_frames}"
+        in (recording.defects)
+    )
+    full = read_c3d(external_data_dir / EZC3D / "Vicon.c3d")
+    np.testing.assert_array_equal(recording.positions, full.positions[: recording.n_frames])

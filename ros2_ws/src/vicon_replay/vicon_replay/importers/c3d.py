@@ -44,6 +44,15 @@ def _strings(group: dict[str, Any], name: str) -> list[str]:
     return [str(v).strip() for v in np.asarray(value).reshape(-1)]
 
 
+def _field(trial: dict[str, Any], name: str) -> int | None:
+    """A TRIAL frame number: two 16-bit words (low, high) stored as signed integers."""
+    value = _value(trial, name)
+    if value is None or np.size(value) != 2:
+        return None
+    low, high = (int(v) & 0xFFFF for v in np.asarray(value).reshape(-1))
+    return low + (high << 16)
+
+
 def _labels(point: dict[str, Any], count: int) -> list[str]:
     """``LABELS`` then ``LABELS2``, ``LABELS3``... (C3D splits lists longer than 255)."""
     labels = _strings(point, "LABELS")
@@ -147,6 +156,19 @@ def read_c3d(path: str | Path) -> MarkerRecording:
         notes.append(f"written by {' '.join(writer + version[:1])}")
 
     first_frame = int(header["first_frame"]) + 1  # ezc3d is 0-based, C3D frame numbers 1-based
+    # ezc3d rewrites its header to the frames it could read, so a truncated file only shows
+    # against TRIAL:ACTUAL_START/END_FIELD (Vicon; 32-bit, also past the header's 65535).
+    trial = parameters.get("TRIAL", {})
+    start_field, end_field = _field(trial, "ACTUAL_START_FIELD"), _field(trial, "ACTUAL_END_FIELD")
+    if start_field is not None and end_field is not None:
+        first_frame = start_field
+        declared = end_field - start_field + 1
+        if declared != n_frames:
+            state = "truncated" if n_frames < declared else "longer than declared"
+            defects.append(
+                f"{state}: TRIAL declares frames {start_field}..{end_field} ({declared}), "
+                f"the file holds {n_frames}"
+            )
     return MarkerRecording(
         source=path,
         format="c3d",
