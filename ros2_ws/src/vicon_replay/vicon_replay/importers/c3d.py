@@ -7,8 +7,10 @@ What is read, from the file's own parameters:
   ``SCALARS``, ``REACTIONS``) are not positions and are left out (and reported); marker and
   modelled-marker points (segment origins, centre of mass) are kept.
 * ``POINT:UNITS`` (per file, or per point as NDI writes it) for the scale to metres.
-* ``POINT:RATE`` (or the header's rate) and the header's first frame. ezc3d counts frames from
-  0; C3D numbers them from 1, and the recording keeps the C3D numbering (Nexus shows the same).
+* ``POINT:RATE`` (or the header's rate). Frame numbers from ``TRIAL:ACTUAL_START_FIELD`` when
+  present (Vicon), else the header's first frame (ezc3d counts from 0, C3D from 1; the recording
+  keeps the C3D numbering that Nexus shows). A file holding fewer frames than
+  ``TRIAL:ACTUAL_END_FIELD`` declares is reported as truncated.
 * A negative residual (the C3D mark of an invalid sample) makes the sample missing.
 * ``POINT:X_SCREEN`` / ``Y_SCREEN``: ``Y_SCREEN`` is the lab's vertical axis (Vicon: ``+Z``).
 
