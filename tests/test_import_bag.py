@@ -16,9 +16,10 @@ import yaml
 from origami_msgs_py import contract
 from origami_msgs_py.convert import deserialize, stamp_to_ns, typestore
 from rosbags.highlevel import AnyReader
+from scipy.spatial.transform import Rotation
 from vicon_replay.cli.import_mocap import main as import_main
 from vicon_replay.importers import read_recording
-from vicon_replay.importers.article import article_from_frame, save_article
+from vicon_replay.importers.article import Panel, TestArticle, article_from_frame, save_article
 from vicon_replay.importers.to_bag import PROVENANCE_FILE
 
 VICON = "mocap/pyomeca__ezc3d-testFiles/e40a8f8/Vicon.c3d"
@@ -181,6 +182,82 @@ def test_default_start_time_is_the_file_modification_time(
     with AnyReader([tmp_path / "b"], default_typestore=typestore()) as reader:
         first = next(iter(reader.messages()))[1]
     assert first == source.stat().st_mtime_ns
+
+
+def _write_trc(path: Path, labels: list[str], positions_mm: np.ndarray, rate_hz: float) -> None:
+    """A tab-delimited TRC (PathFileType 4, mm); NaN samples written as blank cells."""
+    frames, markers = positions_mm.shape[:2]
+    lines = [
+        f"PathFileType\t4\t(X/Y/Z)\t{path.name}",
+        "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame"
+        "\tOrigNumFrames",
+        f"{rate_hz}\t{rate_hz}\t{frames}\t{markers}\tmm\t{rate_hz}\t1\t{frames}",
+        "Frame#\tTime\t" + "\t".join(f"{label}\t\t" for label in labels),
+        "\t\t" + "\t".join(f"X{i}\tY{i}\tZ{i}" for i in range(1, markers + 1)),
+        "",
+    ]
+    for row in range(frames):
+        cells = ["" if np.isnan(v) else f"{v:.5f}" for v in positions_mm[row].reshape(-1)]
+        lines.append(f"{row + 1}\t{row / rate_hz:.5f}\t" + "\t".join(cells))
+    path.write_text("\n".join(lines) + "\n")
+
+
+def test_synthetic_trc_gives_the_true_panel_poses(tmp_path: Path) -> None:
+    """SYNTHETIC (seed 21, made here): four panels P1..P4 with 4 markers each swing about
+    their own axes; markers get 0.2 mm noise and are written to a TRC. The imported bag's
+    /vicon/origami/P* poses match the truth to within the noise; P2 loses 2 markers for 3
+    frames and gets no pose there."""
+    rng = np.random.default_rng(21)
+    sigma_mm, frames, rate = 0.2, 50, 100.0
+    panels = {}
+    for k, panel in enumerate(contract.PANELS):
+        corners = np.array(
+            [[0.15, 0.1, 0.0], [-0.15, 0.1, 0.0], [-0.1, -0.1, 0.0], [0.12, -0.1, 0.0]]
+        )
+        panels[panel] = corners * (1.0 + 0.1 * k) + rng.normal(0.0, 0.005, (4, 3))
+    truth: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {p: [] for p in contract.PANELS}
+    labels = [f"origami:{p}_{m}" for p in contract.PANELS for m in range(1, 5)]
+    positions = np.empty((frames, len(labels), 3))
+    for row in range(frames):
+        for k, panel in enumerate(contract.PANELS):
+            angle = 0.8 * np.sin(2 * np.pi * row / frames + k)
+            rotation = Rotation.from_rotvec([angle, 0.3 * k, 0.1]).as_matrix()
+            origin = np.array([0.5 * k, 0.2, 1.0 + 0.01 * row])
+            truth[panel].append((rotation, origin))
+            positions[row, 4 * k : 4 * k + 4] = panels[panel] @ rotation.T + origin
+    measured_mm = positions * 1e3 + rng.normal(0.0, sigma_mm, positions.shape)
+    measured_mm[10:13, 4:6] = np.nan  # P2_1 and P2_2 occluded: 2 markers left
+    measured_mm[20, 0] = np.nan  # P1_1 occluded: 3 markers left, still a pose
+    trc = tmp_path / "synthetic_origami.trc"
+    _write_trc(trc, labels, measured_mm, rate)
+    article = TestArticle(
+        "origami",
+        {p: Panel(p, tuple(labels[4 * k : 4 * k + 4]), panels[p]) for k, p in enumerate(panels)},
+    )
+    save_article(article, tmp_path / "origami.yaml")
+    bag = tmp_path / "bag"
+    argv = [str(trc), "-o", str(bag), "--article", str(tmp_path / "origami.yaml")]
+    assert import_main([*argv, "--start-time", "0"]) == 0
+
+    with AnyReader([bag], default_typestore=typestore()) as reader:
+        for panel in contract.PANELS:
+            topic = contract.panel_pose_topic(panel).name
+            connections = [c for c in reader.connections if c.topic == topic]
+            assert len(connections) == 1, topic
+            rows = []
+            for _, log_time, raw in reader.messages(connections=connections):
+                msg = reader.deserialize(raw, connections[0].msgtype)
+                row = round(log_time / 1e7)  # 10 ms per frame from t = 0
+                rows.append(row)
+                rotation, origin = truth[panel][row]
+                t, q = msg.transform.translation, msg.transform.rotation
+                assert np.linalg.norm([t.x - origin[0], t.y - origin[1], t.z - origin[2]]) < 0.6e-3
+                error = (
+                    Rotation.from_quat([q.x, q.y, q.z, q.w]) * Rotation.from_matrix(rotation).inv()
+                )
+                assert error.magnitude() < 5e-3  # rad; 0.2 mm noise over a ~0.1 m lever arm
+            expected = [r for r in range(frames) if not (panel == "P2" and 10 <= r < 13)]
+            assert rows == expected, panel
 
 
 @pytest.mark.ros
