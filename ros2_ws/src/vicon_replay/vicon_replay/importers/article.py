@@ -22,8 +22,13 @@ Panel frames made by :func:`article_from_frame` from one static frame of a recor
 * ``axes: principal``: x along the direction of largest spread of the markers, z along the
   smallest (the normal of a flat panel), y = z x x. Signs: the first listed marker has x >= 0,
   and z points to lab +Z (to +X, then +Y, when z is horizontal);
-* ``axes: [m1, m2, m3]`` (named markers): x from m1 to m2, z normal to the plane m1 m2 m3
-  (x cross m1->m3), y = z x x.
+* ``axes: m1,m2,m3`` (named markers): x from m1 to m2, z normal to the plane m1 m2 m3
+  (x cross m1->m3), y = z x x;
+* positions optionally averaged over a static stretch of frames (less noise in the shape).
+
+Such frames are the markers' own, not the model's panel body frames. Where the poses feed the
+measured hinge states (which use the model's hinge frames), write the coordinates in the
+model's panel frames instead (from CAD or a survey) and keep the same YAML layout.
 
 A panel needs at least 3 markers that are not collinear; a marker sits on one panel only.
 """
