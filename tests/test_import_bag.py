@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 import yaml
 from origami_msgs_py import contract
+from origami_msgs_py.bag import ContractBagWriter
 from origami_msgs_py.convert import deserialize, stamp_to_ns, typestore
 from rosbags.highlevel import AnyReader
 from scipy.spatial.transform import Rotation
@@ -122,6 +123,31 @@ def test_command_refusals(
     )
     assert import_main([str(truncated), "-o", str(tmp_path / "t")]) == 1  # exists
     assert "already exists" in capsys.readouterr().err
+
+
+def test_ctrl_c_keeps_the_frames_written(
+    external_data_dir: Path,
+    tmp_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    """A KeyboardInterrupt at the 100th message: exit 130, a readable bag of 99 frames."""
+    original = ContractBagWriter.write
+    calls = {"n": 0}
+
+    def write(self: ContractBagWriter, sample: object, *args: object, **kwargs: object) -> None:
+        calls["n"] += 1
+        if calls["n"] == 100:
+            raise KeyboardInterrupt
+        original(self, sample, *args, **kwargs)
+
+    monkeypatch.setattr(ContractBagWriter, "write", write)
+    bag = tmp_path / "partial"
+    argv = [str(external_data_dir / VICON), "-o", str(bag), "--markers", "boite:*"]
+    assert import_main([*argv, "--start-time", "0"]) == 130
+    assert "holds the frames written so far" in capsys.readouterr().err
+    with AnyReader([bag], default_typestore=typestore()) as reader:
+        assert [c.msgcount for c in reader.connections] == [99]
 
 
 def test_ros_args_and_iso_start_time(external_data_dir: Path, tmp_path: Path) -> None:
