@@ -16,6 +16,7 @@ Equation solved: ``M(q) v_dot + C(q, v) = tau + J^T f_ext`` (bias forces
 import numpy as np
 from numba import njit
 
+from origami_sim.dynamics.linalg import congruence, inv, mm, mv, solve, tmm, tmv
 from origami_sim.dynamics.spatial import crf
 from origami_sim.dynamics.system import System
 
@@ -26,7 +27,7 @@ def bias_forces(sys: System, vb: np.ndarray, f_ext: np.ndarray) -> np.ndarray:
     nb = sys.parent.shape[0]
     pA = np.zeros((nb, 6))
     for i in range(nb):
-        pA[i] = crf(vb[i]) @ (sys.inertia[i] @ vb[i]) - f_ext[i]
+        pA[i] = mv(crf(vb[i]), mv(sys.inertia[i], vb[i])) - f_ext[i]
     return pA
 
 
@@ -42,13 +43,13 @@ def articulated_inertias(
     Dinv = np.zeros((nb, 6, 6))
     for i in range(nb - 1, 0, -1):
         n = sys.dof_count[i]
-        Si = S[i, :, :n].copy()
-        Ui = IA[i] @ Si
-        Di = np.linalg.inv(Si.T @ Ui)
+        Si = S[i, :, :n]
+        Ui = mm(IA[i], Si)
+        Di = inv(tmm(Si, Ui))
         U[i, :, :n] = Ui
         Dinv[i, :n, :n] = Di
-        Ia[i] = IA[i] - Ui @ Di @ Ui.T
-        IA[sys.parent[i]] += Xup[i].T @ Ia[i] @ Xup[i]
+        Ia[i] = IA[i] - mm(mm(Ui, Di), Ui.T)
+        IA[sys.parent[i]] += congruence(Xup[i], Ia[i])
     return IA, Ia, U, Dinv
 
 
@@ -73,19 +74,19 @@ def aba_solve(
     for i in range(nb - 1, 0, -1):
         n = sys.dof_count[i]
         s = sys.dof_start[i]
-        ui = tau[s : s + n] - S[i, :, :n].T @ pA[i]
+        ui = tau[s : s + n] - tmv(S[i, :, :n], pA[i])
         u[i, :n] = ui
-        pa = pA[i] + Ia[i] @ c[i] + U[i, :, :n] @ (Dinv[i, :n, :n] @ ui)
-        pA[sys.parent[i]] += Xup[i].T @ pa
+        pa = pA[i] + mv(Ia[i], c[i]) + mv(U[i, :, :n], mv(Dinv[i, :n, :n], ui))
+        pA[sys.parent[i]] += tmv(Xup[i], pa)
     vd = np.zeros(nv)
     a = np.zeros((nb, 6))
-    a[0] = np.linalg.solve(IA[0], tau[0:6] - pA[0])
+    a[0] = solve(IA[0], tau[0:6] - pA[0])
     vd[0:6] = a[0]
     for i in range(1, nb):
         n = sys.dof_count[i]
         s = sys.dof_start[i]
-        ap = Xup[i] @ a[sys.parent[i]] + c[i]
-        qdd = Dinv[i, :n, :n] @ (u[i, :n] - U[i, :, :n].T @ ap)
+        ap = mv(Xup[i], a[sys.parent[i]]) + c[i]
+        qdd = mv(Dinv[i, :n, :n], u[i, :n] - tmv(U[i, :, :n], ap))
         vd[s : s + n] = qdd
-        a[i] = ap + S[i, :, :n] @ qdd
+        a[i] = ap + mv(S[i, :, :n], qdd)
     return vd, a

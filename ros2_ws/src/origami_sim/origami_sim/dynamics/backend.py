@@ -4,8 +4,9 @@ Every dynamics kernel is written once as numba-compatible Python and decorated
 ``@njit(cache=True)``. :func:`interpreted` returns the same function running in the Python
 interpreter on numpy: it rebuilds the function from its ``py_func`` code with a globals table
 in which every compiled callee is replaced by its own interpreted twin, recursively (otherwise
-``py_func`` would still call compiled callees). The benchmark times both to report the ratio;
-tests use it to check that the two executions agree.
+``py_func`` would still call compiled callees). Small linear-algebra kernels written as loops
+for the compiler (:mod:`origami_sim.dynamics.linalg`) declare a numpy equivalent, which is
+their twin. The benchmark times both executions to report the ratio; tests check they agree.
 """
 
 import types
@@ -15,6 +16,11 @@ from typing import Any
 from numba.core.registry import CPUDispatcher
 
 _TWINS: dict[int, Callable[..., Any]] = {}
+
+
+def numpy_equivalent(kernel: CPUDispatcher, fn: Callable[..., Any]) -> None:
+    """Declare ``fn`` (numpy) as the interpreted twin of the compiled ``kernel``."""
+    _TWINS[id(kernel)] = fn
 
 
 def interpreted(fn: Callable[..., Any]) -> Callable[..., Any]:

@@ -18,6 +18,7 @@ of the cut fold edge (vertex and far end), and its rate (m/s).
 import numpy as np
 from numba import njit
 
+from origami_sim.dynamics.linalg import cross, dot, mm, mv, tmm, tmv
 from origami_sim.dynamics.spatial import crm, rot_axis, rotation_vector, xform_to_pose
 from origami_sim.dynamics.system import System
 
@@ -29,10 +30,10 @@ def cut_frames(
     """World poses ``(Ra, pa, Rb, pb)`` of the cut frames F_a and F_b."""
     a = sys.cut_bodies[0]
     b = sys.cut_bodies[1]
-    Ra = R[a] @ sys.cut_rot[0]
-    pa = p[a] + R[a] @ sys.cut_pos[0]
-    Rb = R[b] @ sys.cut_rot[1]
-    pb = p[b] + R[b] @ sys.cut_pos[1]
+    Ra = mm(R[a], sys.cut_rot[0])
+    pa = p[a] + mv(R[a], sys.cut_pos[0])
+    Rb = mm(R[b], sys.cut_rot[1])
+    pb = p[b] + mv(R[b], sys.cut_pos[1])
     return Ra, pa, Rb, pb
 
 
@@ -42,9 +43,8 @@ def cut_transforms(sys: System, R: np.ndarray, p: np.ndarray) -> tuple[np.ndarra
     a = sys.cut_bodies[0]
     b = sys.cut_bodies[1]
     Ra, pa, _, _ = cut_frames(sys, R, p)
-    RaT = Ra.T.copy()
-    Xa = xform_to_pose(RaT @ R[a], RaT @ (p[a] - pa))
-    Xb = xform_to_pose(RaT @ R[b], RaT @ (p[b] - pa))
+    Xa = xform_to_pose(tmm(Ra, R[a]), tmv(Ra, p[a] - pa))
+    Xb = xform_to_pose(tmm(Ra, R[b]), tmv(Ra, p[b] - pa))
     return Xa, Xb
 
 
@@ -52,7 +52,7 @@ def cut_transforms(sys: System, R: np.ndarray, p: np.ndarray) -> tuple[np.ndarra
 def relative_pose(sys: System, R: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Pose ``(R_rel, p_rel)`` of F_b in F_a."""
     Ra, pa, Rb, pb = cut_frames(sys, R, p)
-    return Ra.T @ Rb, Ra.T @ (pb - pa)
+    return tmm(Ra, Rb), tmv(Ra, pb - pa)
 
 
 @njit(cache=True)
@@ -67,17 +67,15 @@ def closure_residual(sys: System, R: np.ndarray, p: np.ndarray) -> np.ndarray:
 
 
 @njit(cache=True)
-def relative_velocity(
-    sys: System, Xa: np.ndarray, Xb: np.ndarray, vb: np.ndarray
-) -> np.ndarray:
+def relative_velocity(sys: System, Xa: np.ndarray, Xb: np.ndarray, vb: np.ndarray) -> np.ndarray:
     """Spatial velocity (6) of F_b relative to F_a, F_a coordinates (rad/s, m/s)."""
-    return Xb @ vb[sys.cut_bodies[1]] - Xa @ vb[sys.cut_bodies[0]]
+    return mv(Xb, vb[sys.cut_bodies[1]]) - mv(Xa, vb[sys.cut_bodies[0]])
 
 
 @njit(cache=True)
 def closure_jacobian(sys: System, Xa: np.ndarray, Xb: np.ndarray, J: np.ndarray) -> np.ndarray:
     """Velocity-level closure Jacobian ``G`` (5 x nv): relative-velocity rows 1..5, scaled by 1/L."""
-    Gfull = Xb @ J[sys.cut_bodies[1]] - Xa @ J[sys.cut_bodies[0]]
+    Gfull = mm(Xb, J[sys.cut_bodies[1]]) - mm(Xa, J[sys.cut_bodies[0]])
     G = np.zeros((5, J.shape[2]))
     for r in range(5):
         G[r] = Gfull[r + 1]
@@ -97,9 +95,9 @@ def closure_bias(
     """
     a = sys.cut_bodies[0]
     b = sys.cut_bodies[1]
-    vFa = Xa @ vb[a]
-    vrel = Xb @ vb[b] - vFa
-    full = Xb @ a0[b] - Xa @ a0[a] - crm(vFa) @ vrel
+    vFa = mv(Xa, vb[a])
+    vrel = mv(Xb, vb[b]) - vFa
+    full = mv(Xb, a0[b]) - mv(Xa, a0[a]) - mv(crm(vFa), vrel)
     out = full[1:].copy()
     out[2:] /= sys.cut_length
     return out
@@ -118,20 +116,20 @@ def closure_error(
 ) -> tuple[np.ndarray, np.ndarray, float, float]:
     """World-frame closure errors: ``(pos[6] m|rad, vel[6] m/s|rad/s, gap m, gap rate m/s)``."""
     Ra, pa, Rb, pb = cut_frames(sys, R, p)
-    Rr = Ra.T @ Rb
+    Rr = tmm(Ra, Rb)
     theta = np.arctan2(Rr[2, 1], Rr[1, 1])
     pos = np.zeros(6)
     pos[:3] = pb - pa
-    pos[3:] = Ra @ rotation_vector(Rr @ rot_axis(0, -theta))
+    pos[3:] = mv(Ra, rotation_vector(mm(Rr, rot_axis(0, -theta))))
     Xa, Xb = cut_transforms(sys, R, p)
     vrel = relative_velocity(sys, Xa, Xb, vb)
     vrel[0] = 0.0  # the joint's own rotation rate is free
     vel = np.zeros(6)
-    vel[:3] = Ra @ vrel[3:]
-    vel[3:] = Ra @ vrel[:3]
+    vel[:3] = mv(Ra, vrel[3:])
+    vel[3:] = mv(Ra, vrel[:3])
     # end points of the cut fold edge: the frame origins and the points L along their x axes
     far = sys.cut_length * (Rb[:, 0] - Ra[:, 0])
-    gap = max(np.sqrt(pos[:3] @ pos[:3]), np.sqrt((pos[:3] + far) @ (pos[:3] + far)))
-    far_rate = vrel[3:] + np.cross(vrel[:3], np.array([sys.cut_length, 0.0, 0.0]))
-    gap_rate = max(np.sqrt(vrel[3:] @ vrel[3:]), np.sqrt(far_rate @ far_rate))
+    gap = max(np.sqrt(dot(pos[:3], pos[:3])), np.sqrt(dot(pos[:3] + far, pos[:3] + far)))
+    far_rate = vrel[3:] + cross(vrel[:3], np.array([sys.cut_length, 0.0, 0.0]))
+    gap_rate = max(np.sqrt(dot(vrel[3:], vrel[3:])), np.sqrt(dot(far_rate, far_rate)))
     return pos, vel, gap, gap_rate

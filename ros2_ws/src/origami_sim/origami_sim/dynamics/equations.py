@@ -34,6 +34,7 @@ from origami_sim.dynamics.kinematics import (
     forward_kinematics,
     velocity_pass,
 )
+from origami_sim.dynamics.linalg import dot, mm, mv
 from origami_sim.dynamics.spatial import mrp_to_rot, rot_about, rot_to_mrp
 from origami_sim.dynamics.system import System
 
@@ -50,7 +51,7 @@ def pinv_psd(K: np.ndarray) -> np.ndarray:
     for k in range(w.shape[0]):
         if w[k] > cutoff:
             winv[k] = 1.0 / w[k]
-    return (V * winv) @ V.T
+    return mm(V * winv, V.T)
 
 
 @njit(cache=True)
@@ -94,13 +95,13 @@ def state_derivative(sys: System, y: np.ndarray, alpha: float, beta: float) -> n
         # body accelerations with v_dot = 0: velocity products only
         a0 = np.zeros((nb, 6))
         for i in range(1, nb):
-            a0[i] = Xup[i] @ a0[sys.parent[i]] + c[i]
+            a0[i] = mv(Xup[i], a0[sys.parent[i]]) + c[i]
         gamma = -closure_bias(sys, Xa, Xb, vb, a0)
         if alpha != 0.0 or beta != 0.0:
-            gamma -= 2.0 * alpha * (G @ v) + beta * beta * closure_residual(sys, R, p)
+            gamma -= 2.0 * alpha * mv(G, v) + beta * beta * closure_residual(sys, R, p)
         MiG = inverse_mass_times(sys, Xup, S, IA, Ia, U, Dinv, G)
-        lam = pinv_psd(G @ MiG) @ (gamma - G @ vd)
-        vd = vd + MiG @ lam
+        lam = mv(pinv_psd(mm(G, MiG)), gamma - mv(G, vd))
+        vd = vd + mv(MiG, lam)
     dy = np.zeros_like(y)
     dy[:nv] = configuration_rate(sys, q, v)
     dy[nv : 2 * nv] = vd
@@ -114,10 +115,10 @@ def apply_increment(q: np.ndarray, dv: np.ndarray) -> np.ndarray:
     qn = q.copy()
     R0 = mrp_to_rot(q[0:3])
     w = dv[0:3]
-    n = np.sqrt(w @ w)
+    n = np.sqrt(dot(w, w))
     if n > 0.0:
-        qn[0:3] = rot_to_mrp(R0 @ rot_about(w / n, n))
-    qn[3:6] = q[3:6] + R0 @ dv[3:6]
+        qn[0:3] = rot_to_mrp(mm(R0, rot_about(w / n, n)))
+    qn[3:6] = q[3:6] + mv(R0, dv[3:6])
     qn[6:] = q[6:] + dv[6:]
     return qn
 
@@ -132,7 +133,7 @@ def _closure_operators(
     Xa, Xb = cut_transforms(sys, R, p)
     G = closure_jacobian(sys, Xa, Xb, body_jacobians(sys, Xup, S))
     MiG = inverse_mass_times(sys, Xup, S, IA, Ia, U, Dinv, G)
-    return closure_residual(sys, R, p), G, MiG, pinv_psd(G @ MiG)
+    return closure_residual(sys, R, p), G, MiG, pinv_psd(mm(G, MiG))
 
 
 @njit(cache=True)
@@ -152,9 +153,9 @@ def project(sys: System, y: np.ndarray, tol: float, max_iter: int) -> tuple[np.n
         if np.max(np.abs(phi)) <= tol:
             ok = True
             break
-        q = apply_increment(q, -MiG @ (Kp @ phi))
+        q = apply_increment(q, -mv(MiG, mv(Kp, phi)))
     out = y.copy()
     out[:nv] = q
     v = y[nv : 2 * nv]
-    out[nv : 2 * nv] = v - MiG @ (Kp @ (G @ v))
+    out[nv : 2 * nv] = v - mv(MiG, mv(Kp, mv(G, v)))
     return out, ok

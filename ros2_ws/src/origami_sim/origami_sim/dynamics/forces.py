@@ -17,6 +17,7 @@ from numba import njit
 
 from origami_sim.dynamics.closure import cut_angle, cut_transforms, relative_velocity
 from origami_sim.dynamics.kinematics import joint_rates, joint_state
+from origami_sim.dynamics.linalg import cross, dot, mv, tmv
 from origami_sim.dynamics.system import System
 from origami_sim.hinges.kernel import hinge_load
 
@@ -65,7 +66,7 @@ def hinge_loads(
         hqd[h] = joint_rates(sys, v, i)
         energy += _law(sys, h, hq[h], hqd[h], out)
         hload[h] = out
-        power += out @ hqd[h]
+        power += dot(out, hqd[h])
         s = sys.dof_start[i]
         for k in range(sys.dof_count[i]):
             tau[s + k] = out[sys.dof_comp[i, k]]
@@ -79,8 +80,8 @@ def hinge_loads(
         power += out[0] * hqd[h, 0]
         f = np.zeros(6)
         f[0] = out[0]
-        f_cut[sys.cut_bodies[1]] += Xb.T @ f
-        f_cut[sys.cut_bodies[0]] -= Xa.T @ f
+        f_cut[sys.cut_bodies[1]] += tmv(Xb, f)
+        f_cut[sys.cut_bodies[0]] -= tmv(Xa, f)
     return tau, f_cut, hq, hqd, hload, power, energy
 
 
@@ -91,16 +92,16 @@ def field_forces(sys: System, R: np.ndarray, p: np.ndarray) -> tuple[np.ndarray,
     f = np.zeros((nb, 6))
     energy = 0.0
     for i in range(nb):
-        c = p[i] + R[i] @ sys.com[i]
+        c = p[i] + mv(R[i], sys.com[i])
         F = sys.mass[i] * sys.gravity
-        energy -= sys.mass[i] * (sys.gravity @ c)
+        energy -= sys.mass[i] * dot(sys.gravity, c)
         T = sys.offload_tension[i]
         if T > 0.0:
             d = sys.offload_anchor[i] - c
-            n = np.sqrt(d @ d)
+            n = np.sqrt(dot(d, d))
             F = F + T * d / n
             energy += T * n
-        Fb = R[i].T @ F
-        f[i, :3] = np.cross(sys.com[i], Fb)
+        Fb = tmv(R[i], F)
+        f[i, :3] = cross(sys.com[i], Fb)
         f[i, 3:] = Fb
     return f, energy

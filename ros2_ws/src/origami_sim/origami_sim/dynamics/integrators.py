@@ -19,6 +19,7 @@ import numpy as np
 from numba import njit
 
 from origami_sim.dynamics.equations import project, state_derivative
+from origami_sim.dynamics.linalg import tmv
 from origami_sim.dynamics.spatial import mrp_shadow
 from origami_sim.dynamics.system import System
 
@@ -47,9 +48,7 @@ _A = np.array(
     ]
 )
 _B5 = np.array([35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0.0])
-_B4 = np.array(
-    [5179 / 57600, 0.0, 7571 / 16695, 393 / 640, -92097 / 339200, 187 / 2100, 1 / 40]
-)
+_B4 = np.array([5179 / 57600, 0.0, 7571 / 16695, 393 / 640, -92097 / 339200, 187 / 2100, 1 / 40])
 
 
 @njit(cache=True)
@@ -73,13 +72,15 @@ def dopri5_step(
         for j in range(s):
             ys += h * _A[s, j] * k[j]
         k[s] = state_derivative(sys, ys, alpha, beta)
-    y5 = y + h * (_B5 @ k)
-    err = h * ((_B5 - _B4) @ k)
+    y5 = y + h * tmv(k, _B5)
+    err = h * tmv(k, _B5 - _B4)
     return y5, err
 
 
 @njit(cache=True)
-def _finish_step(sys: System, y: np.ndarray, projection: bool, tol: float) -> tuple[np.ndarray, bool]:
+def _finish_step(
+    sys: System, y: np.ndarray, projection: bool, tol: float
+) -> tuple[np.ndarray, bool]:
     """Shadow-set switch of the root MRP, then the optional closure projection."""
     y[0:3] = mrp_shadow(y[0:3])
     if projection:
@@ -95,9 +96,7 @@ def _healthy(y: np.ndarray, nv: int) -> bool:
 
 
 @njit(cache=True)
-def _hermite_root(
-    q0: float, d0: float, q1: float, d1: float, h: float, threshold: float
-) -> float:
+def _hermite_root(q0: float, d0: float, q1: float, d1: float, h: float, threshold: float) -> float:
     """Fraction s in [0, 1] of the step where ``|hermite(s)| = threshold`` first (bisection)."""
     lo = 0.0
     hi = 1.0
@@ -202,8 +201,12 @@ def integrate(
             n_steps += 1
             if watching and abs(y_new[event_index]) <= event_threshold:
                 s = _hermite_root(
-                    y[event_index], y[nv + event_index],
-                    y_new[event_index], y_new[nv + event_index], h_used, event_threshold,
+                    y[event_index],
+                    y[nv + event_index],
+                    y_new[event_index],
+                    y_new[nv + event_index],
+                    h_used,
+                    event_threshold,
                 )
                 t_event = t + s * h_used
                 watching = False

@@ -20,13 +20,14 @@ expressed in A1 coordinates with A1's origin as reference point (Featherstone's 
 import numpy as np
 from numba import njit
 
+from origami_sim.dynamics.linalg import cross, mm, tmv
 from origami_sim.dynamics.spatial import rot_axis
 
 
 @njit(cache=True)
 def euler123(theta: np.ndarray) -> np.ndarray:
     """``R1(theta1) R2(theta2) R3(theta3)``: orientation of A1 in A0 (rad in)."""
-    return rot_axis(0, theta[0]) @ rot_axis(1, theta[1]) @ rot_axis(2, theta[2])
+    return mm(mm(rot_axis(0, theta[0]), rot_axis(1, theta[1])), rot_axis(2, theta[2]))
 
 
 @njit(cache=True)
@@ -44,9 +45,9 @@ def hinge_motion_subspace(q6: np.ndarray) -> np.ndarray:
     """Motion subspace ``S`` (6x6): column k is the A1 spatial velocity per unit rate of ``q6[k]``."""
     R2 = rot_axis(1, q6[1])
     R3 = rot_axis(2, q6[2])
-    R = rot_axis(0, q6[0]) @ R2 @ R3
+    R = mm(mm(rot_axis(0, q6[0]), R2), R3)
     S = np.zeros((6, 6))
-    S[:3, 0] = R3.T @ R2.T[:, 0]
+    S[:3, 0] = tmv(R3, R2[0])
     S[:3, 1] = R3.T[:, 1]
     S[2, 2] = 1.0
     for k in range(3):
@@ -59,16 +60,16 @@ def hinge_bias(q6: np.ndarray, qd6: np.ndarray) -> np.ndarray:
     """``c_J = (d/dt S) q_dot`` (6) in A1 coordinates (rad/s², m/s²)."""
     R2 = rot_axis(1, q6[1])
     R3 = rot_axis(2, q6[2])
-    R = rot_axis(0, q6[0]) @ R2 @ R3
+    R = mm(mm(rot_axis(0, q6[0]), R2), R3)
     e2 = np.array([0.0, 1.0, 0.0])
     e3 = np.array([0.0, 0.0, 1.0])
-    s0 = R3.T @ R2.T[:, 0]
+    s0 = tmv(R3, R2[0])
     s1 = R3.T[:, 1]
     # d/dt(R3^T R2^T e1) and d/dt(R3^T e2), using d(R_k^T)/dt = -[e_k×] R_k^T theta_k_dot
-    ds0 = -qd6[2] * np.cross(e3, s0) - qd6[1] * (R3.T @ np.cross(e2, R2.T[:, 0]))
-    ds1 = -qd6[2] * np.cross(e3, s1)
+    ds0 = -qd6[2] * cross(e3, s0) - qd6[1] * tmv(R3, cross(e2, R2[0]))
+    ds1 = -qd6[2] * cross(e3, s1)
     omega = s0 * qd6[0] + s1 * qd6[1] + e3 * qd6[2]
     c = np.zeros(6)
     c[:3] = ds0 * qd6[0] + ds1 * qd6[1]
-    c[3:] = -np.cross(omega, R.T @ qd6[3:])  # d/dt(R^T) delta_dot = -[omega×] R^T delta_dot
+    c[3:] = -cross(omega, tmv(R, qd6[3:]))  # d/dt(R^T) delta_dot = -[omega×] R^T delta_dot
     return c

@@ -9,6 +9,7 @@ import numpy as np
 from numba import njit
 
 from origami_sim.dynamics.joints import euler123, hinge_bias, hinge_motion_subspace
+from origami_sim.dynamics.linalg import mm, mv
 from origami_sim.dynamics.spatial import crm, mrp_rate_matrix, mrp_to_rot, xform_from_pose
 from origami_sim.dynamics.system import System
 
@@ -59,13 +60,13 @@ def forward_kinematics(
         Rp = sys.pred_rot[i]
         RsT = sys.succ_rot[i].T.copy()
         # child pose in parent: T_pred * T_joint * T_succ^-1
-        Rpc = Rp @ RJ @ RsT
-        ppc = sys.pred_pos[i] + Rp @ (q6[3:] - RJ @ (RsT @ sys.succ_pos[i]))
+        Rpc = mm(mm(Rp, RJ), RsT)
+        ppc = sys.pred_pos[i] + mv(Rp, q6[3:] - mv(RJ, mv(RsT, sys.succ_pos[i])))
         j = sys.parent[i]
-        R[i] = R[j] @ Rpc
-        p[i] = p[j] + R[j] @ ppc
+        R[i] = mm(R[j], Rpc)
+        p[i] = p[j] + mv(R[j], ppc)
         Xup[i] = xform_from_pose(Rpc, ppc)
-        Sj = sys.X_succ[i] @ hinge_motion_subspace(q6)
+        Sj = mm(sys.X_succ[i], hinge_motion_subspace(q6))
         for k in range(sys.dof_count[i]):
             S[i, :, k] = Sj[:, sys.dof_comp[i, k]]
     return R, p, Xup, S
@@ -86,10 +87,10 @@ def velocity_pass(
     for i in range(1, nb):
         s = sys.dof_start[i]
         n = sys.dof_count[i]
-        vJ = S[i, :, :n] @ v[s : s + n]
-        vb[i] = Xup[i] @ vb[sys.parent[i]] + vJ
-        cJ = sys.X_succ[i] @ hinge_bias(joint_state(sys, q, i), joint_rates(sys, v, i))
-        c[i] = cJ + crm(vb[i]) @ vJ
+        vJ = mv(S[i, :, :n], v[s : s + n])
+        vb[i] = mv(Xup[i], vb[sys.parent[i]]) + vJ
+        cJ = mv(sys.X_succ[i], hinge_bias(joint_state(sys, q, i), joint_rates(sys, v, i)))
+        c[i] = cJ + mv(crm(vb[i]), vJ)
     return vb, c
 
 
@@ -101,7 +102,7 @@ def body_jacobians(sys: System, Xup: np.ndarray, S: np.ndarray) -> np.ndarray:
     J = np.zeros((nb, 6, nv))
     J[0, :, 0:6] = np.eye(6)
     for i in range(1, nb):
-        J[i] = Xup[i] @ J[sys.parent[i]]
+        J[i] = mm(Xup[i], J[sys.parent[i]])
         s = sys.dof_start[i]
         n = sys.dof_count[i]
         J[i, :, s : s + n] += S[i, :, :n]
@@ -113,6 +114,6 @@ def configuration_rate(sys: System, q: np.ndarray, v: np.ndarray) -> np.ndarray:
     """``q_dot`` from ``v``: MRP kinematics and world velocity of the root origin; joints: v."""
     qd = v.copy()
     R0 = mrp_to_rot(q[0:3])
-    qd[0:3] = mrp_rate_matrix(q[0:3]) @ v[0:3]
-    qd[3:6] = R0 @ v[3:6]
+    qd[0:3] = mv(mrp_rate_matrix(q[0:3]), v[0:3])
+    qd[3:6] = mv(R0, v[3:6])
     return qd

@@ -12,6 +12,7 @@ from numba import njit
 from origami_sim.dynamics.closure import closure_error
 from origami_sim.dynamics.forces import field_forces, hinge_loads
 from origami_sim.dynamics.kinematics import forward_kinematics, velocity_pass
+from origami_sim.dynamics.linalg import dot, mv, tmv
 from origami_sim.dynamics.spatial import xform_from_pose
 from origami_sim.dynamics.system import System
 
@@ -92,9 +93,9 @@ def _sample_arrays(sys: System, ys: np.ndarray) -> tuple:  # type: ignore[type-a
         rate[k] = v[0:3]
         work[k] = ys[k, 2 * nv]
         for i in range(nb):
-            Iv = sys.inertia[i] @ vb[i]
-            ke[k] += 0.5 * (vb[i] @ Iv)
-            mom[k] += xform_from_pose(R[i], p[i]).T @ Iv
+            Iv = mv(sys.inertia[i], vb[i])
+            ke[k] += 0.5 * dot(vb[i], Iv)
+            mom[k] += tmv(xform_from_pose(R[i], p[i]), Iv)
         if sys.cut_bodies[0] >= 0:
             cp, cv, g, gr = closure_error(sys, R, p, vb)
             cpos[k] = cp

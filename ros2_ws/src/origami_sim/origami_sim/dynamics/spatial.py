@@ -22,6 +22,8 @@ through ``.py_func`` (see :mod:`origami_sim.dynamics.backend`).
 import numpy as np
 from numba import njit
 
+from origami_sim.dynamics.linalg import dot, mm
+
 
 @njit(cache=True)
 def skew(v: np.ndarray) -> np.ndarray:
@@ -55,7 +57,7 @@ def rot_axis(k: int, angle: float) -> np.ndarray:
 def rot_about(axis: np.ndarray, angle: float) -> np.ndarray:
     """Active rotation by ``angle`` (rad) about the unit vector ``axis`` (Rodrigues)."""
     k = skew(axis)
-    return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * (k @ k)
+    return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * mm(k, k)
 
 
 @njit(cache=True)
@@ -64,7 +66,7 @@ def xform(E: np.ndarray, r: np.ndarray) -> np.ndarray:
     X = np.zeros((6, 6))
     X[:3, :3] = E
     X[3:, 3:] = E
-    X[3:, :3] = -E @ skew(r)
+    X[3:, :3] = -mm(E, skew(r))
     return X
 
 
@@ -80,7 +82,7 @@ def xform_to_pose(R: np.ndarray, p: np.ndarray) -> np.ndarray:
     X = np.zeros((6, 6))
     X[:3, :3] = R
     X[3:, 3:] = R
-    X[3:, :3] = skew(p) @ R
+    X[3:, :3] = mm(skew(p), R)
     return X
 
 
@@ -106,7 +108,7 @@ def spatial_inertia(mass: float, com: np.ndarray, inertia_com: np.ndarray) -> np
     """Spatial inertia (6x6) about the frame origin from mass (kg), CoM (m) and CoM inertia (kg·m²)."""
     c = skew(com)
     M = np.zeros((6, 6))
-    M[:3, :3] = inertia_com + mass * (c @ c.T)
+    M[:3, :3] = inertia_com + mass * mm(c, c.T)
     M[:3, 3:] = mass * c
     M[3:, :3] = mass * c.T
     M[3:, 3:] = mass * np.eye(3)
@@ -116,9 +118,9 @@ def spatial_inertia(mass: float, com: np.ndarray, inertia_com: np.ndarray) -> np
 @njit(cache=True)
 def mrp_to_rot(sigma: np.ndarray) -> np.ndarray:
     """Active rotation matrix (body axes in world) of the MRP ``sigma``."""
-    s2 = sigma @ sigma
+    s2 = dot(sigma, sigma)
     S = skew(sigma)
-    return np.eye(3) + (8.0 * (S @ S) + 4.0 * (1.0 - s2) * S) / (1.0 + s2) ** 2
+    return np.eye(3) + (8.0 * mm(S, S) + 4.0 * (1.0 - s2) * S) / (1.0 + s2) ** 2
 
 
 @njit(cache=True)
@@ -159,20 +161,20 @@ def rot_to_quat(R: np.ndarray) -> np.ndarray:
         q[2] = 0.25 * s
     if q[3] < 0.0:
         q = -q
-    return q / np.sqrt(q @ q)
+    return q / np.sqrt(dot(q, q))
 
 
 @njit(cache=True)
 def mrp_rate_matrix(sigma: np.ndarray) -> np.ndarray:
     """``B(sigma)`` with ``sigma_dot = B(sigma) omega_body``."""
-    s2 = sigma @ sigma
+    s2 = dot(sigma, sigma)
     return ((1.0 - s2) * np.eye(3) + 2.0 * skew(sigma) + 2.0 * np.outer(sigma, sigma)) / 4.0
 
 
 @njit(cache=True)
 def mrp_shadow(sigma: np.ndarray) -> np.ndarray:
     """The shadow set ``-sigma / |sigma|^2`` when ``|sigma| > 1``, else ``sigma`` unchanged."""
-    s2 = sigma @ sigma
+    s2 = dot(sigma, sigma)
     if s2 > 1.0:
         return -sigma / s2
     return sigma.copy()

@@ -1,0 +1,151 @@
+"""Small dense linear algebra for the compiled kernels (6x6 and smaller).
+
+Inside numba, ``@`` and ``np.linalg`` call BLAS/LAPACK, whose per-call overhead (about 1 us)
+dwarfs the arithmetic of a 6x6 product; these explicit loops compile to tight code instead.
+Their interpreted twins (:mod:`origami_sim.dynamics.backend`) are the numpy equivalents noted on
+each function, so the numpy reference path evaluates the same equations with numpy.
+"""
+
+import numpy as np
+from numba import njit
+
+from origami_sim.dynamics.backend import numpy_equivalent
+
+
+@njit(cache=True)
+def mm(A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """``A @ B``."""
+    n, k = A.shape
+    m = B.shape[1]
+    C = np.zeros((n, m))
+    for i in range(n):
+        for r in range(k):
+            a = A[i, r]
+            if a != 0.0:
+                for j in range(m):
+                    C[i, j] += a * B[r, j]
+    return C
+
+
+@njit(cache=True)
+def tmm(A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """``A.T @ B``."""
+    k, n = A.shape
+    m = B.shape[1]
+    C = np.zeros((n, m))
+    for r in range(k):
+        for i in range(n):
+            a = A[r, i]
+            if a != 0.0:
+                for j in range(m):
+                    C[i, j] += a * B[r, j]
+    return C
+
+
+@njit(cache=True)
+def mv(A: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """``A @ x``."""
+    n, k = A.shape
+    y = np.zeros(n)
+    for i in range(n):
+        s = 0.0
+        for r in range(k):
+            s += A[i, r] * x[r]
+        y[i] = s
+    return y
+
+
+@njit(cache=True)
+def tmv(A: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """``A.T @ x``."""
+    k, n = A.shape
+    y = np.zeros(n)
+    for r in range(k):
+        xr = x[r]
+        if xr != 0.0:
+            for i in range(n):
+                y[i] += A[r, i] * xr
+    return y
+
+
+@njit(cache=True)
+def congruence(X: np.ndarray, A: np.ndarray) -> np.ndarray:
+    """``X.T @ A @ X``."""
+    return tmm(X, mm(A, X))
+
+
+@njit(cache=True)
+def dot(x: np.ndarray, y: np.ndarray) -> float:
+    """``x @ y`` for vectors."""
+    s = 0.0
+    for i in range(x.shape[0]):
+        s += x[i] * y[i]
+    return s
+
+
+@njit(cache=True)
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``np.cross(a, b)`` for 3-vectors."""
+    c = np.empty(3)
+    c[0] = a[1] * b[2] - a[2] * b[1]
+    c[1] = a[2] * b[0] - a[0] * b[2]
+    c[2] = a[0] * b[1] - a[1] * b[0]
+    return c
+
+
+@njit(cache=True)
+def solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``np.linalg.solve(A, b)`` (vector b) by Gaussian elimination with partial pivoting."""
+    n = A.shape[0]
+    M = A.copy()
+    x = b.copy()
+    for c in range(n):
+        piv = c
+        for r in range(c + 1, n):
+            if abs(M[r, c]) > abs(M[piv, c]):
+                piv = r
+        if piv != c:
+            for j in range(n):
+                t = M[c, j]
+                M[c, j] = M[piv, j]
+                M[piv, j] = t
+            t = x[c]
+            x[c] = x[piv]
+            x[piv] = t
+        d = M[c, c]
+        for r in range(c + 1, n):
+            f = M[r, c] / d
+            if f != 0.0:
+                for j in range(c, n):
+                    M[r, j] -= f * M[c, j]
+                x[r] -= f * x[c]
+    for c in range(n - 1, -1, -1):
+        s = x[c]
+        for j in range(c + 1, n):
+            s -= M[c, j] * x[j]
+        x[c] = s / M[c, c]
+    return x
+
+
+@njit(cache=True)
+def inv(A: np.ndarray) -> np.ndarray:
+    """``np.linalg.inv(A)`` (column by column through :func:`solve`)."""
+    n = A.shape[0]
+    out = np.zeros((n, n))
+    e = np.zeros(n)
+    for j in range(n):
+        e[:] = 0.0
+        e[j] = 1.0
+        out[:, j] = solve(A, e)
+    return out
+
+
+numpy_equivalent(mm, np.matmul)
+numpy_equivalent(tmm, lambda A, B: A.T @ B)
+numpy_equivalent(mv, np.matmul)
+numpy_equivalent(tmv, lambda A, x: A.T @ x)
+numpy_equivalent(congruence, lambda X, A: X.T @ A @ X)
+numpy_equivalent(dot, np.dot)
+numpy_equivalent(cross, np.cross)
+numpy_equivalent(solve, np.linalg.solve)
+numpy_equivalent(inv, np.linalg.inv)
