@@ -143,6 +143,7 @@ class Demo:
         self.viewer_url = viewer_url
         self.logs = out / "logs"
         self.children: list[Child] = []
+        self.reported: set[str] = set()
         self.env = dict(os.environ)
         self.env.update(
             ROS_DOMAIN_ID=str(domain),
@@ -166,15 +167,24 @@ class Demo:
         return child
 
     def check_alive(self) -> None:
-        """Raise if a started process has already exited (its log says why)."""
+        """Raise if the comparator has exited; say so once if the simulator stopped early.
+
+        The simulator exits by itself after its ``duration`` (code 0) and with code 1 when the
+        prediction diverges; the replay and the comparison go on either way, so that what was
+        predicted up to then is still compared and kept.
+        """
         for child in self.children:
             code = child.process.poll()
-            if code is not None and child.name != "vicon_replay":
-                tail = child.log_path.read_text(errors="replace").strip().splitlines()[-15:]
+            if code is None or child.name == "vicon_replay":
+                continue
+            tail = "\n".join(child.log_path.read_text(errors="replace").strip().splitlines()[-15:])
+            if child.name == "comparator":
                 raise DemoError(
-                    f"{child.name} exited with code {code}; last lines of {child.log_path}:\n"
-                    + "\n".join(tail)
+                    f"comparator exited with code {code}; end of {child.log_path}:\n{tail}"
                 )
+            if code != 0 and child.name not in self.reported:
+                self.reported.add(child.name)
+                print(f"warning: {child.name} stopped with code {code} (end of its log):\n{tail}")
 
     def wait_for_graph(self, timeout_s: float = 60.0) -> None:
         """Wait until the comparator and the simulator are subscribed (before replaying)."""
@@ -213,7 +223,14 @@ class Demo:
                 "viewer_url": self.viewer_url,
             },
         )
-        simulator = self.start("origami_sim", {"use_sim_time": True})
+        simulator = self.start(
+            "origami_sim",
+            {
+                "use_sim_time": True,
+                "initial_state": "measured",
+                "duration": bag_duration_s(self.bag),
+            },
+        )
         self.wait_for_graph()
         replay = self.start("vicon_replay", {"bag": self.bag, "rate": self.rate})
         while replay.process.poll() is None:
@@ -257,6 +274,17 @@ class Demo:
             f"  {summary}   the metrics (SI units, NaN as null)\n"
             f"  {self.logs}/   one log per process"
         )
+
+
+def bag_duration_s(bag: Path) -> float:
+    """Recorded duration of a bag (s), from its metadata; what the prediction must cover."""
+    from rosbags.rosbag2 import Reader
+
+    try:
+        with Reader(bag) as reader:
+            return max(reader.duration * 1e-9, 0.01)
+    except Exception as exc:  # rosbags raises several types; name the bag
+        raise DemoError(f"{bag}: cannot read the bag's metadata ({exc})") from exc
 
 
 def replayed_counts(replay_log: str) -> dict[str, int]:

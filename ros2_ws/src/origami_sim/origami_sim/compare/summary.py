@@ -162,12 +162,11 @@ def _json_safe(value: Any) -> Any:
     return value
 
 
-def write_json(path: str | Path, metrics: Mapping[str, float], **context: Any) -> Path:
-    """Write ``{"metrics": ..., **context}`` (SI, NaN as null) to ``path``; returns the path."""
+def write_json(path: str | Path, document: Mapping[str, Any]) -> Path:
+    """Write ``document`` (SI, NaN as null) to ``path`` atomically; returns the path."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    document = {"metrics": dict(metrics), **context}
     tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(json.dumps(_json_safe(document), indent=2, sort_keys=False) + "\n")
+    tmp.write_text(json.dumps(_json_safe(document), indent=2) + "\n")
     tmp.replace(path)  # a reader never sees a half-written summary
     return path

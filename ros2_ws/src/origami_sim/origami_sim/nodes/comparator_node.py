@@ -222,15 +222,17 @@ class ComparatorNode(Node):
         self.log.close()
         write_json(
             self.summary_path,
-            metrics,
-            files={
-                "rrd": str(self.rrd_path),
-                "bag": str(self.bag_path),
-                "summary": str(self.summary_path),
+            {
+                "metrics": metrics,
+                "files": {
+                    "rrd": str(self.rrd_path),
+                    "bag": str(self.bag_path),
+                    "summary": str(self.summary_path),
+                },
+                "received": dict(self.session.received),
+                "recorded": self.bag.counts,
+                "undecodable": dict(self.undecodable),
             },
-            received=dict(self.session.received),
-            recorded=self.bag.counts,
-            undecodable=dict(self.undecodable),
         )
         return format_table(metrics, title)
 

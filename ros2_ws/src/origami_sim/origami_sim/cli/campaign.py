@@ -1,0 +1,194 @@
+"""``origami_campaign``: every trial of a folder compared in one process, no DDS; one table.
+
+Each trial bag goes through :func:`origami_sim.compare.batch.compare_trial` (the same
+derivations, simulation and comparison as the three nodes, as function calls). The printed
+campaign table has one row per trial and, per orientation (cup-up vs cup-down), the mean and
+standard deviation of the measured and predicted deployment times, of their difference and of
+the fold 4-3 theta1 RMSE. ``--json`` also writes every trial's full metrics (SI).
+
+Usage: ``origami_campaign bags/ [--json out/campaign.json] [--rrd-dir out/campaign]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+from collections.abc import Sequence
+from dataclasses import asdict
+from pathlib import Path
+
+import numpy as np
+
+from origami_sim.compare.batch import TrialError, TrialResult, compare_trial
+from origami_sim.compare.metrics import MetricSettings
+from origami_sim.compare.session import SessionSettings
+from origami_sim.compare.summary import write_json
+from origami_sim.model.prototype import load_model
+from origami_sim.simulate import SimOptions
+
+DEG = 180.0 / math.pi
+
+
+def trial_bags(folder: Path) -> list[Path]:
+    """Every rosbag2 bag directly in ``folder`` (a directory with ``metadata.yaml``), sorted."""
+    if (folder / "metadata.yaml").is_file():
+        return [folder]
+    if not folder.is_dir():
+        raise FileNotFoundError(f"{folder}: not a folder of trial bags")
+    return sorted(p for p in folder.iterdir() if (p / "metadata.yaml").is_file())
+
+
+def _cell(value: float, factor: float = 1.0, digits: int = 3) -> str:
+    return "-" if not math.isfinite(value) else f"{value * factor:.{digits}f}"
+
+
+def _stat(values: list[float], factor: float = 1.0, digits: int = 3) -> str:
+    finite = [v * factor for v in values if math.isfinite(v)]
+    if not finite:
+        return "-"
+    spread = float(np.std(finite, ddof=1)) if len(finite) > 1 else 0.0
+    return f"{np.mean(finite):.{digits}f} ± {spread:.{digits}f} (n={len(finite)})"
+
+
+def _table(rows: list[list[str]]) -> list[str]:
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+    lines = []
+    for k, row in enumerate(rows):
+        lines.append(
+            "  ".join(
+                [row[0].ljust(widths[0])]
+                + [c.rjust(w) for c, w in zip(row[1:], widths[1:], strict=True)]
+            )
+        )
+        if k == 0:
+            lines.append("  ".join("-" * w for w in widths))
+    return lines
+
+
+def campaign_table(results: list[TrialResult]) -> str:
+    """Per-trial rows, then cup-up vs cup-down statistics."""
+    rows = [
+        [
+            "trial",
+            "orientation",
+            "theta1 at release (deg)",
+            "deploy meas (s)",
+            "deploy pred (s)",
+            "pred - meas (s)",
+            "theta1 RMSE (deg)",
+            "overshoot meas/pred (deg)",
+            "note",
+        ]
+    ]
+    for r in results:
+        m = r.metrics
+        rows.append(
+            [
+                r.name + (" [SYNTHETIC]" if r.synthetic else ""),
+                r.orientation,
+                _cell(r.release_state.get("fold_4_3/theta1", math.nan), DEG, 2),
+                _cell(m["measured/deployment_time_s"]),
+                _cell(m["predicted/deployment_time_s"]),
+                _cell(m["deployment_time_error_s"]),
+                _cell(m["fold_4_3/theta1/rmse_rad"], DEG, 2),
+                f"{_cell(m['measured/overshoot_rad'], DEG, 1)}/{_cell(m['predicted/overshoot_rad'], DEG, 1)}",
+                "prediction diverged" if r.error else "",
+            ]
+        )
+    lines = ["Campaign: measured vs predicted deployment", "", *_table(rows), ""]
+    groups = sorted({r.orientation for r in results})
+    stats = [["statistic (mean ± std)", *groups]]
+    for label, key, factor in (
+        ("theta1 at release (deg)", None, DEG),
+        ("measured deployment time (s)", "measured/deployment_time_s", 1.0),
+        ("predicted deployment time (s)", "predicted/deployment_time_s", 1.0),
+        ("pred - meas deployment time (s)", "deployment_time_error_s", 1.0),
+        ("theta1 RMSE (deg)", "fold_4_3/theta1/rmse_rad", DEG),
+        ("measured overshoot (deg)", "measured/overshoot_rad", DEG),
+    ):
+        row = [label]
+        for group in groups:
+            members = [r for r in results if r.orientation == group]
+            values = [
+                r.release_state.get("fold_4_3/theta1", math.nan) if key is None else r.metrics[key]
+                for r in members
+            ]
+            row.append(_stat(values, factor, 2 if factor == DEG else 3))
+        stats.append(row)
+    lines += _table(stats)
+    means = {
+        g: np.nanmean(
+            [r.metrics["measured/deployment_time_s"] for r in results if r.orientation == g]
+            or [math.nan]
+        )
+        for g in ("cup_up", "cup_down")
+    }
+    if all(math.isfinite(v) for v in means.values()):
+        faster = "cup-down" if means["cup_down"] < means["cup_up"] else "cup-up"
+        lines += ["", f"measured: {faster} trials deploy faster on average"]
+    return "\n".join(lines)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Command line (see the module docstring)."""
+    parser = argparse.ArgumentParser(description="Compare every trial of a folder with the model.")
+    parser.add_argument(
+        "folder", type=Path, nargs="?", default=Path("bags"), help="folder of trial bags"
+    )
+    parser.add_argument("--model", help="model file (default: the shipped prototype)")
+    parser.add_argument("--variant", default="4dof", help="model variant (1dof, 4dof)")
+    parser.add_argument("--hinge-set", help="fold 4-3 hinge law (default: the simulator's default)")
+    parser.add_argument("--integrator", default="adaptive", choices=("adaptive", "rk4"))
+    parser.add_argument("--step", type=float, default=1e-4, help="RK4 step (s)")
+    parser.add_argument("--deployment-threshold-deg", type=float, default=5.0)
+    parser.add_argument("--json", type=Path, help="write every trial's metrics here")
+    parser.add_argument("--rrd-dir", type=Path, help="also write <trial>.rrd files here")
+    args = parser.parse_args(argv)
+    try:
+        bags = trial_bags(args.folder)
+    except FileNotFoundError as exc:
+        print(f"origami_campaign: error: {exc}", file=sys.stderr)
+        return 1
+    if not bags:
+        print(f"origami_campaign: error: no trial bag in {args.folder}", file=sys.stderr)
+        return 1
+    model = load_model(args.model) if args.model else load_model()
+    settings = SessionSettings(
+        metrics=MetricSettings(deployment_threshold_rad=math.radians(args.deployment_threshold_deg))
+    )
+    results: list[TrialResult] = []
+    failed: dict[str, str] = {}
+    for k, bag in enumerate(bags, 1):
+        print(f"[{k}/{len(bags)}] {bag.name} ...", flush=True)
+        options = SimOptions(integrator=args.integrator, step=args.step)
+        rrd = args.rrd_dir / f"{bag.name}.rrd" if args.rrd_dir else None
+        try:
+            result = compare_trial(
+                bag,
+                model=model,
+                variant=args.variant,
+                hinge_set=args.hinge_set,
+                options=options,
+                settings=settings,
+                rrd=rrd,
+            )
+        except TrialError as exc:
+            failed[bag.name] = str(exc)
+            print(f"  skipped: {exc}", flush=True)
+            continue
+        results.append(result)
+        if result.error:
+            print(f"  prediction diverged: {result.error}", flush=True)
+    if results:
+        print("\n" + campaign_table(results))
+    for name, reason in failed.items():
+        print(f"not compared: {name}: {reason}")
+    if args.json:
+        write_json(args.json, {"trials": [asdict(r) for r in results], "failed": failed})
+        print(f"\nmetrics of every trial: {args.json}")
+    return 0 if results else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
