@@ -19,7 +19,6 @@ from typing import Any
 import numpy as np
 from origami_msgs_py.contract import HINGE_STATES
 from origami_msgs_py.samples import HingeStates, Pose
-from scipy.spatial.transform import Rotation
 
 
 class HingeDerivationUnavailableError(RuntimeError):
@@ -63,6 +62,7 @@ class HingeStateDeriver:
         Raises:
             ValueError: A pose is missing or not a rigid transform.
         """
+        from scipy.spatial.transform import Rotation  # lazily: 0.5 s of start-up otherwise
         frames = {
             panel: (Rotation.from_quat(pose.quaternion).as_matrix(), pose.translation)
             for panel, pose in poses.items()

@@ -22,7 +22,6 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 from origami_msgs_py.samples import Pose
-from scipy.spatial.transform import Rotation
 
 FloatArray = NDArray[np.float64]
 
@@ -136,6 +135,7 @@ def relative_coordinates(poses: Mapping[str, Pose], root: str) -> FloatArray:
 
     Returns translation (m) then rotation vector (rad) per panel, panels in name order.
     """
+    from scipy.spatial.transform import Rotation  # lazily: 0.5 s of start-up for pose-free bags
     base = poses[root]
     base_rotation = Rotation.from_quat(base.quaternion)
     parts = []

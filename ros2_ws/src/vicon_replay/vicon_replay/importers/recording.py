@@ -21,6 +21,7 @@ from __future__ import annotations
 import fnmatch
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import Self
 
 import numpy as np
 from numpy.typing import NDArray
@@ -63,18 +64,17 @@ def metres_per_unit(unit: str, path: str | Path) -> float:
     return LENGTH_UNITS_M[key]
 
 
-@dataclass
-class MarkerRecording:
-    """Labelled marker trajectories read from one file.
+@dataclass(kw_only=True)
+class Capture:
+    """What every capture file read has: labelled channels sampled at numbered frames.
 
     Attributes:
         source: The file read.
         format: ``"c3d"``, ``"nexus_csv"`` or ``"trc"``.
-        labels: Marker labels as written in the file (``Subject:Marker`` or bare names).
-        rate_hz: Point (marker) sampling rate (Hz).
+        labels: Channel labels as written in the file (``Subject:Name`` or bare names).
+        rate_hz: Sampling rate of the channels (Hz).
         frames: File frame number of each row, strictly increasing, shape ``(F,)``.
-        positions: Marker positions (m), shape ``(F, M, 3)``, NaN rows = missing samples.
-        units: Length unit the file stated (``"mm"`` ...) and how it was found.
+        units: Units the file stated (``"mm"`` ...) and how they were found.
         axes: The axis convention, as stated by the file or assumed (lab axes kept).
         up_axis: The lab's vertical axis (``"+Z"`` ...) when the file states it, else ``None``.
         subjects: Subject names the file declares (may be empty).
@@ -88,7 +88,6 @@ class MarkerRecording:
     labels: tuple[str, ...]
     rate_hz: float
     frames: IntArray
-    positions: FloatArray
     units: str
     axes: str
     up_axis: str | None = None
@@ -101,18 +100,10 @@ class MarkerRecording:
         self.source = Path(self.source)
         self.labels = tuple(self.labels)
         self.frames = np.asarray(self.frames, dtype=np.int64).reshape(-1)
-        self.positions = np.asarray(self.positions, dtype=np.float64)
-        n_frames, n_markers = self.frames.size, len(self.labels)
-        if self.positions.shape != (n_frames, n_markers, 3):
-            raise MocapImportError(
-                self.source,
-                f"positions have shape {self.positions.shape}, expected "
-                f"({n_frames}, {n_markers}, 3) for {n_frames} frames and {n_markers} labels",
-            )
         if not (np.isfinite(self.rate_hz) and self.rate_hz > 0):
             raise MocapImportError(self.source, f"no usable frame rate ({self.rate_hz!r} Hz)")
-        if n_frames == 0:
-            raise MocapImportError(self.source, "no frames of marker data")
+        if self.frames.size == 0:
+            raise MocapImportError(self.source, "no frames of data")
         if np.any(np.diff(self.frames) <= 0):
             row = int(np.argmax(np.diff(self.frames) <= 0)) + 1
             raise MocapImportError(
@@ -120,17 +111,8 @@ class MarkerRecording:
                 f"frame numbers do not increase at row {row} "
                 f"({self.frames[row - 1]} then {self.frames[row]})",
             )
-        if len(set(self.labels)) != n_markers:
-            raise MocapImportError(self.source, "duplicate marker labels")
-        # A sample is a point: one NaN coordinate makes the whole sample missing.
-        self.positions[~np.all(np.isfinite(self.positions), axis=2)] = np.nan
-        # Some exporters write gaps as an exact (0, 0, 0); no real marker sits there to 1e-12.
-        zeros = np.all(self.positions == 0.0, axis=2)
-        if np.any(zeros):
-            self.positions[zeros] = np.nan
-            self.defects.append(
-                f"{int(np.count_nonzero(zeros))} samples exactly at (0, 0, 0) read as missing"
-            )
+        if len(set(self.labels)) != len(self.labels):
+            raise MocapImportError(self.source, "duplicate labels")
 
     @property
     def first_frame(self) -> int:
@@ -139,22 +121,17 @@ class MarkerRecording:
 
     @property
     def n_frames(self) -> int:
-        """Number of rows of marker data."""
+        """Number of rows of data."""
         return int(self.frames.size)
 
     @property
-    def n_markers(self) -> int:
-        """Number of labelled markers."""
-        return len(self.labels)
-
-    @property
     def visible(self) -> NDArray[np.bool_]:
-        """``(F, M)``: true where a marker was measured."""
-        return np.all(np.isfinite(self.positions), axis=2)
+        """``(F, channels)``: true where a channel was measured."""
+        raise NotImplementedError
 
     @property
     def missing_samples(self) -> int:
-        """Number of marker x frame samples that are missing."""
+        """Number of channel x frame samples that are missing."""
         return int(np.count_nonzero(~self.visible))
 
     def time_s(self) -> FloatArray:
@@ -166,8 +143,8 @@ class MarkerRecording:
         try:
             return self.labels.index(label)
         except ValueError:
-            shown = ", ".join(self.labels[:8]) + (" ..." if self.n_markers > 8 else "")
-            raise KeyError(f"{self.source.name} has no marker {label!r} (it has {shown})") from None
+            shown = ", ".join(self.labels[:8]) + (" ..." if len(self.labels) > 8 else "")
+            raise KeyError(f"{self.source.name} has no {label!r} (it has {shown})") from None
 
     def row(self, frame: int) -> int:
         """Row of the file frame number ``frame``; ``KeyError`` gives the valid range."""
@@ -180,54 +157,98 @@ class MarkerRecording:
         return int(hits[0])
 
     def longest_gap(self) -> NDArray[np.int64]:
-        """Per marker, the longest run of consecutive rows in which it is missing."""
-        missing = ~self.visible
-        longest = np.zeros(self.n_markers, dtype=np.int64)
-        run = np.zeros(self.n_markers, dtype=np.int64)
-        for row in missing:
+        """Per channel, the longest run of consecutive rows in which it is missing."""
+        longest = np.zeros(len(self.labels), dtype=np.int64)
+        run = np.zeros(len(self.labels), dtype=np.int64)
+        for row in ~self.visible:
             run = np.where(row, run + 1, 0)
             longest = np.maximum(longest, run)
         return longest
 
-    def select(self, patterns: list[str]) -> MarkerRecording:
-        """A copy with only the markers whose label matches one of the shell-style ``patterns``."""
+    def matching(self, patterns: list[str]) -> list[int]:
+        """Columns whose label matches one of the shell-style ``patterns`` (refuses none)."""
         keep = [
             i
             for i, label in enumerate(self.labels)
             if any(fnmatch.fnmatchcase(label, pattern) for pattern in patterns)
         ]
         if not keep:
-            raise MocapImportError(self.source, f"no marker label matches {', '.join(patterns)}")
-        return replace(
-            self,
-            labels=tuple(self.labels[i] for i in keep),
-            positions=self.positions[:, keep].copy(),
-            notes=[
-                *self.notes,
-                f"kept {len(keep)} of {self.n_markers} markers ({', '.join(patterns)})",
-            ],
-        )
+            raise MocapImportError(self.source, f"no label matches {', '.join(patterns)}")
+        return keep
 
-    def with_subject(self, subject: str) -> MarkerRecording:
-        """A copy whose bare labels are qualified as ``subject:label`` (prefixed ones kept)."""
-        labels = tuple(lab if ":" in lab else f"{subject}:{lab}" for lab in self.labels)
-        return replace(self, labels=labels, positions=self.positions.copy())
+    def z_up_rotation(self, up_axis: str | None = None) -> tuple[FloatArray, str]:
+        """The rotation taking the lab's up axis (``up_axis`` or the file's) onto +Z, and the
+        axis note of the rotated copy.
 
-    def rotated_to_z_up(self, up_axis: str | None = None) -> MarkerRecording:
-        """A copy rotated so that the lab's up axis (``up_axis`` or the file's) becomes +Z.
-
-        The rotation is the smallest one taking the up axis onto +Z (a quarter turn about a
-        lab axis, or a half turn about X for ``-Z``), so the axes stay right-handed.
+        The rotation is the smallest one (a quarter turn about a lab axis, or a half turn about
+        X for ``-Z``), so the axes stay right-handed.
         """
         up = up_axis or self.up_axis
         if up is None:
             raise MocapImportError(
                 self.source, "the file does not state its vertical axis; name it (--up-axis)"
             )
-        rotation = rotation_to_z_up(up)
-        positions = self.positions @ rotation.T
-        axes = f"{self.axes}; rotated so that lab {up} is +Z"
-        return replace(self, positions=positions, axes=axes, up_axis="+Z")
+        return rotation_to_z_up(up), f"{self.axes}; rotated so that lab {up} is +Z"
+
+    def with_subject(self, subject: str) -> Self:
+        """A copy whose bare labels are qualified as ``subject:label`` (prefixed ones kept)."""
+        labels = tuple(lab if ":" in lab else f"{subject}:{lab}" for lab in self.labels)
+        return replace(self, labels=labels)
+
+
+@dataclass(kw_only=True)
+class MarkerRecording(Capture):
+    """Labelled marker trajectories read from one file (see :class:`Capture` for the rest).
+
+    Attributes:
+        positions: Marker positions (m), shape ``(F, M, 3)``, NaN rows = missing samples.
+    """
+
+    positions: FloatArray
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        self.positions = np.array(self.positions, dtype=np.float64)
+        expected = (self.n_frames, len(self.labels), 3)
+        if self.positions.shape != expected:
+            raise MocapImportError(
+                self.source, f"positions have shape {self.positions.shape}, expected {expected}"
+            )
+        # A sample is a point: one NaN coordinate makes the whole sample missing.
+        self.positions[~np.all(np.isfinite(self.positions), axis=2)] = np.nan
+        # Some exporters write gaps as an exact (0, 0, 0); no real marker sits there to 1e-12.
+        zeros = np.all(self.positions == 0.0, axis=2)
+        if np.any(zeros):
+            self.positions[zeros] = np.nan
+            self.defects.append(
+                f"{int(np.count_nonzero(zeros))} samples exactly at (0, 0, 0) read as missing"
+            )
+
+    @property
+    def n_markers(self) -> int:
+        """Number of labelled markers."""
+        return len(self.labels)
+
+    @property
+    def visible(self) -> NDArray[np.bool_]:
+        """``(F, M)``: true where a marker was measured."""
+        return np.all(np.isfinite(self.positions), axis=2)
+
+    def select(self, patterns: list[str]) -> MarkerRecording:
+        """A copy with only the markers whose label matches one of the shell-style ``patterns``."""
+        keep = self.matching(patterns)
+        kept = f"kept {len(keep)} of {self.n_markers} markers ({', '.join(patterns)})"
+        return replace(
+            self,
+            labels=tuple(self.labels[i] for i in keep),
+            positions=self.positions[:, keep],
+            notes=[*self.notes, kept],
+        )
+
+    def rotated_to_z_up(self, up_axis: str | None = None) -> MarkerRecording:
+        """A copy rotated so that the lab's up axis (``up_axis`` or the file's) becomes +Z."""
+        rotation, axes = self.z_up_rotation(up_axis)
+        return replace(self, positions=self.positions @ rotation.T, axes=axes, up_axis="+Z")
 
 
 def rotation_to_z_up(up_axis: str) -> FloatArray:

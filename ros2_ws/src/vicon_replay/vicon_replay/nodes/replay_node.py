@@ -15,10 +15,12 @@ from __future__ import annotations
 import contextlib
 import importlib
 import json
+import queue
 import signal
 import sys
 import threading
 from collections import deque
+from collections.abc import Generator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -106,14 +108,15 @@ class ReplayNode(Node):
         )
         self.subject = p("subject")
         self.routes = self._routes(parse_remaps(p("remap") or ()), p("qos_overrides"))
-        if all(r.publisher is None for r in self.routes.values()):
+        with_messages = [r for r in self.routes.values() if self.bag.topics[r.topic].count]
+        if all(r.publisher is None for r in with_messages):
             raise BagError(
                 f"{self.bag.path}: nothing to replay: "
-                + "; ".join(f"{r.topic}: {r.skip_reason}" for r in self.routes.values())
+                + "; ".join(f"{r.topic}: {r.skip_reason}" for r in with_messages)
             )
         self._setup_measurement(p("derive_hinge_states"), p("model"))
         self.player = Player(
-            lambda start, stop: self.bag.messages(self.topics, start, stop),
+            self._open_stream,
             self.window,
             self._publish,
             check=self._check,
@@ -217,6 +220,9 @@ class ReplayNode(Node):
         self.panel_topics = {r.panel: r for r in self.routes.values() if r.panel is not None}
         self.poses: dict[str, tuple[int, Pose]] = {}
         self._pending_pose: PanelPose | None = None  # vetted by _check, used by _publish
+        self._measurements: queue.SimpleQueue[Any] = queue.SimpleQueue()
+        self._measurer = threading.Thread(target=self._measure, name="measure", daemon=True)
+        self._measurer.start()
         self.release_detector = ReleaseDetector()
         self.hinge_history: deque[HingeStates] = deque()
         self.deriver: hinge_states.HingeStateDeriver | None = None
@@ -237,6 +243,12 @@ class ReplayNode(Node):
                     message_class(spec.msgtype), spec.name, spec.qos.to_rclpy()
                 )
 
+    def _open_stream(self, start_ns: int, stop_ns: int | None) -> Generator[BagMessage]:
+        """The selected topics from ``start_ns``; from the very first record at the bag start,
+        since storage statistics may date it later than a message stamped earlier."""
+        start = None if start_ns <= self.bag_start_ns else start_ns
+        return self.bag.messages(self.topics, start, stop_ns)
+
     def _warm_up(self) -> None:
         """Build rosbags' (de)serializers and import lazily loaded code before the first deadline,
         so that the first messages are not late."""
@@ -246,7 +258,10 @@ class ReplayNode(Node):
             if first is not None:
                 from_message(deserialize(first.data, POSE_TYPE), POSE_TYPE, panel=route.panel)
             identity = Pose(np.zeros(3), np.array([0.0, 0.0, 0.0, 1.0]))
-            relative_coordinates({p: identity for p in contract.PANELS}, contract.PANELS[-1])
+            frame = {p: identity for p in contract.PANELS}
+            relative_coordinates(frame, contract.PANELS[-1])
+            if self.deriver is not None:
+                self.deriver.derive(0, frame)
         serialize(HingeStates(0, np.zeros(len(contract.HINGE_STATES))))
 
     # Replay.
@@ -276,7 +291,7 @@ class ReplayNode(Node):
             self._on_pose(self._pending_pose)
             self._pending_pose = None
         elif message.topic == contract.MEASURED_HINGE_STATES.name:
-            self._remember_hinge_states(message.data)
+            self._measurements.put(message.data)
 
     def _on_pose(self, pose: PanelPose) -> None:
         self.poses[pose.panel] = (pose.stamp_ns, pose.pose)
@@ -284,21 +299,37 @@ class ReplayNode(Node):
         if len(self.poses) < len(contract.PANELS) or stamps != {pose.stamp_ns}:
             return  # the capture frame is complete once every panel has this stamp
         frame = {panel: p for panel, (_, p) in self.poses.items()}
+        self._measurements.put((pose.stamp_ns, frame))
+
+    def _measure(self) -> None:
+        """Worker thread: hinge states and release detection, off the replay's critical path."""
+        while (item := self._measurements.get()) is not None:
+            if isinstance(item, bytes):
+                self._remember_hinge_states(item)
+            else:
+                self._measure_frame(*item)
+
+    def _measure_frame(self, stamp_ns: int, frame: dict[str, Pose]) -> None:
         if self.deriver is not None and self.hinge_publisher is not None:
+            name = contract.MEASURED_HINGE_STATES.name
             try:
-                states = self.deriver.derive(pose.stamp_ns, frame)
+                states = self.deriver.derive(stamp_ns, frame)
                 self.hinge_publisher.publish(serialize(states))
                 self._keep(states)
             except (InvalidSampleError, ValueError) as exc:
-                name = contract.MEASURED_HINGE_STATES.name
                 self.player.stats.skipped(name, f"not derived ({exc})")
             else:
-                self.player.stats.published(contract.MEASURED_HINGE_STATES.name, None)
+                self.player.stats.published(name, None)
         release = self.release_detector.update(
-            pose.stamp_ns, relative_coordinates(frame, contract.PANELS[-1])
+            stamp_ns, relative_coordinates(frame, contract.PANELS[-1])
         )
         if release is not None:
             self._announce(release)
+
+    def finish_measurements(self) -> None:
+        """Let the worker handle every queued frame, then stop it."""
+        self._measurements.put(None)
+        self._measurer.join()
 
     def _remember_hinge_states(self, data: bytes) -> None:
         msgtype = contract.MEASURED_HINGE_STATES.msgtype
@@ -438,6 +469,9 @@ def main(args: list[str] | None = None) -> int:
     printed and reliable subscribers get time to acknowledge; a second signal ends at once.
     """
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    # Bound how long another thread (executor, measurements) can hold the GIL while a
+    # deadline comes up: 0.2 ms instead of CPython's 5 ms.
+    sys.setswitchinterval(2e-4)
     try:
         node = ReplayNode()
     except (BagError, ValueError) as exc:
@@ -463,6 +497,7 @@ def main(args: list[str] | None = None) -> int:
     except BagError as exc:
         node.get_logger().error(f"replay stopped: {exc}")
         code = 1
+    node.finish_measurements()
     summary = node.summary()
     print(summary, flush=True)
     node.get_logger().info(summary)
