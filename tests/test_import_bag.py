@@ -181,7 +181,7 @@ def test_marker_selection_and_gap_report(
     assert {m.ns for a in arrays for m in a.markers} == {"boite"}
     assert sum(len(a.markers) for a in arrays) == 8 * 580 - recording.missing_samples
     assert import_main([argv[0], "-o", str(tmp_path / "c"), "--markers", "nobody:*"]) == 1
-    assert "no marker label matches nobody:*" in capsys.readouterr().err
+    assert "no label matches nobody:*" in capsys.readouterr().err
 
 
 def test_up_axis_rotation(external_data_dir: Path, tmp_path: Path) -> None:

@@ -19,6 +19,7 @@ Conventions:
 from __future__ import annotations
 
 import fnmatch
+from abc import ABC, abstractmethod
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Self
@@ -65,7 +66,7 @@ def metres_per_unit(unit: str, path: str | Path) -> float:
 
 
 @dataclass(kw_only=True)
-class Capture:
+class Capture(ABC):
     """What every capture file read has: labelled channels sampled at numbered frames.
 
     Attributes:
@@ -125,9 +126,9 @@ class Capture:
         return int(self.frames.size)
 
     @property
+    @abstractmethod
     def visible(self) -> NDArray[np.bool_]:
         """``(F, channels)``: true where a channel was measured."""
-        raise NotImplementedError
 
     @property
     def missing_samples(self) -> int:
