@@ -87,7 +87,7 @@ def test_imported_c3d_reads_back_with_plain_rosbags(
     np.testing.assert_allclose([t.x, t.y, t.z], origin, atol=1e-6)  # frame 1 is the reference
 
     provenance = yaml.safe_load((bag / PROVENANCE_FILE).read_text())
-    assert provenance["source"]["sha256"] and provenance["missing_samples"] == 305
+    assert provenance["source"]["sha256"] and provenance["markers"]["missing_samples"] == 305
     assert provenance["article"]["panels"]["box"]["published"] == 580
 
 

@@ -5,7 +5,8 @@ Example::
     vicon_import trial.c3d -o bags/trial --article article.yaml --max-residual-mm 2
 
 writes labelled markers on ``/vicon/markers`` and, with a test-article description, the panel
-poses on ``/vicon/<subject>/<panel>``, then prints what it read and wrote. Exit status 0 on
+poses on ``/vicon/<subject>/<panel>``; a Nexus CSV export's segment channels (RX..TZ, Vicon's
+own segment poses) go to ``/vicon/<subject>/<segment>``. It then prints what it read and wrote. Exit status 0 on
 success, 1 when the file is refused (the message names the file and the reason), 2 for bad
 arguments. No ROS graph is needed; ``--ros-args -p name:=value`` is accepted as an alias of
 ``--name value``.
@@ -19,10 +20,19 @@ import sys
 from collections.abc import Sequence
 from datetime import UTC, datetime
 from pathlib import Path
+from typing import TypeVar
 
-from vicon_replay.importers import READERS, MocapImportError, read_recording
+from vicon_replay.importers import (
+    READERS,
+    MarkerRecording,
+    MocapImportError,
+    SegmentRecording,
+    read_capture,
+)
 from vicon_replay.importers.article import ArticleError, load_article
 from vicon_replay.importers.to_bag import DEFAULT_MAX_RESIDUAL_M, TIMINGS, recording_to_bag
+
+C = TypeVar("C", MarkerRecording, SegmentRecording)
 
 
 def ros_args_to_options(argv: Sequence[str]) -> list[str]:
@@ -133,19 +143,29 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _adjusted(capture: C, args: argparse.Namespace) -> C:
+    """``capture`` with the --subject and --z-up / --up-axis options applied."""
+    if args.subject:
+        capture = capture.with_subject(args.subject)
+    if args.z_up or args.up_axis:
+        capture = capture.rotated_to_z_up(args.up_axis)
+    return capture
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``vicon_import``."""
     args = build_parser().parse_args(ros_args_to_options(sys.argv[1:] if argv is None else argv))
     try:
-        recording = read_recording(args.file, args.format)
-        if args.strict and recording.defects:
-            raise MocapImportError(args.file, "refused (--strict): " + "; ".join(recording.defects))
-        if args.markers:
-            recording = recording.select([m.strip() for m in args.markers.split(",") if m.strip()])
-        if args.subject:
-            recording = recording.with_subject(args.subject)
-        if args.z_up or args.up_axis:
-            recording = recording.rotated_to_z_up(args.up_axis)
+        markers, segments = read_capture(args.file, args.format)
+        captures = [c for c in (markers, segments) if c is not None]
+        defects = [d for c in captures for d in c.defects]
+        if args.strict and defects:
+            raise MocapImportError(args.file, "refused (--strict): " + "; ".join(defects))
+        patterns = [m.strip() for m in (args.markers or "").split(",") if m.strip()]
+        if markers is not None:
+            markers = _adjusted(markers.select(patterns) if patterns else markers, args)
+        if segments is not None:
+            segments = _adjusted(segments, args)
         article = None
         if args.article:
             article = load_article(args.article)
@@ -156,10 +176,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         if start is None:
             start = os.stat(args.file).st_mtime_ns
         summary = recording_to_bag(
-            recording,
+            markers,
             args.output,
             start_time_ns=start,
             article=article,
+            segments=segments,
             max_residual_m=args.max_residual_mm * 1e-3,
             timing=args.timing,
         )

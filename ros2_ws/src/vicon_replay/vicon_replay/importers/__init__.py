@@ -13,6 +13,7 @@ from pathlib import Path
 from vicon_replay.importers.c3d import read_c3d
 from vicon_replay.importers.nexus_csv import read_nexus_csv
 from vicon_replay.importers.recording import MarkerRecording, MocapImportError
+from vicon_replay.importers.segments import NoSegmentsError, SegmentRecording, read_nexus_segments
 from vicon_replay.importers.trc import read_trc
 
 READERS: dict[str, Callable[[Path], MarkerRecording]] = {
@@ -22,7 +23,15 @@ READERS: dict[str, Callable[[Path], MarkerRecording]] = {
 }
 """Reader per ``--format`` name."""
 
-__all__ = ["READERS", "MarkerRecording", "MocapImportError", "detect_format", "read_recording"]
+__all__ = [
+    "READERS",
+    "MarkerRecording",
+    "MocapImportError",
+    "SegmentRecording",
+    "detect_format",
+    "read_capture",
+    "read_recording",
+]
 
 
 def detect_format(path: Path) -> str:
@@ -58,3 +67,28 @@ def read_recording(path: str | Path, fmt: str = "auto") -> MarkerRecording:
     if name not in READERS:
         raise MocapImportError(path, f"unsupported format {fmt!r} (choose auto, c3d, csv or trc)")
     return READERS[name](path)
+
+
+def read_capture(
+    path: str | Path, fmt: str = "auto"
+) -> tuple[MarkerRecording | None, SegmentRecording | None]:
+    """Markers and, from a Nexus CSV export, Vicon's own segment poses (RX..TZ channels).
+
+    A CSV without a Trajectories section but with segment channels gives ``(None, segments)``;
+    a file with neither is refused with the reason for the markers.
+    """
+    path = Path(path)
+    name = detect_format(path) if fmt == "auto" else fmt
+    if name != "csv":
+        return read_recording(path, name), None
+    try:
+        segments: SegmentRecording | None = read_nexus_segments(path)
+    except NoSegmentsError:
+        segments = None
+    try:
+        markers: MarkerRecording | None = read_nexus_csv(path)
+    except MocapImportError:
+        if segments is None:
+            raise
+        markers = None
+    return markers, segments

@@ -11,6 +11,9 @@
 * Time: frame ``f`` is stamped ``start + (f - first_frame) / rate`` (header stamp and bag log
   time alike), so gaps in the frame numbering stay gaps in time. ``timing="time-column"`` uses
   the file's own Time column instead (TRC), for files whose DataRate is wrong.
+* Segment poses (Nexus CSV exports with RX..TZ channels, Vicon's own solution): one
+  ``TransformStamped`` per segment per frame on ``/vicon/<subject>/<segment>`` (from the
+  ``Subject:Segment`` label), frames without a pose left out.
 * Provenance: ``vicon_import.yaml`` beside the bag's ``metadata.yaml`` records the source file
   (SHA-256), start time, units, axes, defects and per-panel fit statistics. rosbag2 readers
   ignore it.
@@ -19,6 +22,9 @@
 from __future__ import annotations
 
 import hashlib
+import heapq
+import re
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
@@ -28,11 +34,13 @@ import numpy as np
 import yaml
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
+from origami_msgs_py.convert import Sample
 from origami_msgs_py.samples import MarkerFrame, PanelPose
 
 from vicon_replay.importers.article import TestArticle, resolve_label
-from vicon_replay.importers.recording import MarkerRecording, MocapImportError
+from vicon_replay.importers.recording import Capture, MarkerRecording, MocapImportError
 from vicon_replay.importers.rigid_fit import Refusal, TrackFit, fit_track
+from vicon_replay.importers.segments import SegmentRecording
 
 DEFAULT_MAX_RESIDUAL_M = 3e-3
 """Largest RMS rigid-fit residual published as a pose (m); a rigid panel fits to ~1 mm."""
@@ -54,38 +62,62 @@ class PanelReport:
 
 @dataclass
 class ImportSummary:
-    """What an import read and wrote."""
+    """What an import read and wrote (markers, segment poses, or both)."""
 
-    recording: MarkerRecording
     bag: Path
     start_time_ns: int
     duration_s: float
-    marker_messages: int
-    empty_frames: int
+    markers: MarkerRecording | None
+    segments: SegmentRecording | None = None
+    marker_messages: int = 0
+    segment_messages: int = 0
     panels: list[PanelReport] = field(default_factory=list)
+
+    @property
+    def captures(self) -> list[Capture]:
+        """The markers and the segments, whichever were imported."""
+        return [c for c in (self.markers, self.segments) if c is not None]
 
     def lines(self) -> list[str]:
         """A human-readable summary, one fact per line."""
-        r = self.recording
-        total = r.n_frames * r.n_markers
+        first = self.captures[0]
         lines = [
-            f"source:   {r.source} ({r.format})",
-            f"markers:  {r.n_markers}"
-            + (f" (subjects {', '.join(r.subjects)})" if r.subjects else ""),
-            f"frames:   {r.n_frames} (frame numbers {r.first_frame}..{int(r.frames[-1])}) "
-            f"at {r.rate_hz:g} Hz, {self.duration_s:.3f} s",
-            f"missing:  {r.missing_samples} of {total} marker samples "
-            f"({100.0 * r.missing_samples / max(total, 1):.1f} %)",
-            *_gap_lines(r),
-            f"units:    {r.units}, converted to m",
-            f"axes:     {r.axes}",
-            f"bag:      {self.bag} ({self.marker_messages} MarkerArray on "
-            f"{contract.MARKERS.name}; {self.empty_frames} frames with no visible marker skipped)",
+            f"source:   {first.source} ({first.format})",
+            f"frames:   {first.n_frames} (frame numbers {first.first_frame}.."
+            f"{int(first.frames[-1])}) at {first.rate_hz:g} Hz, {self.duration_s:.3f} s",
+        ]
+        if (m := self.markers) is not None:
+            total = m.n_frames * m.n_markers
+            lines += [
+                f"markers:  {m.n_markers}"
+                + (f" (subjects {', '.join(m.subjects)})" if m.subjects else ""),
+                f"missing:  {m.missing_samples} of {total} marker samples "
+                f"({100.0 * m.missing_samples / max(total, 1):.1f} %)",
+                *_gap_lines(m),
+                f"units:    {m.units}, converted to m",
+                f"bag:      {self.bag} ({self.marker_messages} MarkerArray on "
+                f"{contract.MARKERS.name}; "
+                f"{int(np.count_nonzero(~m.visible.any(axis=1)))} frames with no visible marker "
+                "skipped)",
+            ]
+        if (g := self.segments) is not None:
+            lines += [
+                f"segments: {len(g.labels)} ({', '.join(g.labels[:4])}"
+                + (" ..." if len(g.labels) > 4 else "")
+                + f"): {self.segment_messages} poses on /vicon/<subject>/<segment>, "
+                f"{g.missing_samples} segment-frames without a pose",
+                f"units:    {g.units}, converted to rad and m",
+            ]
+            if self.markers is None:
+                lines.append(f"bag:      {self.bag}")
+        lines += [
+            f"axes:     {first.axes}",
             f"start:    {self.start_time_ns / 1e9:.9f} s since the Unix epoch "
             f"({datetime.fromtimestamp(self.start_time_ns / 1e9, UTC).isoformat()})",
         ]
-        lines += [f"defect:   {d}" for d in r.defects] or ["defects:  none"]
-        lines += [f"note:     {n}" for n in r.notes]
+        defects = [d for c in self.captures for d in dict.fromkeys(c.defects)]
+        lines += [f"defect:   {d}" for d in dict.fromkeys(defects)] or ["defects:  none"]
+        lines += [f"note:     {n}" for c in self.captures for n in c.notes]
         for p in self.panels:
             refused = ", ".join(f"{k} {v}" for k, v in p.refused.items() if v) or "none"
             rms = ", ".join(f"{k} {v:.3f}" for k, v in p.rms_mm.items())
@@ -109,15 +141,15 @@ def _gap_lines(recording: MarkerRecording) -> list[str]:
     ]
 
 
-def stamps_ns(recording: MarkerRecording, start_time_ns: int, timing: str = "frames") -> np.ndarray:
-    """Stamp (ns since the epoch) of every row of ``recording``; see the module docstring."""
+def stamps_ns(capture: Capture, start_time_ns: int, timing: str = "frames") -> np.ndarray:
+    """Stamp (ns since the epoch) of every row of ``capture``; see the module docstring."""
     if timing == "frames":
-        offsets = recording.time_s()
+        offsets = capture.time_s()
     elif timing == "time-column":
-        times = recording.times_s
+        times = capture.times_s
         if times is None or not np.all(np.isfinite(times)) or np.any(np.diff(times) <= 0):
             raise MocapImportError(
-                recording.source, "no strictly increasing Time column to stamp from"
+                capture.source, "no strictly increasing Time column to stamp from"
             )
         offsets = times - times[0]
     else:
@@ -163,46 +195,104 @@ def _panel_report(name: str, topic: str, track: TrackFit) -> PanelReport:
     )
 
 
+def _ros_token(name: str) -> str:
+    """``name`` as a ROS name token: other characters become ``_``, no leading digit."""
+    token = re.sub(r"[^A-Za-z0-9_]", "_", name)
+    return token if token and not token[0].isdigit() else f"_{token}"
+
+
+def segment_pose(label: str, default_subject: str) -> tuple[str, str]:
+    """``(subject, segment)`` of a segment label ``Subject:Segment`` (or a bare name)."""
+    subject, _, segment = label.rpartition(":")
+    return _ros_token(subject or default_subject), _ros_token(segment)
+
+
+Record = tuple[int, str, str, Sample]
+"""(stamp ns, kind: "markers" / "panel" / "segment", topic, sample) of one message to write."""
+
+
+def _marker_records(
+    recording: MarkerRecording, stamps: np.ndarray, tracks: dict[str, TrackFit], subject: str
+) -> Iterator[Record]:
+    visible = recording.visible.any(axis=1)
+    for row, stamp in enumerate(stamps.tolist()):
+        if visible[row]:
+            frame = MarkerFrame(stamp, recording.labels, recording.positions[row])
+            yield stamp, "markers", contract.MARKERS.name, frame
+        for name, track in tracks.items():
+            fit = track.fits[row]
+            if fit is not None:
+                pose = PanelPose(stamp, name, fit.pose(), subject=subject)
+                yield stamp, "panel", contract.panel_pose_topic(name, subject).name, pose
+
+
+def _segment_records(segments: SegmentRecording, stamps: np.ndarray) -> Iterator[Record]:
+    names = [segment_pose(label, contract.SUBJECT) for label in segments.labels]
+    topics = [contract.panel_pose_topic(seg, subj).name for subj, seg in names]
+    visible = segments.visible
+    for row, stamp in enumerate(stamps.tolist()):
+        for s, ((subject, segment), topic) in enumerate(zip(names, topics, strict=True)):
+            if visible[row, s]:
+                pose = PanelPose(stamp, segment, segments.pose(row, s), subject=subject)
+                yield stamp, "segment", topic, pose
+
+
 def recording_to_bag(
-    recording: MarkerRecording,
+    recording: MarkerRecording | None,
     bag: str | Path,
     *,
     start_time_ns: int,
     article: TestArticle | None = None,
+    segments: SegmentRecording | None = None,
     max_residual_m: float = DEFAULT_MAX_RESIDUAL_M,
     timing: str = "frames",
 ) -> ImportSummary:
-    """Write ``recording`` (and, with ``article``, its panel poses) to a new bag directory."""
+    """Write markers (with ``article``: their panel poses) and/or segment poses to a new bag.
+
+    Each capture is stamped from ``start_time_ns`` at its own first frame; messages are written
+    in stamp order.
+    """
     bag = Path(bag)
+    if recording is None and segments is None:
+        raise ValueError("nothing to import: neither markers nor segment poses")
+    if recording is None and article is not None:
+        raise ValueError("a test-article description needs markers; this file has none")
     if bag.exists():
         raise MocapImportError(bag, "the output bag already exists (choose another path)")
-    stamps = stamps_ns(recording, start_time_ns, timing)
-    tracks = fit_panels(recording, article, max_residual_m) if article is not None else {}
+    streams: list[Iterator[Record]] = []
+    tracks: dict[str, TrackFit] = {}
     subject = article.subject if article is not None else contract.SUBJECT
-    topics = {name: article.topic(name) for name in tracks} if article is not None else {}
-    visible = recording.visible
+    ends: list[int] = []
+    if recording is not None:
+        stamps = stamps_ns(recording, start_time_ns, timing)
+        tracks = fit_panels(recording, article, max_residual_m) if article is not None else {}
+        streams.append(_marker_records(recording, stamps, tracks, subject))
+        ends += [int(stamps[0]), int(stamps[-1])]
+    if segments is not None:
+        segment_stamps = stamps_ns(segments, start_time_ns)
+        streams.append(_segment_records(segments, segment_stamps))
+        ends += [int(segment_stamps[0]), int(segment_stamps[-1])]
     summary = ImportSummary(
-        recording=recording,
         bag=bag,
-        start_time_ns=int(stamps[0]),
-        duration_s=float(stamps[-1] - stamps[0]) / 1e9,
-        marker_messages=0,
-        empty_frames=int(np.count_nonzero(~visible.any(axis=1))),
-        panels=[_panel_report(name, topics[name], track) for name, track in tracks.items()],
+        start_time_ns=min(ends),
+        duration_s=(max(ends) - min(ends)) / 1e9,
+        markers=recording,
+        segments=segments,
+        panels=[
+            _panel_report(name, contract.panel_pose_topic(name, subject).name, track)
+            for name, track in tracks.items()
+        ],
     )
     # The writer closes the bag on any exit (Ctrl-C included): frames written so far stay readable.
     with ContractBagWriter(bag, subject=subject) as writer:
-        writer.connection(contract.MARKERS.name, contract.MARKERS.msgtype)
-        for topic in topics.values():
-            writer.connection(topic, "geometry_msgs/msg/TransformStamped")
-        for row, stamp in enumerate(stamps.tolist()):
-            if visible[row].any():
-                writer.write(MarkerFrame(stamp, recording.labels, recording.positions[row]))
+        if recording is not None:
+            writer.connection(contract.MARKERS.name, contract.MARKERS.msgtype)
+        for stamp, kind, topic, sample in heapq.merge(*streams, key=lambda record: record[0]):
+            writer.write(sample, topic=topic, log_time_ns=stamp)
+            if kind == "markers":
                 summary.marker_messages += 1
-            for name, track in tracks.items():
-                fit = track.fits[row]
-                if fit is not None:
-                    writer.write(PanelPose(stamp, name, fit.pose(), subject=subject))
+            elif kind == "segment":
+                summary.segment_messages += 1
     _write_provenance(summary, article, max_residual_m, timing)
     return summary
 
@@ -215,24 +305,37 @@ def _sha256(path: Path) -> str:
     return digest.hexdigest()
 
 
+def _capture_document(capture: Capture) -> dict[str, Any]:
+    return {
+        "labels": len(capture.labels),
+        "frames": capture.n_frames,
+        "first_frame": capture.first_frame,
+        "rate_hz": capture.rate_hz,
+        "missing_samples": capture.missing_samples,
+        "units": capture.units,
+        "axes": capture.axes,
+        "defects": list(capture.defects),
+        "notes": list(capture.notes),
+    }
+
+
 def _write_provenance(
     summary: ImportSummary, article: TestArticle | None, max_residual_m: float, timing: str
 ) -> None:
-    r = summary.recording
+    source = summary.captures[0]
     document: dict[str, Any] = {
-        "source": {"file": str(r.source), "format": r.format, "sha256": _sha256(r.source)},
-        "markers": r.n_markers,
-        "frames": r.n_frames,
-        "first_frame": r.first_frame,
-        "rate_hz": r.rate_hz,
-        "missing_samples": r.missing_samples,
+        "source": {
+            "file": str(source.source),
+            "format": source.format,
+            "sha256": _sha256(source.source),
+        },
         "start_time_ns": summary.start_time_ns,
         "timing": timing,
-        "units": r.units,
-        "axes": r.axes,
-        "defects": list(r.defects),
-        "notes": list(r.notes),
     }
+    if summary.markers is not None:
+        document["markers"] = _capture_document(summary.markers)
+    if summary.segments is not None:
+        document["segments"] = _capture_document(summary.segments)
     if article is not None:
         document["article"] = {
             "subject": article.subject,
