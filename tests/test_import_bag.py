@@ -184,6 +184,43 @@ def test_marker_selection_and_gap_report(
     assert "no label matches nobody:*" in capsys.readouterr().err
 
 
+def test_segment_poses_of_a_model_outputs_csv(
+    external_data_dir: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Movement_trial.csv has no Trajectories but 19 segments: one pose topic per segment."""
+    source = external_data_dir / "mocap/cadop__pyCGM/1750a62/SampleData/Test_Files"
+    bag = tmp_path / "segments"
+    assert (
+        import_main([str(source / "Movement_trial.csv"), "-o", str(bag), "--start-time", "0"]) == 0
+    )
+    printed = capsys.readouterr().out
+    assert "segments: 19 (Test:HED, Test:LCL, Test:LFE, Test:LFO ...): 6137 poses" in printed
+    with AnyReader([bag], default_typestore=typestore()) as reader:
+        counts = {c.topic: c.msgcount for c in reader.connections}
+        types = {c.msgtype for c in reader.connections}
+        pelvis = [c for c in reader.connections if c.topic == "/vicon/Test/PEL"]
+        stamps, children = [], set()
+        for _, log_time, raw in reader.messages(connections=pelvis):
+            msg = reader.deserialize(raw, pelvis[0].msgtype)
+            stamps.append(log_time)
+            children.add(msg.child_frame_id)
+    assert len(counts) == 19 and set(counts.values()) == {323}
+    assert types == {"geometry_msgs/msg/TransformStamped"}
+    assert children == {"vicon/Test/PEL"}
+    assert stamps == [round(k / 120 * 1e9) for k in range(323)]  # 120 Hz from frame 695
+    article = tmp_path / "a.yaml"
+    save_article(TestArticle("Test", {"P": Panel("P", ("a", "b", "c"), np.eye(3))}), article)
+    argv = [
+        str(source / "Movement_trial.csv"),
+        "-o",
+        str(tmp_path / "x"),
+        "--article",
+        str(article),
+    ]
+    assert import_main(argv) == 1
+    assert "needs markers" in capsys.readouterr().err
+
+
 def test_up_axis_rotation(external_data_dir: Path, tmp_path: Path) -> None:
     """exampleFormat.trc states no axes: --z-up alone is refused, --up-axis +Y rotates Y onto Z."""
     source = external_data_dir / "mocap/opensim-org__opensim-core/0435b08/OpenSim/Common/Test"

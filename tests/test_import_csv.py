@@ -10,8 +10,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from vicon_replay.importers import MocapImportError, read_recording
+from scipy.spatial.transform import Rotation
+from vicon_replay.importers import MocapImportError, read_capture, read_recording
 from vicon_replay.importers.nexus_csv import read_nexus_csv
+from vicon_replay.importers.segments import NoSegmentsError, read_nexus_segments
 
 PYOMECA = "mocap/pyomeca__pyomeca/3594512/tests/data"
 PYCGM = "mocap/cadop__pyCGM/1750a62/SampleData"
@@ -135,3 +137,68 @@ def test_malformed_headers_are_refused(tmp_path: Path, text: str, reason: str) -
     with pytest.raises(MocapImportError, match=reason) as error:
         read_nexus_csv(path)
     assert str(path) in str(error.value)
+
+
+# Segment poses (RX..TZ channels): Vicon's own solution, checked against the C3D bone points.
+
+
+def test_segment_poses_match_the_bone_points_of_the_c3d(external_data_dir: Path) -> None:
+    """Movement_trial.csv (Model Outputs) vs Movement_trial.c3d: for every Plug-in Gait bone
+    XXX, the helical vector's rotation has columns along XXXO->XXXA, ->XXXL, ->XXXP, and the
+    translation is XXXO (the CSV is rounded to about 6 significant digits)."""
+    folder = external_data_dir / PYCGM / "Test_Files"
+    segments = read_nexus_segments(folder / "Movement_trial.csv")
+    assert (len(segments.labels), segments.n_frames, segments.rate_hz) == (19, 323, 120.0)
+    assert segments.first_frame == 695 and segments.labels[0] == "Test:HED"
+    c3d = read_recording(folder / "Movement_trial.c3d")
+    compared = 0
+    for s, label in enumerate(segments.labels):
+        bone = label.split(":")[1]
+        o, a, lat, p = (c3d.positions[:, c3d.index(bone + k)] for k in "OALP")
+        for row in np.flatnonzero(segments.visible[:, s] & np.isfinite(o).all(axis=1)):
+            axes = np.column_stack(
+                [(v[row] - o[row]) / np.linalg.norm(v[row] - o[row]) for v in (a, lat, p)]
+            )
+            pose = segments.pose(row, s)
+            rotation = Rotation.from_quat(pose.quaternion).as_matrix()
+            assert Rotation.from_matrix(rotation.T @ axes).magnitude() < 1e-4  # rad
+            assert np.linalg.norm(pose.translation - o[row]) < 2e-5  # m
+            compared += 1
+    assert compared > 19 * 300
+
+
+def test_files_without_segments(external_data_dir: Path) -> None:
+    with pytest.raises(NoSegmentsError, match="no segment channels"):
+        read_nexus_segments(external_data_dir / PYOMECA / "markers.csv")
+    markers, segments = read_capture(external_data_dir / PYOMECA / "markers.csv")
+    assert markers is not None and markers.n_markers == 51 and segments is None
+    markers, segments = read_capture(
+        external_data_dir / PYCGM / "Test_Files" / "Movement_trial.csv"
+    )
+    assert markers is None and segments is not None
+
+
+SEGMENTS = (
+    "Segments\n100\n,,rig:box,,,,,,,,\nFrame,Sub Frame,RX,RY,RZ,TX,TY,TZ,SX,SY,SZ\n"
+    ",,rad,rad,rad,m,m,m,m,m,m\n"
+    "1,0,0,0,1.5707963267948966,1,2,3,0.1,0.1,0.1\n"
+    "2,0,0,,0,1,2,3,0.1,0.1,0.1\n"
+)
+
+
+def test_synthetic_segments_in_radians_and_metres(tmp_path: Path) -> None:
+    """Synthetic Segments section (written here): a quarter turn about Z, then a blank cell."""
+    path = tmp_path / "segments.csv"
+    path.write_text(SEGMENTS)
+    segments = read_nexus_segments(path)
+    assert segments.labels == ("rig:box",) and segments.visible.tolist() == [[True], [False]]
+    pose = segments.pose(0, 0)
+    np.testing.assert_allclose(pose.translation, [1, 2, 3])
+    np.testing.assert_allclose(pose.quaternion, [0, 0, np.sqrt(0.5), np.sqrt(0.5)], atol=1e-12)
+    y_up = segments.rotated_to_z_up("+Y")  # lab Y becomes Z: the vertical is now lab Y
+    np.testing.assert_allclose(y_up.translations_m[0, 0], [1, -3, 2])
+    q = Rotation.from_rotvec(y_up.rotation_vectors_rad[0, 0]).as_matrix()
+    np.testing.assert_allclose(q @ [1, 0, 0], [0, 0, 1], atol=1e-12)  # x was along lab +Y
+    path.write_text(SEGMENTS.replace("rad,rad,rad", "grad,grad,grad"))
+    with pytest.raises(MocapImportError, match="rotation units"):
+        read_nexus_segments(path)

@@ -20,9 +20,11 @@ Two layouts are read:
       Field #,X,Y,Z,...         <- no Sub Frame column, no units row (millimetres assumed)
 
 Line endings (CRLF or LF) and the comma padding Nexus adds to every line are accepted. Other
-sections (Devices, Model Outputs, Joints, Segments) are skipped; a file without a Trajectories
-section, or without its header (a headerless export), is refused since it states no rate or
-names. Nexus states no axes in CSV; the lab axes are kept (Vicon's default is Z up).
+sections are not markers (Devices, Joints; Model Outputs and Segments, whose RX..TZ segment
+poses :mod:`~vicon_replay.importers.segments` reads through :func:`read_sections`); a file
+without a Trajectories section, or without its header (a headerless export), is refused as a
+marker file since it states no rate or names. Nexus states no axes in CSV; the lab axes are
+kept (Vicon's default is Z up).
 """
 
 from __future__ import annotations
