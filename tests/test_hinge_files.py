@@ -14,6 +14,9 @@ from origami_sim.hinges.loader import COEFFICIENT_DIR
 def test_registry_lists_the_physical_default_and_every_published_reading() -> None:
     sets = hinge_sets()
     assert default_hinge_set() == "physical"
+    assert load_hinge_model("physical-conservative").conservative
+    assert load_hinge_model("physical-conservative").laws[1].params()[4] == 0.0  # elastic stop
+    assert load_hinge_model("physical").laws[1].params()[4] > 0.0  # damped stop
     assert not sets["physical"].published
     published = {n for n, s in sets.items() if s.published}
     assert published == {"published-A1-rad", "published-A1-deg", "published-A3-printed-rad",
@@ -109,12 +112,14 @@ def test_energy_budget_flags_published_a1_and_passes_the_physical_law() -> None:
     assert a1.released_j == pytest.approx(model.potential(q_start) - model.potential(q_rest),
                                           rel=1e-5)
     # the physical law releases its steady moment times the fold plus a small snap-through bump
-    assert phys.plausible and phys.rest_deg == 0.0
+    assert phys.plausible and 0.9 < phys.rest_deg < 1.0  # on the deployed stop (1 deg)
     assert a1.capacity_equal_j < phys.released_j < 1.1 * a1.capacity_equal_j
     # an independent route for the conservative law: its potential at the start
-    q = np.zeros(6)
-    q[0] = -fold
-    assert phys.released_j == pytest.approx(load_hinge_model("physical").potential(q), rel=1e-4)
+    q, q_rest = np.zeros(6), np.zeros(6)
+    q[0], q_rest[0] = -fold, -math.radians(phys.rest_deg)
+    physical = load_hinge_model("physical")
+    assert phys.released_j == pytest.approx(physical.potential(q) - physical.potential(q_rest),
+                                            rel=1e-4)
 
 
 def test_energy_budget_flags_table_a3_as_printed_for_not_deploying() -> None:

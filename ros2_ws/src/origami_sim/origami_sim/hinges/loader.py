@@ -3,9 +3,9 @@
 A file holds either ONE law (top-level ``law:`` key) or a sum of laws (``laws:`` list whose
 items are inline law mappings or ``{file: <path relative to this file>, reading: <name>}``).
 A single-law file may offer named ``readings`` (with ``default_reading``): each reading is a
-``note`` plus overrides of ``units`` (merged), ``sign_map``, ``load_sign``, ``eps`` and
-``coefficient_scale`` (coefficient name -> factor). Every number that has a unit either sits
-under a declared ``units:`` table or is a quantity string (``"0.15 mm"``).
+``note`` plus overrides of any top-level key but ``law`` (``units`` is merged key by key;
+``coefficient_scale`` maps a coefficient name to a factor). Every number that has a unit
+either sits under a declared ``units:`` table or is a quantity string (``"0.15 mm"``).
 
 Law keys per ``law:`` value:
 
@@ -38,7 +38,6 @@ COEFFICIENT_DIR = Path(__file__).resolve().parent / "coefficients"
 """The packaged coefficient files (published tables, physical law, stops, hinge sets)."""
 
 _ANGLES = ("theta1", "theta2", "theta3")
-_READING_KEYS = {"note", "units", "sign_map", "load_sign", "eps", "coefficient_scale"}
 
 
 class HingeFileError(ValueError):
@@ -87,15 +86,13 @@ def apply_reading(spec: Mapping[str, Any], reading: str | None, where: str) -> d
     if name not in readings:
         raise HingeFileError(f"{where}: unknown reading {name!r} (available: {list(readings)})")
     chosen = readings[name]
-    unknown = set(chosen) - _READING_KEYS
-    if unknown or "note" not in chosen:
-        raise HingeFileError(
-            f"{where}: reading {name!r} needs a 'note' and only {sorted(_READING_KEYS)} keys"
-        )
-    out["units"] = {**out.get("units", {}), **chosen.get("units", {})}
-    for key in ("sign_map", "load_sign", "eps", "coefficient_scale"):
-        if key in chosen:
-            out[key] = chosen[key]
+    if not isinstance(chosen, dict) or "note" not in chosen or "law" in chosen:
+        raise HingeFileError(f"{where}: reading {name!r} needs a 'note' and cannot change 'law'")
+    for key, value in chosen.items():
+        if key == "units":
+            out["units"] = {**out.get("units", {}), **value}
+        elif key != "note":
+            out[key] = value
     out["reading"] = name
     out["reading_note"] = chosen["note"]
     return out

@@ -15,7 +15,14 @@ sets:
       - {file: tape_spring_prototype.yaml}
       - {file: deployed_stop.yaml}
   physical-conservative:
-    description: "physics-based tape-spring law alone (no stop, no damping; for energy checks)"
+    description: "physics-based tape-spring law + elastic (undamped) deployed stop: conservative"
+    variant: any
+    published: false
+    laws:
+      - {file: tape_spring_prototype.yaml}
+      - {file: deployed_stop.yaml, reading: elastic}
+  tape-only:
+    description: "physics-based tape-spring law alone (no stop: the fold can reach flat)"
     variant: any
     published: false
     laws:
