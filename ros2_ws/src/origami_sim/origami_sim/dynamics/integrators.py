@@ -97,7 +97,11 @@ def _healthy(y: np.ndarray, nv: int) -> bool:
 
 @njit(cache=True)
 def _hermite_root(q0: float, d0: float, q1: float, d1: float, h: float, threshold: float) -> float:
-    """Fraction s in [0, 1] of the step where ``|hermite(s)| = threshold`` first (bisection)."""
+    """Fraction s in [0, 1] of the step where the interpolant first reaches ``|q| <= threshold``.
+
+    Bisection on "reached" (within the threshold, or already through zero), so a step that
+    jumps across the whole threshold band is located too.
+    """
     lo = 0.0
     hi = 1.0
     for _ in range(60):
@@ -108,7 +112,7 @@ def _hermite_root(q0: float, d0: float, q1: float, d1: float, h: float, threshol
         h01 = -2 * s**3 + 3 * s**2
         h11 = s**3 - s**2
         val = h00 * q0 + h10 * h * d0 + h01 * q1 + h11 * h * d1
-        if abs(val) - threshold > 0.0:
+        if abs(val) > threshold and val * q0 > 0.0:
             lo = mid
         else:
             hi = mid
@@ -199,7 +203,8 @@ def integrate(
             if not ok:
                 return ys, k, STATUS_PROJECTION_FAILED, t, t_event, y, hs, n_steps
             n_steps += 1
-            if watching and abs(y_new[event_index]) <= event_threshold:
+            q_new = y_new[event_index]
+            if watching and (abs(q_new) <= event_threshold or q_new * y[event_index] < 0.0):
                 s = _hermite_root(
                     y[event_index],
                     y[nv + event_index],
