@@ -103,6 +103,11 @@ def build_parser() -> argparse.ArgumentParser:
         "(e.g. 'boite:*')",
     )
     parser.add_argument(
+        "--segments",
+        help="import only the segment poses (Nexus CSV RX..TZ channels) matching these "
+        "comma-separated labels or wildcards (e.g. 'Test:PEL,Test:*FE')",
+    )
+    parser.add_argument(
         "--subject",
         help="Vicon subject: prefixes bare marker labels (SUBJECT:label) and names the pose "
         "topics (default: the description's subject)",
@@ -143,6 +148,11 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _patterns(text: str | None) -> list[str]:
+    """The comma-separated label patterns of --markers / --segments."""
+    return [item.strip() for item in (text or "").split(",") if item.strip()]
+
+
 def _adjusted(capture: C, args: argparse.Namespace) -> C:
     """``capture`` with the --subject and --z-up / --up-axis options applied."""
     if args.subject:
@@ -161,11 +171,12 @@ def main(argv: Sequence[str] | None = None) -> int:
         defects = [d for c in captures for d in c.defects]
         if args.strict and defects:
             raise MocapImportError(args.file, "refused (--strict): " + "; ".join(defects))
-        patterns = [m.strip() for m in (args.markers or "").split(",") if m.strip()]
         if markers is not None:
-            markers = _adjusted(markers.select(patterns) if patterns else markers, args)
+            wanted = _patterns(args.markers)
+            markers = _adjusted(markers.select(wanted) if wanted else markers, args)
         if segments is not None:
-            segments = _adjusted(segments, args)
+            wanted = _patterns(args.segments)
+            segments = _adjusted(segments.select(wanted) if wanted else segments, args)
         article = None
         if args.article:
             article = load_article(args.article)
