@@ -6,9 +6,10 @@ Example::
 
 writes labelled markers on ``/vicon/markers`` and, with a test-article description, the panel
 poses on ``/vicon/<subject>/<panel>``; a Nexus CSV export's segment channels (RX..TZ, Vicon's
-own segment poses) go to ``/vicon/<subject>/<segment>``. It then prints what it read and wrote. Exit status 0 on
-success, 1 when the file is refused (the message names the file and the reason), 2 for bad
-arguments. No ROS graph is needed; ``--ros-args -p name:=value`` is accepted as an alias of
+own segment poses) go to ``/vicon/<subject>/<segment>``. It then prints what it read and wrote.
+Exit status 0 on success, 1 when the file is refused (the message names the file and the
+reason), 2 for bad arguments, 130 when interrupted (the frames written so far stay in the bag).
+No ROS graph is needed; ``--ros-args -p name:=value`` is accepted as an alias of
 ``--name value``.
 """
 
