@@ -31,7 +31,7 @@ from origami_sim.compare.session import ComparisonSession, SessionSettings, in_c
 from origami_sim.model.hinge_states import hinge_states_from_panel_poses
 from origami_sim.model.prototype import PrototypeModel, load_model
 from origami_sim.nodes.predicted_streams import predicted_messages, sample_stamp_ns
-from origami_sim.simulate import SimOptions, Simulation, SimulationDiverged
+from origami_sim.simulate import DivergenceError, SimOptions, Simulation
 
 ORIENTATIONS = ("cup_up", "cup_down")
 
@@ -175,7 +175,7 @@ def predict(
     error = None
     try:
         sim.run()
-    except SimulationDiverged as exc:
+    except DivergenceError as exc:
         error = str(exc)
     trajectory = sim.trajectory()
     out: list[tuple[str, Sample]] = []
