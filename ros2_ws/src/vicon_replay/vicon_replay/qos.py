@@ -11,6 +11,7 @@ Overrides use the file format of ``ros2 bag play --qos-profile-overrides-path``:
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -103,3 +104,13 @@ def topic_qos(
     if overrides and topic in overrides:
         return overrides[topic]
     return recorded_qos(topic, profiles) or contract_qos(topic)
+
+
+def scaled_depth(qos: QosSpec, rate: float) -> QosSpec:
+    """``qos`` with its KEEP_LAST depth multiplied by ``rate`` (when > 1).
+
+    A history of ``depth`` messages covers ``depth / rate`` of recorded time; scaling keeps the
+    time a slow reliable subscriber may lag behind the same as at the recorded rate."""
+    if rate <= 1.0:
+        return qos
+    return QosSpec(qos.reliable, qos.transient_local, math.ceil(qos.depth * rate))

@@ -15,6 +15,7 @@ from __future__ import annotations
 import contextlib
 import importlib
 import json
+import os
 import queue
 import signal
 import sys
@@ -43,12 +44,16 @@ from std_srvs.srv import SetBool, Trigger
 from vicon_replay import hinge_states
 from vicon_replay.bagio import Bag, BagError, BagMessage, parse_remaps, select_topics
 from vicon_replay.player import Player
-from vicon_replay.qos import QosOverrideError, load_overrides, topic_qos
+from vicon_replay.qos import QosOverrideError, load_overrides, scaled_depth, topic_qos
 from vicon_replay.release import Release, ReleaseDetector, relative_coordinates
 from vicon_replay.schedule import NS_PER_S, playback_window
 
 NODE_NAME = "vicon_replay"
 POSE_TYPE = "geometry_msgs/msg/TransformStamped"
+MEASUREMENT_BACKLOG = 1000
+"""Frames (10 s at 100 Hz) that may wait for hinge states and release detection; beyond that
+(replaying far faster than they can be computed) frames are dropped from the measurement and
+counted, so memory stays bounded."""
 HINGE_HISTORY_NS = 2 * NS_PER_S
 """Measured hinge states kept to report the state at the release instant (bag time, ns)."""
 
@@ -144,6 +149,7 @@ class ReplayNode(Node):
     def _declare_parameters(self) -> None:
         double, string = ParameterType.PARAMETER_DOUBLE, ParameterType.PARAMETER_STRING
         boolean = ParameterType.PARAMETER_BOOL
+        integer = ParameterType.PARAMETER_INTEGER
         strings = ParameterType.PARAMETER_STRING_ARRAY
         d = _descriptor
         spec: list[tuple[str, Any, ParameterDescriptor]] = [
@@ -162,6 +168,7 @@ class ReplayNode(Node):
             ("derive_hinge_states", True, d("Derive measured hinge states from poses", boolean)),
             ("model", "", d("Model file with the hinge frames; empty = simulator default", string)),
             ("subject", contract.SUBJECT, d("Vicon subject of the measured panels", string)),
+            ("realtime_priority", 0, d("SCHED_FIFO priority of the replay thread (1-99); 0 = off", integer)),
             ("summary_file", "", d("Also write the end-of-replay summary to this JSON file", string)),
             ("seek_to", 0.0, d("Bag time (s from the bag start) for ~/seek; setting it seeks", double)),
         ]
@@ -211,6 +218,8 @@ class ReplayNode(Node):
                 qos = topic_qos(output, info.offered_qos, overrides)
                 if topic in overrides and output not in overrides:
                     qos = overrides[topic]
+                elif output not in overrides:
+                    qos = scaled_depth(qos, self._param("rate"))
                 route.publisher = self.create_publisher(cls, output, qos.to_rclpy())
             routes[topic] = route
         return routes
@@ -220,7 +229,7 @@ class ReplayNode(Node):
         self.panel_topics = {r.panel: r for r in self.routes.values() if r.panel is not None}
         self.poses: dict[str, tuple[int, Pose]] = {}
         self._pending_pose: PanelPose | None = None  # vetted by _check, used by _publish
-        self._measurements: queue.SimpleQueue[Any] = queue.SimpleQueue()
+        self._measurements: queue.Queue[Any] = queue.Queue(maxsize=MEASUREMENT_BACKLOG)
         self._measurer = threading.Thread(target=self._measure, name="measure", daemon=True)
         self._measurer.start()
         self.release_detector = ReleaseDetector()
@@ -291,7 +300,7 @@ class ReplayNode(Node):
             self._on_pose(self._pending_pose)
             self._pending_pose = None
         elif message.topic == contract.MEASURED_HINGE_STATES.name:
-            self._measurements.put(message.data)
+            self._queue_measurement(message.data)
 
     def _on_pose(self, pose: PanelPose) -> None:
         self.poses[pose.panel] = (pose.stamp_ns, pose.pose)
@@ -299,7 +308,13 @@ class ReplayNode(Node):
         if len(self.poses) < len(contract.PANELS) or stamps != {pose.stamp_ns}:
             return  # the capture frame is complete once every panel has this stamp
         frame = {panel: p for panel, (_, p) in self.poses.items()}
-        self._measurements.put((pose.stamp_ns, frame))
+        self._queue_measurement((pose.stamp_ns, frame))
+
+    def _queue_measurement(self, item: Any) -> None:
+        try:
+            self._measurements.put_nowait(item)
+        except queue.Full:
+            self.player.stats.skipped(contract.MEASURED_HINGE_STATES.name, "measurement backlog")
 
     def _measure(self) -> None:
         """Worker thread: hinge states and release detection, off the replay's critical path."""
@@ -450,6 +465,19 @@ class ReplayNode(Node):
                     short[topic] = (seen, self.bag.topics[topic].count)
         return short
 
+    def raise_priority(self) -> None:
+        """Run the calling (replay) thread under SCHED_FIFO when ``realtime_priority`` asks.
+
+        Other threads keep normal scheduling, so a loaded machine delays /clock and the
+        measurements, not the deadlines. Needs CAP_SYS_NICE; without it a warning is logged."""
+        priority = int(self._param("realtime_priority"))
+        if priority <= 0:
+            return
+        try:
+            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
+        except (OSError, ValueError) as exc:
+            self.get_logger().warning(f"realtime_priority {priority} not applied: {exc}")
+
     def linger(self, timeout_s: float = 3.0) -> None:
         """Give reliable subscribers time to acknowledge the last messages before exit."""
         for route in self.routes.values():
@@ -491,6 +519,7 @@ def main(args: list[str] | None = None) -> int:
 
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, on_signal)
+    node.raise_priority()
     code = 0
     try:
         node.player.run()
@@ -502,10 +531,10 @@ def main(args: list[str] | None = None) -> int:
     print(summary, flush=True)
     node.get_logger().info(summary)
     node.linger()
-    rclpy.try_shutdown()  # ends the executor's spin
+    executor.shutdown(timeout_sec=2.0)  # ends the spin before the context goes away
     spinner.join(timeout=5.0)
-    executor.shutdown(timeout_sec=1.0)
     node.destroy_node()
+    rclpy.try_shutdown()
     return code
 
 
