@@ -46,15 +46,28 @@ def random_system(seed: int, closed: bool) -> System:
         com.append(c)
     laws = [
         HingeModel(
-            [LinearSpringDamper(rng.uniform(0, 1, 6), rng.uniform(0, 0.1, 6), rng.normal(size=6) * 0.1)]
+            [
+                LinearSpringDamper(
+                    rng.uniform(0, 1, 6), rng.uniform(0, 0.1, 6), rng.normal(size=6) * 0.1
+                )
+            ]
         ).pack()
         for _ in range(nb - 1 + closed)
     ]
     cut = (2, 3, (_rot(rng), rng.normal(size=3) * 0.1), (_rot(rng), rng.normal(size=3) * 0.1), 0.3)
     return pack_system(
-        [-1, 0, 1, 0], frames[:nb], frames[nb:], free, inertia, mass, com, laws,
-        cut=cut if closed else None, gravity=np.array([0.3, -1.0, -9.81]),
-        offload_anchor=rng.normal(size=(nb, 3)), offload_tension=rng.uniform(1, 3, nb),
+        [-1, 0, 1, 0],
+        frames[:nb],
+        frames[nb:],
+        free,
+        inertia,
+        mass,
+        com,
+        laws,
+        cut=cut if closed else None,
+        gravity=np.array([0.3, -1.0, -9.81]),
+        offload_anchor=rng.normal(size=(nb, 3)),
+        offload_tension=rng.uniform(1, 3, nb),
     )
 
 

@@ -86,7 +86,10 @@ def test_hinge_states_from_panel_poses_reproduce_the_simulated_states() -> None:
     m = load_model()
     sim_states = traj.hinge_states()
     for k in range(0, len(traj), 5):
-        poses = {b: (traj.samples.rotation[k, i], traj.samples.position[k, i]) for i, b in enumerate(BODIES)}
+        poses = {
+            b: (traj.samples.rotation[k, i], traj.samples.position[k, i])
+            for i, b in enumerate(BODIES)
+        }
         measured = hinge_states_from_panel_poses(m, poses, "4dof")
         for name, val in measured.items():
             assert val == pytest.approx(sim_states[name][k], abs=1e-9), name

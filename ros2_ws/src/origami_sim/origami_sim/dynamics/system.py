@@ -150,7 +150,11 @@ def pack_system(
     succ_pos = np.array([np.asarray(s[1], float) if i else eye[1] for i, s in enumerate(succ)])
     X_succ = np.array([xform_to_pose(succ_rot[i], succ_pos[i]) for i in range(nb)])
     kinds, offsets, params = [], [], []
-    hk, ho, hp = np.zeros((nh, 2), np.int64), np.zeros((nh, 2), np.int64), np.zeros((nh, 2), np.int64)
+    hk, ho, hp = (
+        np.zeros((nh, 2), np.int64),
+        np.zeros((nh, 2), np.int64),
+        np.zeros((nh, 2), np.int64),
+    )
     nk = no = npar = 0
     for h, (k, o, p) in enumerate(hinge_laws):
         k, o, p = np.asarray(k, np.int64), np.asarray(o, np.int64), np.asarray(p, np.float64)
@@ -194,12 +198,15 @@ def pack_system(
         cut_pos=cut_pos,
         cut_length=float(cut_length),
         gravity=np.zeros(3) if gravity is None else np.asarray(gravity, float),
-        offload_anchor=np.zeros((nb, 3)) if offload_anchor is None else np.asarray(offload_anchor, float),
-        offload_tension=np.zeros(nb) if offload_tension is None else np.asarray(offload_tension, float),
+        offload_anchor=np.zeros((nb, 3))
+        if offload_anchor is None
+        else np.asarray(offload_anchor, float),
+        offload_tension=np.zeros(nb)
+        if offload_tension is None
+        else np.asarray(offload_tension, float),
     )
 
 
 def with_fields(system: System, **changes: object) -> System:
     """A copy of ``system`` with some fields replaced (e.g. gravity or hinge laws)."""
     return system._replace(**changes)
-

@@ -1,0 +1,180 @@
+"""Physics of the simulator: conservation laws, closure, convergence, analytic cases.
+
+Every figure the assertions bound is also printed (run with ``-s`` to see them).
+"""
+
+import numpy as np
+import pytest
+from origami_sim.dynamics import integrators
+from origami_sim.dynamics.outputs import sample_outputs
+from origami_sim.dynamics.spatial import spatial_inertia
+from origami_sim.dynamics.system import System, pack_system
+from origami_sim.hinges.base import HingeModel
+from origami_sim.hinges.spring_damper import LinearSpringDamper
+from origami_sim.simulate import SimOptions, Trajectory, simulate
+
+SPRINGS = HingeModel([LinearSpringDamper([0.5, 2.0, 2.0, 100.0, 100.0, 100.0])])
+KAPTON_SPRINGS = {
+    f: HingeModel([LinearSpringDamper([0.02, 0, 0, 0, 0, 0])])
+    for f in ("fold_1_4", "fold_2_1", "fold_3_2")
+}
+TIGHT = SimOptions(duration=2.0, integrator="adaptive", rtol=1e-10, atol=1e-12)
+
+
+def _report(label: str, traj: Trajectory) -> tuple[float, float, float]:
+    s = traj.samples
+    scale = max(abs(traj.total_energy[0]), float(np.max(s.kinetic)))
+    drift = float(np.max(np.abs(traj.total_energy - traj.total_energy[0]))) / scale
+    mom = float(np.max(np.abs(s.momentum)))
+    gap = float(np.max(s.closure_gap))
+    print(
+        f"\n{label}: deployment {traj.deployment_time} s, peak KE {np.max(s.kinetic):.4g} J, "
+        f"energy drift {drift:.2e} (relative), |momentum| {mom:.2e} SI, closure gap {gap:.2e} m"
+    )
+    return drift, mom, gap
+
+
+@pytest.mark.parametrize(
+    ("label", "hinge_set", "kapton"),
+    [
+        ("linear springs", SPRINGS, KAPTON_SPRINGS),
+        ("physics-based tape law", "physical-conservative", None),
+        ("Eq. 5 (Table A1, rad)", "published-A1-rad", None),
+    ],
+)
+def test_conservative_laws_conserve_energy_momentum_and_closure(
+    label: str, hinge_set: object, kapton: object
+) -> None:
+    traj = simulate(
+        "cup_down", hinge_set=hinge_set, variant="4dof", options=TIGHT, kapton_laws=kapton
+    )
+    assert np.all(np.isfinite(traj.samples.hinge_potential)), (
+        "a conservative law must report its potential"
+    )
+    drift, mom, gap = _report(label, traj)
+    assert traj.t[-1] == pytest.approx(2.0)
+    assert np.max(traj.samples.kinetic) > 1e-3  # it did deploy
+    assert drift <= 1e-6
+    assert mom <= 1e-9
+    assert gap <= 1e-9
+
+
+def test_eq4_loads_kinetic_energy_change_equals_hinge_work() -> None:
+    traj = simulate("cup_down", hinge_set="published-A3-scaled-rad", variant="4dof", options=TIGHT)
+    s = traj.samples
+    assert not np.all(np.isfinite(s.hinge_potential))  # Eq. 4 has no potential
+    balance = (s.kinetic - s.kinetic[0]) - (s.hinge_work - s.hinge_work[0])
+    rel = float(np.max(np.abs(balance)) / np.max(s.kinetic))
+    _, mom, gap = _report("Eq. 4 + Eq. 5 (A3 scaled, A2)", traj)
+    print(f"  max |dKE - W| / max KE = {rel:.2e}")
+    assert np.max(s.kinetic) > 1e-3
+    assert rel <= 1e-6
+    assert mom <= 1e-9
+    assert gap <= 1e-9
+
+
+def test_baumgarte_shows_the_drift_the_projection_removes() -> None:
+    base = dict(duration=0.5, step=2e-4)
+    proj = simulate("cup_down", hinge_set=SPRINGS, options=SimOptions(**base))
+    baum = simulate(
+        "cup_down", hinge_set=SPRINGS, options=SimOptions(constraint="baumgarte", **base)
+    )
+    gp, gb = proj.closure_summary()["max_gap_m"], baum.closure_summary()["max_gap_m"]
+    rp, rb = proj.closure_summary()["max_rotation_rad"], baum.closure_summary()["max_rotation_rad"]
+    print(
+        f"\nclosure gap, RK4 h = 2e-4 s over 0.5 s: Baumgarte (alpha = beta = 20/s) {gb:.2e} m, "
+        f"{rb:.2e} rad; projection {gp:.2e} m, {rp:.2e} rad"
+    )
+    assert gp <= 1e-9
+    assert gb > 100 * gp and gb > 1e-10
+
+
+def test_rk4_is_fourth_order_and_adaptive_agrees() -> None:
+    def theta1(opts: SimOptions) -> np.ndarray:
+        return simulate("cup_down", hinge_set=SPRINGS, options=opts).hinge_states()[
+            "fold_4_3/theta1"
+        ]
+
+    ref = theta1(SimOptions(duration=0.2, integrator="adaptive", rtol=1e-12, atol=1e-14))
+    steps = [2e-3, 1e-3, 5e-4]
+    errs = [np.max(np.abs(theta1(SimOptions(duration=0.2, step=h)) - ref)) for h in steps]
+    orders = [np.log2(errs[i] / errs[i + 1]) for i in range(2)]
+    fine = theta1(SimOptions(duration=0.2, step=1e-4))
+    print(
+        f"\nRK4 theta1 errors {[f'{e:.2e}' for e in errs]} rad, "
+        f"observed orders {[f'{o:.2f}' for o in orders]}; "
+        f"fine RK4 vs adaptive {np.max(np.abs(fine - ref)):.2e} rad"
+    )
+    assert all(3.6 <= o <= 4.4 for o in orders)
+    assert np.max(np.abs(fine - ref)) <= 1e-8
+
+
+def _two_bodies(k: float, I1: float, I2: float) -> System:
+    """Two bodies joined by a revolute about x through both centres of mass (principal axes)."""
+    eye = (np.eye(3), np.zeros(3))
+    inertia = [
+        spatial_inertia(1.0, np.zeros(3), np.diag([I1, 0.02, 0.03])),
+        spatial_inertia(2.0, np.zeros(3), np.diag([I2, 0.05, 0.04])),
+    ]
+    law = HingeModel([LinearSpringDamper([k, 0, 0, 0, 0, 0])]).pack()
+    return pack_system(
+        [-1, 0], [eye, eye], [eye, eye], [(), (0,)], inertia, [1.0, 2.0], [np.zeros(3)] * 2, [law]
+    )
+
+
+def _run(
+    sys: System, y0: np.ndarray, n_out: int, dt: float, method: int = integrators.DOPRI5
+) -> np.ndarray:
+    ys, n, status, *_ = integrators.integrate(
+        sys, y0, 0.0, n_out, dt, method, 1e-4, 1e-12, 1e-14, 0.0, 0.0, False, 1e-13, -1, 0.0, False
+    )
+    assert status == integrators.STATUS_DONE and n == n_out
+    return ys
+
+
+def test_single_body_on_a_linear_hinge_oscillates_at_the_analytic_period() -> None:
+    k, I1, I2 = 0.8, 0.01, 0.03
+    sys = _two_bodies(k, I1, I2)
+    y0 = np.zeros(2 * sys.nv + 1)
+    y0[6] = 0.3  # rad
+    dt = 1e-3
+    ys = _run(sys, y0, 3000, dt)
+    theta = ys[:, 6]
+    t = np.arange(len(theta)) * dt
+    # analytic: theta = 0.3 cos(w t), w^2 = k (I1 + I2) / (I1 I2)
+    w = np.sqrt(k * (I1 + I2) / (I1 * I2))
+    err = np.max(np.abs(theta - 0.3 * np.cos(w * t)))
+    down = np.nonzero((theta[:-1] > 0) & (theta[1:] <= 0))[0]
+    tz = t[down] - theta[down] * dt / (theta[down + 1] - theta[down])
+    period = float(np.mean(np.diff(tz)))
+    print(
+        f"\nrevolute spring: period {period:.9f} s vs analytic {2 * np.pi / w:.9f} s; "
+        f"max |theta - exact| {err:.2e} rad"
+    )
+    assert period == pytest.approx(2 * np.pi / w, rel=1e-6)
+    assert err <= 1e-8
+
+
+def test_free_body_keeps_its_momentum_through_mrp_switching() -> None:
+    inertia = spatial_inertia(1.5, np.array([0.05, -0.02, 0.01]), np.diag([0.01, 0.02, 0.035]))
+    eye = (np.eye(3), np.zeros(3))
+    sys = pack_system(
+        [-1], [eye], [eye], [()], [inertia], [1.5], [np.array([0.05, -0.02, 0.01])], []
+    )
+    y0 = np.zeros(13)
+    y0[:3] = [0.1, -0.2, 0.3]
+    y0[6:12] = [0.2, 6.0, 0.1, 0.3, -0.1, 0.2]  # near the intermediate axis: it tumbles
+    ys = _run(sys, y0, 400, 1e-2)
+    s = sample_outputs(sys, ys)
+    dmom = np.max(np.abs(s.momentum - s.momentum[0]))
+    de = np.max(np.abs(s.kinetic - s.kinetic[0])) / s.kinetic[0]
+    sig = np.linalg.norm(s.root_mrp, axis=1)
+    print(
+        f"\nfree body over 4 s: |momentum change| {dmom:.2e} SI, energy drift {de:.2e}, "
+        f"max |sigma| {sig.max():.6f}"
+    )
+    assert dmom <= 1e-9
+    assert de <= 1e-9
+    assert sig.max() <= 1.0 + 1e-12
+    flips = np.sum(s.root_mrp[1:] * s.root_mrp[:-1], axis=1) < 0  # sigma -> -sigma / |sigma|^2
+    assert np.any(flips)  # the shadow switch happened
