@@ -114,7 +114,10 @@ def timing_100hz(graph: RosGraph, tmp: Path) -> dict[str, float]:
         "p1_ms": float(np.percentile(periods_ms, 1)),
         "mean_period_error_pct": float((np.mean(periods_ms) - 10.0) / 10.0 * 100.0),
         "lost": expected - len(got),
-        "log": graph.log("timing").splitlines()[-8:-5],
+        "replay_view": next(
+            (line.strip() for line in graph.log("timing").splitlines() if "timing error" in line),
+            "(no summary)",
+        ),
     }
 
 
@@ -172,7 +175,7 @@ def main() -> None:
                 f"{timing['p1_ms']:.3f} ms, mean period error "
                 f"{timing['mean_period_error_pct']:+.4f} %, lost {timing['lost']}"
             )
-            print("  replay's own view: " + " | ".join(s.strip() for s in timing["log"]))
+            print(f"  replay's own view: {timing['replay_view']}")
             expected, got, in_order = reliable_10x(graph, tmp)
             print(
                 f"rate 10x, reliable, 4 topics: {got} of {expected} received, "

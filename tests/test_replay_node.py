@@ -30,6 +30,7 @@ T0 = 1_700_000_000_000_000_000
 PERIOD = 10_000_000
 RELEASE_S = 0.6
 NAN_FRAME = 25
+STALE_FRAME = 50
 PANELS = contract.PANELS
 TOPICS = [contract.panel_pose_topic(p).name for p in PANELS]
 AXES = {"P1": [1.0, 0.0, 0.0], "P2": [0.0, 1.0, 0.0], "P3": [0.7071, 0.7071, 0.0]}
@@ -61,6 +62,9 @@ def deployment_bag(path: Path, frames: int = 100, seed: int = 1) -> Path:
                     writer.write_raw(contract.panel_pose_topic(panel).name, msgtype, stamp, data)
                 else:
                     writer.write(sample)
+            if k == STALE_FRAME:  # a glitch: P4 again, with the header stamp of frame 10
+                stale = PanelPose(T0 + 10 * PERIOD, "P4", Pose([0.0, 0.0, 0.2], [0, 0, 0, 1]))
+                writer.write(stale, log_time_ns=stamp + 1)
     return path
 
 

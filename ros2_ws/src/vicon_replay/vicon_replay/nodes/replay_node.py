@@ -229,6 +229,7 @@ class ReplayNode(Node):
         self.panel_topics = {r.panel: r for r in self.routes.values() if r.panel is not None}
         self.poses: dict[str, tuple[int, Pose]] = {}
         self._pending_pose: PanelPose | None = None  # vetted by _check, used by _publish
+        self._last_pose_stamp: dict[str, int] = {}
         self._measurements: queue.Queue[Any] = queue.Queue(maxsize=MEASUREMENT_BACKLOG)
         self._measurer = threading.Thread(target=self._measure, name="measure", daemon=True)
         self._measurer.start()
@@ -277,6 +278,7 @@ class ReplayNode(Node):
 
     def _check(self, message: BagMessage) -> str | None:
         """Runs while the message waits for its deadline: no decoding on the critical path."""
+        self._pending_pose = None  # a message read before a seek is never published
         route = self.routes[message.topic]
         if route.publisher is None:
             return route.skip_reason
@@ -290,7 +292,13 @@ class ReplayNode(Node):
             assert isinstance(sample, PanelPose)
             if not sample.pose.is_valid:
                 return "invalid pose (NaN or non-unit quaternion)"
-            self._pending_pose = sample
+            last = self._last_pose_stamp.get(route.panel)
+            if last is not None and sample.stamp_ns <= last:
+                # Published as recorded, but kept out of the measurements, which need time order.
+                self.player.stats.event("non_monotonic_pose_stamp")
+            else:
+                self._last_pose_stamp[route.panel] = sample.stamp_ns
+                self._pending_pose = sample
         return None
 
     def _publish(self, message: BagMessage) -> None:
