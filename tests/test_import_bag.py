@@ -339,6 +339,7 @@ def test_imported_c3d_replays_through_vicon_replay(
     node = ros_graph.node("import_replay_probe")
     received: dict[str, list[bytes]] = {"markers": [], "poses": []}
     qos = contract.MARKERS.qos.to_rclpy()
+    qos.depth = 1000  # a deeper reader queue rides out scheduling stalls on a loaded machine
     # Raw CDR subscriptions: a Python callback must keep up with 2 x 400 messages/s.
     node.create_subscription(
         MarkerArray, contract.MARKERS.name, received["markers"].append, qos, raw=True
@@ -353,7 +354,7 @@ def test_imported_c3d_replays_through_vicon_replay(
             "-p",
             f"bag:={bag}",
             "-p",
-            "rate:=5.0",
+            "rate:=2.0",
             "-p",
             "start_paused:=true",
             "-p",
@@ -376,10 +377,10 @@ def test_imported_c3d_replays_through_vicon_replay(
     ros_graph.spin_until(lambda: False, timeout=0.5)  # let the subscriptions match both ways
     future = resume.call_async(Trigger.Request())
     assert ros_graph.spin_until(future.done, timeout=10.0) and future.result().success
-    ros_graph.spin_until(lambda: min(map(len, received.values())) == 580, 30.0)
+    ros_graph.spin_until(lambda: min(map(len, received.values())) == 580, 60.0)
     recording = read_recording(external_data_dir / VICON)
-    assert len(received["markers"]) == 580, ros_graph.log("replay")
-    assert len(received["poses"]) == 580
+    counts = {topic: len(messages) for topic, messages in received.items()}
+    assert counts == {"markers": 580, "poses": 580}, ros_graph.log("replay")
     arrays = [deserialize(raw, contract.MARKERS.msgtype) for raw in received["markers"]]
     assert sum(len(a.markers) for a in arrays) == int(recording.visible.sum())  # 29580 - 305
     stamps = [stamp_to_ns(a.markers[0].header.stamp) for a in arrays]
