@@ -201,7 +201,7 @@ def _ros_token(name: str) -> str:
     return token if token and not token[0].isdigit() else f"_{token}"
 
 
-def segment_pose(label: str, default_subject: str) -> tuple[str, str]:
+def segment_names(label: str, default_subject: str) -> tuple[str, str]:
     """``(subject, segment)`` of a segment label ``Subject:Segment`` (or a bare name)."""
     subject, _, segment = label.rpartition(":")
     return _ros_token(subject or default_subject), _ros_token(segment)
@@ -226,12 +226,20 @@ def _marker_records(
                 yield stamp, "panel", contract.panel_pose_topic(name, subject).name, pose
 
 
+def _segment_topics(segments: SegmentRecording) -> list[tuple[str, str, str]]:
+    """``(subject, segment, topic)`` of every segment of ``segments``."""
+    out = []
+    for label in segments.labels:
+        subject, segment = segment_names(label, contract.SUBJECT)
+        out.append((subject, segment, contract.panel_pose_topic(segment, subject).name))
+    return out
+
+
 def _segment_records(segments: SegmentRecording, stamps: np.ndarray) -> Iterator[Record]:
-    names = [segment_pose(label, contract.SUBJECT) for label in segments.labels]
-    topics = [contract.panel_pose_topic(seg, subj).name for subj, seg in names]
+    topics = _segment_topics(segments)
     visible = segments.visible
     for row, stamp in enumerate(stamps.tolist()):
-        for s, ((subject, segment), topic) in enumerate(zip(names, topics, strict=True)):
+        for s, (subject, segment, topic) in enumerate(topics):
             if visible[row, s]:
                 pose = PanelPose(stamp, segment, segments.pose(row, s), subject=subject)
                 yield stamp, "segment", topic, pose
@@ -285,8 +293,14 @@ def recording_to_bag(
     )
     # The writer closes the bag on any exit (Ctrl-C included): frames written so far stay readable.
     with ContractBagWriter(bag, subject=subject) as writer:
+        # Every topic is declared up front, so a panel refused in every frame still shows (0).
         if recording is not None:
             writer.connection(contract.MARKERS.name, contract.MARKERS.msgtype)
+        pose_topics = [p.topic for p in summary.panels]
+        if segments is not None:
+            pose_topics += [topic for _, _, topic in _segment_topics(segments)]
+        for topic in pose_topics:
+            writer.connection(topic, "geometry_msgs/msg/TransformStamped")
         for stamp, kind, topic, sample in heapq.merge(*streams, key=lambda record: record[0]):
             writer.write(sample, topic=topic, log_time_ns=stamp)
             if kind == "markers":
