@@ -10,8 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from origami_msgs_py.samples import Pose
+from origami_msgs_py.samples import HingeStates, PanelPose, Pose
 from scipy.spatial.transform import Rotation
+from vicon_replay.measurement import FrameAssembler, Measurement
 from vicon_replay.release import ReleaseConfig, ReleaseDetector, relative_coordinates
 
 RATE_HZ = 100.0
@@ -106,3 +107,35 @@ def test_relative_coordinates_are_invariant_to_a_common_rigid_motion() -> None:
     np.testing.assert_allclose(
         relative_coordinates(moved, "P4"), relative_coordinates(poses, "P4"), atol=1e-12
     )
+
+
+def test_frames_are_complete_only_with_every_panel_at_one_stamp() -> None:
+    frames = FrameAssembler(["P1", "P2", "P4"])
+    pose = Pose(np.zeros(3), [0.0, 0.0, 0.0, 1.0])
+    assert frames.add(PanelPose(1, "P1", pose)) is None
+    assert frames.add(PanelPose(1, "P2", pose)) is None
+    assert set(frames.add(PanelPose(1, "P4", pose)) or {}) == {"P1", "P2", "P4"}
+    # frame 2 lacks P2 (an invalid pose was skipped): no frame, never a mix of stamps
+    assert frames.add(PanelPose(2, "P1", pose)) is None
+    assert frames.add(PanelPose(2, "P4", pose)) is None
+    assert frames.add(PanelPose(3, "P1", pose)) is None
+
+
+def test_release_state_is_the_hinge_state_nearest_the_instant() -> None:
+    rng = np.random.default_rng(4)
+    measurement = Measurement("P4")
+    release = None
+    for k in range(300):
+        t = k / RATE_HZ
+        stamp = T0_NS + round(t * 1e9)
+        measurement.remember(HingeStates(stamp, np.full(7, float(k))))
+        carry = Rotation.identity()
+        result = measurement.on_frame(stamp, frame(t, 1.0, 100.0, rng, carry))
+        if result.release is not None:
+            release = result
+            break
+    assert release is not None and release.release_state is not None
+    index = round((release.release.stamp_ns - T0_NS) / 1e7)
+    np.testing.assert_array_equal(release.release_state.position, np.full(7, float(index)))
+    assert release.release_state.stamp_ns == release.release.stamp_ns
+    assert Measurement("P4").state_at(5).names == ()  # nothing measured: stamp only

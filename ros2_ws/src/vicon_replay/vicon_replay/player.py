@@ -243,10 +243,8 @@ class Player:
                     if pending is None:
                         if not (self.loop and played_this_pass):
                             self.completed = True
-                            with self._lock:  # /clock stops at the last message, as recorded
-                                now = self.clock.now_ns()
-                                self._schedule.seek(previous_ns or self.window.begin_ns, now)
-                                self._schedule.pause(now)
+                            with self._lock:  # /clock stops with the last message
+                                self._schedule.pause(self.clock.now_ns())
                             return
                         stream = self.open_stream(self.window.begin_ns, self.window.end_ns)
                         with self._lock:

@@ -20,7 +20,6 @@ import queue
 import signal
 import sys
 import threading
-from collections import deque
 from collections.abc import Generator
 from dataclasses import dataclass
 from pathlib import Path
@@ -29,7 +28,7 @@ from typing import Any
 import numpy as np
 import rclpy
 from origami_msgs_py import contract
-from origami_msgs_py.convert import InvalidSampleError, deserialize, from_message, serialize
+from origami_msgs_py.convert import deserialize, from_message, serialize
 from origami_msgs_py.samples import HingeStates, PanelPose, Pose
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.duration import Duration
@@ -43,9 +42,10 @@ from std_srvs.srv import SetBool, Trigger
 
 from vicon_replay import hinge_states
 from vicon_replay.bagio import Bag, BagError, BagMessage, parse_remaps, select_topics
+from vicon_replay.measurement import FrameAssembler, Measurement
 from vicon_replay.player import Player
 from vicon_replay.qos import QosOverrideError, load_overrides, scaled_depth, topic_qos
-from vicon_replay.release import Release, ReleaseDetector, relative_coordinates
+from vicon_replay.release import Release, relative_coordinates
 from vicon_replay.schedule import NS_PER_S, playback_window
 
 NODE_NAME = "vicon_replay"
@@ -54,8 +54,6 @@ MEASUREMENT_BACKLOG = 1000
 """Frames (10 s at 100 Hz) that may wait for hinge states and release detection; beyond that
 (replaying far faster than they can be computed) frames are dropped from the measurement and
 counted, so memory stays bounded."""
-HINGE_HISTORY_NS = 2 * NS_PER_S
-"""Measured hinge states kept to report the state at the release instant (bag time, ns)."""
 
 
 def message_class(msgtype: str) -> Any:
@@ -227,24 +225,18 @@ class ReplayNode(Node):
     def _setup_measurement(self, derive: bool, model_path: str) -> None:
         """Release detection and, when the bag has panel poses but no hinge states, derivation."""
         self.panel_topics = {r.panel: r for r in self.routes.values() if r.panel is not None}
-        self.poses: dict[str, tuple[int, Pose]] = {}
+        self.frames = FrameAssembler(contract.PANELS)
         self._pending_pose: PanelPose | None = None  # vetted by _check, used by _publish
         self._last_pose_stamp: dict[str, int] = {}
-        self._measurements: queue.Queue[Any] = queue.Queue(maxsize=MEASUREMENT_BACKLOG)
-        self._measurer = threading.Thread(target=self._measure, name="measure", daemon=True)
-        self._measurer.start()
-        self.release_detector = ReleaseDetector()
-        self.hinge_history: deque[HingeStates] = deque()
-        self.deriver: hinge_states.HingeStateDeriver | None = None
         latched = contract.RELEASE.qos.to_rclpy()
         self.release_publisher = self.create_publisher(
             message_class(contract.RELEASE.msgtype), contract.RELEASE.name, latched
         )
         recorded = contract.MEASURED_HINGE_STATES.name in self.bag.topics
-        self.hinge_publisher = None
+        deriver, self.hinge_publisher = None, None
         if derive and not recorded and len(self.panel_topics) == len(contract.PANELS):
             try:
-                self.deriver = hinge_states.HingeStateDeriver.from_model_file(model_path or None)
+                deriver = hinge_states.HingeStateDeriver.from_model_file(model_path or None)
             except hinge_states.HingeDerivationUnavailableError as exc:
                 self.get_logger().warning(f"measured hinge states not derived: {exc}")
             else:
@@ -252,6 +244,10 @@ class ReplayNode(Node):
                 self.hinge_publisher = self.create_publisher(
                     message_class(spec.msgtype), spec.name, spec.qos.to_rclpy()
                 )
+        self.measurement = Measurement(contract.PANELS[-1], deriver)
+        self._measurements: queue.Queue[Any] = queue.Queue(maxsize=MEASUREMENT_BACKLOG)
+        self._measurer = threading.Thread(target=self._measure, name="measure", daemon=True)
+        self._measurer.start()
 
     def _open_stream(self, start_ns: int, stop_ns: int | None) -> Generator[BagMessage]:
         """The selected topics from ``start_ns``; from the very first record at the bag start,
@@ -270,8 +266,8 @@ class ReplayNode(Node):
             identity = Pose(np.zeros(3), np.array([0.0, 0.0, 0.0, 1.0]))
             frame = {p: identity for p in contract.PANELS}
             relative_coordinates(frame, contract.PANELS[-1])
-            if self.deriver is not None:
-                self.deriver.derive(0, frame)
+            if self.measurement.deriver is not None:
+                self.measurement.deriver.derive(0, frame)
         serialize(HingeStates(0, np.zeros(len(contract.HINGE_STATES))))
 
     # Replay.
@@ -311,12 +307,9 @@ class ReplayNode(Node):
             self._queue_measurement(message.data)
 
     def _on_pose(self, pose: PanelPose) -> None:
-        self.poses[pose.panel] = (pose.stamp_ns, pose.pose)
-        stamps = {stamp for stamp, _ in self.poses.values()}
-        if len(self.poses) < len(contract.PANELS) or stamps != {pose.stamp_ns}:
-            return  # the capture frame is complete once every panel has this stamp
-        frame = {panel: p for panel, (_, p) in self.poses.items()}
-        self._queue_measurement((pose.stamp_ns, frame))
+        frame = self.frames.add(pose)
+        if frame is not None:
+            self._queue_measurement((pose.stamp_ns, frame))
 
     def _queue_measurement(self, item: Any) -> None:
         try:
@@ -326,52 +319,30 @@ class ReplayNode(Node):
 
     def _measure(self) -> None:
         """Worker thread: hinge states and release detection, off the replay's critical path."""
+        msgtype = contract.MEASURED_HINGE_STATES.msgtype
         while (item := self._measurements.get()) is not None:
-            if isinstance(item, bytes):
-                self._remember_hinge_states(item)
-            else:
-                self._measure_frame(*item)
-
-    def _measure_frame(self, stamp_ns: int, frame: dict[str, Pose]) -> None:
-        if self.deriver is not None and self.hinge_publisher is not None:
+            if isinstance(item, bytes):  # recorded hinge states
+                states = from_message(deserialize(item, msgtype), msgtype)
+                assert isinstance(states, HingeStates)
+                self.measurement.remember(states)
+                continue
+            result = self.measurement.on_frame(*item)
             name = contract.MEASURED_HINGE_STATES.name
-            try:
-                states = self.deriver.derive(stamp_ns, frame)
-                self.hinge_publisher.publish(serialize(states))
-                self._keep(states)
-            except (InvalidSampleError, ValueError) as exc:
-                self.player.stats.skipped(name, f"not derived ({exc})")
-            else:
+            if result.hinge_states is not None and self.hinge_publisher is not None:
+                self.hinge_publisher.publish(serialize(result.hinge_states))
                 self.player.stats.published(name, None)
-        release = self.release_detector.update(
-            stamp_ns, relative_coordinates(frame, contract.PANELS[-1])
-        )
-        if release is not None:
-            self._announce(release)
+            elif result.failure is not None:
+                self.player.stats.skipped(name, result.failure)
+            if result.release is not None and result.release_state is not None:
+                self._announce(result.release, result.release_state)
 
     def finish_measurements(self) -> None:
         """Let the worker handle every queued frame, then stop it."""
         self._measurements.put(None)
         self._measurer.join()
 
-    def _remember_hinge_states(self, data: bytes) -> None:
-        msgtype = contract.MEASURED_HINGE_STATES.msgtype
-        states = from_message(deserialize(data, msgtype), msgtype)
-        assert isinstance(states, HingeStates)
-        self._keep(states)
-
-    def _keep(self, states: HingeStates) -> None:
-        self.hinge_history.append(states)
-        while states.stamp_ns - self.hinge_history[0].stamp_ns > HINGE_HISTORY_NS:
-            self.hinge_history.popleft()
-
-    def _announce(self, release: Release) -> None:
-        """Latched release message: the instant, and the measured hinge states nearest to it."""
-        if self.hinge_history:
-            nearest = min(self.hinge_history, key=lambda s: abs(s.stamp_ns - release.stamp_ns))
-            state = HingeStates(release.stamp_ns, nearest.position, names=nearest.names)
-        else:
-            state = HingeStates(release.stamp_ns, np.empty(0), names=())
+    def _announce(self, release: Release, state: HingeStates) -> None:
+        """Latched release message: the instant, and the measured hinge states then."""
         self.release_publisher.publish(serialize(state))
         self.player.stats.event("release")
         self.get_logger().info(
