@@ -143,13 +143,22 @@ def test_seek_lands_on_the_first_message_at_or_after_the_target() -> None:
     assert player.stats.events["seek"] == 1
 
 
-def test_seek_backwards_replays_again() -> None:
+def test_seek_backwards_replays_again_and_reports_the_jump() -> None:
     clock = FakeClock()
-    player, sent = make_player(bag(20), clock)
+    jumps: list[int] = []
+    sent: list[BagMessage] = []
+    player = Player(
+        source(bag(20)),
+        PlaybackWindow(T0, None),
+        sent.append,
+        clock=clock,
+        on_jump=lambda: jumps.append(len(sent)),
+    )
     clock.at(clock.now + 155_000_000, lambda: player.seek(T0))
     player.run()
-    indices = [int.from_bytes(m.data, "little") for _, m in sent]
+    indices = [int.from_bytes(m.data, "little") for m in sent]
     assert indices == [*range(16), *range(20)]
+    assert jumps == [16]  # told before the first message after the jump
 
 
 def test_step_while_paused_publishes_one_message_each() -> None:

@@ -94,6 +94,7 @@ class Player:
         window: Bag-time window to play (start offset, duration / until).
         publish: Sends one message at its deadline (see :data:`Publish`).
         check: Vets each message as soon as it is read (see :data:`Check`); default: all pass.
+        on_jump: Called when the bag time jumps (seek, loop), before the next message is read.
         rate: Speed factor (> 0).
         loop: Start over at the window's beginning after its end.
         start_paused: Wait for :meth:`resume` (or :meth:`step`) before the first message.
@@ -107,6 +108,7 @@ class Player:
         publish: Publish,
         *,
         check: Check | None = None,
+        on_jump: Callable[[], None] | None = None,
         rate: float = 1.0,
         loop: bool = False,
         start_paused: bool = False,
@@ -116,6 +118,7 @@ class Player:
         self.window = window
         self.publish = publish
         self.check = check
+        self.on_jump = on_jump
         self.loop = loop
         self.clock: WallClock = clock or MonotonicClock()
         self.stats = ReplayStats()
@@ -229,6 +232,7 @@ class Player:
                             pending, previous_ns = None, None
                             self._schedule.seek(target, now)
                             self.stats.event("seek")
+                            self._jumped()
                         elif name == "step":
                             assert isinstance(arg, StepRequest)
                             steps.append(arg)
@@ -251,6 +255,7 @@ class Player:
                             self._schedule.seek(self.window.begin_ns, self.clock.now_ns())
                         previous_ns, played_this_pass = None, False
                         self.stats.event("loop")
+                        self._jumped()
                         continue
                 # A stamp older than its predecessor is published at once (its deadline has
                 # passed), never reordered, and counted.
@@ -278,6 +283,10 @@ class Player:
         finally:
             stream.close()
             _answer(steps)
+
+    def _jumped(self) -> None:
+        if self.on_jump is not None:
+            self.on_jump()
 
     def _skipped(self, message: BagMessage) -> bool:
         reason = None if self.check is None else self.check(message)

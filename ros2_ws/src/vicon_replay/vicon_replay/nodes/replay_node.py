@@ -1,10 +1,10 @@
 """``vicon_replay``: replays a bag's recorded bytes at their recorded timing, with ``/clock``.
 
 Thin rclpy shell around the ROS-free core: :mod:`vicon_replay.bagio` reads the bag,
-:mod:`vicon_replay.player` keeps the deadlines, :mod:`vicon_replay.release` and
-:mod:`vicon_replay.hinge_states` turn the measured panel poses into the release announcement and
-measured hinge states. The replay loop runs in the main thread; services, parameters and
-``/clock`` are served by an executor thread.
+:mod:`vicon_replay.player` keeps the deadlines, :mod:`vicon_replay.measurement` turns the
+measured panel poses into measured hinge states and the release announcement. The replay loop
+runs in the main thread; services, parameters and ``/clock`` are served by an executor thread,
+and the measurement by a worker thread, so neither delays a deadline.
 
 Run: ``vicon_replay --ros-args -p bag:=bags/trial.mcap -p rate:=2.0`` or
 ``python -m vicon_replay.nodes.replay_node --ros-args -p bag:=...``.
@@ -123,6 +123,7 @@ class ReplayNode(Node):
             self.window,
             self._publish,
             check=self._check,
+            on_jump=self._on_jump,
             rate=p("rate"),
             loop=p("loop"),
             start_paused=p("start_paused"),
@@ -213,11 +214,9 @@ class ReplayNode(Node):
                 route.skip_reason = f"no rclpy interface for {info.msgtype}"
                 self.get_logger().warning(f"{topic}: {route.skip_reason}: its messages are skipped")
             else:
-                qos = topic_qos(output, info.offered_qos, overrides)
-                if topic in overrides and output not in overrides:
-                    qos = overrides[topic]
-                elif output not in overrides:
-                    qos = scaled_depth(qos, self._param("rate"))
+                override = overrides.get(output, overrides.get(topic))
+                recorded = topic_qos(output, info.offered_qos)
+                qos = override or scaled_depth(recorded, self._param("rate"))
                 route.publisher = self.create_publisher(cls, output, qos.to_rclpy())
             routes[topic] = route
         return routes
@@ -228,13 +227,17 @@ class ReplayNode(Node):
         self.frames = FrameAssembler(contract.PANELS)
         self._pending_pose: PanelPose | None = None  # vetted by _check, used by _publish
         self._last_pose_stamp: dict[str, int] = {}
-        latched = contract.RELEASE.qos.to_rclpy()
-        self.release_publisher = self.create_publisher(
-            message_class(contract.RELEASE.msgtype), contract.RELEASE.name, latched
-        )
+        measured = len(self.panel_topics) == len(contract.PANELS)
+        self.release_publisher = None
+        if measured:
+            self.release_publisher = self.create_publisher(
+                message_class(contract.RELEASE.msgtype),
+                contract.RELEASE.name,
+                contract.RELEASE.qos.to_rclpy(),
+            )
         recorded = contract.MEASURED_HINGE_STATES.name in self.bag.topics
         deriver, self.hinge_publisher = None, None
-        if derive and not recorded and len(self.panel_topics) == len(contract.PANELS):
+        if derive and not recorded and measured:
             try:
                 deriver = hinge_states.HingeStateDeriver.from_model_file(model_path or None)
             except hinge_states.HingeDerivationUnavailableError as exc:
@@ -297,6 +300,11 @@ class ReplayNode(Node):
                 self._pending_pose = sample
         return None
 
+    def _on_jump(self) -> None:
+        """After a seek or loop, stamps start over: a new time order and new frames."""
+        self._last_pose_stamp.clear()
+        self.frames = FrameAssembler(contract.PANELS)
+
     def _publish(self, message: BagMessage) -> None:
         route = self.routes[message.topic]
         route.publisher.publish(message.data)
@@ -343,6 +351,7 @@ class ReplayNode(Node):
 
     def _announce(self, release: Release, state: HingeStates) -> None:
         """Latched release message: the instant, and the measured hinge states then."""
+        assert self.release_publisher is not None
         self.release_publisher.publish(serialize(state))
         self.player.stats.event("release")
         self.get_logger().info(
