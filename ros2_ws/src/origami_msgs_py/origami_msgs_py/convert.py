@@ -13,6 +13,7 @@ Never published: a NaN or non-unit pose (:class:`InvalidSampleError`), or an occ
 from __future__ import annotations
 
 import importlib
+from collections.abc import Callable
 from functools import cache
 from typing import Any
 
@@ -49,32 +50,38 @@ def typestore() -> Typestore:
 
 def new_message(msgtype: str, **fields: Any) -> Any:
     """A rosbags message of ``msgtype`` with every field defaulted (0, "", empty) except ``fields``."""
+    cls, makers = _field_makers(msgtype)
+    for name, make in makers:
+        if name not in fields:
+            fields[name] = make()
+    return cls(**fields)
+
+
+@cache
+def _field_makers(msgtype: str) -> tuple[type, tuple[tuple[str, Callable[[], Any]], ...]]:
+    """The class of ``msgtype`` and a default-value factory per field (cached: hot path)."""
     store = typestore()
-    cls = store.types[msgtype]
     _, defs = store.fielddefs[msgtype]
-    values = {name: _default(store, desc) for name, desc in defs if name not in fields}
-    return cls(**values, **fields)
+    return store.types[msgtype], tuple((name, _default_factory(desc)) for name, desc in defs)
 
 
-def _default(store: Typestore, desc: tuple[Any, Any]) -> Any:
-    kind, detail = desc
-    kind = int(kind)
-    if kind == 1:  # base type
-        base = detail[0]
-        if base == "string":
-            return ""
-        return False if base == "bool" else 0
+def _default_factory(desc: tuple[Any, Any]) -> Callable[[], Any]:
+    kind, detail = int(desc[0]), desc[1]
+    if kind == 1:  # base type: immutable default
+        value: Any = "" if detail[0] == "string" else (False if detail[0] == "bool" else 0)
+        return lambda: value
     if kind == 2:  # nested message
-        return new_message(detail)
+        return lambda: new_message(detail)
+    (sub_kind, sub_detail), length = detail
+    numeric = int(sub_kind) == 1 and sub_detail[0] not in ("string", "bool")
     if kind == 3:  # fixed-size array
-        (sub_kind, sub_detail), length = detail
-        if int(sub_kind) == 1 and sub_detail[0] not in ("string", "bool"):
-            return np.zeros(length, dtype=_NUMPY[sub_detail[0]])
-        return [_default(store, (sub_kind, sub_detail)) for _ in range(length)]
-    (sub_kind, sub_detail), _ = detail  # sequence
-    if int(sub_kind) == 1 and sub_detail[0] not in ("string", "bool"):
-        return np.zeros(0, dtype=_NUMPY[sub_detail[0]])
-    return []
+        if numeric:
+            return lambda: np.zeros(length, dtype=_NUMPY[sub_detail[0]])
+        element = _default_factory((sub_kind, sub_detail))
+        return lambda: [element() for _ in range(length)]
+    if numeric:  # sequence
+        return lambda: np.zeros(0, dtype=_NUMPY[sub_detail[0]])
+    return list
 
 
 _NUMPY = {
@@ -206,27 +213,26 @@ def to_message(sample: Sample) -> Any:
 
 
 def _marker_array(frame: MarkerFrame) -> Any:
+    # Fields every marker of the frame shares are built once and referenced by each marker.
+    header = _header(frame.stamp_ns, contract.WORLD_FRAME)
+    orientation = _quaternion(np.array([0.0, 0.0, 0.0, 1.0]))
+    scale = _vector3("geometry_msgs/msg/Vector3", np.full(3, MARKER_DIAMETER_M))
+    color = new_message("std_msgs/msg/ColorRGBA", r=0.9, g=0.9, b=0.9, a=1.0)
     markers = []
-    for index, (label, position) in enumerate(zip(frame.labels, frame.positions, strict=True)):
-        if not np.all(np.isfinite(position)):
-            continue  # occluded: absent from the array, never a zero
-        subject, _, name = label.rpartition(":")
-        pose = new_message(
-            "geometry_msgs/msg/Pose",
-            position=_vector3("geometry_msgs/msg/Point", position),
-            orientation=_quaternion(np.array([0.0, 0.0, 0.0, 1.0])),
-        )
+    for index in np.flatnonzero(frame.visible):  # occluded: absent from the array, never a zero
+        subject, _, name = frame.labels[index].rpartition(":")
+        position = _vector3("geometry_msgs/msg/Point", frame.positions[index])
         markers.append(
             new_message(
                 "visualization_msgs/msg/Marker",
-                header=_header(frame.stamp_ns, contract.WORLD_FRAME),
+                header=header,
                 ns=subject,
-                id=index,
+                id=int(index),
                 type=2,  # SPHERE
                 action=0,  # ADD
-                pose=pose,
-                scale=_vector3("geometry_msgs/msg/Vector3", np.full(3, MARKER_DIAMETER_M)),
-                color=new_message("std_msgs/msg/ColorRGBA", r=0.9, g=0.9, b=0.9, a=1.0),
+                pose=new_message("geometry_msgs/msg/Pose", position=position, orientation=orientation),
+                scale=scale,
+                color=color,
                 text=name,
             )
         )
