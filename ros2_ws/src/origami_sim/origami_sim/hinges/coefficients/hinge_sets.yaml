@@ -8,14 +8,14 @@
 default: physical
 sets:
   physical:
-    description: "physics-based tape-spring law (2 tapes, from geometry) + damped deployed stop"
+    description: "physics-based tape-spring law (2 tapes, from geometry) + damped stop 1 deg short of flat"
     variant: any
     published: false
     laws:
       - {file: tape_spring_prototype.yaml}
       - {file: deployed_stop.yaml}
   physical-conservative:
-    description: "physics-based tape-spring law + elastic (undamped) deployed stop: conservative"
+    description: "physics-based tape-spring law + elastic (undamped) stop 1 deg short of flat: conservative"
     variant: any
     published: false
     laws:
@@ -28,7 +28,7 @@ sets:
     laws:
       - {file: tape_spring_prototype.yaml}
   physical-damped:
-    description: "physics-based tape-spring law + damped deployed stop + light viscous damping"
+    description: "physics-based tape-spring law + damped stop 1 deg short of flat + light viscous damping"
     variant: any
     published: false
     laws:
