@@ -125,3 +125,13 @@ def test_energy_budget_flags_published_a1_and_passes_the_physical_law() -> None:
 def test_energy_budget_flags_table_a3_as_printed_for_not_deploying() -> None:
     a3 = energy_budget(load_hinge_model("published-A3-printed-rad"))
     assert not a3.plausible and a3.rest_deg > 100.0
+
+
+def test_listing_prints_every_set_with_its_verdict(capsys: pytest.CaptureFixture[str]) -> None:
+    from origami_sim.hinges.__main__ import main
+
+    assert main([]) == 0
+    out = capsys.readouterr().out
+    for name in hinge_sets():
+        assert name in out
+    assert out.count("IMPLAUSIBLE") == 6 and "physical (default)" in out
