@@ -253,3 +253,22 @@ def test_summary_quantiles_and_counts() -> None:
     assert (stats.total_published, stats.total_skipped, stats.timed) == (101, 3, 100)
     text = stats.format()
     assert "/b" in text and "3 invalid pose" in text
+
+
+def test_clock_never_passes_an_unpublished_message_and_is_monotonic() -> None:
+    clock = FakeClock()
+    readings: list[int] = []
+    player: Player
+
+    def slow_publish(message: BagMessage) -> None:
+        readings.append(player.bag_time_ns())
+        if message.data == (5).to_bytes(4, "little"):
+            clock.now += 50 * PERIOD  # a 0.5 s stall after message 5
+        readings.append(player.bag_time_ns())
+
+    player = Player(source(bag(10)), PlaybackWindow(T0, None), slow_publish, clock=clock)
+    player.run()
+    readings.append(player.bag_time_ns())  # after the end: held at the last stamp
+    assert readings == sorted(readings)
+    assert max(readings) == readings[-1] == T0 + 9 * PERIOD
+    assert readings[11] == T0 + 5 * PERIOD  # after a 0.5 s stall: held, not 0.5 s ahead

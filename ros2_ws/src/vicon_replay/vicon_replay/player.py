@@ -12,6 +12,7 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Callable, Generator
+from dataclasses import dataclass
 from typing import Protocol
 
 from vicon_replay.bagio import BagMessage
@@ -73,6 +74,23 @@ class MonotonicClock:
             return True
 
 
+@dataclass
+class _Cursor:
+    """Where the loop is: the open stream, the message waiting for its deadline, the stamp
+    published last, and whether anything was published in this pass of the window."""
+
+    stream: Generator[BagMessage, None, None]
+    pending: BagMessage | None = None
+    previous_ns: int | None = None
+    played: bool = False
+
+    def restart(self, stream: Generator[BagMessage, None, None]) -> None:
+        """Continue from a new stream (seek or loop)."""
+        self.stream.close()
+        self.stream = stream
+        self.pending, self.previous_ns = None, None
+
+
 class StepRequest:
     """A pending ``step``: ``done`` is set once answered; ``message`` is what was published."""
 
@@ -126,6 +144,8 @@ class Player:
         self._wake = threading.Event()
         self._commands: list[tuple[str, object]] = []
         self._schedule = Schedule(rate, self.clock.now_ns(), window.begin_ns, paused=start_paused)
+        self._horizon_ns: int | None = None  # stamp of the next message to publish
+        self._clock_floor_ns: int | None = None  # last /clock value since the last jump
         self.finished = threading.Event()
         self.completed = False
         """True once the window was played to its end (not stopped early)."""
@@ -186,9 +206,17 @@ class Player:
             return self._schedule.paused
 
     def bag_time_ns(self) -> int:
-        """The current bag time (ns), for ``/clock``."""
+        """The bag time (ns) for ``/clock``: the schedule's, but never past the next message
+        still to be published (so a late replay or the end holds the clock at a real stamp),
+        and monotonic between jumps (seek, loop)."""
         with self._lock:
-            return self._schedule.bag_time(self.clock.now_ns())
+            now_ns = self._schedule.bag_time(self.clock.now_ns())
+            if self._horizon_ns is not None:
+                now_ns = min(now_ns, self._horizon_ns)
+            if self._clock_floor_ns is not None:
+                now_ns = max(now_ns, self._clock_floor_ns)
+            self._clock_floor_ns = now_ns
+            return now_ns
 
     # The loop.
 
@@ -201,90 +229,111 @@ class Player:
         return self.stats
 
     def _run(self) -> None:
-        stream = self.open_stream(self.window.begin_ns, self.window.end_ns)
-        pending = next(stream, None)  # the first read (index, chunk) happens before the anchor
-        if pending is not None and self._skipped(pending):
-            pending = None
+        cursor = _Cursor(self.open_stream(self.window.begin_ns, self.window.end_ns))
+        self._read(cursor)  # the first read (index, chunk) happens before the anchor
         with self._lock:  # anchor now, not at construction: start-up time must not cause a burst
             self._schedule.seek(self.window.begin_ns, self.clock.now_ns())
-        previous_ns: int | None = None
-        played_this_pass = False
         steps: list[StepRequest] = []
         try:
             while True:
-                with self._lock:
-                    commands, self._commands = self._commands, []
-                    self._wake.clear()
-                    now = self.clock.now_ns()
-                    for name, arg in commands:
-                        if name == "stop":
-                            return
-                        if name == "pause":
-                            self._schedule.pause(now)
-                        elif name == "resume":
-                            self._schedule.resume(now)
-                        elif name == "rate":
-                            self._schedule.set_rate(float(arg), now)  # type: ignore[arg-type]
-                        elif name == "seek":
-                            stream.close()
-                            target = int(arg)  # type: ignore[call-overload]
-                            stream = self.open_stream(target, self.window.end_ns)
-                            pending, previous_ns = None, None
-                            self._schedule.seek(target, now)
-                            self.stats.event("seek")
-                            self._jumped()
-                        elif name == "step":
-                            assert isinstance(arg, StepRequest)
-                            steps.append(arg)
-                    paused = self._schedule.paused
+                paused = self._apply_commands(cursor, steps)
+                if paused is None:
+                    return
                 if steps and not paused:
                     _answer(steps)  # stepping is for a paused replay only
-                if pending is None:
-                    pending = next(stream, None)
-                    if pending is not None and self._skipped(pending):
-                        pending = None
-                        continue
-                    if pending is None:
-                        if not (self.loop and played_this_pass):
-                            self.completed = True
-                            with self._lock:  # /clock stops with the last message
-                                self._schedule.pause(self.clock.now_ns())
-                            return
-                        stream = self.open_stream(self.window.begin_ns, self.window.end_ns)
-                        with self._lock:
-                            self._schedule.seek(self.window.begin_ns, self.clock.now_ns())
-                        previous_ns, played_this_pass = None, False
-                        self.stats.event("loop")
-                        self._jumped()
-                        continue
-                # A stamp older than its predecessor is published at once (its deadline has
-                # passed), never reordered, and counted.
-                in_order = previous_ns is None or pending.stamp_ns >= previous_ns
-                if steps:
-                    self._deliver(pending, None)
-                    with self._lock:
-                        self._schedule.seek(pending.stamp_ns, self.clock.now_ns())
-                    steps.pop(0).answer(pending)
-                elif paused:
-                    self.clock.sleep_until(None, self._wake)
-                    continue
-                else:
-                    with self._lock:
-                        deadline = self._schedule.deadline(pending.stamp_ns)
-                    if deadline is None or not self.clock.sleep_until(deadline, self._wake):
-                        continue
-                    error = self.clock.now_ns() - deadline
-                    self._deliver(pending, error if in_order else None)
-                if not in_order:
-                    self.stats.event("out_of_order")
-                previous_ns = pending.stamp_ns
-                played_this_pass = True
-                pending = None
+                if cursor.pending is None:
+                    if not self._read(cursor) and not self._restart(cursor):
+                        return
+                    continue  # commands may have arrived while reading
+                self._play(cursor, steps, paused)
         finally:
-            stream.close()
+            cursor.stream.close()
             _answer(steps)
 
+    def _apply_commands(self, cursor: _Cursor, steps: list[StepRequest]) -> bool | None:
+        """Apply queued commands; returns the paused state, ``None`` to stop."""
+        with self._lock:
+            commands, self._commands = self._commands, []
+            self._wake.clear()
+            now = self.clock.now_ns()
+            for name, arg in commands:
+                if name == "stop":
+                    return None
+                if name == "pause":
+                    self._schedule.pause(now)
+                elif name == "resume":
+                    self._schedule.resume(now)
+                elif name == "rate":
+                    self._schedule.set_rate(float(arg), now)  # type: ignore[arg-type]
+                elif name == "seek":
+                    target = int(arg)  # type: ignore[call-overload]
+                    cursor.restart(self.open_stream(target, self.window.end_ns))
+                    self._schedule.seek(target, now)
+                    self.stats.event("seek")
+                    self._jumped()
+                elif name == "step":
+                    assert isinstance(arg, StepRequest)
+                    steps.append(arg)
+            return self._schedule.paused
+
+    def _read(self, cursor: _Cursor) -> bool:
+        """Read and vet the next message into ``cursor.pending``; ``False`` at the end."""
+        message = next(cursor.stream, None)
+        if message is None:
+            return False
+        cursor.pending = None if self._skipped(message) else message
+        if cursor.pending is not None:
+            with self._lock:
+                self._horizon_ns = message.stamp_ns
+        return True
+
+    def _restart(self, cursor: _Cursor) -> bool:
+        """At the end of the window: start over (loop) or finish; ``False`` when finished."""
+        if not (self.loop and cursor.played):
+            self.completed = True
+            with self._lock:  # /clock stops with the last message
+                self._schedule.pause(self.clock.now_ns())
+            return False
+        cursor.restart(self.open_stream(self.window.begin_ns, self.window.end_ns))
+        cursor.played = False  # a pass that publishes nothing ends the loop
+        with self._lock:
+            self._schedule.seek(self.window.begin_ns, self.clock.now_ns())
+        self.stats.event("loop")
+        self._jumped()
+        return True
+
+    def _play(self, cursor: _Cursor, steps: list[StepRequest], paused: bool) -> None:
+        """Publish the pending message: now for a step, else at its deadline (unless woken)."""
+        message = cursor.pending
+        assert message is not None
+        # A stamp older than its predecessor is published at once (its deadline has passed),
+        # never reordered, and counted.
+        in_order = cursor.previous_ns is None or message.stamp_ns >= cursor.previous_ns
+        if steps:
+            self._deliver(message, None)
+            with self._lock:
+                self._schedule.seek(message.stamp_ns, self.clock.now_ns())
+            steps.pop(0).answer(message)
+        elif paused:
+            self.clock.sleep_until(None, self._wake)
+            return
+        else:
+            with self._lock:
+                deadline = self._schedule.deadline(message.stamp_ns)
+            if deadline is None or not self.clock.sleep_until(deadline, self._wake):
+                return  # woken by a command: it is applied first
+            error = self.clock.now_ns() - deadline
+            self._deliver(message, error if in_order else None)
+        if not in_order:
+            self.stats.event("out_of_order")
+        cursor.previous_ns = message.stamp_ns
+        cursor.played = True
+        cursor.pending = None
+
     def _jumped(self) -> None:
+        """Bag time jumped (seek, loop): the clock may go back, the hook is told. The lock is
+        held by the caller or not needed (plain attribute writes)."""
+        self._horizon_ns = self._clock_floor_ns = None
         if self.on_jump is not None:
             self.on_jump()
 

@@ -6,6 +6,7 @@ fixed 1 µs histogram (0 to 100 ms, plus an overflow bin) so memory does not gro
 
 from __future__ import annotations
 
+import threading
 from collections import Counter
 from dataclasses import dataclass, field
 
@@ -24,9 +25,12 @@ class TopicCounts:
 
 
 class ReplayStats:
-    """Counts per topic (published, skipped by reason) and timing errors of scheduled publishes."""
+    """Counts per topic (published, skipped by reason) and timing errors of scheduled publishes.
+
+    Thread-safe: the replay loop and the measurement worker both count."""
 
     def __init__(self) -> None:
+        self._lock = threading.Lock()
         self.topics: dict[str, TopicCounts] = {}
         self.events: Counter[str] = Counter()
         self._histogram = np.zeros(_BINS + 1, dtype=np.int64)
@@ -38,20 +42,23 @@ class ReplayStats:
 
     def published(self, topic: str, error_ns: int | None) -> None:
         """A message went out; ``error_ns`` is actual minus deadline, ``None`` for a step."""
-        self._topic(topic).published += 1
-        if error_ns is not None:
-            error_ns = max(error_ns, 0)
-            self._histogram[min(error_ns // _BIN_NS, _BINS)] += 1
-            self.timed += 1
-            self.max_error_ns = max(self.max_error_ns, error_ns)
+        with self._lock:
+            self._topic(topic).published += 1
+            if error_ns is not None:
+                error_ns = max(error_ns, 0)
+                self._histogram[min(error_ns // _BIN_NS, _BINS)] += 1
+                self.timed += 1
+                self.max_error_ns = max(self.max_error_ns, error_ns)
 
     def skipped(self, topic: str, reason: str, count: int = 1) -> None:
         """``count`` messages of ``topic`` were not published, for ``reason``."""
-        self._topic(topic).skipped[reason] += count
+        with self._lock:
+            self._topic(topic).skipped[reason] += count
 
     def event(self, name: str) -> None:
         """Count a bag-wide event (``loop``, ``seek``, ``out_of_order`` ...)."""
-        self.events[name] += 1
+        with self._lock:
+            self.events[name] += 1
 
     def error_quantile_ms(self, q: float) -> float:
         """Quantile ``q`` of the timing error (ms, 1 µs resolution); NaN before any publish."""
