@@ -113,7 +113,8 @@ def test_tree_aba_alone_equals_mass_matrix_solve() -> None:
     tau = np.sin(np.arange(sys.nv))
     f_ext = forces.field_forces(sys, R, p)[0]
     IA, Ia, U, Dinv = aba.articulated_inertias(sys, Xup, S)
-    vd, _ = aba.aba_solve(sys, Xup, S, IA, Ia, U, Dinv, aba.bias_forces(sys, vb, f_ext), c, tau)
+    pA = aba.bias_forces(sys, vb, f_ext)
+    vd = aba.aba_solve(sys, Xup, S, IA, Ia, U, Dinv, pA, c, tau[:, None])[0][:, 0]
     M = crba.mass_matrix(sys, Xup, S)
     C = crba.rnea_bias(sys, Xup, S, vb, c, f_ext)
     np.testing.assert_allclose(M @ vd + C, tau, rtol=0, atol=1e-9 * np.max(np.abs(tau)))

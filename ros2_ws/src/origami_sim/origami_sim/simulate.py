@@ -22,8 +22,11 @@ Pieces:
   integrator (``"rk4"`` with ``step`` s; ``"adaptive"`` Dormand-Prince 5(4) with ``rtol``,
   ``atol``), gravity (m/s², world vector) and gravity-offload lines (``offload_line_length`` m,
   counterweighted constant tension = panel weight, anchors above the initial CoMs), duration (s),
-  ``stop_at_deployment``, ``deploy_threshold`` (rad), output rate (Hz) and ``backend``
-  (``"compiled"`` numba, or ``"interpreted"``: the same kernels on numpy, for reference timing).
+  ``stop_at_deployment``, ``deploy_threshold`` (rad), output rate (Hz), ``backend``
+  (``"compiled"`` numba, or ``"interpreted"``: the same kernels on numpy, for reference timing)
+  and ``energy_guard``: the largest tolerated violation of the work-energy balance
+  ``KE + V_field - W_hinge = const`` (which holds for every hinge law, damped or not), relative
+  to the energy scale of the run; beyond it the run is declared numerically unstable.
 - :class:`Simulation`: the stepping interface; :func:`simulate`: a whole run.
 - :class:`Trajectory`: samples + metadata, with CSV/NPZ writers.
 - :class:`DivergenceError`: raised (never NaN) with the time and the state.
@@ -92,6 +95,7 @@ class SimOptions:
     output_rate: float = 100.0
     projection_tol: float = 1e-13
     backend: str = "compiled"
+    energy_guard: float = 0.01
 
     def validate(self) -> None:
         """Raise ValueError naming the first bad option."""
@@ -103,7 +107,7 @@ class SimOptions:
             raise ValueError(f"integrator must be 'rk4' or 'adaptive', got {self.integrator!r}")
         if self.backend not in ("compiled", "interpreted"):
             raise ValueError(f"backend must be 'compiled' or 'interpreted', got {self.backend!r}")
-        for name in ("step", "rtol", "atol", "output_rate", "projection_tol"):
+        for name in ("step", "rtol", "atol", "output_rate", "projection_tol", "energy_guard"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")
         if self.duration < 0 or self.baumgarte_alpha < 0 or self.baumgarte_beta < 0:
@@ -303,6 +307,10 @@ class Simulation:
         run = interpreted if self.options.backend == "interpreted" else (lambda f: f)
         self._integrate = run(integrators.integrate)
         self._check(integrators.STATUS_DONE, 0.0, self.y)
+        first = self._trajectory(0).samples
+        self._w0 = float(first.hinge_work[0])
+        self._reference = float(first.kinetic[0] + first.field_potential[0] - first.hinge_work[0])
+        self._scale = 1e-12
 
     # ------------------------------------------------------------------ construction
     @classmethod
@@ -375,7 +383,7 @@ class Simulation:
         return system
 
     # ------------------------------------------------------------------ stepping
-    def _check(self, status: int, t: float, y: np.ndarray) -> None:
+    def _check(self, status: int, t: float, y: np.ndarray, reason: str = "") -> None:
         names = joint_names(self.system)
         nv = self.system.nv
         state = {n: float(y[coordinate_index(self.system, n)]) for n in names}
@@ -386,6 +394,8 @@ class Simulation:
             msg = "the adaptive step size underflowed (stiff or singular dynamics)"
         elif status == integrators.STATUS_PROJECTION_FAILED:
             msg = "the closure projection did not converge (singular loop configuration)"
+        elif status == integrators.STATUS_ENERGY:
+            msg = reason
         else:
             return
         pretty = ", ".join(
@@ -441,7 +451,25 @@ class Simulation:
             self.stopped = True
         self.t = self._times[-1]
         self.y = self._states[-1]
-        return self._trajectory(first)
+        new = self._trajectory(first)
+        self._check_energy_balance(new)
+        return new
+
+    def _check_energy_balance(self, new: Trajectory) -> None:
+        """Raise DivergenceError where the work-energy balance breaks (numerical instability)."""
+        if not len(new):
+            return
+        s = new.samples
+        s0 = self._reference
+        balance = (s.kinetic + s.field_potential - s.hinge_work) - s0
+        scale = s.kinetic + np.abs(s.hinge_work - self._w0)
+        self._scale = max(self._scale, float(np.max(scale)))
+        bad = np.nonzero(np.abs(balance) > self.options.energy_guard * self._scale)[0]
+        if bad.size:
+            k = int(bad[0])
+            self._check(integrators.STATUS_ENERGY, float(new.t[k]), new.states[k],
+                        f"the work-energy balance broke by {balance[k]:.3g} J (scale {self._scale:.3g} J): "
+                        "unstable integration, reduce the step or tighten the tolerance")
 
     def run(self) -> Trajectory:
         """Integrate to ``options.duration`` (or the deployment event) and return everything."""

@@ -6,8 +6,9 @@ constraint solve needs one per closure row):
 
 - :func:`articulated_inertias` (pass 2, inertia part) -> ``IA, Ia, U, Dinv``;
 - :func:`aba_solve` (passes 2 and 3, force part) -> joint-space accelerations and body
-  spatial accelerations for given bias forces ``pA``, velocity products ``c`` and
-  generalized forces ``tau`` (root part of ``tau``: spatial force on the root, root coordinates).
+  spatial accelerations for given bias forces ``pA``, velocity products ``c`` and a matrix of
+  generalized-force columns ``tau`` (root part: spatial force on the root, root coordinates),
+  so all the ``M^-1 G^T`` columns of the closure solve come from one sweep.
 
 Equation solved: ``M(q) v_dot + C(q, v) = tau + J^T f_ext`` (bias forces
 ``pA_i = v_i ×* I_i v_i - f_ext_i``).
@@ -16,7 +17,7 @@ Equation solved: ``M(q) v_dot + C(q, v) = tau + J^T f_ext`` (bias forces
 import numpy as np
 from numba import njit
 
-from origami_sim.dynamics.linalg import congruence, inv, mm, mv, solve, tmm, tmv
+from origami_sim.dynamics.linalg import congruence, inv, mm, mv, solve, tmm
 from origami_sim.dynamics.spatial import crf
 from origami_sim.dynamics.system import System
 
@@ -66,27 +67,39 @@ def aba_solve(
     c: np.ndarray,
     tau: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Accelerations ``(v_dot[nv], a[nb, 6])`` for bias forces, velocity products and ``tau``."""
+    """Accelerations ``(v_dot[nv, m], a[nb, 6, m])`` for each column of ``tau[nv, m]``.
+
+    Every column sees the same bias forces ``pA_in[nb, 6]`` and velocity products ``c[nb, 6]``
+    (one column with the true bias: forward dynamics; zero bias: columns of ``M^-1 tau``).
+    """
     nb = sys.parent.shape[0]
-    nv = tau.shape[0]
-    pA = pA_in.copy()
-    u = np.zeros((nb, 6))
+    nv, m = tau.shape
+    pA = np.zeros((nb, 6, m))
+    for i in range(nb):
+        for j in range(m):
+            pA[i, :, j] = pA_in[i]
+    u = np.zeros((nb, 6, m))
     for i in range(nb - 1, 0, -1):
         n = sys.dof_count[i]
         s = sys.dof_start[i]
-        ui = tau[s : s + n] - tmv(S[i, :, :n], pA[i])
+        ui = tau[s : s + n] - tmm(S[i, :, :n], pA[i])
         u[i, :n] = ui
-        pa = pA[i] + mv(Ia[i], c[i]) + mv(U[i, :, :n], mv(Dinv[i, :n, :n], ui))
-        pA[sys.parent[i]] += tmv(Xup[i], pa)
-    vd = np.zeros(nv)
-    a = np.zeros((nb, 6))
+        pa = pA[i] + mm(U[i, :, :n], mm(Dinv[i, :n, :n], ui))
+        Iac = mv(Ia[i], c[i])
+        for j in range(m):
+            pa[:, j] += Iac
+        pA[sys.parent[i]] += tmm(Xup[i], pa)
+    vd = np.zeros((nv, m))
+    a = np.zeros((nb, 6, m))
     a[0] = solve(IA[0], tau[0:6] - pA[0])
     vd[0:6] = a[0]
     for i in range(1, nb):
         n = sys.dof_count[i]
         s = sys.dof_start[i]
-        ap = mv(Xup[i], a[sys.parent[i]]) + c[i]
-        qdd = mv(Dinv[i, :n, :n], u[i, :n] - tmv(U[i, :, :n], ap))
+        ap = mm(Xup[i], a[sys.parent[i]])
+        for j in range(m):
+            ap[:, j] += c[i]
+        qdd = mm(Dinv[i, :n, :n], u[i, :n] - tmm(U[i, :, :n], ap))
         vd[s : s + n] = qdd
-        a[i] = ap + mv(S[i, :, :n], qdd)
+        a[i] = ap + mm(S[i, :, :n], qdd)
     return vd, a

@@ -65,13 +65,9 @@ def inverse_mass_times(
     Dinv: np.ndarray,
     G: np.ndarray,
 ) -> np.ndarray:
-    """``M^-1 G^T`` (nv x rows) by ABA force passes with zero velocity."""
-    nb = sys.parent.shape[0]
-    zero = np.zeros((nb, 6))
-    out = np.zeros((G.shape[1], G.shape[0]))
-    for r in range(G.shape[0]):
-        out[:, r] = aba_solve(sys, Xup, S, IA, Ia, U, Dinv, zero, zero, G[r].copy())[0]
-    return out
+    """``M^-1 G^T`` (nv x rows) by one ABA force sweep with zero velocity."""
+    zero = np.zeros((sys.parent.shape[0], 6))
+    return aba_solve(sys, Xup, S, IA, Ia, U, Dinv, zero, zero, G.T.copy())[0]
 
 
 @njit(cache=True)
@@ -86,7 +82,7 @@ def state_derivative(sys: System, y: np.ndarray, alpha: float, beta: float) -> n
     f_field, _ = field_forces(sys, R, p)
     pA = bias_forces(sys, vb, f_cut + f_field)
     IA, Ia, U, Dinv = articulated_inertias(sys, Xup, S)
-    vd, _ = aba_solve(sys, Xup, S, IA, Ia, U, Dinv, pA, c, tau)
+    vd = aba_solve(sys, Xup, S, IA, Ia, U, Dinv, pA, c, tau.reshape(tau.shape[0], 1))[0][:, 0]
     if sys.cut_bodies[0] >= 0:
         nb = sys.parent.shape[0]
         Xa, Xb = cut_transforms(sys, R, p)

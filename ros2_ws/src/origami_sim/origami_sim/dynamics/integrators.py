@@ -30,6 +30,8 @@ STATUS_EVENT = 1
 STATUS_NONFINITE = 2
 STATUS_STEP_UNDERFLOW = 3
 STATUS_PROJECTION_FAILED = 4
+STATUS_ENERGY = 5
+"""Not produced by the loop: the caller's work-energy balance check failed."""
 
 VELOCITY_LIMIT = 1e6
 """Any generalized velocity above this (rad/s or m/s) is treated as divergence."""

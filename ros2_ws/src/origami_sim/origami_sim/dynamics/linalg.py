@@ -94,11 +94,12 @@ def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 @njit(cache=True)
-def solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """``np.linalg.solve(A, b)`` (vector b) by Gaussian elimination with partial pivoting."""
+def solve(A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """``np.linalg.solve(A, B)`` for a matrix right-hand side (Gaussian elimination, pivoting)."""
     n = A.shape[0]
+    m = B.shape[1]
     M = A.copy()
-    x = b.copy()
+    X = B.copy()
     for c in range(n):
         piv = c
         for r in range(c + 1, n):
@@ -109,35 +110,31 @@ def solve(A: np.ndarray, b: np.ndarray) -> np.ndarray:
                 t = M[c, j]
                 M[c, j] = M[piv, j]
                 M[piv, j] = t
-            t = x[c]
-            x[c] = x[piv]
-            x[piv] = t
+            for j in range(m):
+                t = X[c, j]
+                X[c, j] = X[piv, j]
+                X[piv, j] = t
         d = M[c, c]
         for r in range(c + 1, n):
             f = M[r, c] / d
             if f != 0.0:
                 for j in range(c, n):
                     M[r, j] -= f * M[c, j]
-                x[r] -= f * x[c]
+                for j in range(m):
+                    X[r, j] -= f * X[c, j]
     for c in range(n - 1, -1, -1):
-        s = x[c]
-        for j in range(c + 1, n):
-            s -= M[c, j] * x[j]
-        x[c] = s / M[c, c]
-    return x
+        for j in range(m):
+            s = X[c, j]
+            for k in range(c + 1, n):
+                s -= M[c, k] * X[k, j]
+            X[c, j] = s / M[c, c]
+    return X
 
 
 @njit(cache=True)
 def inv(A: np.ndarray) -> np.ndarray:
-    """``np.linalg.inv(A)`` (column by column through :func:`solve`)."""
-    n = A.shape[0]
-    out = np.zeros((n, n))
-    e = np.zeros(n)
-    for j in range(n):
-        e[:] = 0.0
-        e[j] = 1.0
-        out[:, j] = solve(A, e)
-    return out
+    """``np.linalg.inv(A)``."""
+    return solve(A, np.eye(A.shape[0]))
 
 
 numpy_equivalent(mm, np.matmul)
