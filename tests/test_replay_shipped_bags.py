@@ -8,9 +8,15 @@ from collections import Counter
 from pathlib import Path
 
 import pytest
+import yaml
+from origami_msgs_py.convert import deserialize, from_message
+from origami_msgs_py.samples import PanelPose
 from vicon_replay.bagio import Bag
+from vicon_replay.measurement import FrameAssembler, Measurement
 
 BAGS = Path(__file__).resolve().parents[1] / "bags"
+POSE_TYPE = "geometry_msgs/msg/TransformStamped"
+PANELS = ("P1", "P2", "P3", "P4")
 
 
 def shipped() -> list[Path]:
@@ -32,6 +38,36 @@ def test_shipped_bag_is_consistent_and_streams_every_message(bag_path: Path) -> 
         streamed = Counter(m.topic for m in bag.messages())
         assert dict(streamed) == {t: i.count for t, i in bag.topics.items() if i.count}
         assert sum(streamed.values()) > 0
+
+
+def truth_release_ns(bag_path: Path) -> int | None:
+    """The release instant a synthetic trial was generated with (``truth.yaml``), if any."""
+    truth = bag_path / "truth.yaml"
+    if not truth.exists():
+        return None
+    parameters = yaml.safe_load(truth.read_text())["parameters"]
+    return parameters["start_stamp_ns"] + round(parameters["release_time_s"] * 1e9)
+
+
+WITH_TRUTH = [p for p in SHIPPED if truth_release_ns(p) is not None]
+
+
+@pytest.mark.skipif(not WITH_TRUTH, reason=f"no synthetic trial with truth.yaml in {BAGS} yet")
+@pytest.mark.parametrize("bag_path", WITH_TRUTH, ids=lambda p: str(p.relative_to(BAGS)))
+def test_release_is_found_within_one_frame_of_the_truth(bag_path: Path) -> None:
+    """Noisy, occluded, frame-dropping synthetic Vicon data of the simulator's own deployments."""
+    frames, measurement = FrameAssembler(PANELS), Measurement("P4")
+    with Bag(bag_path) as bag:
+        topics = [f"/vicon/origami/{p}" for p in PANELS]
+        for message in bag.messages(topics):
+            sample = from_message(deserialize(message.data, POSE_TYPE), POSE_TYPE)
+            assert isinstance(sample, PanelPose)
+            if not sample.pose.is_valid or (frame := frames.add(sample)) is None:
+                continue
+            if (release := measurement.on_frame(sample.stamp_ns, frame).release) is not None:
+                break
+    assert release is not None
+    assert abs(release.stamp_ns - truth_release_ns(bag_path)) < 10_000_000  # one frame
 
 
 @pytest.mark.ros
@@ -62,3 +98,5 @@ def test_default_shipped_bag_replays_in_full(ros_graph, tmp_path) -> None:
         for topic, info in bag.topics.items():
             counts = report["topics"].get(topic, {"published": 0, "skipped": {}})
             assert counts["published"] + sum(counts["skipped"].values()) == info.count, topic
+    if (truth := truth_release_ns(bag_path)) is not None:
+        assert abs(report["release_stamp_ns"] - truth) < 10_000_000

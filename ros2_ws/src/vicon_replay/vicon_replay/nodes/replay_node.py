@@ -248,6 +248,7 @@ class ReplayNode(Node):
                     message_class(spec.msgtype), spec.name, spec.qos.to_rclpy()
                 )
         self.measurement = Measurement(contract.PANELS[-1], deriver)
+        self.release: Release | None = None  # once announced
         self._measurements: queue.Queue[Any] = queue.Queue(maxsize=MEASUREMENT_BACKLOG)
         self._measurer = threading.Thread(target=self._measure, name="measure", daemon=True)
         self._measurer.start()
@@ -353,6 +354,7 @@ class ReplayNode(Node):
         """Latched release message: the instant, and the measured hinge states then."""
         assert self.release_publisher is not None
         self.release_publisher.publish(serialize(state))
+        self.release = release
         self.player.stats.event("release")
         self.get_logger().info(
             f"release at bag time {(release.stamp_ns - self.bag_start_ns) / NS_PER_S:.3f} s "
@@ -430,6 +432,7 @@ class ReplayNode(Node):
                 "findings": [str(f) for f in self.bag.consistency.findings],
                 "stored": {t: self.bag.topics[t].count for t in self.topics},
                 "short_reads": {t: {"read": a, "stored": b} for t, (a, b) in short.items()},
+                "release_stamp_ns": None if self.release is None else self.release.stamp_ns,
                 **self.player.stats.as_dict(),
             }
             Path(path).write_text(json.dumps(document, indent=2) + "\n")
