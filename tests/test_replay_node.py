@@ -255,3 +255,31 @@ def test_bad_input_is_refused_with_the_reason(ros_graph, tmp_path, params, reaso
     replay = start_replay(ros_graph, params.pop("bag", bag), name="bad", **params)
     assert replay.wait(timeout=30.0) == 1
     assert reason in ros_graph.log("bad")
+
+
+def test_remap_and_qos_override(ros_graph, tmp_path) -> None:
+    """A renamed topic, published best effort by a QoS override file, still carries the bytes."""
+    bag = deployment_bag(tmp_path / "bag", frames=30)
+    overrides = tmp_path / "qos.yaml"
+    overrides.write_text("/replayed/P1:\n  reliability: best_effort\n  depth: 50\n")
+    spec = contract.topic_by_name(TOPICS[0])
+    best_effort = contract.QosSpec(reliable=False, transient_local=False, depth=50)
+    renamed = contract.TopicSpec("/replayed/P1", spec.msgtype, "", "", None, best_effort, "")
+    receiver = Receiver(ros_graph, {"/replayed/P1": renamed})
+    start_replay(
+        ros_graph,
+        bag,
+        start_paused=True,
+        rate=2.0,
+        topics=[TOPICS[0]],
+        remap=[f"{TOPICS[0]}:=/replayed/P1"],
+        qos_overrides=str(overrides),
+    )
+    assert ros_graph.spin_until(receiver.matched, timeout=30.0), ros_graph.log("replay")
+    infos = receiver.node.get_publishers_info_by_topic("/replayed/P1")
+    assert [i.qos_profile.reliability.name for i in infos] == ["BEST_EFFORT"]
+    receiver.call(ros_graph, "resume")
+    got = receiver.received["/replayed/P1"]
+    assert ros_graph.spin_until(lambda: len(got) == 30, timeout=20.0), ros_graph.log("replay")
+    with Bag(bag) as b:
+        assert [d for _, d in got] == [m.data for m in b.messages([TOPICS[0]])]
