@@ -182,12 +182,12 @@ def test_every_message_arrives_byte_equal_in_order_with_clock_and_release(
     clock_ns = np.array([c.sec * 1_000_000_000 + c.nanosec for c in clock])
     assert len(clock_ns) > 20 and np.all(np.diff(clock_ns) >= 0)
     assert clock_ns[0] >= T0 - PERIOD and clock_ns[-1] <= T0 + 100 * PERIOD
+    assert clock_ns[-1] == T0 + 99 * PERIOD  # the end holds /clock at the last stamp
     clock_times = np.array([t for t, _ in receiver.received[contract.CLOCK.name]])
-    p1 = receiver.received[TOPICS[0]]
-    for (received_at, _), stamp in zip(p1, stamps(p1), strict=True):
-        latest = np.searchsorted(clock_times, received_at) - 1
-        if latest >= 0:  # bag time announced just before this message: within 2 clock ticks
-            assert abs(clock_ns[latest] - stamp) < 2 * 2 * PERIOD + 5 * PERIOD
+    moving = np.flatnonzero(np.diff(clock_ns) > 0)  # the stretch while the bag time runs
+    bag_span = clock_ns[moving[-1] + 1] - clock_ns[moving[0]]
+    wall_span = clock_times[moving[-1] + 1] - clock_times[moving[0]]
+    assert bag_span / 1e9 / wall_span == pytest.approx(2.0, rel=0.2)  # bag time at rate 2
 
 
 def test_rate_two_plays_in_half_the_time(ros_graph, tmp_path) -> None:
