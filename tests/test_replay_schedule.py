@@ -272,3 +272,17 @@ def test_clock_never_passes_an_unpublished_message_and_is_monotonic() -> None:
     assert readings == sorted(readings)
     assert max(readings) == readings[-1] == T0 + 9 * PERIOD
     assert readings[11] == T0 + 5 * PERIOD  # after a 0.5 s stall: held, not 0.5 s ahead
+
+
+def test_rate_change_mid_replay_has_no_jump() -> None:
+    clock = FakeClock()
+    player, sent = make_player(bag(100), clock)
+    start = clock.now
+    clock.at(start + 495_000_000, lambda: player.set_rate(2.0))  # between messages 49 and 50
+    player.run()
+    times = np.array([t for t, _ in sent])
+    assert np.all(np.diff(times[:50]) == PERIOD)
+    assert times[50] - start == 495_000_000 + 2_500_000  # 5 ms of bag time left at rate 2
+    assert np.all(np.diff(times[50:]) == PERIOD // 2)
+    with pytest.raises(ValueError, match="rate"):
+        player.set_rate(-1.0)
