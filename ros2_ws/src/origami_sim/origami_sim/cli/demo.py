@@ -29,7 +29,7 @@ import signal
 import subprocess
 import sys
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
@@ -127,12 +127,90 @@ class Child:
 
 
 def ros_args(parameters: dict[str, object]) -> list[str]:
-    """``--ros-args -p name:=value ...`` (booleans in ROS spelling)."""
+    """``--ros-args -p name:=value ...`` (booleans in ROS spelling; empty strings left out, so
+    the node's default applies: rcl cannot parse ``name:=``)."""
     args = ["--ros-args"]
     for name, value in parameters.items():
+        if value == "":
+            continue
         text = str(value).lower() if isinstance(value, bool) else str(value)
         args += ["-p", f"{name}:={text}"]
     return args
+
+
+class Probe:
+    """The demo's own node: sees when the others are on the graph and when outputs stop."""
+
+    def __init__(self, domain: int) -> None:
+        import rclpy
+        from origami_msgs_py import contract
+        from origami_msgs_py.convert import rclpy_class
+        from rclpy.executors import SingleThreadedExecutor
+
+        self._contract = contract
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context, domain_id=domain)
+        self.node = rclpy.create_node("origami_demo_probe", context=self.context)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self.last_activity = time.monotonic()
+        self.last_measured_ns = 0
+        self.last_residual_ns = 0
+        for spec in (
+            contract.MEASURED_HINGE_STATES,
+            contract.PREDICTED_HINGE_STATES,
+            contract.RESIDUALS,
+        ):
+            self.node.create_subscription(
+                rclpy_class(spec.msgtype),
+                spec.name,
+                self._seen(spec.name),
+                spec.qos.to_rclpy(),
+                raw=True,
+            )
+
+    def _seen(self, topic: str) -> Callable[[bytes], None]:
+        from origami_msgs_py.convert import deserialize, stamp_to_ns
+
+        msgtype = self._contract.MEASURED_HINGE_STATES.msgtype  # all three are JointState
+
+        def seen(data: bytes) -> None:
+            self.last_activity = time.monotonic()
+            stamp = stamp_to_ns(deserialize(bytes(data), msgtype).header.stamp)
+            if topic == self._contract.MEASURED_HINGE_STATES.name:
+                self.last_measured_ns = max(self.last_measured_ns, stamp)
+            elif topic == self._contract.RESIDUALS.name:
+                self.last_residual_ns = max(self.last_residual_ns, stamp)
+
+        return seen
+
+    def caught_up(self) -> bool:
+        """The comparator has published the residual of the last measured sample."""
+        return self.last_measured_ns > 0 and self.last_residual_ns >= self.last_measured_ns
+
+    def ready(self) -> bool:
+        """The comparator subscribes to the predictions and the simulator publishes them."""
+        topic = self._contract.PREDICTED_HINGE_STATES.name
+        names = set(self.node.get_node_names())
+        return (
+            "comparator" in names
+            and self.node.count_subscribers(topic) >= 1
+            and self.node.count_publishers(topic) >= 1
+        )
+
+    def spin(self, seconds: float) -> None:
+        """Process callbacks for about ``seconds``."""
+        deadline = time.monotonic() + seconds
+        while time.monotonic() < deadline:
+            self.executor.spin_once(timeout_sec=min(0.05, max(deadline - time.monotonic(), 0.0)))
+
+    def __enter__(self) -> Probe:
+        return self
+
+    def __exit__(self, *_exc: object) -> None:
+        self.executor.shutdown(timeout_sec=1.0)
+        self.node.destroy_node()
+        self.context.try_shutdown()
 
 
 class Demo:
@@ -186,28 +264,31 @@ class Demo:
                 self.reported.add(child.name)
                 print(f"warning: {child.name} stopped with code {code} (end of its log):\n{tail}")
 
-    def wait_for_graph(self, timeout_s: float = 60.0) -> None:
-        """Wait until the comparator and the simulator are subscribed (before replaying)."""
-        import rclpy
-        from origami_msgs_py import contract
-
-        context = rclpy.Context()
-        rclpy.init(context=context, domain_id=self.domain)
-        node = rclpy.create_node("origami_demo_probe", context=context)
+    def wait_for_graph(self, probe: Probe, timeout_s: float = 120.0) -> None:
+        """Wait until the comparator and the simulator are on the graph (before replaying)."""
         deadline = time.monotonic() + timeout_s
-        try:
-            while time.monotonic() < deadline:
-                self.check_alive()
-                names = set(node.get_node_names())
-                comparator = node.count_subscribers(contract.PREDICTED_HINGE_STATES.name) >= 1
-                simulator = node.count_publishers(contract.PREDICTED_HINGE_STATES.name) >= 1
-                if {"comparator"} <= names and comparator and simulator:
-                    return
-                time.sleep(0.2)
-            raise DemoError(f"comparator and origami_sim not on the graph after {timeout_s:.0f} s")
-        finally:
-            node.destroy_node()
-            context.try_shutdown()
+        while time.monotonic() < deadline:
+            self.check_alive()
+            if probe.ready():
+                return
+            probe.spin(0.2)
+        raise DemoError(f"comparator and origami_sim not on the graph after {timeout_s:.0f} s")
+
+    def wait_caught_up(
+        self, probe: Probe, simulator: Child, quiet_s: float = 120.0, timeout_s: float = 900.0
+    ) -> None:
+        """After the replay: wait until the comparator has paired the last measured sample
+        (or the simulator has stopped, or nothing has moved for ``quiet_s``)."""
+        deadline = time.monotonic() + timeout_s
+        print("  replay done; waiting for the prediction and the comparison to catch up", flush=True)
+        while time.monotonic() < deadline:
+            self.check_alive()
+            if probe.caught_up():
+                return
+            idle = time.monotonic() - probe.last_activity
+            if idle > quiet_s or (simulator.process.poll() is not None and idle > 2.0):
+                return
+            probe.spin(0.1)
 
     def run(self) -> int:
         """The whole job; returns the exit status."""
@@ -231,12 +312,13 @@ class Demo:
                 "duration": bag_duration_s(self.bag),
             },
         )
-        self.wait_for_graph()
-        replay = self.start("vicon_replay", {"bag": self.bag, "rate": self.rate})
-        while replay.process.poll() is None:
-            self.check_alive()
-            time.sleep(0.2)
-        time.sleep(1.0)  # the last predictions and residuals still in flight
+        with Probe(self.domain) as probe:
+            self.wait_for_graph(probe)
+            replay = self.start("vicon_replay", {"bag": self.bag, "rate": self.rate})
+            while replay.process.poll() is None:
+                self.check_alive()
+                probe.spin(0.2)
+            self.wait_caught_up(probe, simulator)
         simulator.stop()
         comparator_code = comparator.stop()
         replay.stop()
@@ -282,7 +364,7 @@ def bag_duration_s(bag: Path) -> float:
 
     try:
         with Reader(bag) as reader:
-            return max(reader.duration * 1e-9, 0.01)
+            return round(max(reader.duration * 1e-9, 0.01), 3)
     except Exception as exc:  # rosbags raises several types; name the bag
         raise DemoError(f"{bag}: cannot read the bag's metadata ({exc})") from exc
 

@@ -14,7 +14,6 @@ Run: ``comparator --ros-args -p use_sim_time:=true -p output_dir:=out`` (follow 
 
 from __future__ import annotations
 
-import contextlib
 import math
 import signal
 import sys
@@ -33,8 +32,9 @@ from origami_msgs_py.convert import (
     serialize,
 )
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
 
 from origami_sim.compare.align import AlignTolerances
 from origami_sim.compare.geometry import scene_geometry
@@ -57,6 +57,18 @@ def input_topics(subject: str) -> tuple[contract.TopicSpec, ...]:
         *contract.predicted_panel_topics(subject),
         *contract.PREDICTED_TOPICS,
     )
+
+
+READER_DEPTH = 5000
+"""Reader history per input topic: a burst (fast replay, a busy CPU) waits here instead of
+overwriting unread samples (50 s of a 100 Hz stream). Depth does not affect QoS matching."""
+
+
+def reader_qos(spec: contract.QosSpec) -> object:
+    """The contract's QoS with a deeper history for this reader (see :data:`READER_DEPTH`)."""
+    return contract.QosSpec(
+        spec.reliable, spec.transient_local, max(spec.depth, READER_DEPTH)
+    ).to_rclpy()
 
 
 class ComparatorNode(Node):
@@ -107,7 +119,7 @@ class ComparatorNode(Node):
                 rclpy_class(spec.msgtype),
                 spec.name,
                 self._receiver(spec.name, spec.msgtype),
-                spec.qos.to_rclpy(),
+                reader_qos(spec.qos),
                 raw=True,
             )
             for spec in input_topics(self.subject)
@@ -209,6 +221,21 @@ class ComparatorNode(Node):
                 topic, contract.topic_by_name(topic, self.subject).msgtype, data, log_time
             )
 
+    def drain(
+        self, executor: SingleThreadedExecutor, quiet_s: float = 0.3, limit_s: float = 10.0
+    ) -> int:
+        """Take the messages already delivered to this process, until ``quiet_s`` passes
+        without one (at most ``limit_s``); returns how many were taken."""
+        start = total = sum(self.session.received.values()) + sum(self.undecodable.values())
+        deadline = time.monotonic() + limit_s
+        quiet_until = time.monotonic() + quiet_s
+        while time.monotonic() < min(deadline, quiet_until):
+            executor.spin_once(timeout_sec=0.02)
+            now = sum(self.session.received.values()) + sum(self.undecodable.values())
+            if now != total:
+                total, quiet_until = now, time.monotonic() + quiet_s
+        return total - start
+
     def finish(self, publish: bool) -> str:
         """Decide what is pending, close the bag and the .rrd, write the summary (idempotent)."""
         if self.finished:
@@ -242,29 +269,37 @@ def _panel(topic: str, msgtype: str) -> str | None:
 
 
 def main(args: list[str] | None = None) -> int:
-    """Console entry: ``comparator --ros-args -p name:=value ...``."""
-    rclpy.init(args=args)
+    """Console entry: ``comparator --ros-args -p name:=value ...``.
+
+    SIGINT / SIGTERM only raise a flag: the loop then takes every message already delivered
+    (so nothing that reached the process is dropped), finishes the bag, the .rrd and the
+    summary, and exits 0. Both signals are ignored while the outputs are being closed.
+    """
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     try:
         node = ComparatorNode()
     except (OSError, ValueError) as exc:
         print(f"comparator: error: {exc}", file=sys.stderr)
         rclpy.try_shutdown()
         return 1
+    stop: list[int] = []
+
+    def on_signal(signum: int, _frame: object) -> None:
+        stop.append(signum)
+
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, on_signal)
     executor = SingleThreadedExecutor()
     executor.add_node(node)
-    interrupted = False
     try:
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        interrupted = True
+        while not stop and rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
+        drained = node.drain(executor)
     finally:
-        # The signal path: nothing may interrupt closing the bag and the .rrd.
-        previous = {s: signal.signal(s, signal.SIG_IGN) for s in (signal.SIGINT, signal.SIGTERM)}
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            signal.signal(sig, signal.SIG_IGN)
         started = time.monotonic()
-        table = node.finish(publish=rclpy.ok() and not interrupted)
-        for sig, handler in previous.items():
-            with contextlib.suppress(TypeError, ValueError):
-                signal.signal(sig, handler)
+        table = node.finish(publish=rclpy.ok())
         print(table, flush=True)
         print(
             f"\ncomparison bag: {node.bag_path}\nrerun file:     {node.rrd_path}\n"
@@ -274,6 +309,7 @@ def main(args: list[str] | None = None) -> int:
         executor.shutdown(timeout_sec=1.0)
         node.destroy_node()
         rclpy.try_shutdown()
+    node.get_logger().info(f"stopped; {drained} queued messages taken after the signal")
     return 0
 
 

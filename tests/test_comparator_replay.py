@@ -1,0 +1,144 @@
+"""Comparator against real replays, three processes at 5x: ``vicon_replay`` plays a measured
+bag, a second ``vicon_replay`` (no /clock) plays a recorded prediction, and the ``comparator``
+follows /clock. Both bags are SYNTHETIC, split from one trial of tests/test_compare_session.py
+(fixed seed) whose prediction equals the measurement but for 1e-5 of noise; the comparison bag
+must hold exactly what was replayed, and the .rrd the same values as the bag."""
+
+from __future__ import annotations
+
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+from origami_msgs_py import contract
+from origami_msgs_py.bag import ContractBagWriter, read_samples
+from origami_sim.cli.demo import replayed_counts
+from origami_sim.compare.rrd_read import read_rrd
+from rosbags.highlevel import AnyReader
+from test_compare_session import synthetic_trial
+
+pytestmark = [pytest.mark.ros, pytest.mark.slow]
+VENV_BIN = Path(sys.executable).parent
+RATE = 5.0
+
+
+def write_bags(folder: Path) -> tuple[Path, Path]:
+    """The SYNTHETIC trial split as a Vicon recording would be (measured topics, no release:
+    the replay detects it) and as a recorded prediction (the predicted topics)."""
+    trial = synthetic_trial(duration_s=1.8, shift_s=0.0, offset_m=0.0)
+    measured = {spec.name for spec in contract.measured_topics()} | {
+        contract.MEASURED_HINGE_STATES.name
+    }
+    predicted = {
+        spec.name for spec in (*contract.predicted_panel_topics(), *contract.PREDICTED_TOPICS)
+    }
+    paths = []
+    for name, topics in (("synthetic_measured", measured), ("synthetic_prediction", predicted)):
+        with ContractBagWriter(folder / name) as writer:
+            for topic, sample in trial:
+                if topic in topics:
+                    writer.write(sample, topic=topic)
+        paths.append(folder / name)
+    return paths[0], paths[1]
+
+
+def bag_counts(path: Path) -> dict[str, int]:
+    with AnyReader([path]) as reader:
+        return {c.topic: c.msgcount for c in reader.connections}
+
+
+def test_three_processes_at_5x_record_everything_replayed_and_compare_to_zero(
+    ros_graph, tmp_path: Path
+) -> None:
+    measured, predicted = write_bags(tmp_path)
+    out = tmp_path / "out"
+    comparator = ros_graph.start(
+        [
+            VENV_BIN / "comparator",
+            "--ros-args",
+            "-p",
+            "use_sim_time:=true",
+            "-p",
+            f"output_dir:={out}",
+        ],
+        "comparator",
+    )
+    probe = ros_graph.node("probe")
+    assert ros_graph.spin_until(
+        lambda: probe.count_subscribers(contract.PREDICTED_HINGE_STATES.name) >= 1, 90.0
+    ), ros_graph.log("comparator")
+    replays = [
+        ros_graph.start(
+            [
+                VENV_BIN / "vicon_replay",
+                "--ros-args",
+                "-p",
+                f"bag:={bag}",
+                "-p",
+                f"rate:={RATE}",
+                *extra,
+            ],
+            name,
+        )
+        for bag, name, extra in (
+            (predicted, "replay_predicted", ["-p", "clock_frequency:=0.0"]),
+            (measured, "replay_measured", []),
+        )
+    ]
+    for replay in replays:
+        assert replay.wait(timeout=120) == 0
+    time.sleep(1.0)  # the last messages are in flight
+    assert ros_graph.interrupt(comparator, signal.SIGINT) == 0, ros_graph.log("comparator")
+
+    replayed = replayed_counts(ros_graph.log("replay_measured")) | replayed_counts(
+        ros_graph.log("replay_predicted")
+    )
+    recorded = bag_counts(out / "comparison_bag")
+    assert replayed and all(recorded[topic] == n for topic, n in replayed.items()), (
+        replayed,
+        recorded,
+    )
+    assert recorded[contract.RELEASE.name] == 1
+    n_predicted = replayed[contract.PREDICTED_HINGE_STATES.name]
+    assert recorded[contract.RESIDUALS.name] == n_predicted
+    residuals = [
+        s.position for _, _, s in read_samples(out / "comparison_bag", [contract.RESIDUALS.name])
+    ]
+    assert np.max(np.abs(residuals)) < 1e-4  # the measurement noise of the synthetic trial
+
+    result = subprocess.run(
+        [VENV_BIN / "rerun", "rrd", "verify", out / "comparison.rrd"], capture_output=True
+    )
+    assert result.returncode == 0, result.stderr
+    contents = read_rrd(out / "comparison.rrd")
+    for name in contract.HINGE_STATES:
+        for source, topic in (
+            ("measured", contract.MEASURED_HINGE_STATES),
+            ("predicted", contract.PREDICTED_HINGE_STATES),
+        ):
+            times, values = contents.scalars(f"/hinge_states/{name}/{source}")
+            samples = [s for _, _, s in read_samples(out / "comparison_bag", [topic.name])]
+            factor = 180 / np.pi if contract.HINGE_STATE_UNITS[name] == "rad" else 1000.0
+            k = contract.HINGE_STATES.index(name)
+            np.testing.assert_array_equal(times, [s.stamp_ns for s in samples])
+            np.testing.assert_allclose(
+                values, [s.position[k] * factor for s in samples], rtol=1e-12, atol=1e-12
+            )
+    for panel in contract.PANELS:
+        for source in ("measured", "predicted"):
+            times, _ = contents.series(f"/world/{source}/{panel}", "Transform3D:translation")
+            topic = contract.panel_pose_topic(
+                panel, source="vicon" if source == "measured" else "predicted"
+            )
+            assert len(times) == recorded[topic.name]
+    for entity in (
+        "/energy/total",
+        "/constraint_violation/x",
+        "/root/rate/x/predicted",
+        "/residuals/fold_4_3/theta1",
+    ):
+        assert entity in contents.entities
