@@ -245,10 +245,11 @@ def test_loop_and_offset(ros_graph, tmp_path) -> None:
     ("params", "reason"),
     [
         ({"bag": "/nonexistent/bag"}, "no such bag"),
+        ({"bag": "''"}, "parameter 'bag' is required"),
         ({"topics": ["/vicon/origami/P9"]}, "expected topic"),
         ({"until": 0.1, "start_offset": 0.5}, "until"),
     ],
-    ids=["missing-bag", "missing-topic", "bad-window"],
+    ids=["missing-bag", "no-bag", "missing-topic", "bad-window"],
 )
 def test_bad_input_is_refused_with_the_reason(ros_graph, tmp_path, params, reason) -> None:
     bag = deployment_bag(tmp_path / "bag", frames=5)

@@ -91,6 +91,8 @@ class ReplayNode(Node):
         super().__init__(NODE_NAME, **kwargs)
         self._declare_parameters()
         p = self._param
+        if not p("bag"):
+            raise BagError("parameter 'bag' is required: --ros-args -p bag:=<bag directory or file>")
         self.bag = Bag(p("bag"))
         self.bag.open()
         for finding in self.bag.consistency.findings:
@@ -487,7 +489,11 @@ def main(args: list[str] | None = None) -> int:
     SIGINT / SIGTERM end the replay after the message being published, then the summary is
     printed and reliable subscribers get time to acknowledge; a second signal ends at once.
     """
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    try:
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    except Exception as exc:  # rcl's parse errors of --ros-args come as a private RCLError
+        print(f"vicon_replay: error: {exc}", file=sys.stderr)
+        return 1
     # Bound how long another thread (executor, measurements) can hold the GIL while a
     # deadline comes up: 0.2 ms instead of CPython's 5 ms.
     sys.setswitchinterval(2e-4)
