@@ -218,6 +218,7 @@ def test_step_seek_pause_resume_by_services(ros_graph, tmp_path) -> None:
     assert receiver.call(ros_graph, "step").success
     assert ros_graph.spin_until(lambda: len(got) == 4, timeout=10.0)
     assert stamps(got)[-1] == T0 + 71 * PERIOD
+    assert "paused at bag time 0.710 s" in receiver.call(ros_graph, "status").message
     assert receiver.call(ros_graph, "resume").success
     assert ros_graph.spin_until(lambda: len(got) == 4 + 28, timeout=10.0), ros_graph.log("replay")
     assert stamps(got)[4:] == [T0 + k * PERIOD for k in range(72, 100)]

@@ -200,6 +200,12 @@ class Player:
         self._command("stop")
 
     @property
+    def rate(self) -> float:
+        """The current speed factor."""
+        with self._lock:
+            return self._schedule.rate
+
+    @property
     def paused(self) -> bool:
         """True while the bag time stands still."""
         with self._lock:

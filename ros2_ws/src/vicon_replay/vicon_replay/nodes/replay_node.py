@@ -406,9 +406,25 @@ class ReplayNode(Node):
             self.player.seek(self.bag_start_ns + round(target * NS_PER_S))
             return True, f"seeking to {target:.6f} s"
 
-        for name, action in (("pause", pause), ("resume", resume), ("step", step), ("seek", seek)):
+        def status() -> tuple[bool, str]:
+            stats, range_ns = self.player.stats, self.bag.time_range
+            state = "finished" if self.player.finished.is_set() else (
+                "paused" if self.player.paused else "playing"
+            )
+            now_s = (self.player.bag_time_ns() - self.bag_start_ns) / NS_PER_S
+            end_s = 0.0 if range_ns is None else (range_ns[1] - self.bag_start_ns) / NS_PER_S
+            return True, (
+                f"{state} at bag time {now_s:.3f} s of {end_s:.3f} s, rate "
+                f"{self.player.rate}, {stats.total_published} published, "
+                f"{stats.total_skipped} skipped"
+            )
+
+        services = (
+            ("pause", pause), ("resume", resume), ("toggle_pause", toggle), ("step", step),
+            ("seek", seek), ("status", status),
+        )
+        for name, action in services:
             self.create_service(Trigger, f"~/{name}", trigger(action))
-        self.create_service(Trigger, "~/toggle_pause", trigger(toggle))
 
         def set_paused(request: Any, response: Any) -> Any:
             (self.player.pause if request.data else self.player.resume)()
