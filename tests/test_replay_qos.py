@@ -15,7 +15,13 @@ from rosbags.interfaces import (
     QosReliability,
     QosTime,
 )
-from vicon_replay.qos import QosOverrideError, load_overrides, scaled_depth, topic_qos
+from vicon_replay.qos import (
+    MAX_SCALED_DEPTH,
+    QosOverrideError,
+    load_overrides,
+    scaled_depth,
+    topic_qos,
+)
 
 P1 = contract.panel_pose_topic("P1").name
 ZERO = QosTime(0, 0)
@@ -75,3 +81,4 @@ def test_override_file(tmp_path: Path) -> None:
 def test_depth_scales_with_rate_so_the_buffered_time_stays_the_same() -> None:
     assert scaled_depth(contract.STREAM_QOS, 10.0).depth == 10 * contract.STREAM_QOS.depth
     assert scaled_depth(contract.STREAM_QOS, 0.5) == contract.STREAM_QOS
+    assert scaled_depth(contract.STREAM_QOS, 1e6).depth == MAX_SCALED_DEPTH

@@ -106,11 +106,18 @@ def topic_qos(
     return recorded_qos(topic, profiles) or contract_qos(topic)
 
 
+MAX_SCALED_DEPTH = 10_000
+"""Upper bound of a rate-scaled history depth (messages), so that very high rates do not make
+the middleware hold huge histories."""
+
+
 def scaled_depth(qos: QosSpec, rate: float) -> QosSpec:
-    """``qos`` with its KEEP_LAST depth multiplied by ``rate`` (when > 1).
+    """``qos`` with its KEEP_LAST depth multiplied by ``rate`` (when > 1, up to
+    :data:`MAX_SCALED_DEPTH`).
 
     A history of ``depth`` messages covers ``depth / rate`` of recorded time; scaling keeps the
     time a slow reliable subscriber may lag behind the same as at the recorded rate."""
     if rate <= 1.0:
         return qos
-    return QosSpec(qos.reliable, qos.transient_local, math.ceil(qos.depth * rate))
+    depth = max(qos.depth, min(math.ceil(qos.depth * rate), MAX_SCALED_DEPTH))
+    return QosSpec(qos.reliable, qos.transient_local, depth)
