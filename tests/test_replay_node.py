@@ -174,6 +174,9 @@ def test_every_message_arrives_byte_equal_in_order_with_clock_and_release(
     (release,) = receiver.received[contract.RELEASE.name]
     (release_stamp,) = stamps([release], contract.RELEASE.msgtype)
     assert abs((release_stamp - T0) / 1e9 - RELEASE_S) < 0.01
+    released = deserialize(release[1], contract.RELEASE.msgtype)
+    assert tuple(released.name) == contract.HINGE_STATES  # the measured state at the release
+    assert np.all(np.isfinite(released.position)) and len(released.position) == 7
     # /clock: monotonic, follows the bag time the messages carry
     clock = [
         deserialize(d, contract.CLOCK.msgtype).clock
