@@ -7,11 +7,14 @@ import sys
 from collections import Counter
 from pathlib import Path
 
+import numpy as np
 import pytest
 import yaml
+from origami_msgs_py.contract import HINGE_STATE_UNITS, HINGE_STATES
 from origami_msgs_py.convert import deserialize, from_message
 from origami_msgs_py.samples import PanelPose
 from vicon_replay.bagio import Bag
+from vicon_replay.hinge_states import HingeStateDeriver
 from vicon_replay.measurement import FrameAssembler, Measurement
 
 BAGS = Path(__file__).resolve().parents[1] / "bags"
@@ -40,34 +43,54 @@ def test_shipped_bag_is_consistent_and_streams_every_message(bag_path: Path) -> 
         assert sum(streamed.values()) > 0
 
 
+def truth(bag_path: Path) -> dict | None:
+    """The truth a synthetic trial was generated with (``truth.yaml``), if any."""
+    path = bag_path / "truth.yaml"
+    return yaml.safe_load(path.read_text()) if path.exists() else None
+
+
 def truth_release_ns(bag_path: Path) -> int | None:
-    """The release instant a synthetic trial was generated with (``truth.yaml``), if any."""
-    truth = bag_path / "truth.yaml"
-    if not truth.exists():
-        return None
-    parameters = yaml.safe_load(truth.read_text())["parameters"]
-    return parameters["start_stamp_ns"] + round(parameters["release_time_s"] * 1e9)
+    known = truth(bag_path)
+    return None if known is None else int(known["derived"]["release_stamp_ns"])
 
 
-WITH_TRUTH = [p for p in SHIPPED if truth_release_ns(p) is not None]
+WITH_TRUTH = [p for p in SHIPPED if truth(p) is not None]
+
+
+@pytest.fixture(scope="module")
+def deriver() -> HingeStateDeriver:
+    return HingeStateDeriver.from_model_file()
 
 
 @pytest.mark.skipif(not WITH_TRUTH, reason=f"no synthetic trial with truth.yaml in {BAGS} yet")
 @pytest.mark.parametrize("bag_path", WITH_TRUTH, ids=lambda p: str(p.relative_to(BAGS)))
-def test_release_is_found_within_one_frame_of_the_truth(bag_path: Path) -> None:
-    """Noisy, occluded, frame-dropping synthetic Vicon data of the simulator's own deployments."""
-    frames, measurement = FrameAssembler(PANELS), Measurement("P4")
+def test_release_instant_and_state_match_the_truth(bag_path: Path, deriver) -> None:
+    """Noisy, occluded, frame-dropping synthetic Vicon data of the simulator's own deployments:
+    the release is found within one frame, and the hinge states measured then (derived from the
+    panel poses with the model's hinge frames) are the truth's initial state within 2 mrad and
+    0.5 mm."""
+    known = truth(bag_path)
+    frames, measurement = FrameAssembler(PANELS), Measurement("P4", deriver)
+    result = None
     with Bag(bag_path) as bag:
-        topics = [f"/vicon/origami/{p}" for p in PANELS]
-        for message in bag.messages(topics):
+        assert {t: i.count for t, i in bag.topics.items()} == known["counts"]
+        for message in bag.messages([f"/vicon/origami/{p}" for p in PANELS]):
             sample = from_message(deserialize(message.data, POSE_TYPE), POSE_TYPE)
             assert isinstance(sample, PanelPose)
             if not sample.pose.is_valid or (frame := frames.add(sample)) is None:
                 continue
-            if (release := measurement.on_frame(sample.stamp_ns, frame).release) is not None:
+            if (result := measurement.on_frame(sample.stamp_ns, frame)).release is not None:
                 break
-    assert release is not None
-    assert abs(release.stamp_ns - truth_release_ns(bag_path)) < 10_000_000  # one frame
+    assert result is not None and result.release is not None
+    assert abs(result.release.stamp_ns - truth_release_ns(bag_path)) < 10_000_000  # one frame
+    state = result.release_state
+    assert state is not None and state.names == HINGE_STATES
+    for name, value in zip(state.names, state.position, strict=True):
+        error = value - known["derived"]["initial_state"][name]
+        if HINGE_STATE_UNITS[name] == "rad":
+            assert abs((error + np.pi) % (2 * np.pi) - np.pi) < 2e-3, name
+        else:
+            assert abs(error) < 5e-4, name
 
 
 @pytest.mark.ros
