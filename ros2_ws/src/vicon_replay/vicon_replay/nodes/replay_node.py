@@ -230,6 +230,16 @@ class ReplayNode(Node):
         self._pending_pose: PanelPose | None = None  # vetted by _check, used by _publish
         self._last_pose_stamp: dict[str, int] = {}
         measured = len(self.panel_topics) == len(contract.PANELS)
+        if self.panel_topics and not measured:
+            missing = [
+                contract.panel_pose_topic(p, self.subject).name
+                for p in contract.PANELS
+                if p not in self.panel_topics
+            ]
+            self.get_logger().warning(
+                f"expected panel topic(s) not replayed: {', '.join(missing)}: no measured hinge "
+                "states and no release detection"
+            )
         self.release_publisher = None
         if measured:
             self.release_publisher = self.create_publisher(
