@@ -97,48 +97,63 @@ def test_three_processes_at_5x_record_everything_replayed_and_compare_to_zero(
     replayed = replayed_counts(ros_graph.log("replay_measured")) | replayed_counts(
         ros_graph.log("replay_predicted")
     )
-    recorded = bag_counts(out / "comparison_bag")
-    assert replayed and all(recorded[topic] == n for topic, n in replayed.items()), (
-        replayed,
-        recorded,
-    )
-    assert recorded[contract.RELEASE.name] == 1
-    n_predicted = replayed[contract.PREDICTED_HINGE_STATES.name]
-    assert recorded[contract.RESIDUALS.name] == n_predicted
+    recorded = check_outputs(out, replayed)
     residuals = [
         s.position for _, _, s in read_samples(out / "comparison_bag", [contract.RESIDUALS.name])
     ]
     assert np.max(np.abs(residuals)) < 1e-4  # the measurement noise of the synthetic trial
+    assert recorded[contract.RESIDUALS.name] == replayed[contract.PREDICTED_HINGE_STATES.name]
 
+
+def check_outputs(out: Path, replayed: dict[str, int]) -> dict[str, int]:
+    """The comparison bag holds exactly what was replayed, the .rrd verifies and holds every
+    stream with the bag's values (display units); returns the bag's counts."""
+    recorded = bag_counts(out / "comparison_bag")
+    assert replayed and all(recorded.get(topic) == n for topic, n in replayed.items()), (
+        replayed,
+        recorded,
+    )
+    assert recorded[contract.RELEASE.name] == 1
     result = subprocess.run(
         [VENV_BIN / "rerun", "rrd", "verify", out / "comparison.rrd"], capture_output=True
     )
     assert result.returncode == 0, result.stderr
     contents = read_rrd(out / "comparison.rrd")
-    for name in contract.HINGE_STATES:
-        for source, topic in (
-            ("measured", contract.MEASURED_HINGE_STATES),
-            ("predicted", contract.PREDICTED_HINGE_STATES),
-        ):
+    streams = (
+        ("measured", contract.MEASURED_HINGE_STATES),
+        ("predicted", contract.PREDICTED_HINGE_STATES),
+    )
+    for source, topic in streams:
+        samples = [s for _, _, s in read_samples(out / "comparison_bag", [topic.name])]
+        for k, name in enumerate(contract.HINGE_STATES):
             times, values = contents.scalars(f"/hinge_states/{name}/{source}")
-            samples = [s for _, _, s in read_samples(out / "comparison_bag", [topic.name])]
             factor = 180 / np.pi if contract.HINGE_STATE_UNITS[name] == "rad" else 1000.0
-            k = contract.HINGE_STATES.index(name)
             np.testing.assert_array_equal(times, [s.stamp_ns for s in samples])
             np.testing.assert_allclose(
                 values, [s.position[k] * factor for s in samples], rtol=1e-12, atol=1e-12
             )
     for panel in contract.PANELS:
-        for source in ("measured", "predicted"):
-            times, _ = contents.series(f"/world/{source}/{panel}", "Transform3D:translation")
-            topic = contract.panel_pose_topic(
-                panel, source="vicon" if source == "measured" else "predicted"
+        for source, wire in (("measured", "vicon"), ("predicted", "predicted")):
+            topic = contract.panel_pose_topic(panel, source=wire).name
+            samples = [s for _, _, s in read_samples(out / "comparison_bag", [topic])]
+            times, translations = contents.series(
+                f"/world/{source}/{panel}", "Transform3D:translation"
             )
-            assert len(times) == recorded[topic.name]
+            np.testing.assert_array_equal(times, [s.stamp_ns for s in samples])
+            np.testing.assert_allclose(
+                np.array(translations)[:, 0], [s.pose.translation for s in samples], atol=1e-6
+            )  # float32 in the file
+    residual_times, _ = contents.scalars("/residuals/fold_4_3/theta1")
+    assert len(residual_times) == recorded[contract.RESIDUALS.name]
     for entity in (
         "/energy/total",
         "/constraint_violation/x",
+        "/constraint_violation_rate/rz",
         "/root/rate/x/predicted",
-        "/residuals/fold_4_3/theta1",
+        "/root/mrp/1/measured",
+        "/pose_errors/P3/position",
+        "/events",
     ):
-        assert entity in contents.entities
+        assert entity in contents.entities, entity
+    assert ("/metrics", "TextDocument:text") in contents.static
+    return recorded

@@ -37,8 +37,8 @@ from typing import IO
 REPO = Path(__file__).resolve().parents[5]
 """Checkout root (``ros2_ws/src/origami_sim/origami_sim/cli/demo.py`` is five levels down)."""
 BAGS = REPO / "bags"
-DEFAULT_BAG_FILE = BAGS / "DEFAULT"
-"""One line naming the shipped default trial (written by the synthetic-campaign generator)."""
+DEFAULT_BAG_LINE = re.compile(r"Default bag for `make demo`: \*\*`(bags/[^`]+)`\*\*")
+"""How ``bags/README.md`` (written by the synthetic-campaign generator) names the default."""
 DOMAIN_POOL = (*range(1, 101), *range(215, 233))
 """ROS domain ids whose Fast DDS ports stay below the Linux ephemeral-port range."""
 LOCK_DIR = Path(os.environ.get("TMPDIR", "/tmp")) / "origami_twin_ros_domains"
@@ -50,13 +50,14 @@ class DemoError(RuntimeError):
 
 
 def default_bag() -> Path:
-    """The shipped default trial: ``bags/DEFAULT`` names it, else the first trial in ``bags/``."""
-    if DEFAULT_BAG_FILE.is_file():
-        name = DEFAULT_BAG_FILE.read_text().strip()
-        path = (BAGS / name).resolve()
-        if path.exists():
+    """The shipped default trial, as ``bags/README.md`` names it, else the first bag there."""
+    readme = BAGS / "README.md"
+    named = DEFAULT_BAG_LINE.search(readme.read_text()) if readme.is_file() else None
+    if named:
+        path = (REPO / named.group(1)).resolve()
+        if (path / "metadata.yaml").is_file():
             return path
-        raise DemoError(f"{DEFAULT_BAG_FILE} names {name!r}, which is not in {BAGS}")
+        raise DemoError(f"{readme} names {named.group(1)} as the default bag, but it is not a bag")
     trials = (
         sorted(p for p in BAGS.iterdir() if (p / "metadata.yaml").is_file())
         if BAGS.is_dir()
@@ -280,7 +281,9 @@ class Demo:
         """After the replay: wait until the comparator has paired the last measured sample
         (or the simulator has stopped, or nothing has moved for ``quiet_s``)."""
         deadline = time.monotonic() + timeout_s
-        print("  replay done; waiting for the prediction and the comparison to catch up", flush=True)
+        print(
+            "  replay done; waiting for the prediction and the comparison to catch up", flush=True
+        )
         while time.monotonic() < deadline:
             self.check_alive()
             if probe.caught_up():

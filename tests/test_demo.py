@@ -1,0 +1,54 @@
+"""The main job end to end: ``python -m origami_sim.cli.demo`` on the shipped default bag at 5x
+starts vicon_replay, origami_sim and the comparator as three processes and leaves the
+comparison bag (counts equal to what was replayed), a verified .rrd holding every stream with
+the bag's values, and the summary in one folder."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import sys
+from pathlib import Path
+
+import pytest
+from origami_sim.cli.demo import DemoError, default_bag, replayed_counts
+from test_comparator_replay import check_outputs
+
+pytestmark = [pytest.mark.ros, pytest.mark.slow]
+
+
+def _missing() -> str | None:
+    try:
+        default_bag()
+    except DemoError as exc:
+        return f"no shipped default bag yet ({exc})"
+    if importlib.util.find_spec("origami_sim.nodes.sim_node") is None:
+        return "the origami_sim simulator node (origami_sim/nodes/sim_node.py) is not there yet"
+    return None
+
+
+@pytest.mark.skipif(_missing() is not None, reason=str(_missing()))
+def test_demo_replays_the_default_bag_through_three_processes(ros_graph, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    demo = ros_graph.start(
+        [
+            sys.executable,
+            "-m",
+            "origami_sim.cli.demo",
+            "--out",
+            out,
+            "--rate",
+            "5",
+            "--domain-id",
+            str(ros_graph.domain_id),
+        ],
+        "demo",
+    )
+    assert demo.wait(timeout=600) == 0, ros_graph.log("demo")
+    printed = ros_graph.log("demo")
+    assert f"rerun {out / 'comparison.rrd'}" in printed and "Comparison summary" in printed
+    replayed = replayed_counts((out / "logs" / "vicon_replay.log").read_text())
+    recorded = check_outputs(out, replayed)
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["recorded"] == recorded
+    assert recorded.get("/predicted/hinge_states", 0) > 0, "the simulator published nothing"
