@@ -82,3 +82,18 @@ def test_display_units() -> None:
     assert display_unit("rad") == ("deg", 180.0 / math.pi)
     assert display_unit("m") == ("mm", 1000.0)
     assert display_unit("J") == ("J", 1.0)
+
+
+def test_bag_time_is_the_only_timeline(tmp_path: Path) -> None:
+    log = RerunLog(tmp_path / "timeline.rrd")
+    log.event(T0, "clamp release (measured)")
+    log.energy(T0, 0.1, 0.2, 0.3)
+    log.close()
+    from rerun.chunk import RrdReader
+
+    timelines = {
+        name
+        for chunk in RrdReader(tmp_path / "timeline.rrd").stream()
+        for name in chunk.timeline_names
+    }
+    assert timelines == {"bag_time"}

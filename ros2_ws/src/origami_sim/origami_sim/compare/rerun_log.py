@@ -122,6 +122,9 @@ class RerunLog:
         self.chunk_rows = max(1, int(chunk_rows))
         self.geometry = geometry or SceneGeometry()
         self.rec = rr.RecordingStream(APPLICATION_ID, recording_id=uuid.uuid4())
+        # One timeline: bag time. No log_time / log_tick on the few row-wise log calls.
+        rr.set_log_time_enabled(False, recording=self.rec)
+        rr.set_log_tick_enabled(False, recording=self.rec)
         sinks: list[rr.FileSink | rr.GrpcSink] = [rr.FileSink(str(self.rrd_path))]
         if viewer_url:
             sinks.append(rr.GrpcSink(viewer_url))
@@ -296,7 +299,7 @@ class RerunLog:
                 )
         log(
             "/world/markers",
-            rr.Points3D.from_fields(radii=MARKER_RADIUS_M, colors=MARKER_COLOR),
+            rr.Points3D.from_fields(radii=MARKER_RADIUS_M, colors=MARKER_COLOR, show_labels=False),
             static=True,
         )
         for name in HINGE_STATES:
@@ -381,6 +384,6 @@ def blueprint() -> rrb.Blueprint:
     )
     return rrb.Blueprint(
         rrb.Horizontal(scene, tabs, column_shares=[2, 3]),
-        rrb.TimePanel(state="expanded"),
+        rrb.TimePanel(state="collapsed", timeline=TIMELINE),
         collapse_panels=True,
     )
