@@ -25,10 +25,8 @@ import numpy as np
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
 from origami_msgs_py.convert import deserialize, rclpy_class
+from origami_msgs_py.isolation import RosGraph, claim_domain
 from origami_msgs_py.samples import PanelPose, Pose
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
-from conftest import RosGraph, _claim_domain
 
 T0 = 1_700_000_000_000_000_000
 PERIOD_NS = 10_000_000
@@ -164,7 +162,7 @@ def realtime() -> str:
 
 def main() -> None:
     print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores; subscriber {realtime()}")
-    with tempfile.TemporaryDirectory(prefix="replay_timing_") as tmp_name, _claim_domain() as domain:
+    with tempfile.TemporaryDirectory(prefix="replay_timing_") as tmp_name, claim_domain() as domain:
         tmp = Path(tmp_name)
         graph = RosGraph(domain, tmp)
         try:

@@ -1,0 +1,164 @@
+"""Keep one run's ROS graph to itself: a claimed ROS_DOMAIN_ID and localhost-only discovery.
+
+Used by the demo, the benchmarks and the tests, so that concurrent runs on one machine never
+cross-talk. A domain id is claimed with an exclusive lock file per id, held for as long as the
+``with`` block runs, across processes and parallel test runs. :class:`RosGraph` starts child
+processes in such a graph and talks to them from an rclpy context in this process.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import fcntl
+import os
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Callable, Iterator, Sequence
+from pathlib import Path
+from typing import IO, Any
+
+DOMAIN_POOL: tuple[int, ...] = (*range(1, 101), *range(215, 233))
+"""Domain ids whose Fast DDS ports stay clear of the Linux ephemeral-port range."""
+
+LOCK_DIR = Path(os.environ.get("TMPDIR", "/tmp")) / "origami_twin_ros_domains"
+
+
+class NoFreeDomainError(RuntimeError):
+    """Every domain id of the pool is held by another run."""
+
+
+@contextlib.contextmanager
+def claim_domain(requested: int | None = None) -> Iterator[int]:
+    """Hold a free ROS_DOMAIN_ID for the block (or use ``requested`` as it is)."""
+    if requested is not None:
+        yield requested
+        return
+    LOCK_DIR.mkdir(parents=True, exist_ok=True)
+    start = os.getpid() % len(DOMAIN_POOL)
+    for offset in range(len(DOMAIN_POOL)):
+        domain = DOMAIN_POOL[(start + offset) % len(DOMAIN_POOL)]
+        handle = (LOCK_DIR / f"{domain}.lock").open("w")
+        try:
+            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            handle.close()
+            continue
+        try:
+            yield domain
+        finally:
+            fcntl.flock(handle, fcntl.LOCK_UN)
+            handle.close()
+        return
+    raise NoFreeDomainError("no free ROS_DOMAIN_ID: every id of the pool is in use")
+
+
+def isolated_env(domain: int, base: dict[str, str] | None = None) -> dict[str, str]:
+    """An environment for child processes on ``domain`` with localhost-only discovery."""
+    env = dict(os.environ if base is None else base)
+    env.update(
+        ROS_DOMAIN_ID=str(domain),
+        ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
+        RMW_IMPLEMENTATION="rmw_fastrtps_cpp",
+        PYTHONUNBUFFERED="1",
+    )
+    env.pop("ROS_LOCALHOST_ONLY", None)  # deprecated in Jazzy; conflicts with the range above
+    return env
+
+
+class RosGraph:
+    """One isolated ROS graph: its own ROS_DOMAIN_ID, discovery limited to localhost.
+
+    * ``env`` is the environment for child processes; ``start()`` runs one in its own process
+      group and logs its output to ``<tmp>/<name>.log``; every child is stopped (SIGINT, then
+      SIGKILL after a grace period) at teardown, so no test leaves a process behind.
+    * ``context`` is an rclpy context in this process on the same domain; ``node()`` makes nodes
+      in it and ``spin_until()`` spins them until a condition holds.
+    """
+
+    def __init__(self, domain_id: int, tmp_path: Path) -> None:
+        self.domain_id = domain_id
+        self.tmp_path = tmp_path
+        self.env = isolated_env(domain_id)
+        # Console scripts of the running interpreter's venv come first on PATH.
+        self.env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{self.env.get('PATH', '')}"
+        self.processes: list[tuple[subprocess.Popen[bytes], IO[bytes], Path]] = []
+        self._context: Any = None
+        self._executor: Any = None
+        self._nodes: list[Any] = []
+
+    def start(self, args: Sequence[str], name: str, **kwargs: Any) -> subprocess.Popen[bytes]:
+        """Start a child process in this graph; its output goes to ``log(name)``."""
+        log_path = self.tmp_path / f"{name}.log"
+        log = log_path.open("wb")
+        process = subprocess.Popen(
+            [str(a) for a in args],
+            env=self.env,
+            stdout=log,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,
+            **kwargs,
+        )
+        self.processes.append((process, log, log_path))
+        return process
+
+    def log(self, name: str) -> str:
+        """Everything a started process has printed so far."""
+        return (self.tmp_path / f"{name}.log").read_text(errors="replace")
+
+    def interrupt(
+        self, process: subprocess.Popen[bytes], sig: int = signal.SIGINT, timeout: float = 20.0
+    ) -> int:
+        """Send ``sig`` to a child's process group and wait for it to exit; returns its code."""
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(process.pid, sig)
+        return process.wait(timeout=timeout)
+
+    @property
+    def context(self) -> Any:
+        """An rclpy context on this graph's domain (created on first use)."""
+        if self._context is None:
+            import rclpy
+            from rclpy.executors import SingleThreadedExecutor
+
+            os.environ["ROS_AUTOMATIC_DISCOVERY_RANGE"] = "LOCALHOST"
+            self._context = rclpy.Context()
+            rclpy.init(context=self._context, domain_id=self.domain_id)
+            self._executor = SingleThreadedExecutor(context=self._context)
+        return self._context
+
+    def node(self, name: str) -> Any:
+        """A node in this graph's in-process context, added to its executor."""
+        from rclpy.node import Node
+
+        node = Node(name, context=self.context)
+        self._executor.add_node(node)
+        self._nodes.append(node)
+        return node
+
+    def spin_until(self, condition: Callable[[], bool], timeout: float) -> bool:
+        """Spin this graph's nodes until ``condition()`` is true or ``timeout`` (s) passes."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if condition():
+                return True
+            self._executor.spin_once(timeout_sec=0.05)
+        return condition()
+
+    def close(self) -> None:
+        """Stop every child process and shut the in-process context down."""
+        for process, log, _ in self.processes:
+            if process.poll() is None:
+                try:
+                    self.interrupt(process, signal.SIGINT, timeout=10.0)
+                except subprocess.TimeoutExpired:
+                    with contextlib.suppress(ProcessLookupError):
+                        os.killpg(process.pid, signal.SIGKILL)
+                    process.wait(timeout=10.0)
+            log.close()
+        if self._context is not None:
+            for node in self._nodes:
+                node.destroy_node()
+            self._executor.shutdown()
+            self._context.try_shutdown()
