@@ -11,6 +11,7 @@ from origami_sim.dynamics.spatial import spatial_inertia
 from origami_sim.dynamics.system import System, pack_system
 from origami_sim.hinges.base import HingeModel
 from origami_sim.hinges.spring_damper import LinearSpringDamper
+from origami_sim.model.prototype import BODIES, load_model
 from origami_sim.simulate import SimOptions, Trajectory, simulate
 
 SPRINGS = HingeModel([LinearSpringDamper([0.5, 2.0, 2.0, 100.0, 100.0, 100.0])])
@@ -178,3 +179,32 @@ def test_free_body_keeps_its_momentum_through_mrp_switching() -> None:
     assert sig.max() <= 1.0 + 1e-12
     flips = np.sum(s.root_mrp[1:] * s.root_mrp[:-1], axis=1) < 0  # sigma -> -sigma / |sigma|^2
     assert np.any(flips)  # the shadow switch happened
+
+
+def _centre_of_mass(traj: Trajectory) -> np.ndarray:
+    """Whole-structure CoM (m, world) per sample from the panel poses."""
+    m = load_model()
+    s = traj.samples
+    total = np.zeros((len(traj), 3))
+    for i, b in enumerate(BODIES):
+        pm = m.masses[b]
+        total += pm.mass * (s.position[:, i] + np.einsum("nij,j->ni", s.rotation[:, i], pm.com))
+    return total / m.total_mass
+
+
+def test_gravity_drops_the_centre_of_mass_and_offload_lines_hold_it() -> None:
+    g = [0.0, 0.0, -9.80665]
+    opts = dict(duration=0.3, integrator="adaptive", rtol=1e-10, atol=1e-12, gravity=g)
+    fall = simulate("cup_down", hinge_set=SPRINGS, options=SimOptions(**opts))
+    com = _centre_of_mass(fall)
+    expected = com[0] + 0.5 * np.array(g) * fall.t[:, None] ** 2
+    drop_err = float(np.max(np.abs(com - expected)))
+    held = simulate("cup_down", hinge_set=SPRINGS, options=SimOptions(offload_line_length=1.83, **opts))
+    e = held.total_energy
+    drift = float(np.max(np.abs(e - e[0])) / np.max(held.samples.kinetic))
+    com_h = _centre_of_mass(held)
+    print(f"\ngravity: CoM vs free fall {drop_err:.2e} m; offload lines (1.83 m): CoM moved "
+          f"{np.max(np.abs(com_h - com_h[0])):.2e} m, energy drift {drift:.2e}")
+    assert drop_err <= 1e-9
+    assert np.max(np.abs(com_h - com_h[0])) < 1e-3  # lines carry the weight (only small sway)
+    assert drift <= 1e-6

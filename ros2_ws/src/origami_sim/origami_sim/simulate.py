@@ -93,7 +93,7 @@ class SimOptions:
     stop_at_deployment: bool = False
     deploy_threshold: float = float(np.radians(1.0))
     output_rate: float = 100.0
-    projection_tol: float = 1e-13
+    projection_tol: float = 1e-12
     backend: str = "compiled"
     energy_guard: float = 0.01
 
