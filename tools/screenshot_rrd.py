@@ -26,6 +26,7 @@ import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import time
 import urllib.parse
 import urllib.request
@@ -162,7 +163,8 @@ def screenshot(
     web_port, grpc_port = free_port(), free_port()
     png.parent.mkdir(parents=True, exist_ok=True)
     env = dict(os.environ, BROWSER="true")  # the viewer must not try to open a browser itself
-    server_log = png.with_suffix(".rerun.log").open("wb")
+    logs = Path(tempfile.mkdtemp(prefix="screenshot_rrd_"))  # named in errors, else removed
+    server_log = (logs / "rerun.log").open("wb")
     server = subprocess.Popen(
         [
             rerun,
@@ -187,7 +189,7 @@ def screenshot(
         wait_http(f"http://127.0.0.1:{web_port}/", 30.0)
         proxy = urllib.parse.quote(f"rerun+http://127.0.0.1:{grpc_port}/proxy", safe="")
         url = f"http://127.0.0.1:{web_port}/?url={proxy}&renderer=webgl"
-        browser = DevTools(chromium, width, height, png.with_suffix(".chromium.log"))
+        browser = DevTools(chromium, width, height, logs / "chromium.log")
         target = browser.call("Target.createTarget", {"url": url})["targetId"]
         session = browser.call("Target.attachToTarget", {"targetId": target, "flatten": True})[
             "sessionId"
@@ -200,7 +202,10 @@ def screenshot(
         time.sleep(settle_s)  # software WebGL: load the wasm bundle, stream the file, draw
         data = browser.call("Page.captureScreenshot", {"format": "png"}, session)["data"]
         png.write_bytes(base64.b64decode(data))
+        shutil.rmtree(logs, ignore_errors=True)
         return png
+    except (OSError, RuntimeError, TimeoutError) as exc:
+        raise RuntimeError(f"{exc} (logs of the viewer and of chromium in {logs})") from exc
     finally:
         if browser is not None:
             browser.close()

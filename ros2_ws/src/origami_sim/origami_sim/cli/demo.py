@@ -276,14 +276,16 @@ class Demo:
         raise DemoError(f"comparator and origami_sim not on the graph after {timeout_s:.0f} s")
 
     def wait_caught_up(
-        self, probe: Probe, simulator: Child, quiet_s: float = 120.0, timeout_s: float = 900.0
+        self, probe: Probe, simulator: Child, quiet_s: float = 300.0, timeout_s: float = 1200.0
     ) -> None:
         """After the replay: wait until the comparator has paired the last measured sample
-        (or the simulator has stopped, or nothing has moved for ``quiet_s``)."""
+        (or the simulator has stopped, or nothing has moved for ``quiet_s``: a cold start of
+        the simulator compiles its kernels first, which takes minutes on a busy machine)."""
         deadline = time.monotonic() + timeout_s
         print(
             "  replay done; waiting for the prediction and the comparison to catch up", flush=True
         )
+        next_note = time.monotonic() + 30.0
         while time.monotonic() < deadline:
             self.check_alive()
             if probe.caught_up():
@@ -291,6 +293,13 @@ class Demo:
             idle = time.monotonic() - probe.last_activity
             if idle > quiet_s or (simulator.process.poll() is not None and idle > 2.0):
                 return
+            if time.monotonic() > next_note:
+                next_note += 30.0
+                if probe.last_residual_ns:
+                    behind = (probe.last_measured_ns - probe.last_residual_ns) * 1e-9
+                    print(f"  ... compared up to {behind:.2f} s before the bag's end", flush=True)
+                else:
+                    print("  ... no prediction yet (the simulator may be compiling)", flush=True)
             probe.spin(0.1)
 
     def run(self) -> int:
