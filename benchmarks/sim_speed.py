@@ -10,8 +10,9 @@ timed separately and excluded.
 
 The RK4 step of the target is determined here: the largest step (0.01 s / 2^k) whose
 fold-4-3 theta1 stays within 1e-6 rad of a reference run (adaptive, rtol 1e-12) on the 100 Hz
-grid. Target: 1 s of 4-DOF deployment with the default law, RK4 at that step or adaptive at
-rtol 1e-8, projection, in <= 50 ms of wall time on one core. A stage profile of one
+grid up to the first deployment, and that completes the span. Target: 1 s of 4-DOF
+deployment with the default law, RK4 at that step or adaptive at rtol 1e-8, projection, in
+<= 50 ms of wall time on one core. A stage profile of one
 evaluation of the equations of motion (compiled loops, no dispatch) says where time goes.
 
 Run: ``.venv/bin/python benchmarks/sim_speed.py [--duration 1.0] [--numpy-span 0.02]``.
@@ -73,6 +74,8 @@ class Run:
     """Outcome of one integrate call."""
 
     wall_s: float
+    cpu_s: float
+    """CPU time of this thread (s): the one-core cost even when the machine is shared."""
     ys: np.ndarray
     n_done: int
     status: int
@@ -96,13 +99,13 @@ def integrate_with(
     n_out = round(span / DT_OUT)
     baum = constraint == "baumgarte"
     alpha, beta = BAUMGARTE if baum else (0.0, 0.0)
-    t = time.perf_counter()
+    t, c = time.perf_counter(), time.thread_time()
     ys, n_done, status, t_end, t_event, _, _, n_steps = fn(
         case.system, case.y0, 0.0, n_out, DT_OUT, method, h, rtol, rtol * 1e-2, alpha, beta,
         not baum, PROJECTION_TOL, case.event_index, np.radians(1.0), False,
     )
-    return Run(time.perf_counter() - t, ys, int(n_done), int(status), float(t_end),
-               int(n_steps), float(t_event))
+    return Run(time.perf_counter() - t, time.thread_time() - c, ys, int(n_done), int(status),
+               float(t_end), int(n_steps), float(t_event))
 
 
 def best_of(repeats: int, run: Callable[[], Run]) -> Run:
@@ -129,7 +132,9 @@ def rk4_step_for_tolerance(case: Case, span: float) -> tuple[float, float, float
     first reaches flat (|theta1| <= 1 deg). After that the folds pass the flat state, where the
     closed loop is a bifurcation and trajectories of any two integrators separate; the error
     over the whole span is printed as well. "Reaches flat" is the integrator's event (between
-    samples: the deployed stop makes the fold rebound within one output interval).
+    samples: the deployed stop makes the fold rebound within one output interval). The step
+    must also carry the run through the whole span: the stiff deployed stop (5000 N·m/rad)
+    makes RK4 unstable above a few ms.
     """
     compiled = integrators.integrate
     ref = integrate_with(compiled, case, span, integrators.DOPRI5, 1e-4, 1e-12, "projection")
@@ -138,7 +143,7 @@ def rk4_step_for_tolerance(case: Case, span: float) -> tuple[float, float, float
              f"{ref.t_end:.3f} s ({STATUS[ref.status]}); deployment phase: the first "
              f"{(n_dep - 1) * DT_OUT:.2f} s"]
     h, err = DT_OUT, float("inf")
-    for k in range(2, 10):
+    for k in range(10):
         h = DT_OUT / 2**k
         run = integrate_with(compiled, case, span, integrators.RK4, h, 0.0, "projection")
         n = min(run.n_done + 1, n_dep)
@@ -148,14 +153,14 @@ def rk4_step_for_tolerance(case: Case, span: float) -> tuple[float, float, float
         lines.append(f"  RK4 h = {h:.3e} s: max |theta1 - ref| = {err:.2e} rad during deployment, "
                      f"{np.max(diff[:m]):.2e} rad over {(m - 1) * DT_OUT:.2f} s "
                      f"({STATUS[run.status]})")
-        if err <= THETA_TOL:
+        if err <= THETA_TOL and run.status == integrators.STATUS_DONE:
             return h, err, (n - 1) * DT_OUT, lines
     lines.append(f"  no step down to {h:.2e} s holds theta1 to {THETA_TOL:g} rad")
     return h, err, (n_dep - 1) * DT_OUT, lines
 
 
 # ---------------------------------------------------------------- stage profile (compiled loops)
-@njit
+@njit(cache=True)
 def _p_kinematics(sys: Any, y: np.ndarray, n: int) -> float:
     nv = (y.shape[0] - 1) // 2
     acc = 0.0
@@ -165,7 +170,7 @@ def _p_kinematics(sys: Any, y: np.ndarray, n: int) -> float:
     return acc
 
 
-@njit
+@njit(cache=True)
 def _p_velocity(sys: Any, y: np.ndarray, n: int) -> float:
     nv = (y.shape[0] - 1) // 2
     _, _, Xup, S = forward_kinematics(sys, y[:nv])
@@ -176,7 +181,7 @@ def _p_velocity(sys: Any, y: np.ndarray, n: int) -> float:
     return acc
 
 
-@njit
+@njit(cache=True)
 def _p_loads(sys: Any, y: np.ndarray, n: int) -> float:
     nv = (y.shape[0] - 1) // 2
     R, p, Xup, S = forward_kinematics(sys, y[:nv])
@@ -189,7 +194,7 @@ def _p_loads(sys: Any, y: np.ndarray, n: int) -> float:
     return acc
 
 
-@njit
+@njit(cache=True)
 def _p_aba(sys: Any, y: np.ndarray, n: int) -> float:
     nv = (y.shape[0] - 1) // 2
     R, p, Xup, S = forward_kinematics(sys, y[:nv])
@@ -204,7 +209,7 @@ def _p_aba(sys: Any, y: np.ndarray, n: int) -> float:
     return acc
 
 
-@njit
+@njit(cache=True)
 def _p_closure_rows(sys: Any, y: np.ndarray, n: int) -> float:
     nv = (y.shape[0] - 1) // 2
     R, p, Xup, S = forward_kinematics(sys, y[:nv])
@@ -222,7 +227,7 @@ def _p_closure_rows(sys: Any, y: np.ndarray, n: int) -> float:
     return acc
 
 
-@njit
+@njit(cache=True)
 def _p_constraint_solve(sys: Any, y: np.ndarray, n: int) -> float:
     nv = (y.shape[0] - 1) // 2
     R, p, Xup, S = forward_kinematics(sys, y[:nv])
@@ -236,7 +241,7 @@ def _p_constraint_solve(sys: Any, y: np.ndarray, n: int) -> float:
     return acc
 
 
-@njit
+@njit(cache=True)
 def _p_pinv(sys: Any, y: np.ndarray, n: int) -> float:
     nv = (y.shape[0] - 1) // 2
     R, p, Xup, S = forward_kinematics(sys, y[:nv])
@@ -251,7 +256,7 @@ def _p_pinv(sys: Any, y: np.ndarray, n: int) -> float:
     return acc
 
 
-@njit
+@njit(cache=True)
 def _p_derivative(sys: Any, y: np.ndarray, n: int) -> float:
     acc = 0.0
     for _ in range(n):
@@ -259,7 +264,7 @@ def _p_derivative(sys: Any, y: np.ndarray, n: int) -> float:
     return acc
 
 
-@njit
+@njit(cache=True)
 def _p_project(sys: Any, y: np.ndarray, n: int) -> float:
     acc = 0.0
     for _ in range(n):
@@ -287,19 +292,20 @@ def profile(case: Case, y: np.ndarray) -> list[str]:
     for name, fn in [*STAGES, ("= state_derivative (whole)", _p_derivative),
                      ("projection after a step (drift-free)", _p_project)]:
         fn(case.system, y, 1)  # compile
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.thread_time()
         fn(case.system, y, n)
         us = (time.perf_counter() - t) / n * 1e6
+        cpu = (time.thread_time() - c) / n * 1e6
         if fn in dict(STAGES).values():
-            stage_sum += us
-        lines.append(f"  {name:<42s} {us:9.2f} us")
-    lines.insert(len(STAGES), f"  {'(sum of the stages above)':<42s} {stage_sum:9.2f} us")
+            stage_sum += cpu
+        lines.append(f"  {name:<42s} {cpu:9.2f} us cpu {us:9.2f} us wall")
+    lines.insert(len(STAGES), f"  {'(sum of the stages above)':<42s} {stage_sum:9.2f} us cpu")
     state_derivative(case.system, y, 0.0, 0.0)
-    t = time.perf_counter()
+    c = time.thread_time()
     for _ in range(200):
         state_derivative(case.system, y, 0.0, 0.0)
-    py = (time.perf_counter() - t) / 200 * 1e6
-    lines.append(f"  {'state_derivative called from Python':<42s} {py:9.2f} us "
+    py = (time.thread_time() - c) / 200 * 1e6
+    lines.append(f"  {'state_derivative called from Python':<42s} {py:9.2f} us cpu "
                  "(dispatch + unboxing of the System tuple; not paid inside the step loop)")
     return lines
 
@@ -343,7 +349,7 @@ def main() -> None:
     print(f"\nwall seconds per simulated second (compiled: best of {args.repeats} over "
           f"{args.duration:g} s; numpy twin: same loop over the first {args.numpy_span:g} s)")
     header = (f"  {'model':<5} {'integrator':<22} {'constraint':<11} {'steps/s':>8} "
-              f"{'compiled':>10} {'numpy':>10} {'ratio':>8}  reached")
+              f"{'compiled':>10} {'(cpu)':>10} {'numpy':>10} {'ratio':>8}  reached")
     print(header)
     results: dict[tuple[str, str, str], tuple[float, float]] = {}
     for variant, case in cases.items():
@@ -356,6 +362,7 @@ def main() -> None:
                                integrate_with(compiled, c, args.duration, m, hh, r, k))
                 reached = full.n_done * DT_OUT
                 per_s = full.wall_s / reached if reached > 0 else float("nan")
+                cpu_per_s = full.cpu_s / reached if reached > 0 else float("nan")
                 short_c = best_of(args.repeats, lambda c=case, m=method, hh=h, r=rtol,
                                   k=constraint: integrate_with(compiled, c, args.numpy_span, m,
                                                                hh, r, k))
@@ -365,17 +372,17 @@ def main() -> None:
                 np.testing.assert_allclose(short_n.ys, short_c.ys, rtol=1e-6, atol=1e-9)
                 ratio = short_c.wall_s / short_n.wall_s
                 numpy_per_s = short_n.wall_s / args.numpy_span
-                results[(variant, label.split()[0], constraint)] = (per_s, ratio)
+                results[(variant, label.split()[0], constraint)] = (per_s, ratio, cpu_per_s)
                 note = "" if full.status == integrators.STATUS_DONE else f" ({STATUS[full.status]})"
                 print(f"  {variant:<5} {label:<22} {constraint:<11} "
-                      f"{full.n_steps / max(reached, 1e-12):8.0f} {per_s:10.4f} "
+                      f"{full.n_steps / max(reached, 1e-12):8.0f} {per_s:10.4f} {cpu_per_s:10.4f} "
                       f"{numpy_per_s:10.3f} {ratio:8.4f}  {reached:.2f} s{note}")
 
     case = cases["4dof"]
     run = integrate_with(compiled, case, args.duration, integrators.DOPRI5, 1e-4, 1e-8,
                          "projection")
     t = time.perf_counter()
-    sample_outputs(case.system, run.ys[: run.n_done + 1])
+    sample_outputs(case.system, run.ys[: run.n_done + 1])  # compiled already (first calls)
     print(f"\noutputs of {run.n_done + 1} samples (poses, hinge states, energies, closure): "
           f"{(time.perf_counter() - t) * 1e3:.2f} ms (not in the figures above)")
 
@@ -386,10 +393,11 @@ def main() -> None:
         print("\n".join(profile(case, mid)))
 
     best = min(("rk4", "adaptive"), key=lambda k: results[("4dof", k, "projection")][0])
-    per_s, ratio = results[("4dof", best, "projection")]
+    per_s, ratio, cpu_per_s = results[("4dof", best, "projection")]
     verdict = "meets" if per_s <= TARGET_S else "misses"
     print(f"\n4-DOF target ({TARGET_S * 1e3:.0f} ms per simulated s): best is {best} with "
-          f"projection at {per_s * 1e3:.1f} ms: {verdict} the target")
+          f"projection at {per_s * 1e3:.1f} ms wall ({cpu_per_s * 1e3:.1f} ms cpu): {verdict} "
+          "the target")
     print(f"sim_speed: 4dof_wall_per_sim_s={per_s:.4g} ratio_vs_numpy={ratio:.4g}")
 
 

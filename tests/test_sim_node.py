@@ -101,7 +101,7 @@ def assert_matches(rec: Recorder, traj: Any, n: int) -> None:
         np.testing.assert_allclose([p.pose.quaternion for p in poses], quaternion[:n], atol=1e-12)
     closure = rec.received[contract.PREDICTED_CONSTRAINT_VIOLATION.name]
     np.testing.assert_allclose([np.r_[c.linear, c.angular] for c in closure],
-                               traj.samples.closure_pos[:n], atol=1e-15)
+                               traj.samples.closure_pos[:n], atol=1e-12)  # round-off level
     energy = rec.received[contract.PREDICTED_ENERGY.name]
     np.testing.assert_allclose([e.kinetic for e in energy], traj.samples.kinetic[:n],
                                rtol=1e-12, atol=1e-15)

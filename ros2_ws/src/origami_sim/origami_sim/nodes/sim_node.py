@@ -296,6 +296,9 @@ class SimNode(Node):
         self.root_history: deque[PanelPose] = deque(maxlen=HISTORY)
         if self.initial_state == MEASURED:
             self._subscribe_measured()
+            # Load the compiled kernels now, not when the release arrives (seconds of lag).
+            Simulation.from_preset("cup_down", self.hinge_model, options=self.options,
+                                   model=self.model).advance_to(1.0 / self.rate)
         self.timer = self.create_timer(
             0.5 / self.rate, self._tick, clock=Clock(clock_type=ClockType.STEADY_TIME)
         )
