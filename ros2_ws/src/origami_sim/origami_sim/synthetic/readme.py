@@ -15,22 +15,28 @@ from origami_sim.synthetic.recording import RecordingDesign
 from origami_sim.synthetic.trials import CampaignDesign, Scatter
 
 
-def _fmt(value: Any) -> str:
+def _fmt(value: Any, angle: bool = False) -> str:
+    """A design value as text; ``angle`` values (rad) also in degrees."""
     if isinstance(value, Scatter):
-        return f"N({value.mean:.6g}, {value.sd:.3g}) clipped to [{value.low:.6g}, {value.high:.6g}]"
+        text = f"N({value.mean:.6g}, {value.sd:.3g}) clipped to [{value.low:.6g}, {value.high:.6g}]"
+        if angle:
+            d = [math.degrees(v) for v in (value.mean, value.sd, value.low, value.high)]
+            text += f" rad = N({d[0]:.4g}, {d[1]:.3g}) clipped to [{d[2]:.4g}, {d[3]:.4g}] deg"
+        return text
     if isinstance(value, dict):
-        return "; ".join(f"{k}: {_fmt(v)}" for k, v in value.items())
+        return "; ".join(f"{k}: {_fmt(v, angle)}" for k, v in value.items())
     if isinstance(value, tuple):
         return "(" + ", ".join(_fmt(v) for v in value) + ")"
     if isinstance(value, float):
-        return f"{value:.6g}"
+        return f"{value:.6g} rad = {math.degrees(value):.4g} deg" if angle else f"{value:.6g}"
     return str(value)
 
 
 def _design_rows(design: CampaignDesign | RecordingDesign) -> list[str]:
     rows = []
     for name, why in design.doc.items():
-        rows.append(f"| `{name}` | {_fmt(getattr(design, name))} | {why} |")
+        angle = name.endswith("_rad") and not name.endswith("_per_rad")
+        rows.append(f"| `{name}` | {_fmt(getattr(design, name), angle)} | {why} |")
     return rows
 
 

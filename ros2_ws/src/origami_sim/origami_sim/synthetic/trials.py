@@ -63,8 +63,9 @@ class CampaignDesign:
     closure_preload_stiffness_n_m_per_rad: float = 30.0
     fold_4_3_damping_n_m_s_per_rad: Scatter = Scatter(4.0e-3, 0.6e-3, 2.5e-3, 5.5e-3)
     kapton_damping_n_m_s_per_rad: Scatter = Scatter(1.0e-3, 0.2e-3, 0.5e-3, 1.5e-3)
-    stop_stiffness_n_m_per_rad: float = 400.0
-    stop_damping_n_m_s_per_rad: float = 0.5
+    stop_angle_rad: float = 1.0 * DEG
+    stop_stiffness_n_m_per_rad: float = 2000.0
+    stop_damping_n_m_s_per_rad: float = 1.5
     offload_line_length_m: Scatter = Scatter(1.83, 0.01, 1.80, 1.86)
     gravity_m_per_s2: float = 9.81
     rig_position_m: tuple[float, float, float] = (0.15, -0.40, 1.25)
@@ -82,8 +83,9 @@ class CampaignDesign:
         default_factory=lambda: {
             "frame_rate_hz": "Vicon MX T-series at 100 frames per second (MODEL.md section 4).",
             "static_duration_s": (
-                "Clamped, static pre-release segment drawn uniformly from this range (s): the "
-                "operator pulls the pin at no particular frame."
+                "Clamped, static pre-release segment drawn uniformly from this range (s) and "
+                "rounded to the truth integrator's 1 ms grid: the operator pulls the pin at no "
+                "particular camera frame."
             ),
             "deployment_duration_s": (
                 "Recorded time after the release (s): the deployment (about 1 s) and its "
@@ -100,7 +102,7 @@ class CampaignDesign:
             ),
             "tape_peak_to_steady": (
                 "Snap-through peak moment of the truth tapes as a multiple of their steady "
-                "propagation moment (the twin's default hinge set assumes 3)."
+                "propagation moment (not given by the theory; a truth choice)."
             ),
             "closure_preload_from_rad": (
                 "Fold-closure preload: in the last degrees before flat-folded the tapes' fold "
@@ -116,9 +118,13 @@ class CampaignDesign:
             "kapton_damping_n_m_s_per_rad": (
                 "Viscous damping of each Kapton fold (2-1, 3-2, 1-4); the paper's folds are ideal."
             ),
+            "stop_angle_rad": (
+                "Deployment lockout: the chamfered panel edges of fold 4-3 meet this far before "
+                "flat, so the real structure comes to rest slightly short of the flat sheet."
+            ),
             "stop_stiffness_n_m_per_rad": (
-                "Deployment lockout: one-sided penalty contact at the deployed state of fold 4-3 "
-                "(the chamfered panel edges meet)."
+                "Stiffness of the one-sided penalty contact at the lockout (stiff: the edges "
+                "barely penetrate)."
             ),
             "stop_damping_n_m_s_per_rad": "Damping of the deployed-stop contact (impact losses).",
             "offload_line_length_m": (
@@ -158,6 +164,7 @@ class TrialTruth:
     closure_preload_stiffness_n_m_per_rad: float
     fold_4_3_damping_n_m_s_per_rad: float
     kapton_damping_n_m_s_per_rad: float
+    stop_angle_rad: float
     stop_stiffness_n_m_per_rad: float
     stop_damping_n_m_s_per_rad: float
     offload_line_length_m: float
@@ -251,6 +258,7 @@ def sample_trial(
         closure_preload_stiffness_n_m_per_rad=design.closure_preload_stiffness_n_m_per_rad,
         fold_4_3_damping_n_m_s_per_rad=damping,
         kapton_damping_n_m_s_per_rad=kapton,
+        stop_angle_rad=design.stop_angle_rad,
         stop_stiffness_n_m_per_rad=design.stop_stiffness_n_m_per_rad,
         stop_damping_n_m_s_per_rad=design.stop_damping_n_m_s_per_rad,
         offload_line_length_m=line,

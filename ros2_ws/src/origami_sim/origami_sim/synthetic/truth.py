@@ -73,7 +73,7 @@ KAPTON_FOLDS = ("fold_1_4", "fold_2_1", "fold_3_2")
 
 def _q(value: float, unit: str) -> str:
     """A quantity string of the hinge coefficient-file format, exact (repr) value."""
-    return f"{value!r} {unit}"
+    return f"{float(value)!r} {unit}"
 
 
 def hinge_law_specs(truth: TrialTruth) -> dict[str, list[dict[str, Any]]]:
@@ -100,7 +100,7 @@ def hinge_law_specs(truth: TrialTruth) -> dict[str, list[dict[str, Any]]]:
             "law": "contact_stop",
             "component": "theta1",
             "sign_map": {"theta1": -1},
-            "stop": "0 rad",
+            "stop": _q(truth.stop_angle_rad, "rad"),
             "stiffness": _q(truth.stop_stiffness_n_m_per_rad, "N*m/rad"),
             "damping": _q(truth.stop_damping_n_m_s_per_rad, "N*m*s/rad"),
         },
