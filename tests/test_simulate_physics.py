@@ -208,3 +208,10 @@ def test_gravity_drops_the_centre_of_mass_and_offload_lines_hold_it() -> None:
     assert drop_err <= 1e-9
     assert np.max(np.abs(com_h - com_h[0])) < 1e-3  # lines carry the weight (only small sway)
     assert drift <= 1e-6
+
+
+def test_interpreted_backend_runs_the_same_simulation() -> None:
+    base = dict(duration=0.02, step=1e-3)
+    compiled = simulate("cup_down", hinge_set=SPRINGS, options=SimOptions(**base))
+    numpy_run = simulate("cup_down", hinge_set=SPRINGS, options=SimOptions(backend="interpreted", **base))
+    np.testing.assert_allclose(numpy_run.states, compiled.states, rtol=0, atol=1e-12)
