@@ -26,6 +26,7 @@ from origami_msgs_py.convert import Sample, deserialize, from_message
 from origami_msgs_py.samples import HingeStates, PanelPose, Pose
 from scipy.spatial.transform import Rotation
 
+from origami_sim.compare.geometry import geometry_from_model
 from origami_sim.compare.rerun_log import RerunLog
 from origami_sim.compare.session import ComparisonSession, SessionSettings, in_contract_order
 from origami_sim.model.hinge_states import hinge_states_from_panel_poses
@@ -205,7 +206,9 @@ def compare_trial(
     model = model or load_model()
     measured = read_measured(bag, model, variant)
     predicted, error = predict(measured, model, variant, hinge_set, options or SimOptions())
-    log = RerunLog(rrd, recording_name=bag.name) if rrd else None
+    log = None
+    if rrd:
+        log = RerunLog(rrd, geometry=geometry_from_model(model, variant), recording_name=bag.name)
     session = ComparisonSession(settings, log)
     session.on_sample(contract.RELEASE.name, measured.release_state)
     for topic, sample in sorted(measured.samples + predicted, key=lambda item: item[1].stamp_ns):
