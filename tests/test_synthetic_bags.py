@@ -150,6 +150,22 @@ def test_cup_down_trials_start_more_closed_and_deploy_faster(measured) -> None:
     assert min(deploy["cup_down"]) > 0.2 and max(deploy["cup_up"]) < 2.0
 
 
+def test_each_trial_rests_clamped_then_deploys_and_settles_on_the_lockout(measured) -> None:
+    for name, (t, states) in measured.items():
+        truth = TrialTruth.from_dict(output.read_truth(BAGS / name)["parameters"])
+        fold = np.abs(states["fold_4_3/theta1"])
+        rest, onset = _onset(t, fold)
+        assert math.degrees(np.std(fold[t < REST_S])) < 0.1, f"{name}: not static when clamped"
+        assert rest == pytest.approx(truth.initial_fold_rad, abs=math.radians(0.05)), name
+        assert 0.0 <= t[onset] - truth.release_time_s < 0.1, (
+            f"{name}: moves before/long after release"
+        )
+        final = fold[t > t[-1] - 0.5]
+        assert np.max(np.abs(final - truth.stop_angle_rad)) < math.radians(0.3), (
+            f"{name}: not settled"
+        )
+
+
 @pytest.mark.slow
 def test_replay_through_the_twin_gives_nonzero_bounded_residuals(measured) -> None:
     """The twin's default model from the measured state at release, against the bag."""
