@@ -139,3 +139,18 @@ def test_existing_trials_are_not_overwritten_silently(
     foreign.mkdir()
     with pytest.raises(FileExistsError, match="not a synthetic trial"):
         generate_trial(truth, tmp_path, model=SwingModel(), overwrite=True)
+
+
+def test_cli_refuses_bad_requests_with_a_clear_error(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from origami_sim.cli.synth import main
+
+    assert main(["--out", str(tmp_path), "--trial", "cup_up"]) == 2
+    assert "cup_up_02" in capsys.readouterr().err  # names the expected form
+    (tmp_path / "cup_up_01").mkdir()
+    (tmp_path / "cup_up_01" / output.TRUTH_FILE).write_text("parameters: {}\n")
+    assert main(["--out", str(tmp_path), "--trial", "cup_up_01"]) == 2
+    assert "--force" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        main(["--out", str(tmp_path), "--full", "--trials", "2"])

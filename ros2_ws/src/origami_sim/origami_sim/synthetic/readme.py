@@ -90,7 +90,9 @@ def render(
         "",
         f"- Script: `origami_synth` (module `origami_sim.cli.synth`, library "
         f"`origami_sim/synthetic/`), campaign seed **{campaign_seed}**.",
-        f"- These {len(trials)} trials: `{ship_command}`",
+        f"- These {len(trials)} trials: `{ship_command}` (add `--force` to replace existing "
+        "trial directories; `tests/test_synthetic_bags.py` fails when the shipped bags are no "
+        "longer what the generator makes).",
         f"- The full 15 + 15 campaign (the shipped trials are its first ones, identical): `{full_command}`",
         "- Each trial's seed is derived from (campaign seed, orientation, trial number), so one",
         "  trial regenerates alone with `origami_synth --out <dir> --seed <campaign seed> "
