@@ -24,6 +24,8 @@ from __future__ import annotations
 
 import argparse
 import os
+import subprocess
+import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -310,6 +312,50 @@ def profile(case: Case, y: np.ndarray) -> list[str]:
     return lines
 
 
+_ALLOCATIONS = """
+from numba.core.runtime import rtsys
+from origami_sim.dynamics.equations import project, state_derivative
+from origami_sim.simulate import Simulation
+sim = Simulation.from_preset("cup_down")
+s, y = sim.system, sim.y
+for name, f in (("state_derivative", lambda: state_derivative(s, y, 0.0, 0.0)),
+                ("projection", lambda: project(s, y, 1e-13, 20))):
+    f()
+    a = rtsys.get_allocation_stats().alloc
+    for _ in range(100):
+        f()
+    print(name, (rtsys.get_allocation_stats().alloc - a) // 100)
+"""
+
+
+@njit(cache=True)
+def _p_alloc(n: int) -> float:
+    acc = 0.0
+    for i in range(n):
+        a = np.zeros(6)
+        a[0] = i
+        acc += a[0]
+    return acc
+
+
+def allocations() -> list[str]:
+    """Heap allocations per call (NRT statistics, in a child process) and the cost of one."""
+    env = {**os.environ, "NUMBA_NRT_STATS": "1"}
+    out = subprocess.run([sys.executable, "-c", _ALLOCATIONS], env=env, capture_output=True,
+                         text=True, check=False)
+    if out.returncode != 0:
+        return [f"  allocation count unavailable: {out.stderr.strip().splitlines()[-1:]}"]
+    _p_alloc(10)
+    n = 1_000_000
+    c = time.thread_time()
+    _p_alloc(n)
+    ns = (time.thread_time() - c) / n * 1e9
+    lines = [f"  {name}: {count} heap allocations per call" for name, count in
+             (line.split() for line in out.stdout.strip().splitlines())]
+    lines.append(f"  one small-array allocation + free (np.zeros(6)): {ns:.0f} ns cpu")
+    return lines
+
+
 def main() -> None:
     """Measure and print; ends with the headline line."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -391,6 +437,7 @@ def main() -> None:
         print("\nprofile: one evaluation of the 4-DOF equations of motion at t = 0.5 s "
               "(compiled loops, no dispatch)")
         print("\n".join(profile(case, mid)))
+        print("\n".join(allocations()))
 
     best = min(("rk4", "adaptive"), key=lambda k: results[("4dof", k, "projection")][0])
     per_s, ratio, cpu_per_s = results[("4dof", best, "projection")]
