@@ -27,6 +27,7 @@ def _missing() -> str | None:
     return None
 
 
+@pytest.mark.timeout(900)  # a cold simulator compiles its kernels first (minutes)
 @pytest.mark.skipif(_missing() is not None, reason=str(_missing()))
 def test_demo_replays_the_default_bag_through_three_processes(ros_graph, tmp_path: Path) -> None:
     out = tmp_path / "out"

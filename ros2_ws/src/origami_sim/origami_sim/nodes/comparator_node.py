@@ -222,18 +222,23 @@ class ComparatorNode(Node):
             )
 
     def drain(
-        self, executor: SingleThreadedExecutor, quiet_s: float = 0.3, limit_s: float = 10.0
+        self, executor: SingleThreadedExecutor, idle_spins: int = 15, limit_s: float = 20.0
     ) -> int:
-        """Take the messages already delivered to this process, until ``quiet_s`` passes
-        without one (at most ``limit_s``); returns how many were taken."""
-        start = total = sum(self.session.received.values()) + sum(self.undecodable.values())
+        """Take the messages already delivered to this process: spin until ``idle_spins``
+        consecutive waits of 20 ms brought nothing (counted in spins, not wall time, so a
+        starved CPU does not cut the drain short), at most ``limit_s``; returns how many."""
+
+        def taken() -> int:
+            return sum(self.session.received.values()) + sum(self.undecodable.values())
+
+        start = total = taken()
         deadline = time.monotonic() + limit_s
-        quiet_until = time.monotonic() + quiet_s
-        while time.monotonic() < min(deadline, quiet_until):
+        idle = 0
+        while idle < idle_spins and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.02)
-            now = sum(self.session.received.values()) + sum(self.undecodable.values())
-            if now != total:
-                total, quiet_until = now, time.monotonic() + quiet_s
+            now = taken()
+            idle = 0 if now != total else idle + 1
+            total = now
         return total - start
 
     def finish(self, publish: bool) -> str:
