@@ -180,3 +180,19 @@ def test_rrd_holds_every_stream_with_the_values_fed_in(tmp_path: Path) -> None:
     assert expected <= contents.entities
     _, energy = contents.scalars("/energy/total")
     np.testing.assert_allclose(energy, 0.5, rtol=1e-12)
+
+
+def test_a_panel_that_stops_being_tracked_does_not_hold_the_others_back() -> None:
+    trial = synthetic_trial(duration_s=8.0)
+    p4 = contract.panel_pose_topic("P4").name
+    cut = T0_NS + 100 * DT_NS  # P4 occluded for good after 1 s
+    trial = [(t, s) for t, s in trial if not (t == p4 and s.stamp_ns > cut)]
+    session = ComparisonSession()
+    before_finish = []
+    for topic, sample in trial:
+        before_finish += [
+            s for t, s in session.on_sample(topic, sample) if t == contract.POSE_ERRORS.name
+        ]
+    # Pose errors kept flowing (for P1..P3) long before the end of the trial.
+    late = [s for s in before_finish if s.stamp_ns > cut + 3_000_000_000]
+    assert late and all("P4/position" not in s.names and "P1/position" in s.names for s in late)

@@ -32,7 +32,13 @@ from origami_msgs_py.samples import (
     Twist,
 )
 
-from origami_sim.compare.align import AlignTolerances, Pair, StreamAligner, pose_lerp_slerp
+from origami_sim.compare.align import (
+    AlignCounts,
+    AlignTolerances,
+    Pair,
+    StreamAligner,
+    pose_lerp_slerp,
+)
 from origami_sim.compare.metrics import ComparisonMetrics, MetricSettings
 from origami_sim.compare.rerun_log import RerunLog
 from origami_sim.compare.residuals import hinge_residual, pack_pose, pose_error
@@ -195,15 +201,19 @@ class ComparisonSession:
     def _pose_horizon(self) -> float:
         """Newest stamp every live panel stream has decided (a panel silent for longer than
         ``max_wait`` no longer holds the others back)."""
-        live = [a for a in self.poses.values() if a.last_measured_ns is not None]
-        if not live:
+        latest = {
+            name: (a.last_measured_ns, a.resolved_until_ns)
+            for name, a in self.poses.items()
+            if a.last_measured_ns is not None
+        }
+        if not latest:
             return -math.inf
-        newest = max(a.last_measured_ns for a in live)  # type: ignore[type-var]
+        newest = max(last for last, _ in latest.values())
         wait = self.settings.tolerances.max_wait_ns
         decided = [
-            -math.inf if a.resolved_until_ns is None else a.resolved_until_ns
-            for a in live
-            if newest - a.last_measured_ns <= wait  # type: ignore[operator]
+            -math.inf if resolved is None else resolved
+            for last, resolved in latest.values()
+            if newest - last <= wait
         ]
         return min(decided)
 
@@ -221,13 +231,13 @@ class ComparisonSession:
                         int(tracker.deployed_ns), f"{label} deployment (theta1 within threshold)"
                     )
 
-    def counts(self) -> dict[str, object]:
+    def counts(self) -> dict[str, AlignCounts]:
         """Alignment counts per stream (hinge states and each panel)."""
         return {HINGE_STREAM: self.hinges.counts} | {p: a.counts for p, a in self.poses.items()}
 
     def values(self) -> dict[str, float]:
         """The metrics now (SI, unit at the end of each name)."""
-        return self.metrics.values(self.counts())  # type: ignore[arg-type]
+        return self.metrics.values(self.counts())
 
     def _metrics_output(self) -> Output:
         return (contract.METRICS.name, Metrics(self._latest_ns, self.values()))
