@@ -214,4 +214,5 @@ def test_interpreted_backend_runs_the_same_simulation() -> None:
     base = dict(duration=0.02, step=1e-3)
     compiled = simulate("cup_down", hinge_set=SPRINGS, options=SimOptions(**base))
     numpy_run = simulate("cup_down", hinge_set=SPRINGS, options=SimOptions(backend="interpreted", **base))
-    np.testing.assert_allclose(numpy_run.states, compiled.states, rtol=0, atol=1e-12)
+    # same equations; only summation order differs (loops vs BLAS, LAPACK eigh)
+    np.testing.assert_allclose(numpy_run.states, compiled.states, rtol=0, atol=1e-10)

@@ -10,6 +10,7 @@ squares, so redundant closure rows are allowed). Used by the tests, never in the
 import numpy as np
 from numba import njit
 
+from origami_sim.dynamics.linalg import congruence, mm, mv, tmm, tmv
 from origami_sim.dynamics.spatial import crf
 from origami_sim.dynamics.system import System
 
@@ -21,20 +22,20 @@ def mass_matrix(sys: System, Xup: np.ndarray, S: np.ndarray) -> np.ndarray:
     nv = sys.dof_start[nb - 1] + sys.dof_count[nb - 1]
     Ic = sys.inertia.copy()
     for i in range(nb - 1, 0, -1):
-        Ic[sys.parent[i]] += Xup[i].T @ Ic[i] @ Xup[i]
+        Ic[sys.parent[i]] += congruence(Xup[i], Ic[i])
     M = np.zeros((nv, nv))
     for i in range(nb):
         ni = sys.dof_count[i]
         si = sys.dof_start[i]
-        F = Ic[i] @ S[i, :, :ni]
-        M[si : si + ni, si : si + ni] = S[i, :, :ni].T @ F
+        F = mm(Ic[i], S[i, :, :ni])
+        M[si : si + ni, si : si + ni] = tmm(S[i, :, :ni], F)
         j = i
         while sys.parent[j] >= 0:
-            F = Xup[j].T @ F
+            F = tmm(Xup[j], F)
             j = sys.parent[j]
             nj = sys.dof_count[j]
             sj = sys.dof_start[j]
-            blk = F.T @ S[j, :, :nj]
+            blk = tmm(F, S[j, :, :nj])
             M[si : si + ni, sj : sj + nj] = blk
             M[sj : sj + nj, si : si + ni] = blk.T
     return M
@@ -51,16 +52,16 @@ def rnea_bias(
     f = np.zeros((nb, 6))
     for i in range(nb):
         if i > 0:
-            a[i] = Xup[i] @ a[sys.parent[i]] + c[i]
-        Iv = sys.inertia[i] @ vb[i]
-        f[i] = sys.inertia[i] @ a[i] + crf(vb[i]) @ Iv - f_ext[i]
+            a[i] = mv(Xup[i], a[sys.parent[i]]) + c[i]
+        Iv = mv(sys.inertia[i], vb[i])
+        f[i] = mv(sys.inertia[i], a[i]) + mv(crf(vb[i]), Iv) - f_ext[i]
     C = np.zeros(nv)
     for i in range(nb - 1, -1, -1):
         n = sys.dof_count[i]
         s = sys.dof_start[i]
-        C[s : s + n] = S[i, :, :n].T @ f[i]
+        C[s : s + n] = tmv(S[i, :, :n], f[i])
         if i > 0:
-            f[sys.parent[i]] += Xup[i].T @ f[i]
+            f[sys.parent[i]] += tmv(Xup[i], f[i])
     return C
 
 
