@@ -18,9 +18,12 @@ $(STAMP): requirements.txt $(PKG_FILES)
 	@touch $(STAMP)
 
 demo: $(STAMP)
+	$(PY) -m origami_sim.dynamics
 	$(PY) -m origami_sim.cli.demo --out out
 
 test: $(STAMP)
+	@# Compile (or load from numba's cache) every engine kernel once, before tests fan out.
+	$(PY) -m origami_sim.dynamics
 	$(PY) -m pytest tests
 
 lint: $(STAMP)

@@ -10,11 +10,13 @@ def _key_numba_cache_on_sources() -> None:
 
     numba keys a cached function on its own file only, so a compiled caller (the engine's step
     loop) keeps stale code of the functions it inlines from other modules (the hinge kernel).
-    Must run before numba is imported; an explicit ``NUMBA_CACHE_DIR`` is respected.
+    Only the compiled packages are hashed, so editing a node or a CLI costs no recompile (a cold
+    compile of the engine is minutes of CPU). Must run before numba is imported; an explicit
+    ``NUMBA_CACHE_DIR`` is respected.
     """
     root = Path(__file__).resolve().parent
     digest = hashlib.sha256()
-    for path in sorted(root.rglob("*.py")):
+    for path in sorted([*root.glob("dynamics/*.py"), *root.glob("hinges/*.py")]):
         digest.update(path.read_bytes())
     cache = Path.home() / ".cache" / "origami_sim" / "numba" / digest.hexdigest()[:16]
     os.environ.setdefault("NUMBA_CACHE_DIR", str(cache))

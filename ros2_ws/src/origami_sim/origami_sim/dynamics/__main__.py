@@ -1,8 +1,9 @@
 """``python -m origami_sim.dynamics``: compile (or load from the on-disk cache) every kernel.
 
-A cold compile of the whole step loop takes a few CPU minutes; later runs load the cache
-(``__pycache__`` next to the sources) in about a second. Run this once after installing or
-editing the dynamics so that tests and nodes start fast. Prints the seconds it took.
+A cold compile of the whole step loop takes a few CPU minutes; later runs load numba's disk
+cache (``NUMBA_CACHE_DIR``, keyed on the sources by ``origami_sim/__init__.py``) in about a
+second. Run this once after installing or editing the dynamics so that tests and nodes start
+fast. Prints the seconds it took.
 """
 
 import sys
