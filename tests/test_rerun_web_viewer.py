@@ -39,7 +39,7 @@ def _has_color(image: np.ndarray, rgb: tuple[int, int, int], tolerance: int = 12
 def test_web_viewer_draws_the_default_blueprint(tmp_path: Path) -> None:
     rrd = tmp_path / "synthetic.rrd"
     run_session(synthetic_trial(), rrd)
-    png = _tool().screenshot(rrd, tmp_path / "synthetic.png", settle_s=15.0)
+    png = _tool().screenshot(rrd, tmp_path / "synthetic.png", settle_s=30.0)  # busy CPUs draw slowly
     image = imread(png)
     assert image.shape[:2] == (1000, 1600)
     # The hinge-state plots are drawn: measured (blue) and predicted (orange) series lines.

@@ -149,7 +149,7 @@ class DevTools:
 
 
 def screenshot(
-    rrd: Path, png: Path, *, width: int = 1600, height: int = 1000, settle_s: float = 15.0
+    rrd: Path, png: Path, *, width: int = 1600, height: int = 1000, settle_s: float = 20.0
 ) -> Path:
     """Serve ``rrd`` with ``rerun --web-viewer`` on 127.0.0.1 and write a screenshot to ``png``."""
     if not rrd.is_file():
@@ -220,7 +220,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--png", type=Path, help="screenshot path (default: next to the .rrd)")
     parser.add_argument("--width", type=int, default=1600, help="viewport width (px)")
     parser.add_argument("--height", type=int, default=1000, help="viewport height (px)")
-    parser.add_argument("--settle", type=float, default=15.0, help="seconds to let it draw")
+    parser.add_argument("--settle", type=float, default=20.0, help="seconds to let it draw")
     args = parser.parse_args(argv)
     png = args.png or args.rrd.with_suffix(".png")
     try:
