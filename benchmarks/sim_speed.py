@@ -392,8 +392,9 @@ def main() -> None:
     print("\n".join(lines))
     print(f"  -> RK4 step {h_star:.4e} s (max error {err:.2e} rad over {span:.2f} s)")
 
-    print(f"\nwall seconds per simulated second (compiled: best of {args.repeats} over "
-          f"{args.duration:g} s; numpy twin: same loop over the first {args.numpy_span:g} s)")
+    print(f"\nwall seconds per simulated second (best of {args.repeats}; compiled over "
+          f"{args.duration:g} s; numpy twin: same loop over the first {args.numpy_span:g} s, "
+          "ratio = compiled / numpy over that span)")
     header = (f"  {'model':<5} {'integrator':<22} {'constraint':<11} {'steps/s':>8} "
               f"{'compiled':>10} {'(cpu)':>10} {'numpy':>10} {'ratio':>8}  reached")
     print(header)
@@ -412,8 +413,9 @@ def main() -> None:
                 short_c = best_of(args.repeats, lambda c=case, m=method, hh=h, r=rtol,
                                   k=constraint: integrate_with(compiled, c, args.numpy_span, m,
                                                                hh, r, k))
-                short_n = integrate_with(numpy_loop, case, args.numpy_span, method, h, rtol,
-                                         constraint)
+                short_n = best_of(args.repeats, lambda c=case, m=method, hh=h, r=rtol,
+                                  k=constraint: integrate_with(numpy_loop, c, args.numpy_span,
+                                                               m, hh, r, k))
                 assert short_n.n_steps == short_c.n_steps, "numpy twin took different steps"
                 np.testing.assert_allclose(short_n.ys, short_c.ys, rtol=1e-6, atol=1e-9)
                 ratio = short_c.wall_s / short_n.wall_s
