@@ -269,3 +269,17 @@ def test_sigint_mid_run_is_clean(ros_graph: Any) -> None:
     )
     assert ros_graph.interrupt(process, signal.SIGINT) == 0, ros_graph.log("origami_sim")
     assert "Traceback" not in ros_graph.log("origami_sim")
+
+
+def test_a_non_finite_row_is_refused_not_encoded() -> None:
+    from origami_sim.nodes.predicted_streams import NonFinitePredictionError, predicted_messages
+
+    traj = simulate("cup_down", options=SimOptions(duration=0.02, integrator="adaptive"))
+    encoded = predicted_messages(traj, 1, 123)
+    assert {e.topic for e in encoded} == {
+        *(s.name for s in contract.predicted_panel_topics()),
+        *(s.name for s in contract.PREDICTED_TOPICS),
+    }
+    traj.samples.kinetic[1] = np.nan
+    with pytest.raises(NonFinitePredictionError, match="energy at stamp 123 ns"):
+        predicted_messages(traj, 1, 123)
