@@ -17,8 +17,8 @@ Equation solved: ``M(q) v_dot + C(q, v) = tau + J^T f_ext`` (bias forces
 import numpy as np
 from numba import njit
 
-from origami_sim.dynamics.linalg import congruence, inv, mm, mv, solve, tmm
-from origami_sim.dynamics.spatial import crf
+from origami_sim.dynamics.linalg import inv, mm_to, mv_to, solve, tmm_to
+from origami_sim.dynamics.spatial import crf_to
 from origami_sim.dynamics.system import System
 
 
@@ -26,9 +26,14 @@ from origami_sim.dynamics.system import System
 def bias_forces(sys: System, vb: np.ndarray, f_ext: np.ndarray) -> np.ndarray:
     """Initial articulated bias forces ``pA_i = v_i ×* I_i v_i - f_ext_i`` (N·m, N; body coords)."""
     nb = sys.parent.shape[0]
-    pA = np.zeros((nb, 6))
+    pA = np.empty((nb, 6))
+    X = np.empty((6, 6))
+    h = np.empty(6)
     for i in range(nb):
-        pA[i] = mv(crf(vb[i]), mv(sys.inertia[i], vb[i])) - f_ext[i]
+        crf_to(vb[i], X)
+        mv_to(sys.inertia[i], vb[i], h)
+        mv_to(X, h, pA[i])
+        np.subtract(pA[i], f_ext[i], pA[i])
     return pA
 
 
@@ -42,15 +47,26 @@ def articulated_inertias(
     Ia = np.zeros((nb, 6, 6))
     U = np.zeros((nb, 6, 6))
     Dinv = np.zeros((nb, 6, 6))
+    D = np.empty((6, 6))
+    UD = np.empty((6, 6))
+    T = np.empty((6, 6))
+    XT = np.empty((6, 6))
     for i in range(nb - 1, 0, -1):
         n = sys.dof_count[i]
         Si = S[i, :, :n]
-        Ui = mm(IA[i], Si)
-        Di = inv(tmm(Si, Ui))
-        U[i, :, :n] = Ui
-        Dinv[i, :n, :n] = Di
-        Ia[i] = IA[i] - mm(mm(Ui, Di), Ui.T)
-        IA[sys.parent[i]] += congruence(Xup[i], Ia[i])
+        Ui = U[i, :, :n]
+        Di = Dinv[i, :n, :n]
+        mm_to(IA[i], Si, Ui)
+        tmm_to(Si, Ui, D[:n, :n])
+        Di[:] = inv(D[:n, :n])
+        mm_to(Ui, Di, UD[:, :n])
+        mm_to(UD[:, :n], Ui.T, T)
+        np.subtract(IA[i], T, Ia[i])
+        # IA_parent += Xup^T Ia Xup
+        mm_to(Ia[i], Xup[i], T)
+        tmm_to(Xup[i], T, XT)
+        j = sys.parent[i]
+        np.add(IA[j], XT, IA[j])
     return IA, Ia, U, Dinv
 
 
@@ -74,32 +90,44 @@ def aba_solve(
     """
     nb = sys.parent.shape[0]
     nv, m = tau.shape
-    pA = np.zeros((nb, 6, m))
+    pA = np.empty((nb, 6, m))
     for i in range(nb):
         for j in range(m):
             pA[i, :, j] = pA_in[i]
     u = np.zeros((nb, 6, m))
+    w = np.empty((6, m))  # per-body 6 x m work blocks, reused down the tree
+    pa = np.empty((6, m))
+    Iac = np.empty(6)
     for i in range(nb - 1, 0, -1):
         n = sys.dof_count[i]
         s = sys.dof_start[i]
-        ui = tau[s : s + n] - tmm(S[i, :, :n], pA[i])
-        u[i, :n] = ui
-        pa = pA[i] + mm(U[i, :, :n], mm(Dinv[i, :n, :n], ui))
-        Iac = mv(Ia[i], c[i])
+        ui = u[i, :n]
+        tmm_to(S[i, :, :n], pA[i], ui)
+        np.subtract(tau[s : s + n], ui, ui)
+        mm_to(Dinv[i, :n, :n], ui, w[:n])
+        mm_to(U[i, :, :n], w[:n], pa)
+        np.add(pA[i], pa, pa)
+        mv_to(Ia[i], c[i], Iac)
         for j in range(m):
             pa[:, j] += Iac
-        pA[sys.parent[i]] += tmm(Xup[i], pa)
+        tmm_to(Xup[i], pa, w)
+        j = sys.parent[i]
+        np.add(pA[j], w, pA[j])
     vd = np.zeros((nv, m))
     a = np.zeros((nb, 6, m))
     a[0] = solve(IA[0], tau[0:6] - pA[0])
     vd[0:6] = a[0]
+    ap = pa
     for i in range(1, nb):
         n = sys.dof_count[i]
         s = sys.dof_start[i]
-        ap = mm(Xup[i], a[sys.parent[i]])
+        mm_to(Xup[i], a[sys.parent[i]], ap)
         for j in range(m):
             ap[:, j] += c[i]
-        qdd = mm(Dinv[i, :n, :n], u[i, :n] - tmm(U[i, :, :n], ap))
-        vd[s : s + n] = qdd
-        a[i] = ap + mm(S[i, :, :n], qdd)
+        tmm_to(U[i, :, :n], ap, w[:n])
+        np.subtract(u[i, :n], w[:n], w[:n])
+        qdd = vd[s : s + n]
+        mm_to(Dinv[i, :n, :n], w[:n], qdd)
+        mm_to(S[i, :, :n], qdd, a[i])
+        np.add(ap, a[i], a[i])
     return vd, a

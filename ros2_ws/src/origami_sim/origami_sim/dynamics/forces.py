@@ -16,8 +16,8 @@ import numpy as np
 from numba import njit
 
 from origami_sim.dynamics.closure import cut_angle, cut_transforms, relative_velocity
-from origami_sim.dynamics.kinematics import joint_rates, joint_state
-from origami_sim.dynamics.linalg import cross, dot, mv, tmv
+from origami_sim.dynamics.kinematics import joint_rates_to, joint_state_to
+from origami_sim.dynamics.linalg import cross, dot, mv_to, tmv, tmv_to
 from origami_sim.dynamics.system import System
 from origami_sim.hinges.kernel import hinge_load
 
@@ -62,8 +62,8 @@ def hinge_loads(
     energy = 0.0
     for i in range(1, nb):
         h = i - 1
-        hq[h] = joint_state(sys, q, i)
-        hqd[h] = joint_rates(sys, v, i)
+        joint_state_to(sys, q, i, hq[h])
+        joint_rates_to(sys, v, i, hqd[h])
         energy += _law(sys, h, hq[h], hqd[h], out)
         hload[h] = out
         power += dot(out, hqd[h])
@@ -91,17 +91,24 @@ def field_forces(sys: System, R: np.ndarray, p: np.ndarray) -> tuple[np.ndarray,
     nb = sys.parent.shape[0]
     f = np.zeros((nb, 6))
     energy = 0.0
+    c = np.empty(3)
+    F = np.empty(3)
+    d = np.empty(3)
+    Fb = np.empty(3)
     for i in range(nb):
-        c = p[i] + mv(R[i], sys.com[i])
-        F = sys.mass[i] * sys.gravity
+        mv_to(R[i], sys.com[i], c)
+        np.add(p[i], c, c)
+        for k in range(3):
+            F[k] = sys.mass[i] * sys.gravity[k]
         energy -= sys.mass[i] * dot(sys.gravity, c)
         T = sys.offload_tension[i]
         if T > 0.0:
-            d = sys.offload_anchor[i] - c
+            np.subtract(sys.offload_anchor[i], c, d)
             n = np.sqrt(dot(d, d))
-            F = F + T * d / n
+            for k in range(3):
+                F[k] = F[k] + T * d[k] / n
             energy += T * n
-        Fb = tmv(R[i], F)
+        tmv_to(R[i], F, Fb)
         f[i, :3] = cross(sys.com[i], Fb)
         f[i, 3:] = Fb
     return f, energy

@@ -20,7 +20,7 @@ expressed in A1 coordinates with A1's origin as reference point (Featherstone's 
 import numpy as np
 from numba import njit
 
-from origami_sim.dynamics.linalg import cross, mm, tmv
+from origami_sim.dynamics.linalg import cross, mm, tmv, tmv_to
 from origami_sim.dynamics.spatial import rot_axis
 
 
@@ -41,26 +41,37 @@ def euler123_from_rot(R: np.ndarray) -> np.ndarray:
 
 
 @njit(cache=True)
-def hinge_motion_subspace(q6: np.ndarray) -> np.ndarray:
-    """Motion subspace ``S`` (6x6): column k is the A1 spatial velocity per unit rate of ``q6[k]``."""
+def hinge_rotations(q6: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(R2(theta2), R3(theta3), R)`` with ``R = R1 R2 R3`` the orientation of A1 in A0."""
     R2 = rot_axis(1, q6[1])
     R3 = rot_axis(2, q6[2])
-    R = mm(mm(rot_axis(0, q6[0]), R2), R3)
-    S = np.zeros((6, 6))
-    S[:3, 0] = tmv(R3, R2[0])
+    return R2, R3, mm(mm(rot_axis(0, q6[0]), R2), R3)
+
+
+@njit(cache=True)
+def motion_subspace_to(R2: np.ndarray, R3: np.ndarray, R: np.ndarray, S: np.ndarray) -> None:
+    """``S[:] =`` the motion subspace (6x6) from the :func:`hinge_rotations` of ``q6``, in place."""
+    S[:] = 0.0
+    tmv_to(R3, R2[0], S[:3, 0])
     S[:3, 1] = R3.T[:, 1]
     S[2, 2] = 1.0
     for k in range(3):
         S[3:, 3 + k] = R[k, :]  # (R^T e_k): delta_dot expressed in A1
+
+
+@njit(cache=True)
+def hinge_motion_subspace(q6: np.ndarray) -> np.ndarray:
+    """Motion subspace ``S`` (6x6): column k is the A1 spatial velocity per unit rate of ``q6[k]``."""
+    R2, R3, R = hinge_rotations(q6)
+    S = np.empty((6, 6))
+    motion_subspace_to(R2, R3, R, S)
     return S
 
 
 @njit(cache=True)
 def hinge_bias(q6: np.ndarray, qd6: np.ndarray) -> np.ndarray:
     """``c_J = (d/dt S) q_dot`` (6) in A1 coordinates (rad/s², m/s²)."""
-    R2 = rot_axis(1, q6[1])
-    R3 = rot_axis(2, q6[2])
-    R = mm(mm(rot_axis(0, q6[0]), R2), R3)
+    R2, R3, R = hinge_rotations(q6)
     e2 = np.array([0.0, 1.0, 0.0])
     e3 = np.array([0.0, 0.0, 1.0])
     s0 = tmv(R3, R2[0])

@@ -8,29 +8,43 @@ the deployed state every panel frame coincides with the root's.
 import numpy as np
 from numba import njit
 
-from origami_sim.dynamics.joints import euler123, hinge_bias, hinge_motion_subspace
-from origami_sim.dynamics.linalg import mm, mv
-from origami_sim.dynamics.spatial import crm, mrp_rate_matrix, mrp_to_rot, xform_from_pose
+from origami_sim.dynamics.joints import hinge_bias, hinge_rotations, motion_subspace_to
+from origami_sim.dynamics.linalg import mm, mm_to, mv, mv_to
+from origami_sim.dynamics.spatial import crm_to, mrp_rate_matrix, mrp_to_rot, xform_from_pose_to
 from origami_sim.dynamics.system import System
+
+
+@njit(cache=True)
+def joint_state_to(sys: System, q: np.ndarray, i: int, q6: np.ndarray) -> None:
+    """``q6[:] =`` the full hinge state (rad, m) of body i's joint from the configuration ``q``."""
+    q6[:] = sys.q_frozen[i]
+    s = sys.dof_start[i]
+    for k in range(sys.dof_count[i]):
+        q6[sys.dof_comp[i, k]] = q[s + k]
 
 
 @njit(cache=True)
 def joint_state(sys: System, q: np.ndarray, i: int) -> np.ndarray:
     """Full hinge state ``q6`` (rad, m) of body i's joint from the configuration ``q``."""
-    q6 = sys.q_frozen[i].copy()
+    q6 = np.empty(6)
+    joint_state_to(sys, q, i, q6)
+    return q6
+
+
+@njit(cache=True)
+def joint_rates_to(sys: System, v: np.ndarray, i: int, qd6: np.ndarray) -> None:
+    """``qd6[:] =`` the hinge-state rates (rad/s, m/s) of body i's joint (frozen components: 0)."""
+    qd6[:] = 0.0
     s = sys.dof_start[i]
     for k in range(sys.dof_count[i]):
-        q6[sys.dof_comp[i, k]] = q[s + k]
-    return q6
+        qd6[sys.dof_comp[i, k]] = v[s + k]
 
 
 @njit(cache=True)
 def joint_rates(sys: System, v: np.ndarray, i: int) -> np.ndarray:
     """Hinge-state rates ``qd6`` (rad/s, m/s) of body i's joint (frozen components: 0)."""
-    qd6 = np.zeros(6)
-    s = sys.dof_start[i]
-    for k in range(sys.dof_count[i]):
-        qd6[sys.dof_comp[i, k]] = v[s + k]
+    qd6 = np.empty(6)
+    joint_rates_to(sys, v, i, qd6)
     return qd6
 
 
@@ -52,21 +66,37 @@ def forward_kinematics(
     S = np.zeros((nb, 6, 6))
     R[0] = mrp_to_rot(q[0:3])
     p[0] = q[3:6]
-    Xup[0] = xform_from_pose(R[0], p[0])
+    xform_from_pose_to(R[0], p[0], Xup[0])
     S[0] = np.eye(6)
+    # per-body work buffers, reused down the tree
+    q6 = np.empty(6)
+    M = np.empty((3, 3))
+    Rpc = np.empty((3, 3))
+    t = np.empty(3)
+    u = np.empty(3)
+    ppc = np.empty(3)
+    SJ = np.empty((6, 6))
+    Sj = np.empty((6, 6))
     for i in range(1, nb):
-        q6 = joint_state(sys, q, i)
-        RJ = euler123(q6[:3])
+        joint_state_to(sys, q, i, q6)
+        R2, R3, RJ = hinge_rotations(q6)
         Rp = sys.pred_rot[i]
-        RsT = sys.succ_rot[i].T.copy()
+        RsT = sys.succ_rot[i].T
         # child pose in parent: T_pred * T_joint * T_succ^-1
-        Rpc = mm(mm(Rp, RJ), RsT)
-        ppc = sys.pred_pos[i] + mv(Rp, q6[3:] - mv(RJ, mv(RsT, sys.succ_pos[i])))
+        mm_to(Rp, RJ, M)
+        mm_to(M, RsT, Rpc)
+        mv_to(RsT, sys.succ_pos[i], t)
+        mv_to(RJ, t, u)
+        np.subtract(q6[3:], u, u)
+        mv_to(Rp, u, t)
+        np.add(sys.pred_pos[i], t, ppc)
         j = sys.parent[i]
-        R[i] = mm(R[j], Rpc)
-        p[i] = p[j] + mv(R[j], ppc)
-        Xup[i] = xform_from_pose(Rpc, ppc)
-        Sj = mm(sys.X_succ[i], hinge_motion_subspace(q6))
+        mm_to(R[j], Rpc, R[i])
+        mv_to(R[j], ppc, t)
+        np.add(p[j], t, p[i])
+        xform_from_pose_to(Rpc, ppc, Xup[i])
+        motion_subspace_to(R2, R3, RJ, SJ)
+        mm_to(sys.X_succ[i], SJ, Sj)
         for k in range(sys.dof_count[i]):
             S[i, :, k] = Sj[:, sys.dof_comp[i, k]]
     return R, p, Xup, S
@@ -84,13 +114,24 @@ def velocity_pass(
     vb = np.zeros((nb, 6))
     c = np.zeros((nb, 6))
     vb[0] = v[0:6]
+    # per-body work buffers, reused down the tree
+    q6 = np.empty(6)
+    qd6 = np.empty(6)
+    vJ = np.empty(6)
+    w = np.empty(6)
+    X = np.empty((6, 6))
     for i in range(1, nb):
         s = sys.dof_start[i]
         n = sys.dof_count[i]
-        vJ = mv(S[i, :, :n], v[s : s + n])
-        vb[i] = mv(Xup[i], vb[sys.parent[i]]) + vJ
-        cJ = mv(sys.X_succ[i], hinge_bias(joint_state(sys, q, i), joint_rates(sys, v, i)))
-        c[i] = cJ + mv(crm(vb[i]), vJ)
+        mv_to(S[i, :, :n], v[s : s + n], vJ)
+        mv_to(Xup[i], vb[sys.parent[i]], w)
+        np.add(w, vJ, vb[i])
+        joint_state_to(sys, q, i, q6)
+        joint_rates_to(sys, v, i, qd6)
+        mv_to(sys.X_succ[i], hinge_bias(q6, qd6), c[i])
+        crm_to(vb[i], X)
+        mv_to(X, vJ, w)
+        np.add(c[i], w, c[i])
     return vb, c
 
 

@@ -2,6 +2,7 @@
 
 Inside numba, ``@`` and ``np.linalg`` call BLAS/LAPACK, whose per-call overhead (about 1 us)
 dwarfs the arithmetic of a 6x6 product; these explicit loops compile to tight code instead.
+The ``*_to`` forms write into a caller's buffer, so per-body loops need no heap allocation.
 Their interpreted twins (:mod:`origami_sim.dynamics.backend`) are the numpy equivalents noted on
 each function, so the numpy reference path evaluates the same equations with numpy.
 """
@@ -13,58 +14,89 @@ from origami_sim.dynamics.backend import numpy_equivalent
 
 
 @njit(cache=True)
-def mm(A: np.ndarray, B: np.ndarray) -> np.ndarray:
-    """``A @ B``."""
+def mm_to(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> None:
+    """``C[:] = A @ B`` in place (``C`` must not overlap ``A`` or ``B``)."""
     n, k = A.shape
     m = B.shape[1]
-    C = np.zeros((n, m))
     for i in range(n):
+        for j in range(m):
+            C[i, j] = 0.0
         for r in range(k):
             a = A[i, r]
             if a != 0.0:
                 for j in range(m):
                     C[i, j] += a * B[r, j]
+
+
+@njit(cache=True)
+def mm(A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """``A @ B``."""
+    C = np.empty((A.shape[0], B.shape[1]))
+    mm_to(A, B, C)
     return C
 
 
 @njit(cache=True)
-def tmm(A: np.ndarray, B: np.ndarray) -> np.ndarray:
-    """``A.T @ B``."""
+def tmm_to(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> None:
+    """``C[:] = A.T @ B`` in place (``C`` must not overlap ``A`` or ``B``)."""
     k, n = A.shape
     m = B.shape[1]
-    C = np.zeros((n, m))
+    for i in range(n):
+        for j in range(m):
+            C[i, j] = 0.0
     for r in range(k):
         for i in range(n):
             a = A[r, i]
             if a != 0.0:
                 for j in range(m):
                     C[i, j] += a * B[r, j]
+
+
+@njit(cache=True)
+def tmm(A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """``A.T @ B``."""
+    C = np.empty((A.shape[1], B.shape[1]))
+    tmm_to(A, B, C)
     return C
 
 
 @njit(cache=True)
-def mv(A: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """``A @ x``."""
+def mv_to(A: np.ndarray, x: np.ndarray, y: np.ndarray) -> None:
+    """``y[:] = A @ x`` in place (``y`` must not overlap ``A`` or ``x``)."""
     n, k = A.shape
-    y = np.zeros(n)
     for i in range(n):
         s = 0.0
         for r in range(k):
             s += A[i, r] * x[r]
         y[i] = s
+
+
+@njit(cache=True)
+def mv(A: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """``A @ x``."""
+    y = np.empty(A.shape[0])
+    mv_to(A, x, y)
     return y
 
 
 @njit(cache=True)
-def tmv(A: np.ndarray, x: np.ndarray) -> np.ndarray:
-    """``A.T @ x``."""
+def tmv_to(A: np.ndarray, x: np.ndarray, y: np.ndarray) -> None:
+    """``y[:] = A.T @ x`` in place (``y`` must not overlap ``A`` or ``x``)."""
     k, n = A.shape
-    y = np.zeros(n)
+    for i in range(n):
+        y[i] = 0.0
     for r in range(k):
         xr = x[r]
         if xr != 0.0:
             for i in range(n):
                 y[i] += A[r, i] * xr
+
+
+@njit(cache=True)
+def tmv(A: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """``A.T @ x``."""
+    y = np.empty(A.shape[1])
+    tmv_to(A, x, y)
     return y
 
 
@@ -137,6 +169,10 @@ def inv(A: np.ndarray) -> np.ndarray:
     return solve(A, np.eye(A.shape[0]))
 
 
+numpy_equivalent(mm_to, lambda A, B, C: np.matmul(A, B, out=C))
+numpy_equivalent(tmm_to, lambda A, B, C: np.matmul(A.T, B, out=C))
+numpy_equivalent(mv_to, lambda A, x, y: np.matmul(A, x, out=y))
+numpy_equivalent(tmv_to, lambda A, x, y: np.matmul(A.T, x, out=y))
 numpy_equivalent(mm, np.matmul)
 numpy_equivalent(tmm, lambda A, B: A.T @ B)
 numpy_equivalent(mv, np.matmul)

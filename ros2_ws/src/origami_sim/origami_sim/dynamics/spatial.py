@@ -22,7 +22,7 @@ through ``.py_func`` (see :mod:`origami_sim.dynamics.backend`).
 import numpy as np
 from numba import njit
 
-from origami_sim.dynamics.linalg import dot, mm
+from origami_sim.dynamics.linalg import dot, mm, mm_to
 
 
 @njit(cache=True)
@@ -61,19 +61,53 @@ def rot_about(axis: np.ndarray, angle: float) -> np.ndarray:
 
 
 @njit(cache=True)
+def skew_to(v: np.ndarray, m: np.ndarray) -> None:
+    """``m[:] = [v×]`` (3x3) in place."""
+    m[0, 0] = 0.0
+    m[0, 1] = -v[2]
+    m[0, 2] = v[1]
+    m[1, 0] = v[2]
+    m[1, 1] = 0.0
+    m[1, 2] = -v[0]
+    m[2, 0] = -v[1]
+    m[2, 1] = v[0]
+    m[2, 2] = 0.0
+
+
+@njit(cache=True)
+def xform_to(E: np.ndarray, r: np.ndarray, X: np.ndarray) -> None:
+    """``X[:] = BX_A`` (6x6) in place from rotation ``E`` (A->B coordinates) and B's origin ``r`` in A."""
+    K = X[:3, 3:]  # the upper-right block holds [r×] until it is zeroed
+    skew_to(r, K)
+    mm_to(E, K, X[3:, :3])
+    for a in range(3):
+        for b in range(3):
+            X[3 + a, b] = -X[3 + a, b]
+            X[a, 3 + b] = 0.0
+            X[a, b] = E[a, b]
+            X[3 + a, 3 + b] = E[a, b]
+
+
+@njit(cache=True)
 def xform(E: np.ndarray, r: np.ndarray) -> np.ndarray:
     """Motion transform ``BX_A`` from rotation ``E`` (A->B coordinates) and B's origin ``r`` in A."""
-    X = np.zeros((6, 6))
-    X[:3, :3] = E
-    X[3:, 3:] = E
-    X[3:, :3] = -mm(E, skew(r))
+    X = np.empty((6, 6))
+    xform_to(E, r, X)
     return X
+
+
+@njit(cache=True)
+def xform_from_pose_to(R: np.ndarray, p: np.ndarray, X: np.ndarray) -> None:
+    """``X[:] = BX_A`` in place for the pose ``(R, p)`` of frame B in frame A."""
+    xform_to(R.T, p, X)
 
 
 @njit(cache=True)
 def xform_from_pose(R: np.ndarray, p: np.ndarray) -> np.ndarray:
     """``BX_A`` for the pose ``(R, p)`` of frame B in frame A."""
-    return xform(R.T.copy(), p)
+    X = np.empty((6, 6))
+    xform_from_pose_to(R, p, X)
+    return X
 
 
 @njit(cache=True)
@@ -87,20 +121,49 @@ def xform_to_pose(R: np.ndarray, p: np.ndarray) -> np.ndarray:
 
 
 @njit(cache=True)
+def crm_to(v: np.ndarray, m: np.ndarray) -> None:
+    """``m[:] = [v×]``, the spatial motion cross-product matrix (6x6), in place."""
+    m[:] = 0.0
+    for o in range(0, 6, 3):
+        m[o, o + 1] = -v[2]
+        m[o, o + 2] = v[1]
+        m[o + 1, o] = v[2]
+        m[o + 1, o + 2] = -v[0]
+        m[o + 2, o] = -v[1]
+        m[o + 2, o + 1] = v[0]
+    m[3, 1] = -v[5]
+    m[3, 2] = v[4]
+    m[4, 0] = v[5]
+    m[4, 2] = -v[3]
+    m[5, 0] = -v[4]
+    m[5, 1] = v[3]
+
+
+@njit(cache=True)
 def crm(v: np.ndarray) -> np.ndarray:
     """Spatial motion cross-product matrix ``[v×]`` (6x6)."""
-    m = np.zeros((6, 6))
-    w = skew(v[:3])
-    m[:3, :3] = w
-    m[3:, 3:] = w
-    m[3:, :3] = skew(v[3:])
+    m = np.empty((6, 6))
+    crm_to(v, m)
     return m
+
+
+@njit(cache=True)
+def crf_to(v: np.ndarray, m: np.ndarray) -> None:
+    """``m[:] = [v×*] = -[v×]^T``, the spatial force cross-product matrix (6x6), in place."""
+    crm_to(v, m)
+    for i in range(6):
+        for j in range(i + 1):
+            t = m[i, j]
+            m[i, j] = -m[j, i]
+            m[j, i] = -t
 
 
 @njit(cache=True)
 def crf(v: np.ndarray) -> np.ndarray:
     """Spatial force cross-product matrix ``[v×*] = -[v×]^T`` (6x6)."""
-    return -crm(v).T
+    m = np.empty((6, 6))
+    crf_to(v, m)
+    return m
 
 
 @njit(cache=True)
