@@ -74,7 +74,15 @@ def one_of_each() -> list[tuple[str, object]]:
             contract.PREDICTED_CONSTRAINT_VIOLATION_RATE.name,
             Twist(stamp, RNG.normal(size=3), RNG.normal(size=3)),
         ),
-        (contract.PREDICTED_ROOT_TWIST.name, Twist(stamp, RNG.normal(size=3), RNG.normal(size=3))),
+        (
+            contract.PREDICTED_ROOT_TWIST.name,
+            Twist(
+                stamp,
+                RNG.normal(size=3),
+                RNG.normal(size=3),
+                frame_id=contract.PREDICTED_ROOT_TWIST.frame_id,
+            ),
+        ),
         (contract.PREDICTED_ENERGY.name, Energy(stamp, 0.25, 0.125)),
         (contract.RESIDUALS.name, HingeStates(stamp, RNG.normal(size=7))),
         (

@@ -180,7 +180,7 @@ def to_message(sample: Sample) -> Any:
         case Twist():
             return new_message(
                 "geometry_msgs/msg/TwistStamped",
-                header=_header(sample.stamp_ns, contract.WORLD_FRAME),
+                header=_header(sample.stamp_ns, sample.frame_id),
                 twist=new_message(
                     "geometry_msgs/msg/Twist",
                     linear=_vector3("geometry_msgs/msg/Vector3", sample.linear),
@@ -307,6 +307,7 @@ def from_message(msg: Any, msgtype: str, *, panel: str | None = None) -> Sample:
             stamp_ns=stamp_to_ns(msg.header.stamp),
             linear=[lin.x, lin.y, lin.z],
             angular=[ang.x, ang.y, ang.z],
+            frame_id=msg.header.frame_id,
         )
     if msgtype == "geometry_msgs/msg/Vector3Stamped":
         return Energy(

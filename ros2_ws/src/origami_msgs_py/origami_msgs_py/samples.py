@@ -105,11 +105,12 @@ class HingeStates:
 
 @dataclass
 class Twist:
-    """A stamped 6-vector: ``linear`` and ``angular`` parts (units per topic)."""
+    """A stamped 6-vector: ``linear`` and ``angular`` parts (units per topic), in ``frame_id``."""
 
     stamp_ns: int
     linear: FloatArray
     angular: FloatArray
+    frame_id: str = "world"
 
     def __post_init__(self) -> None:
         self.linear = _vector(self.linear, 3, "linear")

@@ -13,11 +13,11 @@ hinge states in rad or m (rates rad/s or m/s, loads N·m or N), closure error in
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 from origami_msgs_py import contract
-from origami_msgs_py.convert import msgtype_of, to_message, typestore
+from origami_msgs_py.convert import serialize
 from origami_msgs_py.samples import Energy, HingeStates, PanelPose, Pose, Twist
 
 from origami_sim.simulate import Trajectory
@@ -106,27 +106,16 @@ def predicted_messages(
     closure_rate = Twist(stamp_ns, s.closure_vel[k, :3], s.closure_vel[k, 3:])
     out.append(_encode(contract.PREDICTED_CONSTRAINT_VIOLATION_RATE, closure_rate))
     # Root spatial velocity [omega, v] in root-body (P4) coordinates.
-    root = Twist(stamp_ns, traj.states[k, nv + 3 : nv + 6], traj.states[k, nv : nv + 3])
-    root_topic = contract.PREDICTED_ROOT_TWIST
-    out.append(
-        _encode(
-            root_topic,
-            root,
-            frame_id=contract.panel_child_frame("P4", subject, contract.PREDICTED_SOURCE),
-        )
+    root = Twist(
+        stamp_ns,
+        traj.states[k, nv + 3 : nv + 6],
+        traj.states[k, nv : nv + 3],
+        frame_id=contract.panel_child_frame("P4", subject, contract.PREDICTED_SOURCE),
     )
+    out.append(_encode(contract.PREDICTED_ROOT_TWIST, root))
     out.append(_encode(contract.PREDICTED_ENERGY, Energy(stamp_ns, float(s.kinetic[k]), strain)))
     return out
 
 
-def _encode(
-    spec: contract.TopicSpec,
-    sample: PanelPose | HingeStates | Twist | Energy,
-    frame_id: str | None = None,
-) -> Encoded:
-    msg = to_message(sample)
-    if frame_id is not None:
-        # convert stamps every TwistStamped in world; the root twist lives in the P4 frame.
-        msg = replace(msg, header=replace(msg.header, frame_id=frame_id))
-    data = bytes(typestore().serialize_cdr(msg, msgtype_of(sample)))
-    return Encoded(spec.name, spec.msgtype, data)
+def _encode(spec: contract.TopicSpec, sample: PanelPose | HingeStates | Twist | Energy) -> Encoded:
+    return Encoded(spec.name, spec.msgtype, serialize(sample))
