@@ -47,6 +47,9 @@ truth_model:
       loop (the other folds follow from the closure), all rates zero, clamped still
       until the release
     Vicon segment frames: the model's panel body frames (origin at the vertex)
+    orientation: 'cup-up: the concave side (where the centres of mass of P1..P3 lie
+      relative to P4''s plane at release) faces world +z; cup-down: it faces -z; the
+      heading about z and the rig position scatter per trial'
   variant: 4dof
   hinge_laws:
     fold_4_3:

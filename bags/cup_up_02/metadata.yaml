@@ -37,7 +37,9 @@ rosbag2_bagfile_information:
       the closed loop (the other folds follow from the closure), all rates zero, clamped
       still until the release","offload lines":"one per panel at its centre of mass,
       anchor above the release position, constant tension = panel weight (counterweight
-      inertia neglected)"},"variant":"4dof"}}'
+      inertia neglected)","orientation":"cup-up: the concave side (where the centres
+      of mass of P1..P3 lie relative to P4''s plane at release) faces world +z; cup-down:
+      it faces -z; the heading about z and the rig position scatter per trial"},"variant":"4dof"}}'
   duration:
     nanoseconds: 2999956449
   files:

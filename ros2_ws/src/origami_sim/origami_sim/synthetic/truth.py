@@ -245,6 +245,11 @@ class EngineTruth:
                     "until the release"
                 ),
                 "Vicon segment frames": "the model's panel body frames (origin at the vertex)",
+                "orientation": (
+                    "cup-up: the concave side (where the centres of mass of P1..P3 lie relative "
+                    "to P4's plane at release) faces world +z; cup-down: it faces -z; the "
+                    "heading about z and the rig position scatter per trial"
+                ),
             },
             "variant": TRUTH_VARIANT,
             "hinge_laws": hinge_law_specs(truth),
