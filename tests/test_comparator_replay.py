@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter, read_samples
-from origami_sim.cli.demo import replayed_counts
+from origami_sim.cli.demo import Probe, recorded_topics, replayed_counts
 from origami_sim.compare.rrd_read import read_rrd
 from rosbags.highlevel import AnyReader
 from test_compare_session import synthetic_trial
@@ -71,24 +71,24 @@ def test_three_processes_at_5x_record_everything_replayed_and_compare_to_zero(
     assert ros_graph.spin_until(
         lambda: probe.count_subscribers(contract.PREDICTED_HINGE_STATES.name) >= 1, 90.0
     ), ros_graph.log("comparator")
-    replays = [
-        ros_graph.start(
-            [
-                VENV_BIN / "vicon_replay",
-                "--ros-args",
+    replays = []
+    with Probe(ros_graph.domain_id) as demo_probe:
+        for bag, name, extra in (
+            (predicted, "replay_predicted", ["-p", "clock_frequency:=0.0"]),
+            (measured, "replay_measured", []),
+        ):
+            command = [VENV_BIN / "vicon_replay", "--ros-args", "-r", f"__node:={name}"]
+            command += [
                 "-p",
                 f"bag:={bag}",
                 "-p",
                 f"rate:={RATE}",
+                "-p",
+                "start_paused:=true",
                 *extra,
-            ],
-            name,
-        )
-        for bag, name, extra in (
-            (predicted, "replay_predicted", ["-p", "clock_frequency:=0.0"]),
-            (measured, "replay_measured", []),
-        )
-    ]
+            ]
+            replays.append(ros_graph.start(command, name))
+            demo_probe.resume_when_matched(name, recorded_topics(bag))
     for replay in replays:
         assert replay.wait(timeout=120) == 0
     time.sleep(1.0)  # the last messages are in flight
@@ -109,10 +109,8 @@ def check_outputs(out: Path, replayed: dict[str, int]) -> dict[str, int]:
     """The comparison bag holds exactly what was replayed, the .rrd verifies and holds every
     stream with the bag's values (display units); returns the bag's counts."""
     recorded = bag_counts(out / "comparison_bag")
-    assert replayed and all(recorded.get(topic) == n for topic, n in replayed.items()), (
-        replayed,
-        recorded,
-    )
+    differ = {t: (n, recorded.get(t)) for t, n in replayed.items() if recorded.get(t) != n}
+    assert replayed and not differ, f"topic: (replayed, recorded) {differ}"
     assert recorded[contract.RELEASE.name] == 1
     result = subprocess.run(
         [VENV_BIN / "rerun", "rrd", "verify", out / "comparison.rrd"], capture_output=True

@@ -5,7 +5,8 @@ its own ``--ros-args -p ...``, on an isolated ROS domain (localhost discovery on
 
 1. ``comparator`` (follows ``/clock``; writes the comparison bag, the ``.rrd``, the summary),
 2. ``origami_sim`` (follows ``/clock``; starts from the measured state at release),
-3. ``vicon_replay`` once both are on the graph, at ``--rate`` times the recorded speed.
+3. ``vicon_replay`` once both are on the graph, at ``--rate`` times the recorded speed: started
+   paused and resumed once the comparator reads every topic it replays (nothing is lost).
 
 When the replay reaches the end of the bag the simulator and then the comparator are stopped
 with SIGINT (their clean-shutdown path), and the demo prints where the outputs are and how to
@@ -199,6 +200,28 @@ class Probe:
             and self.node.count_publishers(topic) >= 1
         )
 
+    def resume_when_matched(
+        self, node: str, topics: Sequence[str], timeout_s: float = 60.0
+    ) -> None:
+        """Wait until a paused replay publishes every topic the comparator reads, then call its
+        ``~/resume``: no message is published before the comparator can receive it."""
+        from std_srvs.srv import Trigger
+
+        deadline = time.monotonic() + timeout_s
+        while time.monotonic() < deadline and not all(
+            self.node.count_publishers(t) >= 1 and self.node.count_subscribers(t) >= 1
+            for t in topics
+        ):
+            self.spin(0.1)
+        self.spin(0.5)  # the replay's writers and the comparator's readers match meanwhile
+        client = self.node.create_client(Trigger, f"/{node}/resume")
+        if not client.wait_for_service(timeout_sec=max(deadline - time.monotonic(), 1.0)):
+            raise DemoError(f"/{node}/resume not available: the replay did not come up")
+        future = client.call_async(Trigger.Request())
+        while not future.done() and time.monotonic() < deadline + 10.0:
+            self.spin(0.05)
+        self.node.destroy_client(client)
+
     def spin(self, seconds: float) -> None:
         """Process callbacks for about ``seconds``."""
         deadline = time.monotonic() + seconds
@@ -326,7 +349,10 @@ class Demo:
         )
         with Probe(self.domain) as probe:
             self.wait_for_graph(probe)
-            replay = self.start("vicon_replay", {"bag": self.bag, "rate": self.rate})
+            replay = self.start(
+                "vicon_replay", {"bag": self.bag, "rate": self.rate, "start_paused": True}
+            )
+            probe.resume_when_matched("vicon_replay", recorded_topics(self.bag))
             while replay.process.poll() is None:
                 self.check_alive()
                 probe.spin(0.2)
@@ -379,6 +405,14 @@ def bag_duration_s(bag: Path) -> float:
             return round(max(reader.duration * 1e-9, 0.01), 3)
     except Exception as exc:  # rosbags raises several types; name the bag
         raise DemoError(f"{bag}: cannot read the bag's metadata ({exc})") from exc
+
+
+def recorded_topics(bag: Path) -> list[str]:
+    """The topics a bag holds (from its metadata)."""
+    from rosbags.rosbag2 import Reader
+
+    with Reader(bag) as reader:
+        return sorted({c.topic for c in reader.connections if c.msgcount})
 
 
 def replayed_counts(replay_log: str) -> dict[str, int]:
