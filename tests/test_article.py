@@ -9,6 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from origami_sim.model.rigid_fit import fit_rigid
 from scipy.spatial.transform import Rotation
 from vicon_replay.cli.article import main as article_main
 from vicon_replay.importers.article import (
@@ -22,7 +23,6 @@ from vicon_replay.importers.article import (
     save_article,
 )
 from vicon_replay.importers.recording import MarkerRecording
-from vicon_replay.importers.rigid_fit import fit_rigid
 
 VICON = "mocap/pyomeca__ezc3d-testFiles/e40a8f8/Vicon.c3d"
 PLATE = np.array([[0.2, 0.1, 0.0], [-0.2, 0.1, 0.0], [-0.2, -0.1, 0.0], [0.2, -0.1, 0.01]])

@@ -9,10 +9,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from origami_sim.model.rigid_fit import FitRefusedError, Refusal, fit_rigid, fit_track
 from scipy.spatial.transform import Rotation
 from vicon_replay.importers import read_recording
 from vicon_replay.importers.article import article_from_frame
-from vicon_replay.importers.rigid_fit import FitRefusedError, Refusal, fit_rigid, fit_track
 
 VICON = "mocap/pyomeca__ezc3d-testFiles/e40a8f8/Vicon.c3d"
 

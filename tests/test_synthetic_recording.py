@@ -14,7 +14,6 @@ from origami_sim.synthetic.recording import (
     frame_stamps_ns,
     record,
 )
-from origami_sim.synthetic.segment_fit import fit_segment_pose
 from origami_sim.synthetic.trials import (
     ORIENTATIONS,
     CampaignDesign,
@@ -87,22 +86,6 @@ def test_marker_layout_is_asymmetric_and_on_the_panel_face() -> None:
         assert np.min(np.diff(pair)) > 1e-3  # all six distances distinct: no symmetric pattern
     with pytest.raises(ValueError, match="P3"):
         layout_from_outlines({"P1": TRAPEZOID, "P2": TRAPEZOID}, 3.2e-3)
-
-
-def test_segment_fit_recovers_a_pose_and_refuses_underdetermined_sets() -> None:
-    model = RNG.uniform(-0.15, 0.15, (4, 3))
-    R = Rotation.random(random_state=3).as_matrix()
-    p = np.array([0.3, -0.2, 1.1])
-    fit = fit_segment_pose(model, model @ R.T + p)
-    assert fit is not None
-    assert np.allclose(fit[0], R, atol=1e-12) and np.allclose(fit[1], p, atol=1e-12)
-    partial = model @ R.T + p
-    partial[1] = np.nan
-    assert np.allclose(fit_segment_pose(model, partial)[0], R, atol=1e-12)
-    partial[2] = np.nan
-    assert fit_segment_pose(model, partial) is None
-    line = np.outer(np.arange(4.0), [0.1, 0.0, 0.0])
-    assert fit_segment_pose(line, line) is None
 
 
 def _still_recording(plan: RecordingPlan, n: int = 200, noise: float = 5e-5):

@@ -9,8 +9,8 @@ modelled on the published one (MODEL.md section 4). The pipeline, one module per
   configuration) that produces the panel motion of one trial;
 - :mod:`~origami_sim.synthetic.markers`: the 14 mm targets on each panel;
 - :mod:`~origami_sim.synthetic.recording`: the Vicon recording emulator (noise, occlusions,
-  dropped frames, segment poses fitted to the visible markers, 100 Hz stamps);
-- :mod:`~origami_sim.synthetic.segment_fit`: a panel's pose from its visible markers;
+  dropped frames, segment poses fitted to the visible markers with
+  :func:`origami_sim.model.rigid_fit.fit_rigid`, 100 Hz stamps);
 - :mod:`~origami_sim.synthetic.output`: the bag, its SYNTHETIC label and the truth file;
 - :mod:`~origami_sim.synthetic.readme`: ``bags/README.md``;
 - :mod:`~origami_sim.synthetic.campaign`: one trial or a whole campaign, end to end.

@@ -6,7 +6,7 @@ Per capture frame ``k`` (stamp ``start + k / rate``, exact camera clock):
    plus white reconstruction noise (isotropic normal, :attr:`RecordingDesign.marker_noise_sd_m`);
 2. occluded targets (a few intervals of consecutive frames per trial) are left out;
 3. each panel's segment pose is the least-squares fit of its visible targets
-   (:func:`~origami_sim.synthetic.segment_fit.fit_segment_pose`), as Tracker computes it, and
+   (:func:`~origami_sim.model.rigid_fit.fit_rigid`), as Tracker computes it, and
    is not published when fewer than three targets are seen;
 4. a dropped frame (the driver missed it) is absent from every topic;
 5. the recorder logs each message a small, jittered transport latency after its stamp.
@@ -22,8 +22,8 @@ from origami_msgs_py import contract
 from origami_msgs_py.samples import MarkerFrame, PanelPose, Pose
 from scipy.spatial.transform import Rotation
 
+from origami_sim.model.rigid_fit import FitRefusedError, fit_rigid
 from origami_sim.synthetic.markers import MarkerLayout
-from origami_sim.synthetic.segment_fit import fit_segment_pose
 
 FloatArray = NDArray[np.float64]
 
@@ -175,12 +175,12 @@ def record(
         poses = []
         for p_index, panel in enumerate(contract.PANELS):
             mask = panel_of == p_index
-            fit = fit_segment_pose(layout.positions[mask], world[k, mask])
-            if fit is None:
-                continue
-            rotation, origin = fit
-            quaternion = Rotation.from_matrix(rotation).as_quat(canonical=True)
-            poses.append(PanelPose(stamp, panel, Pose(origin, quaternion), subject=subject))
+            try:
+                fit = fit_rigid(layout.positions[mask], world[k, mask])
+            except FitRefusedError:
+                continue  # too few or collinear markers: no pose this frame, as Tracker does
+            quaternion = Rotation.from_matrix(fit.rotation).as_quat(canonical=True)
+            poses.append(PanelPose(stamp, panel, Pose(fit.translation, quaternion), subject=subject))
         frames.append(
             CaptureFrame(
                 index=k,

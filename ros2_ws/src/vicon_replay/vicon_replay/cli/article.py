@@ -20,11 +20,11 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
+from origami_sim.model.rigid_fit import Refusal
 
 from vicon_replay.cli.import_mocap import ros_args_to_options
 from vicon_replay.importers import READERS, MarkerRecording, MocapImportError, read_recording
 from vicon_replay.importers.article import ArticleError, article_from_frame, save_article
-from vicon_replay.importers.rigid_fit import Refusal
 from vicon_replay.importers.to_bag import DEFAULT_MAX_RESIDUAL_M, fit_panels
 
 

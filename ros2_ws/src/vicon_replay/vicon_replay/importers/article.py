@@ -44,9 +44,9 @@ import numpy as np
 import yaml
 from numpy.typing import NDArray
 from origami_msgs_py import contract
+from origami_sim.model.rigid_fit import MIN_MARKERS, MIN_SPREAD_M
 
 from vicon_replay.importers.recording import MarkerRecording, metres_per_unit
-from vicon_replay.importers.rigid_fit import MIN_MARKERS, MIN_SPREAD_M
 
 FloatArray = NDArray[np.float64]
 

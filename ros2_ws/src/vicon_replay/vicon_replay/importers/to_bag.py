@@ -5,7 +5,7 @@
   labelled marker (ns = subject, text = marker name, id = column in the file). A frame in which
   no marker is visible has no message (an empty array carries no stamp).
 * Panel poses (with a test-article description): one ``geometry_msgs/TransformStamped`` per
-  panel per frame on ``/vicon/<subject>/<panel>``, from :func:`~.rigid_fit.fit_rigid`. Frames
+  panel per frame on ``/vicon/<subject>/<panel>``, from :func:`~origami_sim.model.rigid_fit.fit_rigid`. Frames
   with too few markers, collinear markers or an RMS residual above the bound get no message
   and are counted.
 * Time: frame ``f`` is stamped ``start + (f - first_frame) / rate`` (header stamp and bag log
@@ -36,10 +36,10 @@ from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
 from origami_msgs_py.convert import Sample
 from origami_msgs_py.samples import MarkerFrame, PanelPose
+from origami_sim.model.rigid_fit import Refusal, TrackFit, fit_track
 
 from vicon_replay.importers.article import TestArticle, resolve_label
 from vicon_replay.importers.recording import Capture, MarkerRecording, MocapImportError
-from vicon_replay.importers.rigid_fit import Refusal, TrackFit, fit_track
 from vicon_replay.importers.segments import SegmentRecording
 
 DEFAULT_MAX_RESIDUAL_M = 3e-3

@@ -1,5 +1,8 @@
 """Least-squares rigid fit of a panel's markers: the panel pose from labelled marker positions.
 
+One fit serves the motion-capture importers (``vicon_replay.importers``) and the synthetic
+recording emulator (``origami_sim.synthetic``), as a Vicon tracker computes segment poses.
+
 Given a panel's marker coordinates ``p_i`` in the panel frame (from the test-article description)
 and their measured positions ``q_i`` in ``world``, the fit finds the rotation ``R`` and
 translation ``t`` minimising ``sum |R p_i + t - q_i|^2`` (Kabsch / Horn, via the SVD of the
