@@ -186,9 +186,13 @@ class Probe:
 
         return seen
 
-    def caught_up(self) -> bool:
-        """The comparator has published the residual of the last measured sample."""
-        return self.last_measured_ns > 0 and self.last_residual_ns >= self.last_measured_ns
+    def caught_up(self, tolerance_ns: int = 30_000_000) -> bool:
+        """The comparator has published the residuals up to the last measured sample (within
+        ``tolerance_ns``: the last one or two wait for a prediction past the bag's end, which
+        the simulator never integrates because /clock stops with the replay)."""
+        return self.last_measured_ns > 0 and (
+            self.last_residual_ns >= self.last_measured_ns - tolerance_ns
+        )
 
     def ready(self) -> bool:
         """The comparator subscribes to the predictions and the simulator publishes them."""
