@@ -18,8 +18,8 @@ of the cut fold edge (vertex and far end), and its rate (m/s).
 import numpy as np
 from numba import njit
 
-from origami_sim.dynamics.linalg import cross, dot, mm, mv, tmm, tmv
-from origami_sim.dynamics.spatial import crm, rot_axis, rotation_vector, xform_to_pose
+from origami_sim.dynamics.linalg import cross, dot, mm, mv, mv_to, tmm, tmm_to, tmv, tmv_to
+from origami_sim.dynamics.spatial import crm_to, rot_axis, rotation_vector, xform_to_pose_to
 from origami_sim.dynamics.system import System
 
 
@@ -40,12 +40,18 @@ def cut_frames(
 @njit(cache=True)
 def cut_transforms(sys: System, R: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Motion transforms ``FaX_a`` and ``FaX_b`` (body coordinates -> F_a coordinates)."""
-    a = sys.cut_bodies[0]
-    b = sys.cut_bodies[1]
     Ra, pa, _, _ = cut_frames(sys, R, p)
-    Xa = xform_to_pose(tmm(Ra, R[a]), tmv(Ra, p[a] - pa))
-    Xb = xform_to_pose(tmm(Ra, R[b]), tmv(Ra, p[b] - pa))
-    return Xa, Xb
+    X = np.empty((2, 6, 6))
+    E = np.empty((3, 3))
+    d = np.empty(3)
+    r = np.empty(3)
+    for k in range(2):
+        body = sys.cut_bodies[k]
+        tmm_to(Ra, R[body], E)
+        np.subtract(p[body], pa, d)
+        tmv_to(Ra, d, r)
+        xform_to_pose_to(E, r, X[k])
+    return X[0], X[1]
 
 
 @njit(cache=True)
@@ -95,10 +101,21 @@ def closure_bias(
     """
     a = sys.cut_bodies[0]
     b = sys.cut_bodies[1]
-    vFa = mv(Xa, vb[a])
-    vrel = mv(Xb, vb[b]) - vFa
-    full = mv(Xb, a0[b]) - mv(Xa, a0[a]) - mv(crm(vFa), vrel)
-    out = full[1:].copy()
+    vFa = np.empty(6)
+    vrel = np.empty(6)
+    t = np.empty(6)
+    full = np.empty(6)
+    X = np.empty((6, 6))
+    mv_to(Xa, vb[a], vFa)
+    mv_to(Xb, vb[b], vrel)
+    np.subtract(vrel, vFa, vrel)
+    mv_to(Xb, a0[b], full)
+    mv_to(Xa, a0[a], t)
+    np.subtract(full, t, full)
+    crm_to(vFa, X)
+    mv_to(X, vrel, t)
+    np.subtract(full, t, full)
+    out = full[1:]
     out[2:] /= sys.cut_length
     return out
 

@@ -34,7 +34,7 @@ from origami_sim.dynamics.kinematics import (
     forward_kinematics,
     velocity_pass,
 )
-from origami_sim.dynamics.linalg import dot, mm, mv
+from origami_sim.dynamics.linalg import dot, mm, mv, mv_to
 from origami_sim.dynamics.spatial import mrp_to_rot, rot_about, rot_to_mrp
 from origami_sim.dynamics.system import System
 
@@ -91,7 +91,8 @@ def state_derivative(sys: System, y: np.ndarray, alpha: float, beta: float) -> n
         # body accelerations with v_dot = 0: velocity products only
         a0 = np.zeros((nb, 6))
         for i in range(1, nb):
-            a0[i] = mv(Xup[i], a0[sys.parent[i]]) + c[i]
+            mv_to(Xup[i], a0[sys.parent[i]], a0[i])
+            np.add(a0[i], c[i], a0[i])
         gamma = -closure_bias(sys, Xa, Xb, vb, a0)
         if alpha != 0.0 or beta != 0.0:
             gamma -= 2.0 * alpha * mv(G, v) + beta * beta * closure_residual(sys, R, p)

@@ -68,11 +68,15 @@ def dopri5_step(
     sys: System, y: np.ndarray, h: float, alpha: float, beta: float
 ) -> tuple[np.ndarray, np.ndarray]:
     """One Dormand-Prince step: the fifth-order solution and its (5th - 4th order) error."""
-    k = np.zeros((7, y.shape[0]))
+    n = y.shape[0]
+    k = np.zeros((7, n))
+    ys = np.empty(n)
     for s in range(7):
-        ys = y.copy()
+        ys[:] = y
         for j in range(s):
-            ys += h * _A[s, j] * k[j]
+            f = h * _A[s, j]
+            for i in range(n):
+                ys[i] += f * k[j, i]
         k[s] = state_derivative(sys, ys, alpha, beta)
     y5 = y + h * tmv(k, _B5)
     err = h * tmv(k, _B5 - _B4)

@@ -20,8 +20,12 @@ expressed in A1 coordinates with A1's origin as reference point (Featherstone's 
 import numpy as np
 from numba import njit
 
-from origami_sim.dynamics.linalg import cross, mm, tmv, tmv_to
+from origami_sim.dynamics.linalg import cross_to, mm, tmv_to
 from origami_sim.dynamics.spatial import rot_axis
+
+_E2 = np.array([0.0, 1.0, 0.0])
+_E3 = np.array([0.0, 0.0, 1.0])
+"""Unit axes 2 and 3 (compile-time constants of the joint-bias kernel)."""
 
 
 @njit(cache=True)
@@ -69,18 +73,42 @@ def hinge_motion_subspace(q6: np.ndarray) -> np.ndarray:
 
 
 @njit(cache=True)
+def hinge_bias_to(
+    R2: np.ndarray, R3: np.ndarray, R: np.ndarray, qd6: np.ndarray, c: np.ndarray
+) -> None:
+    """``c[:] = c_J`` (6, A1 coordinates) from the :func:`hinge_rotations` and the rates, in place."""
+    W = np.empty((5, 3))  # one work block instead of a temporary per vector operation
+    s0 = W[0]
+    t = W[1]
+    ds0 = W[2]
+    ds1 = W[3]
+    omega = W[4]
+    s1 = R3.T[:, 1]
+    tmv_to(R3, R2[0], s0)
+    # d/dt(R3^T R2^T e1) and d/dt(R3^T e2), using d(R_k^T)/dt = -[e_k×] R_k^T theta_k_dot
+    cross_to(_E3, s0, t)
+    for k in range(3):
+        ds0[k] = -qd6[2] * t[k]
+    cross_to(_E2, R2[0], t)
+    tmv_to(R3, t, omega)
+    for k in range(3):
+        ds0[k] = ds0[k] - qd6[1] * omega[k]
+    cross_to(_E3, s1, t)
+    for k in range(3):
+        ds1[k] = -qd6[2] * t[k]
+    for k in range(3):
+        omega[k] = s0[k] * qd6[0] + s1[k] * qd6[1] + _E3[k] * qd6[2]
+        c[k] = ds0[k] * qd6[0] + ds1[k] * qd6[1]
+    tmv_to(R, qd6[3:], t)
+    cross_to(omega, t, s0)
+    for k in range(3):
+        c[3 + k] = -s0[k]  # d/dt(R^T) delta_dot = -[omega×] R^T delta_dot
+
+
+@njit(cache=True)
 def hinge_bias(q6: np.ndarray, qd6: np.ndarray) -> np.ndarray:
     """``c_J = (d/dt S) q_dot`` (6) in A1 coordinates (rad/s², m/s²)."""
     R2, R3, R = hinge_rotations(q6)
-    e2 = np.array([0.0, 1.0, 0.0])
-    e3 = np.array([0.0, 0.0, 1.0])
-    s0 = tmv(R3, R2[0])
-    s1 = R3.T[:, 1]
-    # d/dt(R3^T R2^T e1) and d/dt(R3^T e2), using d(R_k^T)/dt = -[e_k×] R_k^T theta_k_dot
-    ds0 = -qd6[2] * cross(e3, s0) - qd6[1] * tmv(R3, cross(e2, R2[0]))
-    ds1 = -qd6[2] * cross(e3, s1)
-    omega = s0 * qd6[0] + s1 * qd6[1] + e3 * qd6[2]
-    c = np.zeros(6)
-    c[:3] = ds0 * qd6[0] + ds1 * qd6[1]
-    c[3:] = -cross(omega, tmv(R, qd6[3:]))  # d/dt(R^T) delta_dot = -[omega×] R^T delta_dot
+    c = np.empty(6)
+    hinge_bias_to(R2, R3, R, qd6, c)
     return c

@@ -8,7 +8,7 @@ the deployed state every panel frame coincides with the root's.
 import numpy as np
 from numba import njit
 
-from origami_sim.dynamics.joints import hinge_bias, hinge_rotations, motion_subspace_to
+from origami_sim.dynamics.joints import hinge_bias_to, hinge_rotations, motion_subspace_to
 from origami_sim.dynamics.linalg import mm, mm_to, mv, mv_to
 from origami_sim.dynamics.spatial import crm_to, mrp_rate_matrix, mrp_to_rot, xform_from_pose_to
 from origami_sim.dynamics.system import System
@@ -118,6 +118,7 @@ def velocity_pass(
     q6 = np.empty(6)
     qd6 = np.empty(6)
     vJ = np.empty(6)
+    cJ = np.empty(6)
     w = np.empty(6)
     X = np.empty((6, 6))
     for i in range(1, nb):
@@ -128,7 +129,9 @@ def velocity_pass(
         np.add(w, vJ, vb[i])
         joint_state_to(sys, q, i, q6)
         joint_rates_to(sys, v, i, qd6)
-        mv_to(sys.X_succ[i], hinge_bias(q6, qd6), c[i])
+        R2, R3, RJ = hinge_rotations(q6)
+        hinge_bias_to(R2, R3, RJ, qd6, cJ)
+        mv_to(sys.X_succ[i], cJ, c[i])
         crm_to(vb[i], X)
         mv_to(X, vJ, w)
         np.add(c[i], w, c[i])

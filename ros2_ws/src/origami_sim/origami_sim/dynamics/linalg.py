@@ -116,12 +116,18 @@ def dot(x: np.ndarray, y: np.ndarray) -> float:
 
 
 @njit(cache=True)
-def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """``np.cross(a, b)`` for 3-vectors."""
-    c = np.empty(3)
+def cross_to(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> None:
+    """``c[:] = np.cross(a, b)`` in place for 3-vectors (``c`` must not overlap ``a`` or ``b``)."""
     c[0] = a[1] * b[2] - a[2] * b[1]
     c[1] = a[2] * b[0] - a[0] * b[2]
     c[2] = a[0] * b[1] - a[1] * b[0]
+
+
+@njit(cache=True)
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``np.cross(a, b)`` for 3-vectors."""
+    c = np.empty(3)
+    cross_to(a, b, c)
     return c
 
 

@@ -111,12 +111,23 @@ def xform_from_pose(R: np.ndarray, p: np.ndarray) -> np.ndarray:
 
 
 @njit(cache=True)
+def xform_to_pose_to(R: np.ndarray, p: np.ndarray, X: np.ndarray) -> None:
+    """``X[:] = AX_B`` (B-coordinates to A-coordinates) in place for the pose ``(R, p)`` of B in A."""
+    K = X[:3, 3:]  # the upper-right block holds [p×] until it is zeroed
+    skew_to(p, K)
+    mm_to(K, R, X[3:, :3])
+    for a in range(3):
+        for b in range(3):
+            X[a, 3 + b] = 0.0
+            X[a, b] = R[a, b]
+            X[3 + a, 3 + b] = R[a, b]
+
+
+@njit(cache=True)
 def xform_to_pose(R: np.ndarray, p: np.ndarray) -> np.ndarray:
     """``AX_B`` (B-coordinates to A-coordinates) for the pose ``(R, p)`` of B in A."""
-    X = np.zeros((6, 6))
-    X[:3, :3] = R
-    X[3:, 3:] = R
-    X[3:, :3] = mm(skew(p), R)
+    X = np.empty((6, 6))
+    xform_to_pose_to(R, p, X)
     return X
 
 
