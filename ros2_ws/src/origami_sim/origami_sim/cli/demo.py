@@ -21,31 +21,25 @@ from __future__ import annotations
 
 import argparse
 import contextlib
-import fcntl
 import json
-import os
 import re
 import shutil
 import signal
 import subprocess
 import sys
 import time
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
+
+from origami_msgs_py.isolation import NoFreeDomainError, claim_domain, isolated_env
 
 REPO = Path(__file__).resolve().parents[5]
 """Checkout root (``ros2_ws/src/origami_sim/origami_sim/cli/demo.py`` is five levels down)."""
 BAGS = REPO / "bags"
 DEFAULT_BAG_LINE = re.compile(r"Default bag for `make demo`: \*\*`(bags/[^`]+)`\*\*")
 """How ``bags/README.md`` (written by the synthetic-campaign generator) names the default."""
-DOMAIN_POOL = (*range(1, 101), *range(215, 233))
-"""ROS domain ids whose Fast DDS ports stay below the Linux ephemeral-port range."""
-LOCK_DIR = Path(os.environ.get("TMPDIR", "/tmp")) / "origami_twin_ros_domains"
-"""Shared with the test suite's ROS graph fixture, so a demo and the tests never collide."""
-
-
 class DemoError(RuntimeError):
     """The demo cannot run (missing bag or executable, a process failed); the text says why."""
 
@@ -67,31 +61,6 @@ def default_bag() -> Path:
     if not trials:
         raise DemoError(f"no bag in {BAGS}: generate the synthetic campaign (see bags/README.md)")
     return trials[0]
-
-
-@contextlib.contextmanager
-def claimed_domain(requested: int | None) -> Iterator[int]:
-    """A ROS_DOMAIN_ID held for the demo's lifetime (lock file per id), or ``requested``."""
-    if requested is not None:
-        yield requested
-        return
-    LOCK_DIR.mkdir(parents=True, exist_ok=True)
-    start = (os.getpid() * 7) % len(DOMAIN_POOL)
-    for offset in range(len(DOMAIN_POOL)):
-        domain = DOMAIN_POOL[(start + offset) % len(DOMAIN_POOL)]
-        handle = (LOCK_DIR / f"{domain}.lock").open("w")
-        try:
-            fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            handle.close()
-            continue
-        try:
-            yield domain
-        finally:
-            fcntl.flock(handle, fcntl.LOCK_UN)
-            handle.close()
-        return
-    raise DemoError("no free ROS_DOMAIN_ID (every id of the pool is in use)")
 
 
 def executable(name: str) -> str:
@@ -250,13 +219,7 @@ class Demo:
         self.logs = out / "logs"
         self.children: list[Child] = []
         self.reported: set[str] = set()
-        self.env = dict(os.environ)
-        self.env.update(
-            ROS_DOMAIN_ID=str(domain),
-            ROS_AUTOMATIC_DISCOVERY_RANGE="LOCALHOST",
-            PYTHONUNBUFFERED="1",
-        )
-        self.env.pop("ROS_LOCALHOST_ONLY", None)
+        self.env = isolated_env(domain)
 
     def start(self, name: str, parameters: dict[str, object]) -> Child:
         """Start ``name`` with its parameters; its output goes to ``logs/<name>.log``."""
@@ -445,7 +408,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         bag = (args.bag or default_bag()).resolve()
         if not bag.exists():
             raise DemoError(f"{bag}: no such bag")
-        with claimed_domain(args.domain_id) as domain:
+        with claim_domain(args.domain_id) as domain:
             demo = Demo(bag, args.out.resolve(), args.rate, domain, args.viewer_url)
             try:
                 return demo.run()
@@ -457,7 +420,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             demo.stop_all()
             demo.report(demo.logs / "comparator.log")
         return 130
-    except DemoError as exc:
+    except (DemoError, NoFreeDomainError) as exc:
         print(f"demo: error: {exc}", file=sys.stderr)
         return 1
 
