@@ -88,10 +88,12 @@ def assert_matches(rec: Recorder, traj: Any, n: int) -> None:
         got = np.array([h.position[name_index] for h in hinge])
         np.testing.assert_allclose(got, traj.hinge_states()[name][:n], rtol=0, atol=1e-12,
                                    err_msg=name)
+        # The node integrates in clock-paced chunks in its own process, the reference in one
+        # call here: the same steps, but not bit-identical arithmetic (a few 1e-12 relative).
         rate = np.array([h.velocity[name_index] for h in hinge])
-        np.testing.assert_allclose(rate, traj.hinge_rates()[name][:n], rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(rate, traj.hinge_rates()[name][:n], rtol=1e-10, atol=1e-12)
         load = np.array([h.effort[name_index] for h in hinge])
-        np.testing.assert_allclose(load, traj.hinge_loads()[name][:n], rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(load, traj.hinge_loads()[name][:n], rtol=1e-10, atol=1e-12)
     for panel in contract.PANELS:
         topic = contract.panel_pose_topic(panel, source=contract.PREDICTED_SOURCE).name
         poses = rec.received[topic]
