@@ -498,17 +498,10 @@ class ReplayNode(Node):
             self.get_logger().warning(f"realtime_priority {priority} not applied: {exc}")
 
     def linger(self, timeout_s: float = 3.0) -> None:
-        """Give reliable subscribers time to acknowledge the last messages before exit.
-
-        A last ``/clock`` holding the final bag time goes out first: the wall-clock timer may not
-        have fired between the last message and the end of the replay.
-        """
-        publishers = [r.publisher for r in self.routes.values() if r.publisher is not None]
-        if self._clock_publisher is not None:
-            self._publish_clock()
-            publishers.append(self._clock_publisher)
-        for publisher in publishers:
-            publisher.wait_for_all_acked(Duration(seconds=timeout_s))
+        """Give reliable subscribers time to acknowledge the last messages before exit."""
+        for route in self.routes.values():
+            if route.publisher is not None:
+                route.publisher.wait_for_all_acked(Duration(seconds=timeout_s))
 
     def destroy_node(self) -> None:
         """Close the bag with the node."""
