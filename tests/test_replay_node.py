@@ -185,7 +185,9 @@ def test_every_message_arrives_byte_equal_in_order_with_clock_and_release(
     clock_ns = np.array([c.sec * 1_000_000_000 + c.nanosec for c in clock])
     assert len(clock_ns) > 20 and np.all(np.diff(clock_ns) >= 0)
     assert clock_ns[0] >= T0 - PERIOD and clock_ns[-1] <= T0 + 100 * PERIOD
-    assert clock_ns[-1] == T0 + 99 * PERIOD  # the end holds /clock at the last stamp
+    # The end holds /clock at the last stamp; the 100 Hz wall timer's last tick may come just
+    # before the last message, so the final value is within one /clock period of it, never past.
+    assert T0 + 98 * PERIOD <= clock_ns[-1] <= T0 + 99 * PERIOD
     clock_times = np.array([t for t, _ in receiver.received[contract.CLOCK.name]])
     moving = np.flatnonzero(np.diff(clock_ns) > 0)  # the stretch while the bag time runs
     bag_span = clock_ns[moving[-1] + 1] - clock_ns[moving[0]]
