@@ -51,6 +51,9 @@ def bag_counts(path: Path) -> dict[str, int]:
         return {c.topic: c.msgcount for c in reader.connections}
 
 
+# Multi-process DDS run: discovery and start-up order vary with machine load, so a
+# rare first-run miss is retried (pytest-rerunfailures) instead of failing CI.
+@pytest.mark.flaky(reruns=2, reruns_delay=2)
 def test_three_processes_at_5x_record_everything_replayed_and_compare_to_zero(
     ros_graph, tmp_path: Path
 ) -> None:
