@@ -4,7 +4,7 @@ PYTHON ?= python3.11
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.installed
-PKGS   := ros2_ws/src/origami_msgs_py ros2_ws/src/origami_sim ros2_ws/src/vicon_replay
+PKGS   := ros2_ws/src/origami_msgs_py ros2_ws/src/origami_sim ros2_ws/src/vicon_replay ros2_ws/src/origami_twin
 PKG_FILES := $(foreach p,$(PKGS),$(p)/setup.py $(p)/setup.cfg $(p)/package.xml)
 
 .PHONY: venv demo test lint colcon clean
