@@ -25,8 +25,8 @@ import numpy as np
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
 from origami_msgs_py.convert import deserialize, rclpy_class
-from origami_msgs_py.isolation import RosGraph, claim_domain
 from origami_msgs_py.samples import PanelPose, Pose
+from origami_twin.graph import RosGraph, claim_domain
 
 T0 = 1_700_000_000_000_000_000
 PERIOD_NS = 10_000_000

@@ -7,7 +7,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-from origami_msgs_py.isolation import RosGraph, claim_domain
+from origami_twin.graph import RosGraph, claim_domain
 
 REPO = Path(__file__).resolve().parents[1]
 

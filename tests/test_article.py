@@ -22,7 +22,7 @@ from vicon_replay.importers.article import (
     principal_axes,
     save_article,
 )
-from vicon_replay.importers.recording import MarkerRecording
+from vicon_replay.importers.marker_recording import MarkerRecording
 
 VICON = "mocap/pyomeca__ezc3d-testFiles/e40a8f8/Vicon.c3d"
 PLATE = np.array([[0.2, 0.1, 0.0], [-0.2, 0.1, 0.0], [-0.2, -0.1, 0.0], [0.2, -0.1, 0.01]])

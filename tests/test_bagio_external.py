@@ -16,7 +16,7 @@ from pathlib import Path
 import lz4.frame
 import pytest
 from conftest import external_data
-from vicon_replay.bagio import Bag, BagError, Kind, UnsupportedSerializationError
+from origami_msgs_py.bagio import Bag, BagError, Kind, UnsupportedSerializationError
 
 if sys.version_info >= (3, 14):  # pragma: no cover
     from compression import zstd

@@ -10,11 +10,7 @@ import pytest
 import yaml
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
-from origami_msgs_py.convert import serialize, typestore
-from origami_msgs_py.samples import PanelPose, Pose
-from rosbags.rosbag1 import Writer as Ros1Writer
-from rosbags.rosbag2 import CompressionFormat, CompressionMode, StoragePlugin, Writer
-from vicon_replay.bagio import (
+from origami_msgs_py.bagio import (
     Bag,
     BagError,
     BagFormatError,
@@ -24,6 +20,10 @@ from vicon_replay.bagio import (
     parse_remaps,
     select_topics,
 )
+from origami_msgs_py.convert import serialize, typestore
+from origami_msgs_py.samples import PanelPose, Pose
+from rosbags.rosbag1 import Writer as Ros1Writer
+from rosbags.rosbag2 import CompressionFormat, CompressionMode, StoragePlugin, Writer
 
 T0 = 1_700_000_000_000_000_000
 PERIOD = 10_000_000  # 100 Hz

@@ -14,9 +14,9 @@ import pytest
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
 from origami_msgs_py.samples import PanelPose, Pose
-from origami_sim.cli import campaign
-from origami_sim.compare.batch import TrialError, compare_trial
 from origami_sim.simulate import DivergenceError, SimOptions, Simulation
+from origami_twin import campaign
+from origami_twin.trial import TrialError, compare_trial
 
 T0_NS = 1_700_000_000_000_000_000
 CLAMPED = 30  # frames at rest before the release (0.3 s at 100 Hz)

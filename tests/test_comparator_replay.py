@@ -16,8 +16,8 @@ import numpy as np
 import pytest
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter, read_samples
-from origami_sim.cli.demo import Probe, recorded_topics, replayed_counts
 from origami_sim.compare.rrd_read import read_rrd
+from origami_twin.demo import Probe, recorded_topics, replayed_counts
 from rosbags.highlevel import AnyReader
 from test_compare_session import synthetic_trial
 

@@ -1,4 +1,4 @@
-"""The main job end to end: ``python -m origami_sim.cli.demo`` on the shipped default bag at 5x
+"""The main job end to end: ``python -m origami_twin.demo`` on the shipped default bag at 5x
 starts vicon_replay, origami_sim and the comparator as three processes and leaves the
 comparison bag (counts equal to what was replayed), a verified .rrd holding every stream with
 the bag's values, and the summary in one folder."""
@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from origami_sim.cli.demo import DemoError, default_bag, replayed_counts
+from origami_twin.demo import DemoError, default_bag, replayed_counts
 from test_comparator_replay import check_outputs
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
@@ -38,7 +38,7 @@ def test_demo_replays_the_default_bag_through_three_processes(ros_graph, tmp_pat
         [
             sys.executable,
             "-m",
-            "origami_sim.cli.demo",
+            "origami_twin.demo",
             "--out",
             out,
             "--rate",

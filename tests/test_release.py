@@ -11,9 +11,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from origami_msgs_py.samples import HingeStates, PanelPose, Pose
+from origami_sim.measured.measurement import FrameAssembler, Measurement
+from origami_sim.measured.release import ReleaseConfig, ReleaseDetector, relative_coordinates
 from scipy.spatial.transform import Rotation
-from vicon_replay.measurement import FrameAssembler, Measurement
-from vicon_replay.release import ReleaseConfig, ReleaseDetector, relative_coordinates
 
 RATE_HZ = 100.0
 T0_NS = 1_700_000_000_000_000_000

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from origami_msgs_py.contract import HINGE_STATES
 from origami_msgs_py.samples import Pose
+from origami_sim.measured.deriver import HingeDerivationUnavailableError, HingeStateDeriver
 from scipy.spatial.transform import Rotation
-from vicon_replay.hinge_states import HingeDerivationUnavailableError, HingeStateDeriver
 
 IDENTITY = Pose(np.zeros(3), np.array([0.0, 0.0, 0.0, 1.0]))
 

@@ -19,10 +19,10 @@ import numpy as np
 import pytest
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
+from origami_msgs_py.bagio import Bag
 from origami_msgs_py.convert import deserialize, rclpy_class, serialize, typestore
 from origami_msgs_py.samples import PanelPose, Pose
 from scipy.spatial.transform import Rotation
-from vicon_replay.bagio import Bag
 
 pytestmark = pytest.mark.ros
 

@@ -7,10 +7,10 @@ from collections.abc import Callable, Generator
 
 import numpy as np
 import pytest
-from vicon_replay.bagio import BagMessage
+from origami_msgs_py.bagio import BagMessage
 from vicon_replay.player import Player
+from vicon_replay.replay_summary import ReplayStats
 from vicon_replay.schedule import NS_PER_S, PlaybackWindow, Schedule, playback_window
-from vicon_replay.summary import ReplayStats
 
 T0 = 1_000 * NS_PER_S
 PERIOD = 10_000_000  # 100 Hz

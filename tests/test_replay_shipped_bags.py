@@ -10,12 +10,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from origami_msgs_py.bagio import Bag
 from origami_msgs_py.contract import HINGE_STATE_UNITS, HINGE_STATES
 from origami_msgs_py.convert import deserialize, from_message
 from origami_msgs_py.samples import PanelPose
-from vicon_replay.bagio import Bag
-from vicon_replay.hinge_states import HingeStateDeriver
-from vicon_replay.measurement import FrameAssembler, Measurement
+from origami_sim.measured.deriver import HingeStateDeriver
+from origami_sim.measured.measurement import FrameAssembler, Measurement
 
 BAGS = Path(__file__).resolve().parents[1] / "bags"
 POSE_TYPE = "geometry_msgs/msg/TransformStamped"

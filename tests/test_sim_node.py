@@ -278,7 +278,7 @@ def test_sigint_mid_run_is_clean(ros_graph: Any) -> None:
 
 
 def test_a_non_finite_row_is_refused_not_encoded() -> None:
-    from origami_sim.nodes.predicted_streams import NonFinitePredictionError, predicted_messages
+    from origami_sim.predicted_streams import NonFinitePredictionError, predicted_messages
 
     traj = simulate("cup_down", options=SimOptions(duration=0.02, integrator="adaptive"))
     encoded = predicted_messages(traj, 1, 123)

@@ -20,7 +20,7 @@ from origami_msgs_py.samples import PanelPose
 from origami_sim.model.hinge_states import hinge_states_from_panel_poses
 from origami_sim.model.prototype import load_model
 from origami_sim.simulate import SimOptions, simulate
-from origami_sim.synthetic import output
+from origami_sim.synthetic import trial_files
 from origami_sim.synthetic.campaign import (
     DEFAULT_TRIAL,
     DEPLOYED_THRESHOLD_RAD,
@@ -31,7 +31,7 @@ from origami_sim.synthetic.trials import TrialTruth, sample_trial
 from scipy.spatial.transform import Rotation
 
 BAGS = Path(__file__).resolve().parents[1] / "bags"
-TRIALS = sorted(p for p in BAGS.iterdir() if (p / output.TRUTH_FILE).is_file())
+TRIALS = sorted(p for p in BAGS.iterdir() if (p / trial_files.TRUTH_FILE).is_file())
 MODEL = load_model()
 REST_S = 0.3
 """The clamped segment lasts at least 0.45 s: the first 0.3 s are the rest reference."""
@@ -70,9 +70,9 @@ def test_bags_folder_ships_a_few_small_trials_of_each_orientation() -> None:
 
 @pytest.mark.parametrize("path", TRIALS, ids=lambda p: p.name)
 def test_each_trial_is_labelled_and_its_truth_recoverable(path: Path) -> None:
-    label = output.read_label(path)
+    label = trial_files.read_label(path)
     assert label["synthetic"] == "true"
-    truth_file = output.read_truth(path)
+    truth_file = trial_files.read_truth(path)
     truth = TrialTruth.from_dict(truth_file["parameters"])
     assert TrialTruth.from_dict(json.loads(label["truth_json"])["parameters"]) == truth
     # The seeds alone regenerate the parameters.
@@ -112,7 +112,7 @@ def test_the_generator_is_deterministic_with_the_real_truth_model(tmp_path: Path
 @pytest.mark.slow
 def test_the_default_bag_is_what_the_generator_makes_now(tmp_path: Path) -> None:
     shipped = BAGS / DEFAULT_TRIAL
-    truth = TrialTruth.from_dict(output.read_truth(shipped)["parameters"])
+    truth = TrialTruth.from_dict(trial_files.read_truth(shipped)["parameters"])
     ours, theirs = _decoded(generate_trial(truth, tmp_path)), _decoded(shipped)
     stale = (
         f"bags/ are stale: regenerate them with `{ship_command(truth.campaign_seed, 3)} --force`"
@@ -152,7 +152,7 @@ def test_cup_down_trials_start_more_closed_and_deploy_faster(measured) -> None:
 
 def test_each_trial_rests_clamped_then_deploys_and_settles_on_the_lockout(measured) -> None:
     for name, (t, states) in measured.items():
-        truth = TrialTruth.from_dict(output.read_truth(BAGS / name)["parameters"])
+        truth = TrialTruth.from_dict(trial_files.read_truth(BAGS / name)["parameters"])
         fold = np.abs(states["fold_4_3/theta1"])
         rest, onset = _onset(t, fold)
         assert math.degrees(np.std(fold[t < REST_S])) < 0.1, f"{name}: not static when clamped"

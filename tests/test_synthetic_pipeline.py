@@ -17,7 +17,7 @@ import yaml
 from origami_msgs_py import contract
 from origami_msgs_py.bag import read_samples
 from origami_msgs_py.samples import MarkerFrame, PanelPose
-from origami_sim.synthetic import output
+from origami_sim.synthetic import trial_files
 from origami_sim.synthetic.campaign import generate_trial, write_readme
 from origami_sim.synthetic.trials import CampaignDesign, TrialTruth, sample_trial
 from origami_sim.synthetic.truth import TruthMotion
@@ -81,19 +81,19 @@ def test_bag_holds_exactly_the_measured_contract_topics(trial: tuple[TrialTruth,
     truth, path = trial
     with AnyReader([path]) as reader:
         topics = {c.topic: c.msgtype for c in reader.connections}
-        assert reader.message_count == sum(output.read_truth(path)["counts"].values())
+        assert reader.message_count == sum(trial_files.read_truth(path)["counts"].values())
     assert topics == {s.name: s.msgtype for s in contract.measured_topics()}
     stamps = sorted({s for _, _, (s, *_) in _decoded(path)})
     period = np.diff(stamps)
     assert np.all(period % 10_000_000 == 0) and period.min() == 10_000_000
-    plan = output.read_truth(path)["recording"]["plan"]
+    plan = trial_files.read_truth(path)["recording"]["plan"]
     assert len(stamps) == truth.n_frames - len(plan["dropped_frames"])
     assert stamps[0] == truth.start_stamp_ns
 
 
 def test_occluded_markers_are_left_out_never_zero(trial: tuple[TrialTruth, Path]) -> None:
     truth, path = trial
-    recording = output.read_truth(path)["recording"]
+    recording = trial_files.read_truth(path)["recording"]
     occlusions = recording["plan"]["occlusions"]
     frames = [s for _, _, s in read_samples(path, [contract.MARKERS.name])]
     assert occlusions
@@ -108,11 +108,11 @@ def test_truth_is_recoverable_from_the_bag_label_and_the_truth_file(
     trial: tuple[TrialTruth, Path],
 ) -> None:
     truth, path = trial
-    label = output.read_label(path)
+    label = trial_files.read_label(path)
     assert label["synthetic"] == "true" and "SYNTHETIC" in label["synthetic_notice"]
     assert int(label["trial_seed"]) == truth.trial_seed
     from_label = TrialTruth.from_dict(json.loads(label["truth_json"])["parameters"])
-    from_file = TrialTruth.from_dict(output.read_truth(path)["parameters"])
+    from_file = TrialTruth.from_dict(trial_files.read_truth(path)["parameters"])
     assert from_label == from_file == truth
     meta = yaml.safe_load((path / "metadata.yaml").read_text())
     assert meta["rosbag2_bagfile_information"]["version"] == 9
@@ -149,7 +149,7 @@ def test_cli_refuses_bad_requests_with_a_clear_error(
     assert main(["--out", str(tmp_path), "--trial", "cup_up"]) == 2
     assert "cup_up_02" in capsys.readouterr().err  # names the expected form
     (tmp_path / "cup_up_01").mkdir()
-    (tmp_path / "cup_up_01" / output.TRUTH_FILE).write_text("parameters: {}\n")
+    (tmp_path / "cup_up_01" / trial_files.TRUTH_FILE).write_text("parameters: {}\n")
     assert main(["--out", str(tmp_path), "--trial", "cup_up_01"]) == 2
     assert "--force" in capsys.readouterr().err
     with pytest.raises(SystemExit):

@@ -3,7 +3,7 @@
 <package format="3">
   <name>origami_msgs_py</name>
   <version>0.1.0</version>
-  <description>Topic contract of the origami deployment twin: names, types, frames, units, QoS, data classes, converters and bag helpers.</description>
+  <description>Topic contract of the origami deployment twin: names, types, frames, units, QoS, data classes, converters, the one bag reader (bagio) and the bag writer.</description>
   <maintainer email="maintainers@origami-twin.invalid">Origami twin maintainers</maintainer>
   <license>Apache-2.0</license>
 
@@ -16,6 +16,7 @@
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-rosbags-pip</exec_depend>
 
   <test_depend>python3-pytest</test_depend>

@@ -28,7 +28,6 @@ setup(
             "comparator = origami_sim.nodes.comparator_node:main",
             "origami_batch = origami_sim.cli.batch:main",
             "origami_report = origami_sim.cli.report:main",
-            "origami_campaign = origami_sim.cli.campaign:main",
             "hinge_fit = origami_sim.cli.fit:main",
             "origami_synth = origami_sim.cli.synth:main",
         ],

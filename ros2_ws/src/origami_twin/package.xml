@@ -12,6 +12,10 @@
   <exec_depend>origami_sim</exec_depend>
   <exec_depend>vicon_replay</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>std_srvs</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-rosbags-pip</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 

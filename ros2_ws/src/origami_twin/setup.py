@@ -22,6 +22,9 @@ setup(
     ),
     license="Apache-2.0",
     entry_points={
-        "console_scripts": [],
+        "console_scripts": [
+            "origami_campaign = origami_twin.campaign:main",
+            "origami_demo = origami_twin.demo:main",
+        ],
     },
 )

@@ -1,4 +1,4 @@
-"""rosbags helpers to write and read contract topics in rosbag2 bags.
+"""Contract topics in rosbag2 bags: the writer, and the reader of samples (over ``bagio``).
 
 Bags are written as mcap with metadata version 9 (what ``ros2 bag`` on Jazzy writes), with the
 contract's QoS recorded as the offered profile of each topic, so that plain rosbags, ``ros2 bag``
@@ -12,12 +12,19 @@ from pathlib import Path
 from types import TracebackType
 from typing import Any
 
-from rosbags.highlevel import AnyReader
 from rosbags.interfaces import Connection
 from rosbags.rosbag2 import StoragePlugin, Writer
 
 from origami_msgs_py import contract
-from origami_msgs_py.convert import Sample, from_message, msgtype_of, serialize, typestore
+from origami_msgs_py.bagio import Bag
+from origami_msgs_py.convert import (
+    Sample,
+    deserialize,
+    from_message,
+    msgtype_of,
+    serialize,
+    typestore,
+)
 
 
 class ContractBagWriter:
@@ -103,17 +110,21 @@ def default_topic(sample: Sample, subject: str = contract.SUBJECT) -> str:
 def read_samples(
     path: str | Path, topics: Iterable[str] | None = None
 ) -> Iterator[tuple[str, int, Sample]]:
-    """Yield ``(topic, log_time_ns, sample)`` for contract topics of a bag, in log-time order."""
-    wanted = set(topics) if topics is not None else None
-    with AnyReader([Path(path)], default_typestore=typestore()) as reader:
-        connections = [c for c in reader.connections if wanted is None or c.topic in wanted]
-        for connection, log_time, raw in reader.messages(connections=connections):
-            msg = reader.deserialize(raw, connection.msgtype)
-            yield connection.topic, log_time, _sample(msg, connection)
+    """Yield ``(topic, log_time_ns, sample)`` for contract topics of a bag, in log-time order.
+
+    Reads through the suite's one bag reader (:class:`~origami_msgs_py.bagio.Bag`), so every tool
+    sees the same messages from the same bag: split, compressed, or without ``metadata.yaml``
+    (a recording killed before it was closed). Raises :class:`~origami_msgs_py.bagio.BagError`.
+    """
+    with Bag(path) as bag:
+        wanted = [t for t in bag.topics if topics is None or t in set(topics)]
+        for message in bag.messages(wanted):
+            msgtype = bag.topics[message.topic].msgtype
+            yield message.topic, message.stamp_ns, _sample(
+                deserialize(message.data, msgtype), message.topic, msgtype
+            )
 
 
-def _sample(msg: Any, connection: Connection) -> Sample:
-    panel = None
-    if connection.msgtype == "geometry_msgs/msg/TransformStamped":
-        panel = connection.topic.rsplit("/", 1)[-1]
-    return from_message(msg, connection.msgtype, panel=panel)
+def _sample(msg: Any, topic: str, msgtype: str) -> Sample:
+    panel = topic.rsplit("/", 1)[-1] if msgtype == "geometry_msgs/msg/TransformStamped" else None
+    return from_message(msg, msgtype, panel=panel)

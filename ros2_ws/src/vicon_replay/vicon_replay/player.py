@@ -15,9 +15,10 @@ from collections.abc import Callable, Generator
 from dataclasses import dataclass
 from typing import Protocol
 
-from vicon_replay.bagio import BagMessage
+from origami_msgs_py.bagio import BagMessage
+
+from vicon_replay.replay_summary import ReplayStats
 from vicon_replay.schedule import PlaybackWindow, Schedule
-from vicon_replay.summary import ReplayStats
 
 Check = Callable[[BagMessage], "str | None"]
 """Vet a message before its deadline: ``None`` to publish it, else the reason to skip it."""

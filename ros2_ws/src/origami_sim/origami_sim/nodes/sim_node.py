@@ -45,7 +45,7 @@ from scipy.spatial.transform import Rotation
 from origami_sim.hinges.base import HingeModel
 from origami_sim.hinges.registry import default_hinge_set, hinge_sets, load_hinge_model
 from origami_sim.model.prototype import load_model
-from origami_sim.nodes.predicted_streams import (
+from origami_sim.predicted_streams import (
     NonFinitePredictionError,
     predicted_messages,
     sample_stamp_ns,

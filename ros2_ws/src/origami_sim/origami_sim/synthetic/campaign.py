@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 from origami_msgs_py import contract
 
-from origami_sim.synthetic import output, readme
+from origami_sim.synthetic import readme, trial_files
 from origami_sim.synthetic.markers import layout_from_outlines
 from origami_sim.synthetic.recording import (
     RecordingDesign,
@@ -78,7 +78,7 @@ def generate_trial(
     if path.exists():
         if not overwrite:
             raise FileExistsError(f"{path} exists; pass overwrite (--force) to replace it")
-        if not (path / output.TRUTH_FILE).is_file():
+        if not (path / trial_files.TRUTH_FILE).is_file():
             raise FileExistsError(f"{path} exists and is not a synthetic trial; not removing it")
         shutil.rmtree(path)
     times_s = np.arange(truth.n_frames) / truth.frame_rate_hz
@@ -89,7 +89,7 @@ def generate_trial(
     stamps = frame_stamps_ns(truth.start_stamp_ns, truth.n_frames, truth.frame_rate_hz)
     frames = record(motion.rotations, motion.translations, stamps, layout, plan, rng, recording)
     Path(out_dir).mkdir(parents=True, exist_ok=True)
-    counts = output.write_bag(path, frames)
+    counts = trial_files.write_bag(path, frames)
     info = model.describe(truth)
     truth_doc: dict[str, Any] = {
         "notice": NOTICE,
@@ -120,8 +120,8 @@ def generate_trial(
         },
         "counts": counts,
     }
-    output.write_truth(path, truth_doc)
-    output.label_bag(path, output.label_for(truth_doc))
+    trial_files.write_truth(path, truth_doc)
+    trial_files.label_bag(path, trial_files.label_for(truth_doc))
     return path
 
 
@@ -160,9 +160,9 @@ def write_readme(out_dir: Path, *, seed: int, trials_per_orientation: int) -> Pa
     """Render ``README.md`` for every synthetic trial found in ``out_dir``."""
     out_dir = Path(out_dir)
     trials = [
-        (path, output.read_truth(path))
+        (path, trial_files.read_truth(path))
         for path in sorted(out_dir.iterdir())
-        if (path / output.TRUTH_FILE).is_file()
+        if (path / trial_files.TRUTH_FILE).is_file()
     ]
     if not trials:
         raise FileNotFoundError(f"{out_dir}: no synthetic trials to describe")

@@ -14,7 +14,7 @@ import sys
 from collections import Counter
 from collections.abc import Sequence
 
-from vicon_replay.bagio import Bag, BagError, select_topics
+from origami_msgs_py.bagio import Bag, BagError, select_topics
 
 EXIT_OK, EXIT_REFUSED, EXIT_INCONSISTENT = 0, 1, 2
 

@@ -11,8 +11,8 @@ from collections.abc import Callable
 from pathlib import Path
 
 from vicon_replay.importers.c3d import read_c3d
+from vicon_replay.importers.marker_recording import MarkerRecording, MocapImportError
 from vicon_replay.importers.nexus_csv import read_nexus_csv
-from vicon_replay.importers.recording import MarkerRecording, MocapImportError
 from vicon_replay.importers.segments import NoSegmentsError, SegmentRecording, read_nexus_segments
 from vicon_replay.importers.trc import read_trc
 

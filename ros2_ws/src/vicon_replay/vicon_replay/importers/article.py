@@ -46,7 +46,7 @@ from numpy.typing import NDArray
 from origami_msgs_py import contract
 from origami_sim.model.rigid_fit import MIN_MARKERS, MIN_SPREAD_M
 
-from vicon_replay.importers.recording import MarkerRecording, metres_per_unit
+from vicon_replay.importers.marker_recording import MarkerRecording, metres_per_unit
 
 FloatArray = NDArray[np.float64]
 

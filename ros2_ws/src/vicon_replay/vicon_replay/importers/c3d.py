@@ -26,7 +26,11 @@ from typing import Any
 import ezc3d
 import numpy as np
 
-from vicon_replay.importers.recording import MarkerRecording, MocapImportError, metres_per_unit
+from vicon_replay.importers.marker_recording import (
+    MarkerRecording,
+    MocapImportError,
+    metres_per_unit,
+)
 
 NON_POSITION_TYPES = ("ANGLES", "FORCES", "MOMENTS", "POWERS", "SCALARS", "REACTIONS")
 """``POINT`` parameters that list points which are not positions (deg, N, N.mm, W, ...)."""

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from vicon_replay.importers.recording import MocapImportError
+from vicon_replay.importers.marker_recording import MocapImportError
 
 
 def cell_value(text: str, path: Path, line: int, column: int) -> float:

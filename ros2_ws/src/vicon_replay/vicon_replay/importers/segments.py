@@ -25,13 +25,13 @@ from numpy.typing import NDArray
 from origami_msgs_py.samples import Pose
 from scipy.spatial.transform import Rotation
 
-from vicon_replay.importers.nexus_csv import AXES_NOTE, read_sections
-from vicon_replay.importers.recording import (
+from vicon_replay.importers.marker_recording import (
     Capture,
     FloatArray,
     MocapImportError,
     metres_per_unit,
 )
+from vicon_replay.importers.nexus_csv import AXES_NOTE, read_sections
 
 POSE_COMPONENTS = ["RX", "RY", "RZ", "TX", "TY", "TZ"]
 SEGMENT_SECTIONS = ("model outputs", "segments")

@@ -39,7 +39,7 @@ from origami_msgs_py.samples import MarkerFrame, PanelPose
 from origami_sim.model.rigid_fit import Refusal, TrackFit, fit_track
 
 from vicon_replay.importers.article import TestArticle, resolve_label
-from vicon_replay.importers.recording import Capture, MarkerRecording, MocapImportError
+from vicon_replay.importers.marker_recording import Capture, MarkerRecording, MocapImportError
 from vicon_replay.importers.segments import SegmentRecording
 
 DEFAULT_MAX_RESIDUAL_M = 3e-3

@@ -30,7 +30,11 @@ from pathlib import Path
 import numpy as np
 
 from vicon_replay.importers.cells import cell_value, is_blank, numeric_rows, read_text
-from vicon_replay.importers.recording import MarkerRecording, MocapImportError, metres_per_unit
+from vicon_replay.importers.marker_recording import (
+    MarkerRecording,
+    MocapImportError,
+    metres_per_unit,
+)
 
 
 def _header_number(header: dict[str, str], key: str, path: Path) -> float | None:

@@ -1,7 +1,7 @@
 """``vicon_replay``: replays a bag's recorded bytes at their recorded timing, with ``/clock``.
 
-Thin rclpy shell around the ROS-free core: :mod:`vicon_replay.bagio` reads the bag,
-:mod:`vicon_replay.player` keeps the deadlines, :mod:`vicon_replay.measurement` turns the
+Thin rclpy shell around the ROS-free core: :mod:`origami_msgs_py.bagio` reads the bag,
+:mod:`vicon_replay.player` keeps the deadlines, :mod:`origami_sim.measured.measurement` turns the
 measured panel poses into measured hinge states and the release announcement. The replay loop
 runs in the main thread; services, parameters and ``/clock`` are served by an executor thread,
 and the measurement by a worker thread, so neither delays a deadline.
@@ -28,8 +28,12 @@ from typing import Any
 import numpy as np
 import rclpy
 from origami_msgs_py import contract
+from origami_msgs_py.bagio import Bag, BagError, BagMessage, parse_remaps, select_topics
 from origami_msgs_py.convert import deserialize, from_message, serialize
 from origami_msgs_py.samples import HingeStates, PanelPose, Pose
+from origami_sim.measured import deriver as hinge_states
+from origami_sim.measured.measurement import FrameAssembler, Measurement
+from origami_sim.measured.release import Release, relative_coordinates
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType, SetParametersResult
 from rclpy.duration import Duration
 from rclpy.exceptions import ParameterUninitializedException
@@ -40,12 +44,8 @@ from rclpy.signals import SignalHandlerOptions
 from rosgraph_msgs.msg import Clock
 from std_srvs.srv import SetBool, Trigger
 
-from vicon_replay import hinge_states
-from vicon_replay.bagio import Bag, BagError, BagMessage, parse_remaps, select_topics
-from vicon_replay.measurement import FrameAssembler, Measurement
 from vicon_replay.player import Player
 from vicon_replay.qos import QosOverrideError, load_overrides, scaled_depth, topic_qos
-from vicon_replay.release import Release, relative_coordinates
 from vicon_replay.schedule import NS_PER_S, playback_window
 
 NODE_NAME = "vicon_replay"

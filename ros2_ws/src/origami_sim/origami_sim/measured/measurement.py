@@ -15,8 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 from origami_msgs_py.samples import HingeStates, PanelPose, Pose
 
-from vicon_replay.hinge_states import HingeStateDeriver
-from vicon_replay.release import Release, ReleaseDetector, relative_coordinates
+from origami_sim.measured.deriver import HingeStateDeriver
+from origami_sim.measured.release import Release, ReleaseDetector, relative_coordinates
 
 HISTORY_NS = 2_000_000_000
 """How far back (bag time, ns) hinge states are kept to report the state at the release."""

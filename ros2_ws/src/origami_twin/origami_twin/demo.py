@@ -12,7 +12,7 @@ When the replay reaches the end of the bag the simulator and then the comparator
 with SIGINT (their clean-shutdown path), and the demo prints where the outputs are and how to
 open them. Ctrl-C stops everything cleanly at any moment; what was received is kept.
 
-Usage: ``python -m origami_sim.cli.demo --out out [--bag bags/<trial>] [--rate 1.0]``.
+Usage: ``python -m origami_twin.demo --out out [--bag bags/<trial>] [--rate 1.0]``.
 Outputs in ``--out``: ``comparison.rrd``, ``comparison_bag/``, ``summary.json``,
 ``logs/<process>.log``.
 """
@@ -33,10 +33,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
 
-from origami_msgs_py.isolation import NoFreeDomainError, claim_domain, isolated_env
+from origami_twin.graph import NoFreeDomainError, claim_domain, isolated_env
 
-REPO = Path(__file__).resolve().parents[5]
-"""Checkout root (``ros2_ws/src/origami_sim/origami_sim/cli/demo.py`` is five levels down)."""
+REPO = Path(__file__).resolve().parents[4]
+"""Checkout root (``ros2_ws/src/origami_twin/origami_twin/demo.py`` is four levels down)."""
 BAGS = REPO / "bags"
 DEFAULT_BAG_LINE = re.compile(r"Default bag for `make demo`: \*\*`(bags/[^`]+)`\*\*")
 """How ``bags/README.md`` (written by the synthetic-campaign generator) names the default."""

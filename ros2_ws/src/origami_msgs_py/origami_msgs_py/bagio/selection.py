@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Sequence
 
-from vicon_replay.bagio.errors import BagError, MissingTopicError
+from origami_msgs_py.bagio.errors import BagError, MissingTopicError
 
 
 def select_topics(

@@ -25,7 +25,7 @@ from rosbags.rosbag2.storage_mcap import McapReader
 from rosbags.rosbag2.storage_sqlite3 import Sqlite3Reader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
-from vicon_replay.bagio.errors import BagFormatError
+from origami_msgs_py.bagio.errors import BagFormatError
 
 if sys.version_info >= (3, 14):  # pragma: no cover
     from compression import zstd

@@ -1,7 +1,7 @@
 """``metadata.yaml`` of a rosbag2 bag, parsed leniently for every version rosbags reads (1, 3-9).
 
 The metadata is only an index: the storage files are the truth about what a bag holds (see
-:mod:`vicon_replay.bagio.consistency`). Parsing therefore keeps what is needed to find and
+:mod:`origami_msgs_py.bagio.consistency`). Parsing therefore keeps what is needed to find and
 decode the storage (file list, storage plugin, compression) and what is compared with it (per-topic
 type, serialization format, offered QoS and message count).
 """
@@ -17,7 +17,7 @@ from rosbags.interfaces import Qos
 from rosbags.rosbag2.errors import ReaderError
 from rosbags.rosbag2.metadata import parse_qos
 
-from vicon_replay.bagio.errors import BagFormatError
+from origami_msgs_py.bagio.errors import BagFormatError
 
 METADATA_FILE = "metadata.yaml"
 MAX_VERSION = 9

@@ -1,6 +1,6 @@
 """``origami_campaign``: every trial of a folder compared in one process, no DDS; one table.
 
-Each trial bag goes through :func:`origami_sim.compare.batch.compare_trial` (the same
+Each trial bag goes through :func:`origami_twin.trial.compare_trial` (the same
 derivations, simulation and comparison as the three nodes, as function calls). The printed
 campaign table has one row per trial and, per orientation (cup-up vs cup-down), the mean and
 standard deviation of the measured and predicted deployment times, of their difference and of
@@ -19,13 +19,13 @@ from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
-
-from origami_sim.compare.batch import TrialError, TrialResult, compare_trial
 from origami_sim.compare.metrics import MetricSettings
 from origami_sim.compare.session import SessionSettings
 from origami_sim.compare.summary import write_json
 from origami_sim.model.prototype import load_model
 from origami_sim.simulate import SimOptions
+
+from origami_twin.trial import TrialError, TrialResult, compare_trial
 
 DEG = 180.0 / math.pi
 

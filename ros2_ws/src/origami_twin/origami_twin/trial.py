@@ -24,15 +24,15 @@ from origami_msgs_py import contract
 from origami_msgs_py.bag import read_samples
 from origami_msgs_py.convert import Sample, deserialize, from_message
 from origami_msgs_py.samples import HingeStates, PanelPose, Pose
-from scipy.spatial.transform import Rotation
-
 from origami_sim.compare.geometry import geometry_from_model
 from origami_sim.compare.rerun_log import RerunLog
 from origami_sim.compare.session import ComparisonSession, SessionSettings, in_contract_order
+from origami_sim.measured.release import ReleaseDetector, relative_coordinates
 from origami_sim.model.hinge_states import hinge_states_from_panel_poses
 from origami_sim.model.prototype import PrototypeModel, load_model
-from origami_sim.nodes.predicted_streams import predicted_messages, sample_stamp_ns
+from origami_sim.predicted_streams import predicted_messages, sample_stamp_ns
 from origami_sim.simulate import DivergenceError, SimOptions, Simulation
+from scipy.spatial.transform import Rotation
 
 ORIENTATIONS = ("cup_up", "cup_down")
 
@@ -109,8 +109,6 @@ def read_measured(
     bag: Path, model: PrototypeModel, variant: str, subject: str = contract.SUBJECT
 ) -> MeasuredTrial:
     """The measured side of a trial, as ``vicon_replay`` would publish it."""
-    from vicon_replay.release import ReleaseDetector, relative_coordinates
-
     try:
         samples = [(topic, sample) for topic, _, sample in read_samples(bag)]
     except Exception as exc:  # rosbags raises several types; name the bag

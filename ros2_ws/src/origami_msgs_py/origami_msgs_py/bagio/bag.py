@@ -10,7 +10,7 @@ Accepted inputs:
 
 The storage is the truth about what a bag holds: topics, types, offered QoS and counts come from
 the storage files, and ``metadata.yaml`` is compared with them
-(:mod:`~vicon_replay.bagio.consistency`). Times are log (receive) times in integer ns.
+(:mod:`~origami_msgs_py.bagio.consistency`). Times are log (receive) times in integer ns.
 """
 
 from __future__ import annotations
@@ -25,15 +25,15 @@ from tempfile import TemporaryDirectory
 from types import TracebackType
 from typing import NamedTuple
 
-from vicon_replay.bagio.consistency import ConsistencyReport, check
-from vicon_replay.bagio.errors import (
+from origami_msgs_py.bagio.consistency import ConsistencyReport, check
+from origami_msgs_py.bagio.errors import (
     BagError,
     BagFormatError,
     InconsistentBagError,
     UnsupportedSerializationError,
 )
-from vicon_replay.bagio.metadata import METADATA_FILE, BagMetadata, read_metadata
-from vicon_replay.bagio.storage import ROS1_FORMAT, StorageFile, StorageTopic, storage_id_of
+from origami_msgs_py.bagio.metadata import METADATA_FILE, BagMetadata, read_metadata
+from origami_msgs_py.bagio.storage import ROS1_FORMAT, StorageFile, StorageTopic, storage_id_of
 
 if sys.version_info >= (3, 14):  # pragma: no cover
     from compression import zstd
