@@ -9,15 +9,15 @@ from __future__ import annotations
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter, read_samples
+from origami_msgs_py.convert import rclpy_class
 from origami_sim.compare.rrd_read import read_rrd
-from origami_twin.demo import Probe, recorded_topics, replayed_counts
+from origami_twin.demo import replayed_counts
 from rosbags.highlevel import AnyReader
 from test_compare_session import synthetic_trial
 
@@ -51,9 +51,6 @@ def bag_counts(path: Path) -> dict[str, int]:
         return {c.topic: c.msgcount for c in reader.connections}
 
 
-# Multi-process DDS run: discovery and start-up order vary with machine load, so a
-# rare first-run miss is retried (pytest-rerunfailures) instead of failing CI.
-@pytest.mark.flaky(reruns=2, reruns_delay=2)
 def test_three_processes_at_5x_record_everything_replayed_and_compare_to_zero(
     ros_graph, tmp_path: Path
 ) -> None:
@@ -70,36 +67,39 @@ def test_three_processes_at_5x_record_everything_replayed_and_compare_to_zero(
         ],
         "comparator",
     )
+    residuals_seen: list[int] = []
     probe = ros_graph.node("probe")
-    assert ros_graph.spin_until(
-        lambda: probe.count_subscribers(contract.PREDICTED_HINGE_STATES.name) >= 1, 90.0
-    ), ros_graph.log("comparator")
-    replays = []
-    with Probe(ros_graph.domain_id) as demo_probe:
-        for bag, name, extra in (
-            (predicted, "replay_predicted", ["-p", "clock_frequency:=0.0"]),
-            (measured, "replay_measured", []),
-        ):
-            command = [VENV_BIN / "vicon_replay", "--ros-args", "-r", f"__node:={name}"]
-            command += [
-                "-p",
-                f"bag:={bag}",
-                "-p",
-                f"rate:={RATE}",
-                "-p",
-                "start_paused:=true",
-                *extra,
-            ]
-            replays.append(ros_graph.start(command, name))
-            demo_probe.resume_when_matched(name, recorded_topics(bag))
-    for replay in replays:
+    probe.create_subscription(
+        rclpy_class(contract.RESIDUALS.msgtype),
+        contract.RESIDUALS.name,
+        lambda _msg: residuals_seen.append(1),
+        contract.RESIDUALS.qos.to_rclpy(),
+        raw=True,
+    )
+    replays = {}
+    for bag, name, extra in (
+        (predicted, "replay_predicted", ["-p", "clock_frequency:=0.0"]),
+        (measured, "replay_measured", []),
+    ):
+        command = [VENV_BIN / "vicon_replay", "--ros-args", "-r", f"__node:={name}"]
+        command += ["-p", f"bag:={bag}", "-p", f"rate:={RATE}", "-p", "start_paused:=true"]
+        replays[name] = ros_graph.start([*command, *extra], name)
+    # Both replays paused until every stream (theirs and the probe's) is matched on both sides.
+    ros_graph.resume_when_matched(["comparator", "replay_measured"], "replay_predicted", 600.0)
+    ros_graph.resume_when_matched(["comparator", "replay_predicted"], "replay_measured", 60.0)
+    for replay in replays.values():
         assert replay.wait(timeout=120) == 0
-    time.sleep(1.0)  # the last messages are in flight
-    assert ros_graph.interrupt(comparator, signal.SIGINT) == 0, ros_graph.log("comparator")
-
     replayed = replayed_counts(ros_graph.log("replay_measured")) | replayed_counts(
         ros_graph.log("replay_predicted")
     )
+    # The last residuals are in flight when the replays end: wait for them, not a fixed time.
+    expected = replayed[contract.PREDICTED_HINGE_STATES.name]
+    assert ros_graph.spin_until(lambda: len(residuals_seen) >= expected, 60.0), (
+        f"{len(residuals_seen)} of {expected} residuals seen",
+        ros_graph.log("comparator"),
+    )
+    assert ros_graph.interrupt(comparator, signal.SIGINT) == 0, ros_graph.log("comparator")
+
     recorded = check_outputs(out, replayed)
     residuals = [
         s.position for _, _, s in read_samples(out / "comparison_bag", [contract.RESIDUALS.name])

@@ -116,7 +116,9 @@ def assert_same(a: object, b: object) -> None:
 
 def test_every_contract_topic_is_covered() -> None:
     covered = {topic for topic, _ in one_of_each()}
-    expected = {spec.name for spec in contract.all_topics()} - {contract.CLOCK.name}
+    expected = {spec.name for spec in contract.all_topics()} - {
+        spec.name for spec in contract.GRAPH_TOPICS
+    }
     assert covered == expected
 
 

@@ -94,9 +94,6 @@ class Receiver:
                 )
             )
 
-    def matched(self) -> bool:
-        return all(s.get_publisher_count() > 0 for s in self.subscriptions)
-
     def call(self, ros_graph: Any, service: str, srv_type: Any = None, **fields: Any) -> Any:
         from std_srvs.srv import Trigger
 
@@ -148,10 +145,14 @@ def test_every_message_arrives_byte_equal_in_order_with_clock_and_release(
     receiver = Receiver(ros_graph, topics)
     summary = tmp_path / "summary.json"
     start_replay(ros_graph, bag, rate=2.0, start_paused=True, summary_file=str(summary))
-    assert ros_graph.spin_until(receiver.matched, timeout=30.0), ros_graph.log("replay")
+    ros_graph.wait_until_matched(["vicon_replay"])
     assert receiver.call(ros_graph, "resume").success
     assert ros_graph.spin_until(summary.exists, timeout=30.0), ros_graph.log("replay")
-    ros_graph.spin_until(lambda: False, timeout=0.5)
+    published = {t: c["published"] for t, c in json.loads(summary.read_text())["topics"].items()}
+    # What the replay published and is still in flight arrives: wait for it, not a fixed time.
+    assert ros_graph.spin_until(
+        lambda: all(len(receiver.received[t]) >= published[t] for t in TOPICS), timeout=10.0
+    ), (published, {t: len(v) for t, v in receiver.received.items()})
     with Bag(bag) as b:
         recorded = {t: [m.data for m in b.messages([t])] for t in TOPICS}
     for topic in TOPICS:
@@ -199,7 +200,7 @@ def test_rate_two_plays_in_half_the_time(ros_graph, tmp_path) -> None:
     bag = deployment_bag(tmp_path / "bag", frames=101)
     receiver = Receiver(ros_graph, {TOPICS[0]: contract.topic_by_name(TOPICS[0])})
     start_replay(ros_graph, bag, rate=2.0, start_paused=True, topics=[TOPICS[0]])
-    assert ros_graph.spin_until(receiver.matched, timeout=30.0)
+    ros_graph.wait_until_matched(["vicon_replay"])
     receiver.call(ros_graph, "resume")
     got = receiver.received[TOPICS[0]]
     assert ros_graph.spin_until(lambda: len(got) == 101, timeout=30.0), ros_graph.log("replay")
@@ -212,7 +213,7 @@ def test_step_seek_pause_resume_by_services(ros_graph, tmp_path) -> None:
     topic = TOPICS[3]
     receiver = Receiver(ros_graph, {topic: contract.topic_by_name(topic)})
     start_replay(ros_graph, bag, start_paused=True, topics=[topic])
-    assert ros_graph.spin_until(receiver.matched, timeout=30.0)
+    ros_graph.wait_until_matched(["vicon_replay"])
     got = receiver.received[topic]
     for _ in range(3):
         assert receiver.call(ros_graph, "step").success
@@ -236,7 +237,7 @@ def test_loop_and_offset(ros_graph, tmp_path) -> None:
     replay = start_replay(
         ros_graph, bag, rate=4.0, loop=True, start_offset=0.2, start_paused=True, topics=[topic]
     )
-    assert ros_graph.spin_until(receiver.matched, timeout=30.0)
+    ros_graph.wait_until_matched(["vicon_replay"])
     receiver.call(ros_graph, "resume")
     got = receiver.received[topic]
     assert ros_graph.spin_until(lambda: len(got) >= 50, timeout=20.0), ros_graph.log("replay")
@@ -282,7 +283,7 @@ def test_remap_and_qos_override(ros_graph, tmp_path) -> None:
         remap=[f"{TOPICS[0]}:=/replayed/P1"],
         qos_overrides=str(overrides),
     )
-    assert ros_graph.spin_until(receiver.matched, timeout=30.0), ros_graph.log("replay")
+    ros_graph.wait_until_matched(["vicon_replay"])
     infos = receiver.node.get_publishers_info_by_topic("/replayed/P1")
     assert [i.qos_profile.reliability.name for i in infos] == ["BEST_EFFORT"]
     receiver.call(ros_graph, "resume")

@@ -68,12 +68,39 @@ class Recorder:
         return self.received[contract.PREDICTED_HINGE_STATES.name]
 
 
-def wait_exit(ros_graph: Any, process: Any, timeout: float) -> int:
+def wait_exit(
+    ros_graph: Any, process: Any, timeout: float, rec: Recorder | None = None, n: int = 0
+) -> int:
+    """Wait for the node to exit, then (with ``rec``) for its last ``n`` samples in flight."""
     assert ros_graph.spin_until(lambda: process.poll() is not None, timeout), (
         "the node did not finish:\n" + ros_graph.log("origami_sim")
     )
-    ros_graph.spin_until(lambda: False, 0.3)  # deliver what is still in flight
+    if rec is not None:
+        ros_graph.spin_until(lambda: all(len(v) >= n for v in rec.received.values()), 10.0)
     return int(process.returncode)
+
+
+def drive_clock(
+    ros_graph: Any, process: Any, clock_pub: Any, now: int, jump_every: int = 0,
+    before_each: Any = None, rec: Recorder | None = None, published: list[int] | None = None,
+) -> list[int]:
+    """Publish /clock from ``now`` in 10 ms steps until the node exits; every ``jump_every``-th
+    step once the prediction runs, jump by 5 periods. The values go to ``published``."""
+    published = [] if published is None else published
+    deadline = time.monotonic() + START_TIMEOUT_S
+    step = 0
+    while process.poll() is None and time.monotonic() < deadline:
+        if before_each is not None:
+            before_each()
+        clock_pub.publish(_clock_message(now))
+        published.append(now)
+        ros_graph.spin_once(0.02)
+        if rec is not None and rec.hinge() and jump_every:
+            step += 1
+            now += 5 * PERIOD_NS if step % jump_every == 0 else PERIOD_NS
+        else:
+            now += PERIOD_NS
+    return published
 
 
 def expected_stamps(t0_ns: int, n: int) -> list[int]:
@@ -115,19 +142,23 @@ def assert_matches(rec: Recorder, traj: Any, n: int) -> None:
                                traj.states[:n, nv : nv + 6], atol=1e-12)
 
 
-# Known issue: started on wall time, the node publishes its 0.3 s run as soon as it is ready;
-# on a fresh clone inside the full suite the first predicted topic is sometimes not yet
-# matched, so it can arrive empty. Fix: start the node on sim time and drive /clock from here.
-@pytest.mark.xfail(strict=False, reason="discovery race: node publishes before the probe matches")
 def test_publishes_every_predicted_topic_at_100hz_equal_to_simulate(ros_graph: Any) -> None:
     options = SimOptions(duration=0.3, integrator="adaptive", rtol=1e-8)
     traj = simulate("cup_down", hinge_set="physical", options=options)
     n = len(traj)
     assert n == 31
     rec = Recorder(ros_graph)
-    process = start_node(ros_graph, "initial_state:=cup-down", "hinge_set:=physical",
-                         "integrator:=adaptive", "rtol:=1e-8", "duration:=0.3")
-    assert wait_exit(ros_graph, process, START_TIMEOUT_S) == 0, ros_graph.log("origami_sim")
+    clock_pub = rec.node.create_publisher(
+        rclpy_class(contract.CLOCK.msgtype), contract.CLOCK.name, contract.CLOCK.qos.to_rclpy()
+    )
+    process = start_node(ros_graph, "use_sim_time:=true", "initial_state:=cup-down",
+                         "hinge_set:=physical", "integrator:=adaptive", "rtol:=1e-8",
+                         "duration:=0.3")
+    # On sim time the node publishes nothing before /clock moves, and /clock moves only once
+    # both sides of every stream have matched: no sample can be lost to discovery.
+    ros_graph.wait_until_matched(["origami_sim"], START_TIMEOUT_S)
+    drive_clock(ros_graph, process, clock_pub, 100 * NS)
+    assert wait_exit(ros_graph, process, 10.0, rec, n) == 0, ros_graph.log("origami_sim")
     for topic, samples in rec.received.items():
         assert len(samples) == n, f"{topic}: {len(samples)} samples, expected {n}"
         stamps = [s.stamp_ns for s in samples]
@@ -160,27 +191,22 @@ def test_follows_sim_clock_never_ahead_and_never_drops(ros_graph: Any) -> None:
     )
     process = start_node(ros_graph, "use_sim_time:=true", "initial_state:=idealised",
                          "integrator:=adaptive", "duration:=0.25")
-    now = 100 * NS
-    published: list[int] = []
+    ros_graph.wait_until_matched(["origami_sim"], START_TIMEOUT_S)
     ahead: list[tuple[int, int]] = []
+    published: list[int] = []
     seen = 0
-    deadline = time.monotonic() + START_TIMEOUT_S
-    step = 0
-    while process.poll() is None and time.monotonic() < deadline:
-        clock_pub.publish(_clock_message(now))
-        published.append(now)
-        ros_graph.spin_until(lambda: False, 0.02)
-        for _, stamp in rec.log[seen:]:
-            if stamp > max(published):
-                ahead.append((stamp, max(published)))
+
+    def check_ahead() -> None:
+        nonlocal seen
+        if published:
+            ahead.extend((stamp, max(published)) for _, stamp in rec.log[seen:]
+                         if stamp > max(published))
         seen = len(rec.log)
-        if rec.hinge():
-            step += 1
-            # once the prediction runs, make the clock jump by 5 periods every 4th step
-            now += 5 * PERIOD_NS if step % 4 == 0 else PERIOD_NS
-        else:
-            now += PERIOD_NS
-    assert wait_exit(ros_graph, process, 10.0) == 0, ros_graph.log("origami_sim")
+
+    drive_clock(ros_graph, process, clock_pub, 100 * NS, jump_every=4,
+                before_each=check_ahead, rec=rec, published=published)
+    assert wait_exit(ros_graph, process, 10.0, rec, n) == 0, ros_graph.log("origami_sim")
+    check_ahead()
     assert not ahead, f"samples published ahead of the clock: {ahead[:5]}"
     stamps = [h.stamp_ns for h in rec.hinge()]
     assert stamps[0] in published, "time zero must be a /clock value the node received"
@@ -223,15 +249,15 @@ def test_starts_from_the_measured_release(ros_graph: Any) -> None:
     rec = Recorder(ros_graph)
     process = start_node(ros_graph, "use_sim_time:=true", "initial_state:=measured",
                          "integrator:=adaptive", "duration:=0.1")
-    now = release_ns - 20 * PERIOD_NS
-    deadline = time.monotonic() + START_TIMEOUT_S
-    while process.poll() is None and time.monotonic() < deadline:
+    ros_graph.wait_until_matched(["origami_sim"], START_TIMEOUT_S)
+
+    def root_poses() -> None:
         for stamp in (release_ns - PERIOD_NS, release_ns, release_ns + PERIOD_NS):
             root_pub.publish(serialize(PanelPose(stamp, "P4", p4)))
-        clock_pub.publish(_clock_message(now))
-        ros_graph.spin_until(lambda: False, 0.02)
-        now += PERIOD_NS
-    assert wait_exit(ros_graph, process, 10.0) == 0, ros_graph.log("origami_sim")
+
+    drive_clock(ros_graph, process, clock_pub, release_ns - 20 * PERIOD_NS,
+                before_each=root_poses)
+    assert wait_exit(ros_graph, process, 10.0, rec, n) == 0, ros_graph.log("origami_sim")
     stamps = [h.stamp_ns for h in rec.hinge()]
     assert stamps == expected_stamps(release_ns, n), "time zero must be the release stamp"
     assert_matches(rec, traj, n)

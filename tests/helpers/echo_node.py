@@ -20,7 +20,7 @@ def main() -> None:
     node = rclpy.create_node("contract_echo")
     keep = []
     for spec in contract.all_topics():
-        if spec.name == contract.CLOCK.name:
+        if spec in contract.GRAPH_TOPICS:
             continue
         cls = rclpy_class(spec.msgtype)
         publisher = node.create_publisher(cls, "/echo" + spec.name, spec.qos.to_rclpy())

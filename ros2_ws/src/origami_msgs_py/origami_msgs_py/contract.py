@@ -307,6 +307,22 @@ CLOCK = TopicSpec(
     description="Bag time published by vicon_replay (configurable rate).",
 )
 
+READINESS = TopicSpec(
+    name="/origami/readiness",
+    msgtype="diagnostic_msgs/msg/DiagnosticStatus",
+    frame_id="",
+    units="counts of matched endpoints",
+    rate_hz=None,
+    qos=QosSpec(reliable=True, transient_local=True, depth=1),
+    description=(
+        "Latched, one per node: the DDS-matched count of each of its publishers and subscriptions"
+        " (values `pub <topic>` / `sub <topic>`), so a paused replay is resumed only once both"
+        " sides of every stream have matched."
+    ),
+)
+GRAPH_TOPICS: tuple[TopicSpec, ...] = (CLOCK, READINESS)
+"""Topics of the graph's machinery, carrying no measured or predicted sample."""
+
 
 def measured_topics(subject: str = SUBJECT) -> tuple[TopicSpec, ...]:
     """Topics a Vicon recording of the test article holds (panel poses and markers)."""
@@ -338,7 +354,7 @@ def all_topics(subject: str = SUBJECT) -> tuple[TopicSpec, ...]:
         *predicted_panel_topics(subject),
         *PREDICTED_TOPICS,
         *COMPARISON_TOPICS,
-        CLOCK,
+        *GRAPH_TOPICS,
     )
 
 

@@ -33,7 +33,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
 
-from origami_twin.graph import NoFreeDomainError, claim_domain, isolated_env
+from origami_msgs_py.readiness import ReadinessMonitor
+
+from origami_twin.graph import (
+    NoFreeDomainError,
+    claim_domain,
+    isolated_env,
+    resume_when_matched,
+)
 
 REPO = Path(__file__).resolve().parents[4]
 """Checkout root (``ros2_ws/src/origami_twin/origami_twin/demo.py`` is four levels down)."""
@@ -109,6 +116,10 @@ def ros_args(parameters: dict[str, object]) -> list[str]:
     return args
 
 
+def _note(missing: list[str]) -> None:
+    print("  waiting for the graph to match: " + "; ".join(missing), flush=True)
+
+
 class Probe:
     """The demo's own node: sees when the others are on the graph and when outputs stop."""
 
@@ -127,6 +138,7 @@ class Probe:
         self.last_activity = time.monotonic()
         self.last_measured_ns = 0
         self.last_residual_ns = 0
+        self.monitor = ReadinessMonitor(self.node)
         for spec in (
             contract.MEASURED_HINGE_STATES,
             contract.PREDICTED_HINGE_STATES,
@@ -163,37 +175,20 @@ class Probe:
             self.last_residual_ns >= self.last_measured_ns - tolerance_ns
         )
 
-    def ready(self) -> bool:
-        """The comparator subscribes to the predictions and the simulator publishes them."""
-        topic = self._contract.PREDICTED_HINGE_STATES.name
-        names = set(self.node.get_node_names())
-        return (
-            "comparator" in names
-            and self.node.count_subscribers(topic) >= 1
-            and self.node.count_publishers(topic) >= 1
-        )
-
     def resume_when_matched(
-        self, node: str, topics: Sequence[str], timeout_s: float = 60.0
+        self,
+        nodes: Sequence[str],
+        replay: str = "vicon_replay",
+        timeout_s: float = 600.0,
+        alive: Callable[[], None] = lambda: None,
     ) -> None:
-        """Wait until a paused replay publishes every topic the comparator reads, then call its
-        ``~/resume``: no message is published before the comparator can receive it."""
-        from std_srvs.srv import Trigger
-
-        deadline = time.monotonic() + timeout_s
-        while time.monotonic() < deadline and not all(
-            self.node.count_publishers(t) >= 1 and self.node.count_subscribers(t) >= 1
-            for t in topics
-        ):
-            self.spin(0.1)
-        self.spin(0.5)  # the replay's writers and the comparator's readers match meanwhile
-        client = self.node.create_client(Trigger, f"/{node}/resume")
-        if not client.wait_for_service(timeout_sec=max(deadline - time.monotonic(), 1.0)):
-            raise DemoError(f"/{node}/resume not available: the replay did not come up")
-        future = client.call_async(Trigger.Request())
-        while not future.done() and time.monotonic() < deadline + 10.0:
-            self.spin(0.05)
-        self.node.destroy_client(client)
+        """Resume the paused replay once ``nodes``, the replay and this probe have matched both
+        sides of every stream between them (:func:`origami_twin.graph.resume_when_matched`):
+        nothing is published before it can be received. The timeout covers a cold simulator,
+        which compiles its kernels before it reports; what is missing is printed meanwhile."""
+        resume_when_matched(
+            self.monitor, self.node, self.spin, nodes, replay, timeout_s, alive, note=_note
+        )
 
     def spin(self, seconds: float) -> None:
         """Process callbacks for about ``seconds``."""
@@ -235,8 +230,9 @@ class Demo:
         self.children.append(child)
         return child
 
-    def check_alive(self) -> None:
-        """Raise if the comparator has exited; say so once if the simulator stopped early.
+    def check_alive(self, replay_too: bool = False) -> None:
+        """Raise if the comparator (or, with ``replay_too``, the replay) has exited; say so once
+        if the simulator stopped early.
 
         The simulator exits by itself after its ``duration`` (code 0) and with code 1 when the
         prediction diverges; the replay and the comparison go on either way, so that what was
@@ -244,26 +240,16 @@ class Demo:
         """
         for child in self.children:
             code = child.process.poll()
-            if code is None or child.name == "vicon_replay":
+            if code is None or (child.name == "vicon_replay" and not replay_too):
                 continue
             tail = "\n".join(child.log_path.read_text(errors="replace").strip().splitlines()[-15:])
-            if child.name == "comparator":
+            if child.name in ("comparator", "vicon_replay"):
                 raise DemoError(
-                    f"comparator exited with code {code}; end of {child.log_path}:\n{tail}"
+                    f"{child.name} exited with code {code}; end of {child.log_path}:\n{tail}"
                 )
             if code != 0 and child.name not in self.reported:
                 self.reported.add(child.name)
                 print(f"warning: {child.name} stopped with code {code} (end of its log):\n{tail}")
-
-    def wait_for_graph(self, probe: Probe, timeout_s: float = 120.0) -> None:
-        """Wait until the comparator and the simulator are on the graph (before replaying)."""
-        deadline = time.monotonic() + timeout_s
-        while time.monotonic() < deadline:
-            self.check_alive()
-            if probe.ready():
-                return
-            probe.spin(0.2)
-        raise DemoError(f"comparator and origami_sim not on the graph after {timeout_s:.0f} s")
 
     def wait_caught_up(
         self, probe: Probe, simulator: Child, quiet_s: float = 300.0, timeout_s: float = 1200.0
@@ -314,12 +300,13 @@ class Demo:
                 "duration": bag_duration_s(self.bag),
             },
         )
+        replay = self.start(
+            "vicon_replay", {"bag": self.bag, "rate": self.rate, "start_paused": True}
+        )
         with Probe(self.domain) as probe:
-            self.wait_for_graph(probe)
-            replay = self.start(
-                "vicon_replay", {"bag": self.bag, "rate": self.rate, "start_paused": True}
+            probe.resume_when_matched(
+                ["comparator", "origami_sim"], alive=lambda: self.check_alive(replay_too=True)
             )
-            probe.resume_when_matched("vicon_replay", recorded_topics(self.bag))
             while replay.process.poll() is None:
                 self.check_alive()
                 probe.spin(0.2)

@@ -4,6 +4,10 @@ Used by the demo, the benchmarks and the tests, so that concurrent runs on one m
 cross-talk. A domain id is claimed with an exclusive lock file per id, held for as long as the
 ``with`` block runs, across processes and parallel test runs. :class:`RosGraph` starts child
 processes in such a graph and talks to them from an rclpy context in this process.
+
+Start-up: a replay is started paused and resumed by :func:`resume_when_matched` once every node
+waited for has reported, on :mod:`origami_msgs_py.readiness`, that both sides of each of its
+streams have matched (no fixed sleep: nothing is published before it can be received).
 """
 
 from __future__ import annotations
@@ -19,6 +23,8 @@ from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import IO, Any
 
+from origami_msgs_py.readiness import ReadinessMonitor
+
 DOMAIN_POOL: tuple[int, ...] = (*range(1, 101), *range(215, 233))
 """Domain ids whose Fast DDS ports stay clear of the Linux ephemeral-port range."""
 
@@ -27,6 +33,54 @@ LOCK_DIR = Path(os.environ.get("TMPDIR", "/tmp")) / "origami_twin_ros_domains"
 
 class NoFreeDomainError(RuntimeError):
     """Every domain id of the pool is held by another run."""
+
+
+class ServiceCallError(RuntimeError):
+    """A service was not offered, or did not answer, in time; the text names it."""
+
+
+def call_trigger(
+    node: Any, spin_once: Callable[[float], None], service: str, timeout_s: float = 30.0
+) -> Any:
+    """Call a ``std_srvs/Trigger`` service from ``node`` and return its response."""
+    from std_srvs.srv import Trigger
+
+    client = node.create_client(Trigger, service)
+    try:
+        deadline = time.monotonic() + timeout_s
+        while not client.service_is_ready():
+            if time.monotonic() > deadline:
+                raise ServiceCallError(f"{service} not offered within {timeout_s:.0f} s")
+            spin_once(0.05)
+        future = client.call_async(Trigger.Request())
+        while not future.done():
+            if time.monotonic() > deadline:
+                raise ServiceCallError(f"{service} did not answer within {timeout_s:.0f} s")
+            spin_once(0.05)
+        return future.result()
+    finally:
+        node.destroy_client(client)
+
+
+def resume_when_matched(
+    monitor: ReadinessMonitor,
+    node: Any,
+    spin_once: Callable[[float], None],
+    nodes: Sequence[str],
+    replay: str = "vicon_replay",
+    timeout_s: float = 60.0,
+    alive: Callable[[], None] = lambda: None,
+    note: Callable[[list[str]], None] | None = None,
+) -> None:
+    """Resume the paused ``replay`` once ``nodes`` (the replay included or not) and every local
+    node of ``monitor`` have matched both sides of every stream between them; raises
+    :class:`~origami_msgs_py.readiness.NotMatchedError` naming what is missing after
+    ``timeout_s`` (``note(missing)`` is told meanwhile, see
+    :meth:`~origami_msgs_py.readiness.ReadinessMonitor.wait`)."""
+    monitor.wait(spin_once, [replay, *nodes], timeout_s, alive, note)
+    response = call_trigger(node, spin_once, f"/{replay}/resume", timeout_s)
+    if not response.success:
+        raise ServiceCallError(f"/{replay}/resume refused: {response.message}")
 
 
 @contextlib.contextmanager
@@ -87,6 +141,7 @@ class RosGraph:
         self._context: Any = None
         self._executor: Any = None
         self._nodes: list[Any] = []
+        self._monitor: ReadinessMonitor | None = None
 
     def start(self, args: Sequence[str], name: str, **kwargs: Any) -> subprocess.Popen[bytes]:
         """Start a child process in this graph; its output goes to ``log(name)``."""
@@ -136,6 +191,42 @@ class RosGraph:
         self._executor.add_node(node)
         self._nodes.append(node)
         return node
+
+    def spin_once(self, seconds: float) -> None:
+        """Process this graph's in-process callbacks for at most ``seconds``."""
+        _ = self.context
+        self._executor.spin_once(timeout_sec=seconds)
+
+    @property
+    def monitor(self) -> ReadinessMonitor:
+        """The readiness monitor of this graph; it counts every in-process node's endpoints."""
+        if self._monitor is None:
+            self._monitor = ReadinessMonitor(self.node("graph_readiness_monitor"))
+        self._monitor.local_nodes = list(self._nodes)
+        return self._monitor
+
+    def wait_until_matched(self, nodes: Sequence[str], timeout: float = 60.0) -> None:
+        """Wait until ``nodes`` have reported and every stream between them and this process's
+        nodes is matched on both sides (see :mod:`origami_msgs_py.readiness`)."""
+        self.monitor.wait(self.spin_once, nodes, timeout, self._alive)
+
+    def resume_when_matched(
+        self, nodes: Sequence[str] = (), replay: str = "vicon_replay", timeout: float = 60.0
+    ) -> None:
+        """:func:`resume_when_matched` from this graph, counting its in-process nodes too."""
+        monitor = self.monitor
+        resume_when_matched(
+            monitor, monitor.node, self.spin_once, nodes, replay, timeout, self._alive
+        )
+
+    def _alive(self) -> None:
+        """Raise if a started process has failed (a wait for it would only time out)."""
+        for process, _, log_path in self.processes:
+            if process.poll() not in (None, 0):
+                tail = log_path.read_text(errors="replace")[-2000:]
+                raise ServiceCallError(
+                    f"{process.args[0]} exited with code {process.returncode}; its log ends:\n{tail}"
+                )
 
     def spin_until(self, condition: Callable[[], bool], timeout: float) -> bool:
         """Spin this graph's nodes until ``condition()`` is true or ``timeout`` (s) passes."""

@@ -31,6 +31,7 @@ from origami_msgs_py.convert import (
     rclpy_class,
     serialize,
 )
+from origami_msgs_py.readiness import ReadinessReporter
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
@@ -125,6 +126,7 @@ class ComparatorNode(Node):
             for spec in input_topics(self.subject)
         ]
         self.create_timer(p("flush_period_s"), self.log.flush)
+        self.readiness = ReadinessReporter(self)
         self.finished = False
         self.get_logger().info(
             f"comparing; writing {self.bag_path}, {self.rrd_path} and {self.summary_path}"

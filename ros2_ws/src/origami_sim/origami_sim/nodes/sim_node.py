@@ -33,6 +33,7 @@ import numpy as np
 import rclpy
 from origami_msgs_py import contract
 from origami_msgs_py.convert import from_message, rclpy_class
+from origami_msgs_py.readiness import ReadinessReporter
 from origami_msgs_py.samples import HingeStates, PanelPose
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType
 from rclpy.clock import Clock, ClockType
@@ -302,6 +303,7 @@ class SimNode(Node):
         self.timer = self.create_timer(
             0.5 / self.rate, self._tick, clock=Clock(clock_type=ClockType.STEADY_TIME)
         )
+        self.readiness = ReadinessReporter(self)
         self.get_logger().info(
             f"hinge set {self.hinge_set}, initial state {self.initial_state}, "
             f"{self.options.integrator} / {self.options.constraint}, {self.rate:g} Hz for "

@@ -30,6 +30,7 @@ import rclpy
 from origami_msgs_py import contract
 from origami_msgs_py.bagio import Bag, BagError, BagMessage, parse_remaps, select_topics
 from origami_msgs_py.convert import deserialize, from_message, serialize
+from origami_msgs_py.readiness import ReadinessReporter
 from origami_msgs_py.samples import HingeStates, PanelPose, Pose
 from origami_sim.measured import deriver as hinge_states
 from origami_sim.measured.measurement import FrameAssembler, Measurement
@@ -140,6 +141,7 @@ class ReplayNode(Node):
                 Clock, contract.CLOCK.name, contract.CLOCK.qos.to_rclpy()
             )
             self.create_timer(1.0 / frequency, self._publish_clock)
+        self.readiness = ReadinessReporter(self)
         self.get_logger().info(
             f"replaying {self.bag.path} ({selected_count} messages on {len(self.topics)} topics, "
             f"{self.bag.consistency.verdict()}) at rate {p('rate')}"
