@@ -56,11 +56,11 @@ def start(graph: RosGraph, bag: Path, name: str, **params: Any) -> Any:
 
 def subscribe(
     graph: RosGraph, topics: list[str], depth: int | None = None
-) -> tuple[Any, dict[str, list[tuple[int, bytes]]]]:
-    """Raw subscriptions; each sample is kept with the middleware's receive time (ns)."""
+) -> dict[str, list[tuple[int, bytes]]]:
+    """Raw subscriptions (on a node the graph keeps); each sample is kept with the middleware's
+    receive time (ns)."""
     node = graph.node(f"probe_{len(graph._nodes)}")
     received: dict[str, list[tuple[int, bytes]]] = {t: [] for t in topics}
-    subs = []
     for topic in topics:
         spec = contract.topic_by_name(topic)
         qos = spec.qos.to_rclpy()
@@ -71,22 +71,8 @@ def subscribe(
             stamp = info.get("received_timestamp", 0) if isinstance(info, dict) else 0
             received[topic].append((stamp or time.time_ns(), data))
 
-        subs.append(
-            node.create_subscription(
-                rclpy_class(spec.msgtype), topic, keep, qos, raw=True
-            )
-        )
-    assert graph.spin_until(lambda: all(s.get_publisher_count() for s in subs), timeout=30.0)
-    return node, received
-
-
-def resume(graph: RosGraph, node: Any) -> None:
-    from std_srvs.srv import Trigger
-
-    client = node.create_client(Trigger, "/vicon_replay/resume")
-    assert graph.spin_until(client.service_is_ready, timeout=30.0)
-    future = client.call_async(Trigger.Request())
-    assert graph.spin_until(future.done, timeout=30.0)
+        node.create_subscription(rclpy_class(spec.msgtype), topic, keep, qos, raw=True)
+    return received
 
 
 def header_ns(data: bytes) -> int:
@@ -100,8 +86,8 @@ def timing_100hz(graph: RosGraph, tmp: Path) -> dict[str, float]:
     replay = start(
         graph, bag, "timing", start_paused=True, topics=f"[{TOPICS[0]}]", realtime_priority=50
     )
-    node, received = subscribe(graph, [TOPICS[0]])
-    resume(graph, node)
+    received = subscribe(graph, [TOPICS[0]])
+    graph.resume_when_matched()  # both sides of every stream matched first
     got = received[TOPICS[0]]
     graph.spin_until(lambda: len(got) >= expected, timeout=45.0)
     replay.wait(timeout=30.0)
@@ -122,8 +108,8 @@ def timing_100hz(graph: RosGraph, tmp: Path) -> dict[str, float]:
 def reliable_10x(graph: RosGraph, tmp: Path) -> tuple[int, int, bool]:
     bag = make_bag(tmp / "fast", 30.0, contract.PANELS)
     replay = start(graph, bag, "fast", start_paused=True, rate=10.0, realtime_priority=50)
-    node, received = subscribe(graph, TOPICS, depth=1000)  # the node scales its depth by 10 too
-    resume(graph, node)
+    received = subscribe(graph, TOPICS, depth=1000)  # the node scales its depth by 10 too
+    graph.resume_when_matched()  # both sides of every stream matched first
     expected = 3001 * len(TOPICS)
     graph.spin_until(lambda: sum(len(v) for v in received.values()) >= expected, timeout=60.0)
     replay.wait(timeout=30.0)

@@ -14,7 +14,6 @@ from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
 from origami_msgs_py.convert import from_message, rclpy_class
 from origami_msgs_py.samples import PanelPose, Pose
-from std_srvs.srv import Trigger
 
 REPO = Path(__file__).resolve().parents[1]
 COLCON = Path(sys.executable).parent / "colcon"
@@ -110,14 +109,8 @@ def test_installed_executable_runs_with_ros_args(
         ],
         "installed_replay",
     )
-    # Paused until our subscription is matched, so discovery time cannot eat messages.
-    assert ros_graph.spin_until(lambda: node.count_publishers(topic) > 0, timeout=120.0), (
-        ros_graph.log("installed_replay")
-    )
-    resume = node.create_client(Trigger, "/vicon_replay/resume")
-    assert resume.wait_for_service(timeout_sec=60.0), ros_graph.log("installed_replay")
-    future = resume.call_async(Trigger.Request())
-    assert ros_graph.spin_until(future.done, timeout=30.0) and future.result().success
+    # Paused until both sides of our stream have matched: discovery cannot eat messages.
+    ros_graph.resume_when_matched(timeout=120.0)
     assert ros_graph.spin_until(lambda: len(received) == 20, timeout=60.0), ros_graph.log(
         "installed_replay"
     )

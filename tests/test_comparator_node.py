@@ -54,11 +54,11 @@ class TrialPublisher:
             )
         self.sent: dict[str, int] = {}
 
-    def wait_for_subscribers(self, timeout: float = 30.0) -> None:
-        ok = self.graph.spin_until(
-            lambda: all(p.get_subscription_count() > 0 for p in self.publishers.values()), timeout
-        )
-        assert ok, "the comparator did not subscribe to every topic"
+    def wait_for_subscribers(self, timeout: float = 60.0) -> None:
+        """Until both sides of every stream with the comparator have matched (the comparator's
+        readers too: a writer-side match alone lets the first frames be dropped)."""
+        assert all(self.publishers.values())
+        self.graph.wait_until_matched(["comparator"], timeout)
 
     def publish(self, count: int | None = None, frame_period_s: float = 0.002) -> None:
         """Publish the first ``count`` samples (all by default), one 100 Hz frame per period."""
@@ -94,8 +94,7 @@ def test_comparator_records_what_it_received_publishes_residuals_and_summarises(
         contract.RESIDUALS.qos.to_rclpy(),
         raw=True,
     )
-    publisher.wait_for_subscribers()
-    ros_graph.spin_until(lambda: listener.count_publishers(contract.RESIDUALS.name) > 0, 10.0)
+    publisher.wait_for_subscribers()  # the listener's stream included
     publisher.publish()
     n_predicted = publisher.sent[contract.PREDICTED_HINGE_STATES.name]
     assert ros_graph.spin_until(lambda: len(residuals) >= n_predicted - 1, 20.0)
@@ -140,8 +139,9 @@ def test_a_signal_mid_run_leaves_a_valid_bag_rrd_and_summary(
     trial = synthetic_trial(duration_s=2.0)
     publisher = TrialPublisher(ros_graph, trial)
     publisher.wait_for_subscribers()
+    # Mid-run: the rest of the trial is never sent. Every sent sample was acknowledged by the
+    # comparator's readers; it processes what it holds before it exits on the signal.
     publisher.publish(count=len(trial) // 2)
-    time.sleep(0.3)  # mid-run: the rest of the trial is never sent
     assert ros_graph.interrupt(process, sig) == 0, ros_graph.log("comparator")
     counts = bag_counts(out / "comparison_bag")
     for topic, sent in publisher.sent.items():

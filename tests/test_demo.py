@@ -27,9 +27,6 @@ def _missing() -> str | None:
     return None
 
 
-# Multi-process DDS run: discovery and start-up order vary with machine load, so a
-# rare first-run miss is retried (pytest-rerunfailures) instead of failing CI.
-@pytest.mark.flaky(reruns=2, reruns_delay=2)
 @pytest.mark.timeout(900)  # a cold simulator compiles its kernels first (minutes)
 @pytest.mark.skipif(_missing() is not None, reason=str(_missing()))
 def test_demo_replays_the_default_bag_through_three_processes(ros_graph, tmp_path: Path) -> None:

@@ -332,7 +332,6 @@ def test_imported_c3d_replays_through_vicon_replay(
     except ImportError as error:
         pytest.skip(f"vicon_replay node not importable yet: {error}")
     from geometry_msgs.msg import TransformStamped
-    from std_srvs.srv import Trigger
     from visualization_msgs.msg import MarkerArray
 
     bag = _import(external_data_dir, tmp_path)
@@ -364,19 +363,7 @@ def test_imported_c3d_replays_through_vicon_replay(
         ],
         "replay",
     )
-    resume = node.create_client(Trigger, "/vicon_replay/resume")
-    matched = ros_graph.spin_until(
-        lambda: (
-            resume.service_is_ready()
-            and node.count_publishers(contract.MARKERS.name) > 0
-            and node.count_publishers(BOX_TOPIC) > 0
-        ),
-        timeout=30.0,
-    )
-    assert matched, f"replay node not up:\n{ros_graph.log('replay')}"
-    ros_graph.spin_until(lambda: False, timeout=0.5)  # let the subscriptions match both ways
-    future = resume.call_async(Trigger.Request())
-    assert ros_graph.spin_until(future.done, timeout=10.0) and future.result().success
+    ros_graph.resume_when_matched(timeout=60.0)  # both sides of both streams matched
     ros_graph.spin_until(lambda: min(map(len, received.values())) == 580, 60.0)
     recording = read_recording(external_data_dir / VICON)
     counts = {topic: len(messages) for topic, messages in received.items()}
