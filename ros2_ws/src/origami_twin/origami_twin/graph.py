@@ -16,6 +16,7 @@ import contextlib
 import fcntl
 import os
 import signal
+import stat
 import subprocess
 import sys
 import time
@@ -28,11 +29,38 @@ from origami_msgs_py.readiness import ReadinessMonitor
 DOMAIN_POOL: tuple[int, ...] = (*range(1, 101), *range(215, 233))
 """Domain ids whose Fast DDS ports stay clear of the Linux ephemeral-port range."""
 
-LOCK_DIR = Path(os.environ.get("TMPDIR", "/tmp")) / "origami_twin_ros_domains"
+def lock_dir() -> Path:
+    """The caller's private folder of domain lock files, made safely on first use.
+
+    ``$XDG_RUNTIME_DIR`` (private by design) when set, else ``<tmp>/origami_twin-<uid>``; the
+    folder must be a real directory (not a symlink) owned by this user and closed to others,
+    else :class:`UnsafeLockDirError` (a planted symlink could truncate a victim's file).
+    """
+    base = os.environ.get("XDG_RUNTIME_DIR")
+    root = Path(base) if base else Path(os.environ.get("TMPDIR", "/tmp")) / f"origami_twin-{os.getuid()}"
+    path = root / "ros_domains" if base else root
+    for folder in ([root, path] if base else [path]):
+        with contextlib.suppress(FileExistsError):
+            folder.mkdir(mode=0o700)
+    info = os.lstat(path)
+    if not stat.S_ISDIR(info.st_mode) or info.st_uid != os.getuid() or info.st_mode & 0o077:
+        raise UnsafeLockDirError(
+            f"{path}: expected a private directory of this user (mode 700, not a symlink)"
+        )
+    return path
+
+
+def _open_lock(path: Path) -> int:
+    """Open (create) a lock file without following a symlink; returns the descriptor."""
+    return os.open(path, os.O_RDWR | os.O_CREAT | os.O_NOFOLLOW | os.O_CLOEXEC, 0o600)
 
 
 class NoFreeDomainError(RuntimeError):
     """Every domain id of the pool is held by another run."""
+
+
+class UnsafeLockDirError(RuntimeError):
+    """The lock folder is not a private directory of this user; the text names it."""
 
 
 class ServiceCallError(RuntimeError):
@@ -89,21 +117,24 @@ def claim_domain(requested: int | None = None) -> Iterator[int]:
     if requested is not None:
         yield requested
         return
-    LOCK_DIR.mkdir(parents=True, exist_ok=True)
+    folder = lock_dir()
     start = os.getpid() % len(DOMAIN_POOL)
     for offset in range(len(DOMAIN_POOL)):
         domain = DOMAIN_POOL[(start + offset) % len(DOMAIN_POOL)]
-        handle = (LOCK_DIR / f"{domain}.lock").open("w")
+        try:
+            handle = _open_lock(folder / f"{domain}.lock")
+        except OSError:  # not a regular file of ours (a symlink, say): never touched, skipped
+            continue
         try:
             fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            handle.close()
+            os.close(handle)
             continue
         try:
             yield domain
         finally:
             fcntl.flock(handle, fcntl.LOCK_UN)
-            handle.close()
+            os.close(handle)
         return
     raise NoFreeDomainError("no free ROS_DOMAIN_ID: every id of the pool is in use")
 
