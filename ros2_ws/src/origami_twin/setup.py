@@ -25,6 +25,7 @@ setup(
         "console_scripts": [
             "origami_campaign = origami_twin.campaign:main",
             "origami_demo = origami_twin.demo:main",
+            "origami_resume = origami_twin.resume:main",
         ],
     },
 )
