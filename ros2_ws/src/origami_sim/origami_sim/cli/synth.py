@@ -5,15 +5,20 @@ Examples::
     origami_synth --out bags --trials 3 --seed 20200211   # the shipped sample bags
     origami_synth --full --out /tmp/campaign              # the full 15 + 15 campaign
     origami_synth --out /tmp/one --trial cup_up_07        # one trial of the campaign
+    origami_synth --out /tmp/lab --trial cup_down_01 --subjects per_panel \
+        --segment-frames centroid --mirror --sector-angle 55 --message tf   # another lab's rig
 """
 
 from __future__ import annotations
 
 import argparse
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 from origami_sim.synthetic.campaign import DEFAULT_SEED, FULL_TRIALS, generate_campaign
+from origami_sim.synthetic.rigs import MESSAGES, SEGMENT_FRAMES, SUBJECTS, RigVariant
+from origami_sim.synthetic.trials import CampaignDesign
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -37,6 +42,33 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--force", action="store_true", help="replace existing synthetic trial directories"
     )
+    rig = parser.add_argument_group(
+        "recording as another rig", "the truth file then holds the true segment transforms"
+    )
+    rig.add_argument(
+        "--subjects", choices=SUBJECTS, default="single",
+        help="single: /vicon/origami/P1..P4; per_panel: /vicon/panel1/panel1 ... (Tracker style)",
+    )
+    rig.add_argument(
+        "--segment-frames", choices=SEGMENT_FRAMES, default="model",
+        help="model: the model's panel frames; centroid: origin at the markers' centroid, axes "
+        "along world at the first frame (Tracker's default)",
+    )
+    rig.add_argument(
+        "--mirror", action="store_true", help="a prototype built in the mirror-image layout"
+    )
+    rig.add_argument(
+        "--sector-angle", type=float, metavar="DEG", help="the prototype's sector angle (deg)"
+    )
+    rig.add_argument(
+        "--message", choices=MESSAGES, default="transform",
+        help="transform: TransformStamped (vicon_bridge); tf: /tf TFMessage; pose: PoseStamped "
+        "(vrpn_mocap)",
+    )
+    rig.add_argument(
+        "--deployment-duration", type=float, metavar="S",
+        help="recorded time after the release (s), default the campaign design's",
+    )
     return parser
 
 
@@ -45,6 +77,18 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     n = FULL_TRIALS if args.full else args.trials
     try:
+        variant = RigVariant(
+            subjects=args.subjects,
+            segment_frames=args.segment_frames,
+            mirror=args.mirror,
+            sector_angle_deg=args.sector_angle,
+            message=args.message,
+        )
+        design = CampaignDesign()
+        if args.deployment_duration is not None:
+            if not args.deployment_duration > 0.0:
+                raise ValueError(f"--deployment-duration must be > 0, got {args.deployment_duration}")
+            design = replace(design, deployment_duration_s=args.deployment_duration)
         paths = generate_campaign(
             args.out,
             seed=args.seed,
@@ -52,6 +96,8 @@ def main(argv: list[str] | None = None) -> int:
             only=args.trial,
             overwrite=args.force,
             progress=lambda trial: print(f"origami_synth: {trial} ...", flush=True),
+            variant=None if variant.is_default else variant,
+            design=design,
         )
     except (FileExistsError, FileNotFoundError, ValueError) as err:
         print(f"origami_synth: error: {err}", file=sys.stderr)

@@ -5,8 +5,12 @@ instant when it is known, otherwise the first predicted sample, otherwise the fi
 one):
 
 * **Deployment time** of a stream: the first instant its fold 4-3 ``theta1`` comes within
-  ``deployment_threshold_rad`` of ``deployed_theta1_rad`` (linear interpolation between the
-  last sample outside and the first inside), minus ``t0``.
+  ``deployment_threshold_rad`` of ``deployed_theta1_rad``, minus ``t0``: the interpolated
+  crossing between the two samples that bracket it (:func:`origami_sim.compare.crossings.
+  band_entry`), so a swing through the whole band between two samples is found; its
+  resolution is the stream's frame period (``*/frame_period_s``). When the stream left the band
+  again within one frame period (a swing-through or a bounce the samples barely show),
+  ``*/deployment_shorter_than_frame_count`` is 1.
 * Theta1 is unwrapped along each stream, so a fold hovering near +-180 deg never jumps a turn.
 * **Peak**: over the stream's deployment window (``t0`` to its deployment time plus
   ``window_margin_s``), the sample where ``theta1`` has gone furthest in the deploying
@@ -30,6 +34,7 @@ from numpy.typing import NDArray
 from origami_msgs_py.contract import HINGE_STATE_UNITS, HINGE_STATES
 
 from origami_sim.compare.align import AlignCounts
+from origami_sim.compare.crossings import band_entry
 from origami_sim.compare.residuals import wrap_angle
 
 FloatArray = NDArray[np.float64]
@@ -70,8 +75,14 @@ class DeploymentTracker:
         """Interpolated instant theta1 first came within the threshold (ns, bag clock)."""
         self.peak_ns: int | None = None
         self.peak_theta1_rad = math.nan
+        self.frame_period_ns = math.nan
+        """Median spacing of the samples (ns): the resolution of the deployment instant."""
+        self.shorter_than_frame = False
+        """The first stay within the band lasted less than one frame period."""
+        self._gaps: list[int] = []
         self._direction = 0.0
         self._previous: tuple[int, float] | None = None
+        self._left_ns: float | None = None
         self._peak_progress = -math.inf
 
     def add(self, stamp_ns: int, theta1_rad: float) -> None:
@@ -86,8 +97,26 @@ class DeploymentTracker:
             offset = self._previous[1] + float(
                 wrap_angle(theta1_rad - s.deployed_theta1_rad - self._previous[1])
             )
-        if self.deployed_ns is None and abs(offset) <= s.deployment_threshold_rad:
+        if self._previous is not None and len(self._gaps) < 101:
+            self._gaps.append(stamp_ns - self._previous[0])
+            self.frame_period_ns = float(np.median(self._gaps))
+        band = s.deployment_threshold_rad
+        if self.deployed_ns is None:
             self.deployed_ns = self._crossing(stamp_ns, offset)
+            if self.deployed_ns is not None and abs(offset) > band:
+                # In and out again between two samples: out at the far edge of the band.
+                assert self._previous is not None
+                t_prev, off_prev = self._previous
+                far = -band if off_prev > 0.0 else band
+                self._left_ns = t_prev + (off_prev - far) / (off_prev - offset) * (stamp_ns - t_prev)
+                self.shorter_than_frame = True
+        elif self._left_ns is None and abs(offset) > band:
+            assert self._previous is not None
+            t_prev, off_prev = self._previous
+            edge = band if offset > 0.0 else -band
+            self._left_ns = t_prev + (edge - off_prev) / (offset - off_prev) * (stamp_ns - t_prev)
+            if self._left_ns - self.deployed_ns < self.frame_period_ns:
+                self.shorter_than_frame = True
         if self.deployed_ns is None or stamp_ns <= self.window_end_ns:
             progress = self._direction * offset
             if progress > self._peak_progress:
@@ -96,15 +125,13 @@ class DeploymentTracker:
                 self.peak_theta1_rad = theta1_rad
         self._previous = (stamp_ns, offset)
 
-    def _crossing(self, stamp_ns: int, offset: float) -> float:
+    def _crossing(self, stamp_ns: int, offset: float) -> float | None:
+        """Entry into the band on the segment from the previous sample, or ``None``."""
+        band = self.settings.deployment_threshold_rad
         if self._previous is None:
-            return float(stamp_ns)  # already deployed at the first sample
+            return float(stamp_ns) if abs(offset) <= band else None  # deployed at the start
         t_prev, off_prev = self._previous
-        # Both offsets share the deploying direction's sign before and at the crossing.
-        a, b = abs(off_prev), abs(offset)
-        edge = self.settings.deployment_threshold_rad
-        w = (a - edge) / (a - b) if a != b else 1.0
-        return t_prev + min(max(w, 0.0), 1.0) * (stamp_ns - t_prev)
+        return band_entry(float(t_prev), off_prev, float(stamp_ns), offset, band)
 
     @property
     def window_end_ns(self) -> float:
@@ -247,6 +274,8 @@ class ComparisonMetrics:
             out[f"{label}/peak_time_s"] = _since(tracker.peak_ns, t0)
             out[f"{label}/peak_theta1_rad"] = tracker.peak_theta1_rad
             out[f"{label}/overshoot_rad"] = tracker.overshoot_rad
+            out[f"{label}/frame_period_s"] = tracker.frame_period_ns * 1e-9
+            out[f"{label}/deployment_shorter_than_frame_count"] = float(tracker.shorter_than_frame)
         out["deployment_time_error_s"] = (
             out["predicted/deployment_time_s"] - out["measured/deployment_time_s"]
         )

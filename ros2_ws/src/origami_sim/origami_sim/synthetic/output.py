@@ -19,8 +19,11 @@ from typing import Any
 import yaml
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
+from origami_msgs_py.convert import new_message, to_message, typestore
+from origami_msgs_py.samples import PanelPose, Pose
 
 from origami_sim.synthetic.recording import CaptureFrame
+from origami_sim.synthetic.rigs import MSGTYPES, RigVariant
 
 TRUTH_FILE = "truth.yaml"
 LABEL_KEY = "synthetic"
@@ -102,3 +105,65 @@ def label_for(truth: dict[str, Any]) -> dict[str, str]:
         "truth_model": truth["truth_model"]["name"],
         "truth_json": json.dumps(truth, sort_keys=True, separators=(",", ":")),
     }
+
+
+def write_variant_bag(path: Path, frames: list[CaptureFrame], variant: RigVariant) -> dict[str, int]:
+    """Write the captured frames as another rig records them (:mod:`.rigs`); per-topic counts.
+
+    ``transform``: one ``TransformStamped`` per panel on ``/vicon/<subject>/<segment>`` (child
+    frame ``vicon/<subject>/<segment>``) plus the labelled markers; ``tf``: one ``TFMessage`` per
+    frame on ``/tf`` with every panel seen (child frames ``<subject>/<segment>``, parent
+    ``world``); ``pose``: one ``PoseStamped`` per panel on ``/vrpn_mocap/<subject>/pose``.
+    """
+    msgtype = MSGTYPES[variant.message]
+    with ContractBagWriter(path) as writer:
+        for panel in contract.PANELS:
+            writer.connection(variant.topic(panel), msgtype, contract.STREAM_QOS)
+        if variant.message == "transform":
+            writer.connection(contract.MARKERS.name, contract.MARKERS.msgtype, contract.MARKERS.qos)
+        for frame in frames:
+            log_ns = frame.log_time_ns
+            if variant.message == "tf":
+                transforms = [
+                    _stamped(pose.stamp_ns, variant.child_frame(pose.panel), pose.pose)
+                    for pose in frame.poses
+                ]
+                if transforms:
+                    message = new_message("tf2_msgs/msg/TFMessage", transforms=transforms)
+                    writer.write_raw("/tf", msgtype, log_ns, _cdr(message, msgtype))
+            for n, pose in enumerate(frame.poses if variant.message != "tf" else ()):
+                topic = variant.topic(pose.panel)
+                if variant.message == "pose":
+                    message = new_message(
+                        msgtype,
+                        header=_stamped(pose.stamp_ns, "", pose.pose).header,
+                        pose=new_message(
+                            "geometry_msgs/msg/Pose",
+                            position=new_message(
+                                "geometry_msgs/msg/Point",
+                                **dict(zip("xyz", map(float, pose.pose.translation), strict=True)),
+                            ),
+                            orientation=_stamped(pose.stamp_ns, "", pose.pose).transform.rotation,
+                        ),
+                    )
+                else:
+                    subject, segment = variant.subject_segment(pose.panel)
+                    message = _stamped(pose.stamp_ns, f"vicon/{subject}/{segment}", pose.pose)
+                writer.write_raw(
+                    topic, msgtype, log_ns + n * MESSAGE_SPACING_NS, _cdr(message, msgtype)
+                )
+            if variant.message == "transform" and frame.markers.visible.any():
+                writer.write(frame.markers, log_time_ns=log_ns + 4 * MESSAGE_SPACING_NS)
+        counts = dict(writer.counts)
+    return counts
+
+
+def _stamped(stamp_ns: int, child: str, pose: Pose) -> Any:
+    """A ``TransformStamped`` in ``world`` (the contract's converter, another child frame)."""
+    message = to_message(PanelPose(stamp_ns, "P1", pose))
+    message.child_frame_id = child
+    return message
+
+
+def _cdr(message: Any, msgtype: str) -> bytes:
+    return bytes(typestore().serialize_cdr(message, msgtype))
