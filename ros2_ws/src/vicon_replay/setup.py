@@ -8,6 +8,7 @@ setup(
     name=PACKAGE,
     version="0.1.0",
     packages=find_packages(exclude=["test", "test.*"]),
+    package_data={"vicon_replay": ["rigs/*.yaml"]},
     data_files=[
         ("share/ament_index/resource_index/packages", [f"resource/{PACKAGE}"]),
         (f"share/{PACKAGE}", ["package.xml"]),
@@ -27,6 +28,7 @@ setup(
             "vicon_import = vicon_replay.cli.import_mocap:main",
             "vicon_article = vicon_replay.cli.article:main",
             "vicon_bag_check = vicon_replay.cli.bag_check:main",
+            "vicon_register = vicon_replay.cli.register:main",
         ],
     },
 )
