@@ -3,8 +3,14 @@
 Input is a stream of configuration coordinates of the structure, sampled at the capture rate:
 hinge states, or (model-free) the poses of the panels relative to the root panel
 (:func:`relative_coordinates`: metres and radians). Before release the clamped structure is at
-rest, so the first ``reference_s`` of the recording give the rest configuration (median) and the
-measurement noise (scaled median absolute deviation, floored at ``min_noise``).
+rest, so the first quiet samples of the recording give the rest configuration (median) and the
+measurement noise (the larger of the scaled median absolute deviation and the standard
+deviation, floored at ``min_noise``). The reference
+starts with the first ``min_reference_samples`` samples (the minimum the detector needs) and
+grows with every later quiet sample up to ``reference_s``; there is no fixed minimum hold, so a
+release 60 ms into the recording is dated as well as one after seconds. A release dated before
+the end of those first samples is refused (:attr:`ReleaseDetector.refusal` names the minimum)
+rather than reported at a clamped instant.
 
 Deployment is confirmed when the largest deviation from rest, in noise units, stays above
 ``threshold`` for ``persist_s``. The onset is then dated from the excursion that led there (the
@@ -12,6 +18,11 @@ run of samples above ``onset`` sigmas): a structure released from rest moves wit
 acceleration and zero velocity, so the deviation grows as ``(t - t0)^2`` and its square root is
 linear in time; a least-squares line through ``sqrt(deviation)`` of the excursion's first
 ``fit_samples`` samples crosses zero at the release instant ``t0``.
+
+Measured error on the synthetic campaign (shipped bags, truth.yaml's ``release_stamp_ns``;
+``tests/test_release.py::test_release_error_on_the_shipped_synthetic_trials``): within
++-2 ms on every trial (the release falls between frames; the onset extrapolation is what
+resolves it below the 10 ms frame period).
 """
 
 from __future__ import annotations
@@ -31,7 +42,9 @@ class ReleaseConfig:
     """Tuning of :class:`ReleaseDetector` (times in s, noise in coordinate units).
 
     Attributes:
-        reference_s: Length of the quiet (clamped) stretch at the start used as reference.
+        reference_s: Longest quiet (clamped) stretch at the start used as reference.
+        min_reference_samples: Samples the rest and noise estimates need before anything is
+            detected; a release before their end is refused.
         threshold: Deviation (noise sigmas) that, held for ``persist_s``, confirms deployment.
         onset: Lower deviation (sigmas) whose crossing, with ``threshold``'s, dates the onset.
         persist_s: How long the deviation must stay above ``threshold``.
@@ -40,6 +53,7 @@ class ReleaseConfig:
     """
 
     reference_s: float = 0.2
+    min_reference_samples: int = 8
     threshold: float = 12.0
     onset: float = 4.0
     persist_s: float = 0.05
@@ -70,7 +84,11 @@ class ReleaseDetector:
     def __init__(self, config: ReleaseConfig | None = None) -> None:
         self.config = config or ReleaseConfig()
         self.release: Release | None = None
+        self.refusal: str | None = None
+        """Why no release can be reported (set once; the detector then stays silent)."""
         self._reference: list[FloatArray] = []
+        self._reference_end_ns: int | None = None  # stamp of the min_reference_samples-th sample
+        self._reference_open = True
         self._first_ns: int | None = None
         self._rest: FloatArray | None = None
         self._noise: FloatArray | None = None
@@ -79,24 +97,26 @@ class ReleaseDetector:
 
     def update(self, stamp_ns: int, coordinates: FloatArray) -> Release | None:
         """Feed one sample (NaN samples are ignored); returns the release once, when confirmed."""
-        if self.release is not None:
+        if self.release is not None or self.refusal is not None:
             return None
         coordinates = np.asarray(coordinates, dtype=np.float64)
         if not np.all(np.isfinite(coordinates)):
             return None
         cfg = self.config
-        if self._rest is None:
-            self._first_ns = self._first_ns if self._first_ns is not None else stamp_ns
-            self._reference.append(coordinates)
-            if stamp_ns - self._first_ns >= cfg.reference_s * 1e9 and len(self._reference) >= 5:
-                stack = np.stack(self._reference)
-                self._rest = np.median(stack, axis=0)
-                mad = np.median(np.abs(stack - self._rest), axis=0)
-                self._noise = np.maximum(1.4826 * mad, cfg.min_noise)
-                self._reference = []
+        if self._first_ns is None:
+            self._first_ns = stamp_ns
+        if self._rest is None or self._noise is None:
+            self._add_reference(coordinates)
+            if len(self._reference) >= cfg.min_reference_samples:
+                self._reference_end_ns = stamp_ns
             return None
-        assert self._noise is not None
         deviation = float(np.max(np.abs(coordinates - self._rest) / self._noise))
+        within = stamp_ns - self._first_ns <= cfg.reference_s * 1e9
+        if self._reference_open and within and deviation < cfg.threshold:
+            # Early on the noise estimate rests on a few samples; a quiet-enough sample
+            # improves it (a real excursion soon crosses the threshold and closes the window).
+            self._add_reference(coordinates)
+            deviation = float(np.max(np.abs(coordinates - self._rest) / self._noise))
         if deviation < cfg.onset:
             self._excursion.clear()
             self._above_since = None
@@ -106,19 +126,45 @@ class ReleaseDetector:
         if deviation < cfg.threshold:
             self._above_since = None
             return None
+        self._reference_open = False  # a real excursion: the rest is what came before it
         if self._above_since is None:
             self._above_since = stamp_ns
         if stamp_ns - self._above_since < cfg.persist_s * 1e9:
             return None
-        reference_end = (self._first_ns or 0) + cfg.reference_s * 1e9
         first = float(self._excursion[0][0])
+        onset = min(self._extrapolated_onset(first), first)
+        assert self._reference_end_ns is not None
+        if onset < self._reference_end_ns:
+            period = (self._reference_end_ns - self._first_ns) / max(cfg.min_reference_samples - 1, 1)
+            self.refusal = (
+                f"the structure moved {(onset - self._first_ns) * 1e-6:.0f} ms after the first "
+                f"sample, within the first {cfg.min_reference_samples} samples "
+                f"({(self._reference_end_ns - self._first_ns) * 1e-6:.0f} ms at "
+                f"{1e9 / period if period > 0 else float('nan'):.0f} Hz): the release detector "
+                f"needs at least {cfg.min_reference_samples} samples of the clamped rest before "
+                "the release"
+            )
+            return None
         self.release = Release(
-            stamp_ns=round(min(max(self._extrapolated_onset(first), reference_end), first)),
-            detected_ns=stamp_ns,
-            rest=self._rest,
-            noise=self._noise,
+            stamp_ns=round(onset), detected_ns=stamp_ns, rest=self._rest, noise=self._noise
         )
         return self.release
+
+    def _add_reference(self, coordinates: FloatArray) -> None:
+        """One more quiet sample: re-estimate the rest (median) and the noise.
+
+        The noise is the larger of the scaled MAD and the standard deviation: from a handful of
+        samples the MAD alone is often far too small for some coordinate, which then reads as
+        a persistent excursion.
+        """
+        self._reference.append(coordinates)
+        if len(self._reference) < self.config.min_reference_samples:
+            return
+        stack = np.stack(self._reference)
+        self._rest = np.median(stack, axis=0)
+        mad = np.median(np.abs(stack - self._rest), axis=0)
+        spread = np.maximum(1.4826 * mad, np.std(stack, axis=0, ddof=1))
+        self._noise = np.maximum(spread, self.config.min_noise)
 
     def _extrapolated_onset(self, fallback: float) -> float:
         """Zero crossing of the least-squares line through sqrt(deviation) of the excursion."""

@@ -43,6 +43,7 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
+from origami_sim.model.assembly import miura_rho
 from origami_sim.model.prototype import PANELS, PrototypeModel
 from scipy.spatial.transform import Rotation
 
@@ -89,6 +90,9 @@ class RegistrationLimits:
         min_rest_frames: Fewest such frames.
         min_reference_m: A panel's reference point must lie this far along the fold rays from
             the vertex to tell on which side of the vertex the panel is.
+        max_sector_disagreement_rad: P1's and P2's estimates of the sector angle must agree to
+            this (a flat-foldable vertex: P1 spans alpha, P2 180 deg - alpha); a topic map that
+            swaps panels breaks it.
     """
 
     min_frames: int = 20
@@ -98,6 +102,7 @@ class RegistrationLimits:
     deployed_within_rad: float = np.radians(10.0)
     min_rest_frames: int = 5
     min_reference_m: float = 10.0e-3
+    max_sector_disagreement_rad: float = np.radians(1.0)
 
 
 @dataclass(frozen=True)
@@ -341,8 +346,8 @@ def _wahba(measured: list[FloatArray], pattern: list[FloatArray]) -> FloatArray:
 
 
 def _miura_rho(fold_2_1: FloatArray, alpha: float) -> FloatArray:
-    """Folds 1-4 = 3-2 of the rigid Miura motion from fold 2-1 (rad), model sign convention."""
-    return 2.0 * np.arctan(np.cos(alpha) * np.tan(0.5 * fold_2_1))
+    """Folds 1-4 = 3-2 of the rigid Miura motion from fold 2-1 (rad), with fold 2-1's sign."""
+    return np.sign(fold_2_1) * miura_rho(fold_2_1, alpha)
 
 
 def _axis_angle(axis: FloatArray, angle: FloatArray) -> FloatArray:
@@ -460,6 +465,14 @@ def _solve(
     alpha_p1 = float(np.arccos(np.clip(r14 @ r21_p1, -1.0, 1.0)))
     alpha_p2 = float(np.pi - np.arccos(np.clip(r21_p2 @ r32, -1.0, 1.0)))
     alpha = 0.5 * (alpha_p1 + alpha_p2)
+    if abs(alpha_p1 - alpha_p2) > limits.max_sector_disagreement_rad or not 0.0 < alpha < np.pi / 2:
+        raise RegistrationError(
+            f"P1's fold rays span {np.degrees(alpha_p1):.1f} deg and P2's "
+            f"{180.0 - np.degrees(alpha_p2):.1f} deg; the model's layout needs alpha and "
+            f"180 - alpha with alpha < 90 deg (agreeing to "
+            f"{np.degrees(limits.max_sector_disagreement_rad):.1f} deg): the topic map does not "
+            "put the panels where the model has them (panels swapped?)"
+        )
     u14 = np.array([1.0, 0.0, 0.0])
     u21 = np.array([np.cos(alpha), np.sin(alpha), 0.0])
     u32 = np.array([-1.0, 0.0, 0.0])
