@@ -13,20 +13,25 @@ the end of those first samples is refused (:attr:`ReleaseDetector.refusal` names
 rather than reported at a clamped instant.
 
 Deployment is confirmed when the largest deviation from rest, in noise units, stays above
-``threshold`` for ``persist_s``. The onset is then dated from the excursion that led there (the
-run of samples above ``onset`` sigmas): a structure released from rest moves with a finite
-acceleration and zero velocity, so the deviation grows as ``(t - t0)^2`` and its square root is
-linear in time; a least-squares line through ``sqrt(deviation)`` of the excursion's first
-``fit_samples`` samples crosses zero at the release instant ``t0``.
+``threshold`` for ``persist_s``. The onset is then dated from the samples that led there: their
+deviation from rest is projected on the direction of the confirmed excursion (a matched
+signal ``s(t)``, unit noise), and a structure released from rest at ``t0`` moves as
+``s = a (t - t0)^2 + b (t - t0)^3`` (finite acceleration, zero velocity, a changing
+acceleration as the hinge moment falls off), zero before ``t0``. ``t0`` is the least-squares
+fit of that model to the samples from ``onset_window_s`` before the first one above ``onset``
+sigmas up to the confirming sample (a grid of 1 ms, then 20 us, over ``t0``; ``a``, ``b``
+linear at each ``t0``).
 
 Measured error on the synthetic campaign (shipped bags, truth.yaml's ``release_stamp_ns``;
-``tests/test_release.py::test_release_error_on_the_shipped_synthetic_trials``): within
-+-2 ms on every trial (the release falls between frames; the onset extrapolation is what
-resolves it below the 10 ms frame period).
+``tests/test_registration_release.py``): within 2 ms on every trial (the six shipped bags:
++0.5 to +1.5 ms; the release falls between frames, 10 ms apart). The former onset
+extrapolation (a line through the square root of the largest deviation) was 2.3 to 6.5 ms
+early on the same bags.
 """
 
 from __future__ import annotations
 
+from collections import deque
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -46,10 +51,11 @@ class ReleaseConfig:
         min_reference_samples: Samples the rest and noise estimates need before anything is
             detected; a release before their end is refused.
         threshold: Deviation (noise sigmas) that, held for ``persist_s``, confirms deployment.
-        onset: Lower deviation (sigmas) whose crossing, with ``threshold``'s, dates the onset.
+        onset: Lower deviation (sigmas): the first sample above it starts the excursion.
         persist_s: How long the deviation must stay above ``threshold``.
         min_noise: Floor of the noise estimate (m or rad), for noiseless or quantized data.
-        fit_samples: Samples of the excursion used to extrapolate back to the onset.
+        onset_window_s: How far before the excursion's first sample the onset may lie (and
+            the fit's samples start).
     """
 
     reference_s: float = 0.2
@@ -58,7 +64,7 @@ class ReleaseConfig:
     onset: float = 4.0
     persist_s: float = 0.05
     min_noise: float = 1e-4
-    fit_samples: int = 6
+    onset_window_s: float = 0.1
 
 
 @dataclass(frozen=True)
@@ -92,7 +98,8 @@ class ReleaseDetector:
         self._first_ns: int | None = None
         self._rest: FloatArray | None = None
         self._noise: FloatArray | None = None
-        self._excursion: list[tuple[int, float]] = []  # first samples above `onset`
+        self._excursion_start: int | None = None  # stamp of the first sample above `onset`
+        self._recent: deque[tuple[int, FloatArray]] = deque()  # samples since the reference
         self._above_since: int | None = None  # start of the current run above `threshold`
 
     def update(self, stamp_ns: int, coordinates: FloatArray) -> Release | None:
@@ -117,12 +124,16 @@ class ReleaseDetector:
             # improves it (a real excursion soon crosses the threshold and closes the window).
             self._add_reference(coordinates)
             deviation = float(np.max(np.abs(coordinates - self._rest) / self._noise))
+        self._recent.append((stamp_ns, coordinates))
+        horizon = (cfg.onset_window_s + cfg.persist_s) * 1e9 + 0.2e9
+        while stamp_ns - self._recent[0][0] > horizon:
+            self._recent.popleft()
         if deviation < cfg.onset:
-            self._excursion.clear()
+            self._excursion_start = None
             self._above_since = None
             return None
-        if len(self._excursion) < cfg.fit_samples:
-            self._excursion.append((stamp_ns, deviation))
+        if self._excursion_start is None:
+            self._excursion_start = stamp_ns
         if deviation < cfg.threshold:
             self._above_since = None
             return None
@@ -131,9 +142,9 @@ class ReleaseDetector:
             self._above_since = stamp_ns
         if stamp_ns - self._above_since < cfg.persist_s * 1e9:
             return None
-        first = float(self._excursion[0][0])
-        onset = min(self._extrapolated_onset(first), first)
-        assert self._reference_end_ns is not None
+        assert self._reference_end_ns is not None and self._excursion_start is not None
+        onset = self._fitted_onset(coordinates, max(self._first_ns, self._excursion_start
+                                                    - cfg.onset_window_s * 1e9))
         if onset < self._reference_end_ns:
             period = (self._reference_end_ns - self._first_ns) / max(cfg.min_reference_samples - 1, 1)
             self.refusal = (
@@ -166,14 +177,27 @@ class ReleaseDetector:
         spread = np.maximum(1.4826 * mad, np.std(stack, axis=0, ddof=1))
         self._noise = np.maximum(spread, self.config.min_noise)
 
-    def _extrapolated_onset(self, fallback: float) -> float:
-        """Zero crossing of the least-squares line through sqrt(deviation) of the excursion."""
-        if len(self._excursion) < 2:
-            return fallback
-        times = np.array([t for t, _ in self._excursion], dtype=np.float64)
-        roots = np.sqrt([d for _, d in self._excursion])
-        slope, intercept = np.polyfit(times - times[0], roots, 1)
-        return fallback if slope <= 0.0 else times[0] - intercept / slope
+    def _fitted_onset(self, confirming: FloatArray, earliest: float) -> float:
+        """Least-squares onset ``t0`` of ``s = a tau^2 + b tau^3`` (see the module docstring)."""
+        assert self._rest is not None and self._noise is not None
+        direction = (confirming - self._rest) / self._noise
+        direction /= np.linalg.norm(direction)
+        stamps = np.array([t for t, _ in self._recent], dtype=np.float64)
+        signal = np.array([((c - self._rest) / self._noise) @ direction for _, c in self._recent])
+        keep = stamps >= earliest
+        stamps, signal = stamps[keep], signal[keep]
+        latest = float(self._excursion_start if self._excursion_start is not None else stamps[-1])
+
+        def misfit(t0: float) -> float:
+            tau = np.clip(stamps - t0, 0.0, None) * 1e-9  # s
+            basis = np.column_stack([tau**2, tau**3])
+            coef, *_ = np.linalg.lstsq(basis, signal, rcond=None)
+            return float(np.sum((signal - basis @ coef) ** 2))
+
+        coarse = np.arange(earliest, latest + 1.0, 1e6)
+        best = float(coarse[int(np.argmin([misfit(t) for t in coarse]))])
+        fine = np.arange(max(earliest, best - 1e6), min(latest, best + 1e6) + 1.0, 2e4)
+        return float(fine[int(np.argmin([misfit(t) for t in fine]))])
 
 
 def relative_coordinates(poses: Mapping[str, Pose], root: str) -> FloatArray:
