@@ -119,9 +119,8 @@ class ReleaseDetector:
             return None
         deviation = float(np.max(np.abs(coordinates - self._rest) / self._noise))
         within = stamp_ns - self._first_ns <= cfg.reference_s * 1e9
-        if self._reference_open and within and deviation < cfg.threshold:
-            # Early on the noise estimate rests on a few samples; a quiet-enough sample
-            # improves it (a real excursion soon crosses the threshold and closes the window).
+        if self._reference_open and within and deviation < cfg.onset:
+            # Early on, the estimates rest on a few samples: every quiet one improves them.
             self._add_reference(coordinates)
             deviation = float(np.max(np.abs(coordinates - self._rest) / self._noise))
         self._recent.append((stamp_ns, coordinates))
