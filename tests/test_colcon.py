@@ -47,7 +47,9 @@ def test_every_package_and_executable_is_installed(colcon_install: Path) -> None
         assert (share / "ament_index" / "resource_index" / "packages" / package).is_file()
         assert (share / package / "package.xml").is_file()
     entry_points = {
-        "vicon_replay": ["vicon_replay", "vicon_import", "vicon_article", "vicon_bag_check"],
+        "vicon_replay": [
+            "vicon_replay", "vicon_import", "vicon_article", "vicon_bag_check", "vicon_register"
+        ],
         "origami_sim": [
             "origami_sim",
             "comparator",

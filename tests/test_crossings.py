@@ -10,6 +10,7 @@ import math
 
 import numpy as np
 import pytest
+from origami_msgs_py.contract import HINGE_STATES
 from origami_sim.compare.crossings import (
     band_entry,
     band_intervals,
@@ -18,7 +19,6 @@ from origami_sim.compare.crossings import (
     level_crossings,
 )
 from origami_sim.compare.metrics import ComparisonMetrics, MetricSettings
-from origami_msgs_py.contract import HINGE_STATES
 
 PERIOD = 0.01
 BAND = math.radians(5.0)

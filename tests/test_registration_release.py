@@ -14,10 +14,9 @@ import yaml
 from origami_msgs_py.bag import read_samples
 from origami_msgs_py.samples import PanelPose
 from scipy.spatial.transform import Rotation
+from test_release import RATE_HZ, T0_NS, frame
 from vicon_replay.measurement import FrameAssembler
 from vicon_replay.release import ReleaseDetector, relative_coordinates
-
-from test_release import RATE_HZ, T0_NS, frame
 
 BAGS = Path(__file__).resolve().parents[1] / "bags"
 
@@ -59,9 +58,11 @@ def test_release_error_on_the_shipped_synthetic_trials_is_within_2_ms(bag: Path)
     detector = ReleaseDetector()
     frames = FrameAssembler(["P1", "P2", "P3", "P4"])
     for _, _, sample in read_samples(bag):
-        if isinstance(sample, PanelPose) and (poses := frames.add(sample)) is not None:
-            if detector.update(sample.stamp_ns, relative_coordinates(poses, "P4")) is not None:
-                break
+        poses = frames.add(sample) if isinstance(sample, PanelPose) else None
+        if poses is not None and detector.update(
+            sample.stamp_ns, relative_coordinates(poses, "P4")
+        ):
+            break
     assert detector.release is not None, detector.refusal
     error_ms = (detector.release.stamp_ns - truth) / 1e6
     assert abs(error_ms) < 2.0, error_ms
