@@ -113,7 +113,7 @@ def write_variant_bag(path: Path, frames: list[CaptureFrame], variant: RigVarian
     ``transform``: one ``TransformStamped`` per panel on ``/vicon/<subject>/<segment>`` (child
     frame ``vicon/<subject>/<segment>``) plus the labelled markers; ``tf``: one ``TFMessage`` per
     frame on ``/tf`` with every panel seen (child frames ``<subject>/<segment>``, parent
-    ``world``); ``pose``: one ``PoseStamped`` per panel on ``/vrpn_mocap/<subject>/pose``.
+    ``world``); ``pose``: one ``PoseStamped`` per panel on ``/vrpn_mocap/<tracker>/pose``.
     """
     msgtype = MSGTYPES[variant.message]
     with ContractBagWriter(path) as writer:

@@ -12,7 +12,8 @@ section 5), with the answer in the truth file so the registration can be checked
 - ``sector_angle_deg``: the prototype's sector angle differs from the model file's;
 - ``message``: ``transform`` (vicon_bridge, ``TransformStamped``), ``tf`` (the ROS 2 bridge:
   ``/tf`` ``TFMessage`` with child frames ``<subject>/<segment>``), ``pose`` (vrpn_mocap:
-  ``PoseStamped`` on ``/vrpn_mocap/<subject>/pose``).
+  ``PoseStamped`` on ``/vrpn_mocap/<tracker>/pose``, one tracker per panel: the subject, or
+  ``<subject>_<segment>`` with a single subject).
 
 Frames: ``P_i(t)`` is the model's panel frame of the truth motion; the physical panel frame is
 ``F_i = M P_i M`` (``M`` the reflection, identity without ``mirror``); the segment frame is
@@ -88,8 +89,9 @@ class RigVariant:
         subject, segment = self.subject_segment(panel)
         if self.message == "tf":
             return "/tf"
-        if self.message == "pose":
-            return f"/vrpn_mocap/{subject}/pose"
+        if self.message == "pose":  # one VRPN tracker per rigid body
+            tracker = subject if self.subjects == "per_panel" else f"{subject}_{segment}"
+            return f"/vrpn_mocap/{tracker}/pose"
         return f"/vicon/{subject}/{segment}"
 
     def child_frame(self, panel: str) -> str:
