@@ -350,6 +350,21 @@ def _miura_rho(fold_2_1: FloatArray, alpha: float) -> FloatArray:
     return np.sign(fold_2_1) * miura_rho(fold_2_1, alpha)
 
 
+def _folded_sense(model: PrototypeModel) -> float:
+    """Sign of fold 2-1 when folded in the model's layout (from its initial-state presets)."""
+    signs = {
+        float(np.sign(preset["fold_2_1_deg"]))
+        for preset in model.presets.values()
+        if isinstance(preset, dict) and preset.get("fold_2_1_deg")
+    }
+    if len(signs) != 1:
+        raise RegistrationError(
+            f"model {model.source}: the initial_states presets must give fold_2_1_deg of one "
+            f"sign (the folded sense of fold 2-1); found signs {sorted(signs)}"
+        )
+    return signs.pop()
+
+
 def _axis_angle(axis: FloatArray, angle: FloatArray) -> FloatArray:
     return Rotation.from_rotvec(np.outer(np.atleast_1d(angle), axis)).as_matrix()
 
@@ -487,7 +502,7 @@ def _solve(
             f"fold 2-1 never folded beyond {np.degrees(abs(fold_2_1[folded])):.1f} deg; "
             "the layout (model or mirror) follows from the folded state"
         )
-    model_sense = float(np.sign(model.presets["idealised"]["fold_2_1_deg"]))
+    model_sense = _folded_sense(model)
     if np.sign(fold_2_1[folded]) != model_sense:
         return None
     rest = np.abs(fold_2_1) <= limits.deployed_within_rad
