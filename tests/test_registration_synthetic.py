@@ -48,6 +48,8 @@ VARIANTS = {
 }
 KIND = {"transform": "TransformStamped", "tf": "tf", "pose": "PoseStamped"}
 
+pytestmark = pytest.mark.slow  # three truth simulations of 1.7 s each
+
 
 @pytest.fixture(scope="module", params=list(VARIANTS))
 def trial(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory):
