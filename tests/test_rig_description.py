@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from origami_msgs_py.convert import new_message, ns_to_stamp
+from origami_msgs_py.convert import new_message, ns_to_stamp, typestore
 from origami_sim.model.prototype import PANELS
 from scipy.spatial.transform import Rotation
 from vicon_replay.registration import Registration, SegmentTransform
@@ -20,6 +20,7 @@ from vicon_replay.rig import (
     load_rig,
     rig_from_dict,
 )
+from vicon_replay.rig_bag import contract_poses
 
 STAMP = 1_600_000_000_123_456_789
 
@@ -230,3 +231,17 @@ def test_a_registered_rig_round_trips_through_its_file(tmp_path: Path) -> None:
     R, t = np.eye(3), np.array([1.0, 2.0, 3.0])
     a, b = rig.map_pose("P3", R, t), again.map_pose("P3", R, t)
     np.testing.assert_allclose(a.translation, b.translation, atol=1e-8)
+
+
+def test_recorded_bytes_become_contract_samples_of_the_model_panels() -> None:
+    rig = rig_from_dict(_mixed_rig()).with_registration(
+        _registration({p: SegmentTransform(np.eye(3), np.array([0.0, 0.0, 0.1])) for p in PANELS})
+    )
+    tf = new_message("tf2_msgs/msg/TFMessage", transforms=[
+        _transform("panel3/panel3", np.array([1.0, 2.0, 3.0]), np.array([0.0, 0.0, 0.0, 1.0])),
+    ])
+    data = bytes(typestore().serialize_cdr(tf, "tf2_msgs/msg/TFMessage"))
+    (sample,) = contract_poses(rig, "/tf", "tf2_msgs/msg/TFMessage", data, subject="lab")
+    assert (sample.panel, sample.subject, sample.stamp_ns) == ("P3", "lab", STAMP)
+    np.testing.assert_allclose(sample.pose.translation, [1.0, 2.0, 3.1])
+    assert contract_poses(rig, "/tf", "geometry_msgs/msg/TransformStamped", data) == []

@@ -3,6 +3,8 @@
 - :func:`read_segment_tracks`: every segment pose of a bag the rig description maps (any of
   ``TransformStamped``, ``PoseStamped``, ``/tf`` child frames, labelled markers), per model
   panel, for :func:`vicon_replay.registration.register_segments`.
+- :func:`contract_poses`: one recorded message (CDR bytes) -> the contract's ``PanelPose``
+  samples of the model panels it carries (what a replay node publishes and derives from);
 - :func:`convert_to_contract`: a new bag in the contract's layout: the MODEL panel frames
   (stored registration applied) as ``TransformStamped`` on ``/vicon/<subject>/P1..P4``, which
   every tool of the suite (``vicon_replay``, ``origami_campaign``, the demo) accepts unchanged.
@@ -79,6 +81,27 @@ def read_segment_tracks(path: str | Path, rig: Rig) -> dict[str, SegmentTrack]:
     return tracks
 
 
+def contract_poses(
+    rig: Rig, topic: str, msgtype: str, data: bytes, subject: str = contract.SUBJECT
+) -> list[PanelPose]:
+    """The model panel poses one recorded message carries, as contract samples.
+
+    ``PanelPose.panel`` is the model panel (P1..P4), ``subject`` that of the contract topics
+    ``/vicon/<subject>/<panel>``; the stamps are the recorded header stamps. A topic the rig
+    does not map gives nothing.
+
+    Raises:
+        NotRegisteredError: the rig maps segment poses and holds no registration.
+    """
+    if rig.topics().get(topic) != msgtype:
+        return []
+    decoded = deserialize(data, msgtype)
+    return [
+        PanelPose(stamp, panel, pose, subject=subject)
+        for panel, stamp, pose in rig.map_message(topic, msgtype, decoded)
+    ]
+
+
 def convert_to_contract(
     source: str | Path, rig: Rig, target: str | Path, subject: str = contract.SUBJECT
 ) -> dict[str, int]:
@@ -105,12 +128,9 @@ def convert_to_contract(
                 if spec.msgtype == "geometry_msgs/msg/TransformStamped":
                     writer.connection(spec.name, spec.msgtype, spec.qos)
             for message in bag.messages(topics=set(types)):
-                decoded = deserialize(message.data, types[message.topic])
-                for panel, stamp, pose in rig.map_message(message.topic, types[message.topic],
-                                                          decoded):
-                    writer.write(
-                        PanelPose(stamp, panel, pose, subject=subject), log_time_ns=message.stamp_ns
-                    )
+                msgtype = types[message.topic]
+                for sample in contract_poses(rig, message.topic, msgtype, message.data, subject):
+                    writer.write(sample, log_time_ns=message.stamp_ns)
             counts = dict(writer.counts)
     label_bag(target, {CONVERTED_KEY: str(Path(source).resolve()),
                     "rig": str(rig.source) if rig.source else rig.name})
