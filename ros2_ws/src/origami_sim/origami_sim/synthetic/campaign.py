@@ -191,7 +191,7 @@ def _record_variant(
     rot_f, trans_f = rigs.physical_motion(variant, motion.rotations, motion.translations)
     markers = layout.positions @ variant.reflection()  # physical markers in physical frames
     panel_of = np.array([PANELS.index(p) for p in layout.panels])
-    R_y, p_y = rigs.segment_offsets(variant, rot_f, trans_f, markers, panel_of)
+    R_y, p_y = rigs.segment_offsets(variant, rot_f, markers, panel_of)
     rot_s = rot_f @ R_y[None]
     trans_s = trans_f + np.einsum("fpij,pj->fpi", rot_f, p_y)
     in_segment = np.einsum("mji,mj->mi", R_y[panel_of], markers - p_y[panel_of])

@@ -113,13 +113,12 @@ def physical_motion(
 
 
 def segment_offsets(
-    variant: RigVariant, rotations: FloatArray, translations: FloatArray, markers: FloatArray,
-    panel_of: NDArray[np.int_],
+    variant: RigVariant, rotations: FloatArray, markers: FloatArray, panel_of: NDArray[np.int_]
 ) -> tuple[FloatArray, FloatArray]:
     """``Y_i`` (4, 3, 3), (4, 3): each segment frame in its physical panel frame.
 
     Args:
-        rotations, translations: physical panel frames ``F`` over the frames (first is used).
+        rotations: (n, 4, 3, 3) physical panel axes ``F`` in world (the first frame is used).
         markers: (m, 3) marker positions in their physical panel frame (m).
         panel_of: (m,) index of each marker's panel in contract order.
     """
