@@ -9,8 +9,8 @@ Definitions (every name ends with its unit; NaN when undefined, e.g. a run that 
   by :class:`origami_sim.compare.metrics.DeploymentTracker` (the comparator's definitions).
 - ``peak_rate_rad_per_s``: the largest ``|d theta1 / dt|`` of fold 4-3.
 - ``peak_kinetic_energy_J``: the largest kinetic energy of the four panels.
-- ``energy_released_J``: hinge strain energy at release minus at the first sample at or after
-  the deployment time (to the end of the run when it never deploys).
+- ``energy_released_J``: the largest drop of the hinge strain energy from its value at release
+  (the tapes' energy handed to the panels; a deployed stop's contact energy only adds).
 - ``closure_gap_max_m``, ``closure_rotation_max_rad``: the largest loop-closure position gap
   and rotation misalignment at fold 3-2 (numerical health: ~0 with projection).
 - ``final_theta1_rad``: fold 4-3 theta1 at the last sample.
@@ -55,7 +55,6 @@ def deployment_metrics(traj: Trajectory, deploy_threshold_rad: float) -> dict[st
         tracker.add(round(float(t) * 1e9), float(th))
     energy = traj.hinge_energy
     dep = traj.deployment_time
-    k = len(traj) - 1 if dep is None else min(int(np.searchsorted(traj.t, dep)), len(traj) - 1)
     closure = traj.closure_summary()
     out.update(
         deployment_time_s=math.nan if dep is None else float(dep),
@@ -63,7 +62,7 @@ def deployment_metrics(traj: Trajectory, deploy_threshold_rad: float) -> dict[st
         overshoot_rad=float(tracker.overshoot_rad),
         peak_rate_rad_per_s=float(np.max(np.abs(rate))),
         peak_kinetic_energy_J=float(np.max(traj.samples.kinetic)),
-        energy_released_J=float(energy[0] - energy[k]),
+        energy_released_J=float(energy[0] - np.min(energy)),
         closure_gap_max_m=closure["max_gap_m"],
         closure_rotation_max_rad=closure["max_rotation_rad"],
         final_theta1_rad=float(theta1[-1]),

@@ -52,6 +52,7 @@ seed on the client.
 from __future__ import annotations
 
 import copy
+import functools
 import hashlib
 import json
 import math
@@ -219,8 +220,13 @@ def hinge_law_items(hinge_set: str) -> list[tuple[str, dict[str, Any], str]]:
     """``(law stem, law spec with its reading applied, label)`` of each law of a hinge set.
 
     ``hinge_set`` is a registered set name or a coefficient file (one law or a ``laws`` sum of
-    file references). Inline laws of a sum are named ``law<k>``.
+    file references). Inline laws of a sum are named ``law<k>``. The specs are fresh copies.
     """
+    return copy.deepcopy(_hinge_law_items(hinge_set))
+
+
+@functools.lru_cache(maxsize=16)
+def _hinge_law_items(hinge_set: str) -> list[tuple[str, dict[str, Any], str]]:
     sets = hinge_sets()
     if hinge_set in sets:
         items, base_dir, where = list(sets[hinge_set].laws), COEFFICIENT_DIR, hinge_set

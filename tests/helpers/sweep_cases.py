@@ -1,0 +1,57 @@
+"""Tiny sweep files for the tests, and their single-process reference rows."""
+
+from __future__ import annotations
+
+import struct
+from pathlib import Path
+
+import pyarrow as pa
+import yaml
+from origami_twin.sweep.design import design_runs
+from origami_twin.sweep.runner import run_rows
+from origami_twin.sweep.spec import load_sweep
+from origami_twin.sweep.store import row_schema
+
+
+def write_monte_carlo(folder: Path, runs: int, duration_s: float, name: str = "tiny") -> Path:
+    """A small Monte Carlo of short 4-DOF deployments (initial angle and tape thickness)."""
+    doc = {
+        "name": name,
+        "base": {"preset": "cup_down", "options": {"duration": duration_s, "integrator": "rk4",
+                                                   "step": 1e-3}},
+        "design": {"method": "monte_carlo", "runs": runs, "seed": 11},
+        "parameters": {
+            "initial.fold_4_3/theta1": {"unit": "deg", "distribution": "uniform",
+                                        "low": -179.5, "high": -170.0},
+            "hinge.tape_spring_prototype.thickness": {"unit": "mm", "distribution": "normal",
+                                                      "mean": 0.15, "std": 0.003},
+        },
+    }
+    path = folder / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(doc, sort_keys=False))
+    return path
+
+
+def reference_rows(path: Path) -> pa.Table:
+    """Every row of the sweep computed in this process, one after the other (no Dask)."""
+    spec = load_sweep(path)
+    runs = design_runs(spec)
+    return pa.Table.from_pylist(run_rows(spec, runs), schema=row_schema(spec, runs))
+
+
+def _same(x: object, y: object) -> bool:
+    if isinstance(x, float) and isinstance(y, float):
+        return struct.pack("<d", x) == struct.pack("<d", y)  # bit for bit, NaN included
+    return x == y
+
+
+def same_rows(a: pa.Table, b: pa.Table) -> bool:
+    """Equal parameters, metrics, statuses and reasons, bit for bit (wall time aside)."""
+    cols = [c for c in a.column_names if c != "run_wall_s"]
+    if cols != [c for c in b.column_names if c != "run_wall_s"] or a.num_rows != b.num_rows:
+        return False
+    return all(
+        all(_same(x, y) for x, y in zip(a.column(c).to_pylist(), b.column(c).to_pylist(),
+                                        strict=True))
+        for c in cols
+    )

@@ -1,0 +1,65 @@
+"""The per-run function: a diverging or impossible point is a row with its reason; metrics
+agree with the run API and with the physics of the run (in this process, no Dask)."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from origami_sim.simulate import SimOptions, simulate
+from origami_twin.sweep.design import design_runs
+from origami_twin.sweep.metrics import deployment_metrics
+from origami_twin.sweep.runner import build_hinge, run_rows
+from origami_twin.sweep.spec import parse_sweep
+
+DURATION = 0.6
+
+
+def _grid(**params: dict) -> list[dict]:
+    spec = parse_sweep({
+        "base": {"preset": "cup_down", "options": {"duration": DURATION}},
+        "design": {"method": "grid"},
+        "parameters": params,
+    })
+    return run_rows(spec, design_runs(spec))
+
+
+def test_diverging_and_impossible_points_are_rows_with_reasons() -> None:
+    rows = _grid(**{
+        "options.energy_guard": {"values": [1e-15, 0.01]},
+        "hinge.tape_spring_prototype.peak_moment_equal": {"unit": "N*mm", "values": [10.0, 168.8]},
+    })
+    by = {(r["options.energy_guard"], r["hinge.tape_spring_prototype.peak_moment_equal_N*mm"]): r
+          for r in rows}
+    diverged = by[(1e-15, 168.8)]
+    assert diverged["status"] == "diverged"
+    assert "work-energy balance" in diverged["reason"] and "t = " in diverged["reason"]
+    assert math.isnan(diverged["deployment_time_s"])
+    for guard in (1e-15, 0.01):
+        invalid = by[(guard, 10.0)]  # a peak below the steady moment is no tape spring
+        assert invalid["status"] == "invalid" and "peak moment" in invalid["reason"]
+    ok = by[(0.01, 168.8)]
+    assert ok["status"] == "ok" and ok["reason"] == ""
+    assert 0.0 < ok["deployment_time_s"] < DURATION
+
+
+def test_base_point_metrics_match_the_run_api() -> None:
+    (row,) = _grid(**{"initial.fold_4_3/theta1": {"unit": "deg", "values": [-179.0]}})
+    traj = simulate("cup_down", options=SimOptions(duration=DURATION))
+    expected = deployment_metrics(traj, SimOptions().deploy_threshold)
+    for name, value in expected.items():
+        assert row[name] == value or (math.isnan(row[name]) and math.isnan(value)), name
+    assert row["deployment_time_s"] == traj.deployment_time
+    # Free-floating and undamped until the stop: the strain energy the tapes release is the
+    # kinetic energy the panels reach (both sampled at 100 Hz around the impact).
+    assert row["energy_released_J"] == pytest.approx(row["peak_kinetic_energy_J"], rel=0.05)
+
+
+def test_more_tapes_deploy_faster_and_release_proportionally_more_energy() -> None:
+    rows = _grid(**{"hinge.tape_spring_prototype.n_tapes": {"values": [1, 2]}})
+    one, two = sorted(rows, key=lambda r: r["hinge.tape_spring_prototype.n_tapes"])
+    assert one["status"] == two["status"] == "ok"
+    assert two["deployment_time_s"] < one["deployment_time_s"]
+    law_1 = build_hinge("physical", (("tape_spring_prototype.n_tapes", 1),), (None,)).laws[0]
+    law_2 = build_hinge("physical", (("tape_spring_prototype.n_tapes", 2),), (None,)).laws[0]
+    assert law_2.stiffness == pytest.approx(2 * law_1.stiffness)
