@@ -7,6 +7,7 @@ worker count), each with a timeout that fails loudly and shows the processes' lo
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import signal
@@ -93,20 +94,14 @@ class DaskProcesses:
     def kill(self, name: str, sig: int = signal.SIGKILL, timeout: float = 30.0) -> int:
         """Send ``sig`` to a process's whole group; wait for it; return its exit code."""
         proc = self.procs[name]
-        try:
+        with contextlib.suppress(ProcessLookupError):
             os.killpg(proc.pid, sig)
-        except ProcessLookupError:
-            pass
         return proc.wait(timeout=timeout)
 
     def close(self) -> None:
         """Kill every process group started here (also the ones already ended: orphans)."""
         for proc in self.procs.values():
-            try:
+            with contextlib.suppress(ProcessLookupError, PermissionError):
                 os.killpg(proc.pid, signal.SIGKILL)
-            except (ProcessLookupError, PermissionError):
-                pass
-            try:
+            with contextlib.suppress(subprocess.TimeoutExpired):
                 proc.wait(timeout=30)
-            except subprocess.TimeoutExpired:
-                pass

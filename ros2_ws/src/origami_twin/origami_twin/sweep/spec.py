@@ -285,6 +285,11 @@ def _check_target(p: Parameter, base: Base, model_doc: Any, source: str) -> None
         if p.path not in _OPTION_FIELDS or p.path in _OPTION_FIXED:
             raise _fail(source, f"parameters.{p.name}", "not a SimOptions field (gravity and "
                         "offload lines are lab.*)")
+        for value in p.values or p.args.get("values", ()):
+            try:
+                SimOptions(**{**base.options, p.path: value}).validate()
+            except (TypeError, ValueError) as exc:
+                raise _fail(source, f"parameters.{p.name}", f"value {value!r}: {exc}") from exc
     elif p.path not in LAB_KEYS:
         raise _fail(source, f"parameters.{p.name}", f"lab keys are {LAB_KEYS}")
 
