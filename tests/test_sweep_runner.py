@@ -12,12 +12,12 @@ from origami_twin.sweep.metrics import deployment_metrics
 from origami_twin.sweep.runner import build_hinge, run_rows
 from origami_twin.sweep.spec import parse_sweep
 
-DURATION = 0.6
+DURATION = 1.0
 
 
 def _grid(**params: dict) -> list[dict]:
     spec = parse_sweep({
-        "base": {"preset": "cup_down", "options": {"duration": DURATION}},
+        "base": {"preset": "cup_down", "options": {"duration": DURATION, "integrator": "adaptive"}},
         "design": {"method": "grid"},
         "parameters": params,
     })
@@ -45,7 +45,7 @@ def test_diverging_and_impossible_points_are_rows_with_reasons() -> None:
 
 def test_base_point_metrics_match_the_run_api() -> None:
     (row,) = _grid(**{"initial.fold_4_3/theta1": {"unit": "deg", "values": [-179.0]}})
-    traj = simulate("cup_down", options=SimOptions(duration=DURATION))
+    traj = simulate("cup_down", options=SimOptions(duration=DURATION, integrator="adaptive"))
     expected = deployment_metrics(traj, SimOptions().deploy_threshold)
     for name, value in expected.items():
         assert row[name] == value or (math.isnan(row[name]) and math.isnan(value)), name
@@ -55,11 +55,13 @@ def test_base_point_metrics_match_the_run_api() -> None:
     assert row["energy_released_J"] == pytest.approx(row["peak_kinetic_energy_J"], rel=0.05)
 
 
-def test_more_tapes_deploy_faster_and_release_proportionally_more_energy() -> None:
+def test_the_tape_count_reaches_the_law_and_more_tapes_deploy_faster() -> None:
     rows = _grid(**{"hinge.tape_spring_prototype.n_tapes": {"values": [1, 2]}})
     one, two = sorted(rows, key=lambda r: r["hinge.tape_spring_prototype.n_tapes"])
     assert one["status"] == two["status"] == "ok"
-    assert two["deployment_time_s"] < one["deployment_time_s"]
+    assert 0.0 < two["deployment_time_s"] < DURATION
+    assert not one["deployment_time_s"] <= two["deployment_time_s"]  # later, or not in time
+    assert two["peak_rate_rad_per_s"] > one["peak_rate_rad_per_s"]
     law_1 = build_hinge("physical", (("tape_spring_prototype.n_tapes", 1),), (None,)).laws[0]
     law_2 = build_hinge("physical", (("tape_spring_prototype.n_tapes", 2),), (None,)).laws[0]
     assert law_2.stiffness == pytest.approx(2 * law_1.stiffness)

@@ -17,7 +17,7 @@ disk cache about a second) on every worker, present and future, before any job r
 Faults: a worker that dies mid-job (killed, out of memory, its node lost) has its jobs rerun
 elsewhere by the scheduler; each job's result is taken exactly once, in the order jobs finish,
 so no result is lost or duplicated. An exception inside a job is its :class:`JobOutcome`'s
-``error`` (after ``retries`` reruns), never a crash of the whole set.
+``error`` (after ``retries`` reruns, none by default), never a crash of the whole set.
 
 Use::
 
@@ -54,8 +54,10 @@ R = TypeVar("R")
 
 SCHEDULER_ENV = "DASK_SCHEDULER_ADDRESS"
 """Environment variable naming an existing scheduler (``tcp://host:8786``)."""
-DEFAULT_RETRIES = 2
-"""Reruns of a job whose callable raised (a lost worker's jobs are rerun by the scheduler)."""
+DEFAULT_RETRIES = 0
+"""Reruns of a job whose callable raised. None by default: the engine is deterministic, so a
+job's own exception would recur; a job lost with its worker is rerun by the scheduler anyway
+(up to ``distributed.scheduler.allowed-failures`` times, 3 by default)."""
 WORKER_WAIT_S = 60.0
 """How long to wait for a first worker on an existing scheduler (s)."""
 
@@ -200,7 +202,7 @@ def open_client(settings: ClusterSettings | None = None) -> Iterator[Client]:
                 host="127.0.0.1",
                 scheduler_port=0,
                 dashboard_address="127.0.0.1:0",
-                silence_logs=logging.ERROR,
+                silence_logs=logging.CRITICAL,  # a job's error is its outcome, not a log line
             )
             client = Client(cluster, set_as_default=False)
     except ExecutionError:
@@ -255,7 +257,7 @@ def map_jobs(
     bar = tqdm(total=sum(weight), unit=unit, desc=description or None, disable=not progress,
                file=sys.stderr, dynamic_ncols=True)
     try:
-        for future in as_completed(futures):
+        for future in as_completed(futures, loop=client.loop):
             k = futures[future]
             try:
                 outcome = JobOutcome(k, value=future.result())
