@@ -30,6 +30,8 @@ def procs(tmp_path: Path) -> Iterator[DaskProcesses]:
         p.close()
 
 
+@pytest.mark.slow
+@pytest.mark.timeout(900)  # real processes on a shared 2-core machine
 def test_sweep_through_scheduler_survives_a_killed_worker(procs: DaskProcesses,
                                                           tmp_path: Path) -> None:
     sweep = write_monte_carlo(tmp_path, runs=10, duration_s=0.4)
@@ -46,7 +48,7 @@ def test_sweep_through_scheduler_survives_a_killed_worker(procs: DaskProcesses,
     wait_for(lambda: len(list(parts.glob("part-*.parquet"))) >= 2, 180,
              "the first rows of the sweep", procs.logs)
     procs.kill("w2")  # mid-sweep: w2 holds a running task (one row per task, both busy)
-    assert cli.wait(timeout=300) == 0, procs.logs()
+    assert cli.wait(timeout=600) == 0, procs.logs()
     table = pq.read_table(out / "runs.parquet")
     ids = table.column("run_id").to_pylist()
     assert sorted(ids) == sorted(reference.column("run_id").to_pylist())
@@ -56,6 +58,7 @@ def test_sweep_through_scheduler_survives_a_killed_worker(procs: DaskProcesses,
     assert "dask cluster: scheduler tcp://127.0.0.1" in procs.log("cli")
 
 
+@pytest.mark.timeout(600)
 def test_campaign_jobs_run_through_the_layer_and_a_broken_worker_is_named(
         procs: DaskProcesses, tmp_path: Path) -> None:
     blocker = tmp_path / "no_engine.py"

@@ -19,7 +19,7 @@ import pytest
 from helpers.dask_procs import DaskProcesses, wait_for
 from helpers.sweep_cases import reference_rows, same_rows, write_monte_carlo
 
-ROWS = 10
+ROWS = 8
 
 
 @pytest.fixture
@@ -32,9 +32,11 @@ def procs(tmp_path: Path) -> Iterator[DaskProcesses]:
         p.close()
 
 
+@pytest.mark.slow
+@pytest.mark.timeout(900)  # three local-cluster starts: tens of seconds each on a loaded machine
 def test_interrupted_sweep_resumes_to_the_uninterrupted_rows(procs: DaskProcesses,
                                                              tmp_path: Path) -> None:
-    sweep = write_monte_carlo(tmp_path, runs=ROWS, duration_s=0.4)
+    sweep = write_monte_carlo(tmp_path, runs=ROWS, duration_s=0.2)
     out = tmp_path / "out"
     parts = out / "parts"
     argv = [sys.executable, "-m", "origami_twin.cli.sweep", sweep, "--out", out, "--workers", "1",
@@ -63,7 +65,7 @@ def test_interrupted_sweep_resumes_to_the_uninterrupted_rows(procs: DaskProcesse
     assert killed_at < ROWS, "the second session finished before it could be killed"
 
     third = procs.start("third", [*argv, "--resume"])
-    assert third.wait(timeout=300) == 0, procs.logs()
+    assert third.wait(timeout=600) == 0, procs.logs()
     todo = re.search(r"(\d+) already recorded, (\d+) to run", procs.log("third"))
     assert todo and int(todo.group(1)) == killed_at and int(todo.group(2)) == ROWS - killed_at
     assert recorded() == ROWS  # every row recorded once over the three sessions
