@@ -11,6 +11,7 @@ from helpers.sweep_cases import same_rows
 from origami_twin.sweep.design import design_runs
 from origami_twin.sweep.metrics import METRICS
 from origami_twin.sweep.plots import plot_sweep
+from origami_twin.sweep.sensitivity import sobol_indices
 from origami_twin.sweep.spec import parse_sweep
 from origami_twin.sweep.store import ResultStore, ResultStoreError
 
@@ -71,3 +72,31 @@ def test_plots_of_a_table(tmp_path: Path) -> None:
                      "vs_options.integrator.png"]
     assert all(p.stat().st_size > 10_000 for p in paths)
     assert set(spec.metrics) == set(METRICS)
+
+
+def test_sobol_indices_of_a_known_function(tmp_path: Path) -> None:
+    """y = a (+ nothing of b): S1 and ST of a are 1, of b 0; rows with a NaN skip the metric."""
+    spec = parse_sweep({
+        "name": "sobol",
+        "design": {"method": "sobol", "runs": 64, "seed": 5},
+        "parameters": {"lab.gravity_m_per_s2": {"distribution": "uniform", "low": 0, "high": 1},
+                       "lab.offload_line_length_m": {"distribution": "uniform",
+                                                     "low": 1, "high": 2}},
+        "metrics": ["deployment_time_s", "overshoot_rad"],
+    })
+    runs = design_runs(spec)
+    store = ResultStore(tmp_path, spec, runs, resume=False)
+    rows = []
+    for r in runs:
+        row = _row(spec, r)
+        row["deployment_time_s"] = r.values["lab.gravity_m_per_s2"]
+        row["overshoot_rad"] = math.nan if r.index == 3 else 1.0
+        rows.append(row)
+    store.write(rows)
+    result = sobol_indices(spec, store.consolidate())
+    dep = result["deployment_time_s"]
+    assert dep["S1"]["lab.gravity_m_per_s2"] == pytest.approx(1.0, abs=0.1)
+    assert dep["ST"]["lab.offload_line_length_m"] == pytest.approx(0.0, abs=0.05)
+    assert "1 of 256 rows" in result["overshoot_rad"]["skipped"]
+    paths = plot_sweep(spec, store.consolidate(), tmp_path / "plots", result)
+    assert tmp_path / "plots" / "sobol.png" in paths
