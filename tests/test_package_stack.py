@@ -34,6 +34,13 @@ KEY_OF_MODULE = {
     "backports": "python3-rosbags-pip",
     "rerun": "python3-rerun-sdk-pip",
     "ezc3d": "python3-ezc3d-pip",
+    "dask": "python3-dask-pip",
+    "distributed": "python3-distributed-pip",
+    "bokeh": "python3-bokeh-pip",
+    "pyarrow": "python3-pyarrow-pip",
+    "SALib": "python3-salib-pip",
+    "emcee": "python3-emcee-pip",
+    "corner": "python3-corner-pip",
 }
 """Third-party import name -> the package.xml key that installs it (ROS packages: their name)."""
 ROS_MODULES = {

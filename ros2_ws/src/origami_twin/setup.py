@@ -8,6 +8,7 @@ setup(
     name=PACKAGE,
     version="0.1.0",
     packages=find_packages(exclude=["test", "test.*"]),
+    package_data={"origami_twin.sweep": ["examples/*.yaml"]},
     data_files=[
         ("share/ament_index/resource_index/packages", [f"resource/{PACKAGE}"]),
         (f"share/{PACKAGE}", ["package.xml"]),
@@ -25,7 +26,8 @@ setup(
         "console_scripts": [
             "origami_campaign = origami_twin.campaign:main",
             "origami_demo = origami_twin.demo:main",
-            "origami_resume = origami_twin.resume:main",
+            "origami_resume = origami_twin.cli.resume:main",
+            "origami_sweep = origami_twin.cli.sweep:main",
         ],
     },
 )
