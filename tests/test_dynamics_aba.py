@@ -7,9 +7,11 @@ model (motion subspace, bias) and the MRP maths against finite differences.
 
 import numpy as np
 import pytest
-from origami_sim.dynamics import aba, closure, crba, forces, kinematics
+from origami_sim.dynamics import aba, closure, crba, kinematics
 from origami_sim.dynamics.backend import interpreted
-from origami_sim.dynamics.equations import state_derivative
+from origami_sim.dynamics.closure import cut_pose_into, cut_velocity_into
+from origami_sim.dynamics.equations import derivative_into, state_derivative
+from origami_sim.dynamics.forces import loads_into
 from origami_sim.dynamics.joints import euler123, hinge_bias, hinge_motion_subspace
 from origami_sim.dynamics.spatial import (
     mrp_rate_matrix,
@@ -21,6 +23,7 @@ from origami_sim.dynamics.spatial import (
     spatial_inertia,
 )
 from origami_sim.dynamics.system import System, pack_system
+from origami_sim.dynamics.workspace import Workspace, make_workspace
 from origami_sim.hinges.base import HingeModel
 from origami_sim.hinges.spring_damper import LinearSpringDamper
 
@@ -71,12 +74,22 @@ def random_system(seed: int, closed: bool) -> System:
     )
 
 
+def _evaluated(sys: System, q: np.ndarray, v: np.ndarray) -> Workspace:
+    """The engine's kinematics and loads at (q, v): the inputs both dynamics paths share."""
+    ws = make_workspace(sys)
+    kinematics.kinematics_into(sys, ws, q)
+    kinematics.velocities_into(sys, ws, v)
+    if sys.has_cut:
+        cut_pose_into(sys, ws)
+        cut_velocity_into(sys, ws)
+    loads_into(sys, ws)
+    return ws
+
+
 def _reference(sys: System, q: np.ndarray, v: np.ndarray) -> np.ndarray:
     """CRBA + RNEA + dense KKT accelerations (the independent path)."""
-    R, p, Xup, S = kinematics.forward_kinematics(sys, q)
-    vb, c = kinematics.velocity_pass(sys, q, v, Xup, S)
-    tau, f_cut, *_ = forces.hinge_loads(sys, q, v, R, p, vb)
-    f_ext = f_cut + forces.field_forces(sys, R, p)[0]
+    ws = _evaluated(sys, q, v)
+    R, p, Xup, S, vb, c, tau, f_ext = ws.R, ws.p, ws.Xup, ws.S, ws.vb, ws.c, ws.tau, ws.f_ext
     M = crba.mass_matrix(sys, Xup, S)
     C = crba.rnea_bias(sys, Xup, S, vb, c, f_ext)
     if not sys.has_cut:
@@ -108,13 +121,14 @@ def test_tree_aba_alone_equals_mass_matrix_solve() -> None:
     sys = random_system(7, closed=False)
     q = np.linspace(-1, 1, sys.nv)
     v = np.cos(np.arange(sys.nv))
-    R, p, Xup, S = kinematics.forward_kinematics(sys, q)
-    vb, c = kinematics.velocity_pass(sys, q, v, Xup, S)
+    ws = _evaluated(sys, q, v)
+    Xup, S, vb, c, f_ext = ws.Xup, ws.S, ws.vb, ws.c, ws.f_ext
     tau = np.sin(np.arange(sys.nv))
-    f_ext = forces.field_forces(sys, R, p)[0]
-    IA, Ia, U, Dinv = aba.articulated_inertias(sys, Xup, S)
-    pA = aba.bias_forces(sys, vb, f_ext)
-    vd = aba.aba_solve(sys, Xup, S, IA, Ia, U, Dinv, pA, c, tau[:, None])[0][:, 0]
+    aba.bias_forces_into(sys, ws)
+    aba.articulated_inertias_into(sys, ws)
+    ws.rhs[:, 0] = tau
+    aba.aba_sweep_into(sys, ws, 0, 1)
+    vd = ws.vd[:, 0].copy()
     M = crba.mass_matrix(sys, Xup, S)
     C = crba.rnea_bias(sys, Xup, S, vb, c, f_ext)
     np.testing.assert_allclose(M @ vd + C, tau, rtol=0, atol=1e-9 * np.max(np.abs(tau)))
@@ -126,9 +140,11 @@ def test_interpreted_twin_equals_compiled() -> None:
     sys = random_system(3, closed=True)
     y = np.concatenate([np.full(sys.nv, 0.3), np.full(sys.nv, -0.2), [0.0]])
     compiled = state_derivative(sys, y, 2.0, 3.0)
-    twin = interpreted(state_derivative)
-    assert twin is not state_derivative.py_func  # rebuilt on interpreted callees
-    np.testing.assert_allclose(twin(sys, y, 2.0, 3.0), compiled, rtol=1e-12, atol=1e-12)
+    twin = interpreted(derivative_into)
+    assert twin is not derivative_into.py_func  # rebuilt on interpreted callees
+    dy = np.empty_like(y)
+    twin(sys, interpreted(make_workspace)(sys), y, 2.0, 3.0, dy)
+    np.testing.assert_allclose(dy, compiled, rtol=1e-12, atol=1e-12)
 
 
 def test_joint_motion_subspace_and_bias_by_finite_differences() -> None:

@@ -126,9 +126,8 @@ def _two_bodies(k: float, I1: float, I2: float) -> System:
 def _run(
     sys: System, y0: np.ndarray, n_out: int, dt: float, method: int = integrators.DOPRI5
 ) -> np.ndarray:
-    ys, n, status, *_ = integrators.integrate(
-        sys, y0, 0.0, n_out, dt, method, 1e-4, 1e-12, 1e-14, 0.0, 0.0, False, 1e-13, -1, 0.0, False
-    )
+    opts = integrators.LoopOptions(method, 1e-4, 1e-12, 1e-14, 0.0, 0.0, False, 1e-13, -1, 0.0, False)
+    ys, n, status, *_ = integrators.integrate(sys, y0, 0.0, n_out, dt, opts)
     assert status == integrators.STATUS_DONE and n == n_out
     return ys
 

@@ -422,23 +422,21 @@ class Simulation:
         method = integrators.RK4 if opts.integrator == "rk4" else integrators.DOPRI5
         baum = opts.constraint == "baumgarte"
         watch = self.event_index if self.deployment_time is None else -1
+        loop = integrators.LoopOptions(
+            method=method,
+            h=opts.step if method == integrators.RK4 else self._h,
+            rtol=opts.rtol,
+            atol=opts.atol,
+            alpha=opts.baumgarte_alpha if baum else 0.0,
+            beta=opts.baumgarte_beta if baum else 0.0,
+            projection=not baum,
+            projection_tol=opts.projection_tol,
+            event_index=watch,
+            event_threshold=opts.deploy_threshold,
+            stop_at_event=opts.stop_at_deployment,
+        )
         ys, n_done, status, t_end, t_event, y_end, h_next, _ = self._integrate(
-            self.system,
-            self.y,
-            self.t,
-            n_out,
-            dt,
-            method,
-            opts.step if method == integrators.RK4 else self._h,
-            opts.rtol,
-            opts.atol,
-            opts.baumgarte_alpha if baum else 0.0,
-            opts.baumgarte_beta if baum else 0.0,
-            not baum,
-            opts.projection_tol,
-            watch,
-            opts.deploy_threshold,
-            opts.stop_at_deployment,
+            self.system, self.y, self.t, n_out, dt, loop
         )
         for k in range(1, n_done + 1):
             self._states.append(ys[k].copy())

@@ -38,3 +38,7 @@ State ``y = [q, v, W]``: ``q = [sigma (root MRP), r (root origin, m), joint coor
 loads (J). The prototype model and the run API are in :mod:`origami_sim.model` and
 :mod:`origami_sim.simulate`.
 """
+
+from origami_sim import numba_cache
+
+numba_cache.install()  # before any kernel module is imported: content-keyed numba cache

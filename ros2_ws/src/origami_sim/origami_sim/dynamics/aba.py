@@ -1,133 +1,202 @@
-"""Articulated-body forward dynamics (Featherstone's ABA) for a free-floating tree.
+"""Articulated-body forward dynamics (Featherstone's ABA, spatial_v2 ``FDfb.m``), floating base.
 
 Split in two so that the articulated inertias, which depend on the configuration only, are
-computed once per evaluation and reused for every extra right-hand side ``M^-1 tau`` (the
-constraint solve needs one per closure row):
+computed once per evaluation and serve every right-hand side:
 
-- :func:`articulated_inertias` (pass 2, inertia part) -> ``IA, Ia, U, Dinv``;
-- :func:`aba_solve` (passes 2 and 3, force part) -> joint-space accelerations and body
-  spatial accelerations for given bias forces ``pA``, velocity products ``c`` and a matrix of
-  generalized-force columns ``tau`` (root part: spatial force on the root, root coordinates),
-  so all the ``M^-1 G^T`` columns of the closure solve come from one sweep.
+- :func:`articulated_inertias_into` (pass 2, inertia part): ``IA_i, U_i, Dinv_i, Ia_i``;
+- :func:`aba_sweep_into` (passes 2 and 3, force part) for columns of
+  ``ws.rhs``: column 0 is the forward dynamics of the tree (bias forces ``pA_i`` and velocity
+  products ``c_i``), columns 1.. are ``M^-1 G^T`` (zero bias, zero velocity), so the closure
+  solve's extra right-hand sides ride along in the same sweep.
 
-Equation solved: ``M(q) v_dot + C(q, v) = tau + J^T f_ext`` (bias forces
-``pA_i = v_i ×* I_i v_i - f_ext_i``).
+Equation solved: ``M(q) v_dot + C(q, v) = tau + J^T f_ext``, with the root's generalized force
+the spatial force on the root (root coordinates). Names follow FDfb.m; ``lambda(i)`` = parent.
 """
 
 import numpy as np
 from numba import njit
 
-from origami_sim.dynamics.linalg import inv, mm_to, mv_to, solve, tmm_to
-from origami_sim.dynamics.spatial import crf_to
+from origami_sim.dynamics.linalg import cholesky_solve_to, cholesky_to, spd_inverse_to
+from origami_sim.dynamics.spatial import crf_mv_into
 from origami_sim.dynamics.system import System
+from origami_sim.dynamics.workspace import Workspace
 
 
 @njit(cache=True)
-def bias_forces(sys: System, vb: np.ndarray, f_ext: np.ndarray) -> np.ndarray:
-    """Initial articulated bias forces ``pA_i = v_i ×* I_i v_i - f_ext_i`` (N·m, N; body coords)."""
+def bias_forces_into(sys: System, ws: Workspace) -> None:
+    """Column 0 of ``ws.pA``: ``pA_i = v_i ×* I_i v_i - f_ext_i`` (N·m, N; body coordinates)."""
     nb = sys.parent.shape[0]
-    pA = np.empty((nb, 6))
-    X = np.empty((6, 6))
-    h = np.empty(6)
+    h = ws.s6[0]
+    f = ws.s6[1]
     for i in range(nb):
-        crf_to(vb[i], X)
-        mv_to(sys.inertia[i], vb[i], h)
-        mv_to(X, h, pA[i])
-        np.subtract(pA[i], f_ext[i], pA[i])
-    return pA
+        I = sys.inertia[i]
+        v = ws.vb[i]
+        for a in range(6):  # h = I_i v_i, the body's spatial momentum
+            acc = 0.0
+            for b in range(6):
+                acc += I[a, b] * v[b]
+            h[a] = acc
+        crf_mv_into(v, h, f)  # v_i ×* h
+        for a in range(6):
+            ws.pA[i, a, 0] = f[a] - ws.f_ext[i, a]
 
 
 @njit(cache=True)
-def articulated_inertias(
-    sys: System, Xup: np.ndarray, S: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Articulated inertias ``IA``, joint-reduced ``Ia``, ``U = IA S`` and ``Dinv = (S^T U)^-1``."""
-    nb = sys.parent.shape[0]
-    IA = sys.inertia.copy()
-    Ia = np.zeros((nb, 6, 6))
-    U = np.zeros((nb, 6, 6))
-    Dinv = np.zeros((nb, 6, 6))
-    D = np.empty((6, 6))
-    UD = np.empty((6, 6))
-    T = np.empty((6, 6))
-    XT = np.empty((6, 6))
-    for i in range(nb - 1, 0, -1):
-        n = sys.dof_count[i]
-        Si = S[i, :, :n]
-        Ui = U[i, :, :n]
-        Di = Dinv[i, :n, :n]
-        mm_to(IA[i], Si, Ui)
-        tmm_to(Si, Ui, D[:n, :n])
-        Di[:] = inv(D[:n, :n])
-        mm_to(Ui, Di, UD[:, :n])
-        mm_to(UD[:, :n], Ui.T, T)
-        np.subtract(IA[i], T, Ia[i])
-        # IA_parent += Xup^T Ia Xup
-        mm_to(Ia[i], Xup[i], T)
-        tmm_to(Xup[i], T, XT)
-        j = sys.parent[i]
-        np.add(IA[j], XT, IA[j])
-    return IA, Ia, U, Dinv
+def articulated_inertias_into(sys: System, ws: Workspace) -> None:
+    """Pass 2, inertia part, tips to root: ``IA``, ``U``, ``Dinv``, ``Ia``; ``L0 = chol(IA_0)``.
 
-
-@njit(cache=True)
-def aba_solve(
-    sys: System,
-    Xup: np.ndarray,
-    S: np.ndarray,
-    IA: np.ndarray,
-    Ia: np.ndarray,
-    U: np.ndarray,
-    Dinv: np.ndarray,
-    pA_in: np.ndarray,
-    c: np.ndarray,
-    tau: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Accelerations ``(v_dot[nv, m], a[nb, 6, m])`` for each column of ``tau[nv, m]``.
-
-    Every column sees the same bias forces ``pA_in[nb, 6]`` and velocity products ``c[nb, 6]``
-    (one column with the true bias: forward dynamics; zero bias: columns of ``M^-1 tau``).
+    ``IA_i = I_i + sum_children``; ``U_i = IA_i S_i``; ``D_i = S_i^T U_i``;
+    ``Ia_i = IA_i - U_i D_i^-1 U_i^T``; ``IA_lambda(i) += Xup_i^T Ia_i Xup_i``.
     """
     nb = sys.parent.shape[0]
-    nv, m = tau.shape
-    pA = np.empty((nb, 6, m))
     for i in range(nb):
-        for j in range(m):
-            pA[i, :, j] = pA_in[i]
-    u = np.zeros((nb, 6, m))
-    w = np.empty((6, m))  # per-body 6 x m work blocks, reused down the tree
-    pa = np.empty((6, m))
-    Iac = np.empty(6)
+        for a in range(6):
+            for b in range(6):
+                ws.IA[i, a, b] = sys.inertia[i, a, b]
+    D = ws.s66[0]
+    L = ws.s66[1]
+    UD = ws.s66[2]
+    T = ws.s66[3]
+    for i in range(nb - 1, 0, -1):
+        n = sys.dof_count[i]
+        IA = ws.IA[i]
+        S = ws.S[i]
+        U = ws.U[i]
+        for a in range(6):  # U_i = IA_i S_i
+            for k in range(n):
+                acc = 0.0
+                for b in range(6):
+                    acc += IA[a, b] * S[b, k]
+                U[a, k] = acc
+        for k in range(n):  # D_i = S_i^T U_i
+            for m in range(n):
+                acc = 0.0
+                for b in range(6):
+                    acc += S[b, k] * U[b, m]
+                D[k, m] = acc
+        Dinv = ws.Dinv[i]
+        spd_inverse_to(D, n, L, Dinv)  # D_i^-1
+        for a in range(6):  # UD = U_i D_i^-1
+            for k in range(n):
+                acc = 0.0
+                for m in range(n):
+                    acc += U[a, m] * Dinv[m, k]
+                UD[a, k] = acc
+        Ia = ws.Ia[i]
+        for a in range(6):  # Ia_i = IA_i - U_i D_i^-1 U_i^T
+            for b in range(6):
+                acc = IA[a, b]
+                for k in range(n):
+                    acc -= UD[a, k] * U[b, k]
+                Ia[a, b] = acc
+        X = ws.Xup[i]
+        for a in range(6):  # T = Ia_i Xup_i
+            for b in range(6):
+                acc = 0.0
+                for m in range(6):
+                    acc += Ia[a, m] * X[m, b]
+                T[a, b] = acc
+        IAp = ws.IA[sys.parent[i]]
+        for a in range(6):  # IA_lambda(i) += Xup_i^T T
+            for b in range(6):
+                acc = 0.0
+                for m in range(6):
+                    acc += X[m, a] * T[m, b]
+                IAp[a, b] += acc
+    cholesky_to(ws.IA[0], 6, ws.L0)
+
+
+@njit(cache=True)
+def aba_sweep_into(sys: System, ws: Workspace, first_col: int, last_col: int) -> None:
+    """Passes 2 (force part) and 3 for columns ``first_col <= col < last_col`` of ``ws.rhs``.
+
+    Column 0 carries the bias (``ws.pA[:, :, 0]`` from :func:`bias_forces_into`) and the
+    velocity products ``ws.c``; the other columns start from ``pA = 0`` without ``c``.
+    Writes ``ws.u``, ``ws.acc`` (body accelerations) and ``ws.vd`` (joint-space accelerations).
+
+    Tips to root: ``u_i = tau_i - S_i^T pA_i``;
+    ``pa = pA_i + Ia_i c_i + U_i D_i^-1 u_i``; ``pA_lambda(i) += Xup_i^T pa``.
+    Root: ``a_0 = IA_0^-1 (tau_0 - pA_0)``. Root to tips: ``a' = Xup_i a_lambda(i) + c_i``;
+    ``qdd_i = D_i^-1 (u_i - U_i^T a')``; ``a_i = a' + S_i qdd_i``.
+    """
+    nb = sys.parent.shape[0]
+    for i in range(nb):
+        for a in range(6):
+            for col in range(max(first_col, 1), last_col):
+                ws.pA[i, a, col] = 0.0
+    pa = ws.s6[2]
+    w = ws.s6[3]
+    Iac = ws.s6[4]
     for i in range(nb - 1, 0, -1):
         n = sys.dof_count[i]
         s = sys.dof_start[i]
-        ui = u[i, :n]
-        tmm_to(S[i, :, :n], pA[i], ui)
-        np.subtract(tau[s : s + n], ui, ui)
-        mm_to(Dinv[i, :n, :n], ui, w[:n])
-        mm_to(U[i, :, :n], w[:n], pa)
-        np.add(pA[i], pa, pa)
-        mv_to(Ia[i], c[i], Iac)
-        for j in range(m):
-            pa[:, j] += Iac
-        tmm_to(Xup[i], pa, w)
-        j = sys.parent[i]
-        np.add(pA[j], w, pA[j])
-    vd = np.zeros((nv, m))
-    a = np.zeros((nb, 6, m))
-    a[0] = solve(IA[0], tau[0:6] - pA[0])
-    vd[0:6] = a[0]
-    ap = pa
+        S = ws.S[i]
+        U = ws.U[i]
+        Dinv = ws.Dinv[i]
+        X = ws.Xup[i]
+        pAp = ws.pA[sys.parent[i]]
+        if first_col == 0:
+            Ia = ws.Ia[i]
+            c = ws.c[i]
+            for a in range(6):  # Ia_i c_i (column 0 only)
+                acc = 0.0
+                for b in range(6):
+                    acc += Ia[a, b] * c[b]
+                Iac[a] = acc
+        for col in range(first_col, last_col):
+            for k in range(n):  # u_i = tau_i - S_i^T pA_i
+                acc = ws.rhs[s + k, col]
+                for b in range(6):
+                    acc -= S[b, k] * ws.pA[i, b, col]
+                ws.u[i, k, col] = acc
+            for k in range(n):  # w = D_i^-1 u_i
+                acc = 0.0
+                for m in range(n):
+                    acc += Dinv[k, m] * ws.u[i, m, col]
+                w[k] = acc
+            for a in range(6):  # pa = pA_i + U_i w (+ Ia_i c_i)
+                acc = ws.pA[i, a, col] + (Iac[a] if col == 0 else 0.0)
+                for k in range(n):
+                    acc += U[a, k] * w[k]
+                pa[a] = acc
+            for a in range(6):  # pA_lambda(i) += Xup_i^T pa
+                acc = 0.0
+                for b in range(6):
+                    acc += X[b, a] * pa[b]
+                pAp[a, col] += acc
+    for col in range(first_col, last_col):  # a_0 = IA_0^-1 (tau_0 - pA_0)
+        for a in range(6):
+            w[a] = ws.rhs[a, col] - ws.pA[0, a, col]
+        cholesky_solve_to(ws.L0, 6, w)
+        for a in range(6):
+            ws.acc[0, a, col] = w[a]
+            ws.vd[a, col] = w[a]
     for i in range(1, nb):
         n = sys.dof_count[i]
         s = sys.dof_start[i]
-        mm_to(Xup[i], a[sys.parent[i]], ap)
-        for j in range(m):
-            ap[:, j] += c[i]
-        tmm_to(U[i, :, :n], ap, w[:n])
-        np.subtract(u[i, :n], w[:n], w[:n])
-        qdd = vd[s : s + n]
-        mm_to(Dinv[i, :n, :n], w[:n], qdd)
-        mm_to(S[i, :, :n], qdd, a[i])
-        np.add(ap, a[i], a[i])
-    return vd, a
+        S = ws.S[i]
+        U = ws.U[i]
+        Dinv = ws.Dinv[i]
+        X = ws.Xup[i]
+        ap = ws.acc[sys.parent[i]]
+        for col in range(first_col, last_col):
+            for a in range(6):  # a' = Xup_i a_lambda(i) + c_i
+                acc = ws.c[i, a] if col == 0 else 0.0
+                for b in range(6):
+                    acc += X[a, b] * ap[b, col]
+                pa[a] = acc
+            for k in range(n):  # w = u_i - U_i^T a'
+                acc = ws.u[i, k, col]
+                for b in range(6):
+                    acc -= U[b, k] * pa[b]
+                w[k] = acc
+            for k in range(n):  # qdd_i = D_i^-1 w
+                acc = 0.0
+                for m in range(n):
+                    acc += Dinv[k, m] * w[m]
+                ws.vd[s + k, col] = acc
+            for a in range(6):  # a_i = a' + S_i qdd_i
+                acc = pa[a]
+                for k in range(n):
+                    acc += S[a, k] * ws.vd[s + k, col]
+                ws.acc[i, a, col] = acc

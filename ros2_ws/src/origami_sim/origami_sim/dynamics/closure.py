@@ -13,140 +13,253 @@ translation (m) of F_b's origin from F_a's and the rotation vector (rad) of the 
 (``R`` with its rotation about the fold axis removed); the velocity-level analogue in m/s, rad/s;
 and the scalar gap (m), the largest separation of P2's and P3's copies of the two end points
 of the cut fold edge (vertex and far end), and its rate (m/s).
+
+Kernels write into the :class:`~origami_sim.dynamics.workspace.Workspace`; the functions at
+the bottom are plain-Python conveniences (model assembly, analysis, tests).
 """
 
 import numpy as np
 from numba import njit
 
-from origami_sim.dynamics.linalg import cross, dot, mm, mv, mv_to, tmm, tmm_to, tmv, tmv_to
-from origami_sim.dynamics.spatial import crm_to, rot_axis, rotation_vector, xform_to_pose_to
+from origami_sim.dynamics.spatial import crm_mv_into, rot_axis_into, rotation_vector_into
 from origami_sim.dynamics.system import System
+from origami_sim.dynamics.workspace import NC, Workspace, make_workspace
 
 
 @njit(cache=True)
-def cut_frames(
-    sys: System, R: np.ndarray, p: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """World poses ``(Ra, pa, Rb, pb)`` of the cut frames F_a and F_b."""
-    a = sys.cut_bodies[0]
-    b = sys.cut_bodies[1]
-    Ra = mm(R[a], sys.cut_rot[0])
-    pa = p[a] + mv(R[a], sys.cut_pos[0])
-    Rb = mm(R[b], sys.cut_rot[1])
-    pb = p[b] + mv(R[b], sys.cut_pos[1])
-    return Ra, pa, Rb, pb
+def cut_pose_into(sys: System, ws: Workspace) -> None:
+    """World poses of F_a, F_b (``ws.cut_R``, ``ws.cut_p``), ``FaX_a``, ``FaX_b`` (``ws.Xcut``),
+    the pose of F_b in F_a (``ws.R_rel``, ``ws.p_rel``) and ``phi`` (``ws.phi``).
 
-
-@njit(cache=True)
-def cut_transforms(sys: System, R: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Motion transforms ``FaX_a`` and ``FaX_b`` (body coordinates -> F_a coordinates)."""
-    Ra, pa, _, _ = cut_frames(sys, R, p)
-    X = np.empty((2, 6, 6))
-    E = np.empty((3, 3))
-    d = np.empty(3)
-    r = np.empty(3)
+    Needs :func:`~origami_sim.dynamics.kinematics.kinematics_into`.
+    """
     for k in range(2):
         body = sys.cut_bodies[k]
-        tmm_to(Ra, R[body], E)
-        np.subtract(p[body], pa, d)
-        tmv_to(Ra, d, r)
-        xform_to_pose_to(E, r, X[k])
-    return X[0], X[1]
+        Rb = ws.R[body]
+        Rc = sys.cut_rot[k]
+        pc = sys.cut_pos[k]
+        for a in range(3):
+            for b in range(3):
+                ws.cut_R[k, a, b] = Rb[a, 0] * Rc[0, b] + Rb[a, 1] * Rc[1, b] + Rb[a, 2] * Rc[2, b]
+            ws.cut_p[k, a] = ws.p[body, a] + Rb[a, 0] * pc[0] + Rb[a, 1] * pc[1] + Rb[a, 2] * pc[2]
+    Ra = ws.cut_R[0]
+    for a in range(3):  # R_rel = Ra^T Rb, p_rel = Ra^T (pb - pa)
+        for b in range(3):
+            ws.R_rel[a, b] = (
+                Ra[0, a] * ws.cut_R[1, 0, b]
+                + Ra[1, a] * ws.cut_R[1, 1, b]
+                + Ra[2, a] * ws.cut_R[1, 2, b]
+            )
+        ws.p_rel[a] = (
+            Ra[0, a] * (ws.cut_p[1, 0] - ws.cut_p[0, 0])
+            + Ra[1, a] * (ws.cut_p[1, 1] - ws.cut_p[0, 1])
+            + Ra[2, a] * (ws.cut_p[1, 2] - ws.cut_p[0, 2])
+        )
+    # FaX_body from the body's pose in F_a: axes E = Ra^T R_body, origin r = Ra^T (p_body - pa)
+    for k in range(2):
+        body = sys.cut_bodies[k]
+        X = ws.Xcut[k]
+        Rb = ws.R[body]
+        E = ws.s33[2]
+        r = ws.s3[5]
+        for a in range(3):
+            for b in range(3):
+                E[a, b] = Ra[0, a] * Rb[0, b] + Ra[1, a] * Rb[1, b] + Ra[2, a] * Rb[2, b]
+            r[a] = (
+                Ra[0, a] * (ws.p[body, 0] - ws.cut_p[0, 0])
+                + Ra[1, a] * (ws.p[body, 1] - ws.cut_p[0, 1])
+                + Ra[2, a] * (ws.p[body, 2] - ws.cut_p[0, 2])
+            )
+        # pose (E, r) of the body in F_a -> FaX_body = [[E, 0], [[r×] E, E]]
+        for a in range(3):
+            for b in range(3):
+                X[a, b] = E[a, b]
+                X[3 + a, 3 + b] = E[a, b]
+                X[a, 3 + b] = 0.0
+        for b in range(3):
+            X[3, b] = r[1] * E[2, b] - r[2] * E[1, b]
+            X[4, b] = r[2] * E[0, b] - r[0] * E[2, b]
+            X[5, b] = r[0] * E[1, b] - r[1] * E[0, b]
+    L = sys.cut_length
+    ws.phi[0] = -ws.R_rel[2, 0]
+    ws.phi[1] = ws.R_rel[1, 0]
+    for a in range(3):
+        ws.phi[2 + a] = ws.p_rel[a] / L
 
 
 @njit(cache=True)
-def relative_pose(sys: System, R: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Pose ``(R_rel, p_rel)`` of F_b in F_a."""
-    Ra, pa, Rb, pb = cut_frames(sys, R, p)
-    return tmm(Ra, Rb), tmv(Ra, pb - pa)
+def cut_velocity_into(sys: System, ws: Workspace) -> None:
+    """``ws.v_rel = FaX_b v_b - FaX_a v_a``: F_b's velocity relative to F_a, F_a coordinates.
+
+    Needs :func:`cut_pose_into` and :func:`~origami_sim.dynamics.kinematics.velocities_into`.
+    """
+    va = ws.vb[sys.cut_bodies[0]]
+    vb = ws.vb[sys.cut_bodies[1]]
+    for r in range(6):
+        acc = 0.0
+        for k in range(6):
+            acc += ws.Xcut[1, r, k] * vb[k] - ws.Xcut[0, r, k] * va[k]
+        ws.v_rel[r] = acc
 
 
 @njit(cache=True)
+def closure_jacobian_into(sys: System, ws: Workspace) -> None:
+    """``ws.G`` (NC x nv): ``G v = [omega_y, omega_z, v / L]`` of ``FaX_b v_b - FaX_a v_a``.
+
+    Walks from each cut body to the root: with ``T = FaX_body`` and ``T <- T Xup_k`` at each
+    step up, body k's columns get ``± T S_k`` (``v_body = sum_k bodyX_k S_k qd_k``). Cost is the
+    depth of the two cut bodies, not the size of the tree.
+    """
+    nv = ws.G.shape[1]
+    Gf = ws.Gfull
+    for r in range(6):
+        for k in range(nv):
+            Gf[r, k] = 0.0
+    T = ws.s66[1]
+    T2 = ws.s66[2]
+    for side in range(2):
+        sign = 1.0 if side == 1 else -1.0
+        X = ws.Xcut[side]
+        for a in range(6):
+            for b in range(6):
+                T[a, b] = X[a, b]
+        k = sys.cut_bodies[side]
+        while k >= 0:
+            S = ws.S[k]
+            s = sys.dof_start[k]
+            for col in range(sys.dof_count[k]):
+                for a in range(6):
+                    acc = 0.0
+                    for b in range(6):
+                        acc += T[a, b] * S[b, col]
+                    Gf[a, s + col] += sign * acc
+            j = sys.parent[k]
+            if j >= 0:  # T <- T Xup_k
+                Xk = ws.Xup[k]
+                for a in range(6):
+                    for b in range(6):
+                        acc = 0.0
+                        for m in range(6):
+                            acc += T[a, m] * Xk[m, b]
+                        T2[a, b] = acc
+                for a in range(6):
+                    for b in range(6):
+                        T[a, b] = T2[a, b]
+            k = j
+    inv_L = 1.0 / sys.cut_length
+    for r in range(NC):
+        f = 1.0 if r < 2 else inv_L
+        for k in range(nv):
+            ws.G[r, k] = Gf[r + 1, k] * f
+
+
+@njit(cache=True)
+def closure_bias_into(sys: System, ws: Workspace, out: np.ndarray) -> None:
+    """``out[:] = G_dot v`` (NC, scaled): the closure-row acceleration when ``v_dot = 0``.
+
+    The derivative of the relative velocity in the moving F_a coordinates is
+    ``FaX_b a0_b - FaX_a a0_a - v_Fa × v_rel`` with ``v_Fa = FaX_a v_a`` (needs ``ws.a0``,
+    :func:`cut_velocity_into`).
+    """
+    a = sys.cut_bodies[0]
+    b = sys.cut_bodies[1]
+    vFa = ws.s6[3]
+    full = ws.s6[4]
+    t = ws.s6[5]
+    for r in range(6):
+        acc = 0.0
+        acc2 = 0.0
+        for k in range(6):
+            acc += ws.Xcut[0, r, k] * ws.vb[a, k]
+            acc2 += ws.Xcut[1, r, k] * ws.a0[b, k] - ws.Xcut[0, r, k] * ws.a0[a, k]
+        vFa[r] = acc
+        full[r] = acc2
+    crm_mv_into(vFa, ws.v_rel, t)
+    inv_L = 1.0 / sys.cut_length
+    for r in range(NC):
+        out[r] = (full[r + 1] - t[r + 1]) * (1.0 if r < 2 else inv_L)
+
+
+@njit(cache=True)
+def closure_error_into(sys: System, ws: Workspace, pos: np.ndarray, vel: np.ndarray) -> tuple[float, float]:
+    """World-frame closure errors into ``pos[6]`` (m | rad), ``vel[6]`` (m/s | rad/s); returns
+    ``(gap m, gap rate m/s)``. Needs :func:`cut_pose_into` and :func:`cut_velocity_into`."""
+    Ra = ws.cut_R[0]
+    Rb = ws.cut_R[1]
+    Rr = ws.R_rel
+    theta = np.arctan2(Rr[2, 1], Rr[1, 1])
+    Rx = ws.s33[2]
+    Rm = ws.s33[3]
+    rot_axis_into(0, -theta, Rx)
+    for a in range(3):
+        for b in range(3):
+            Rm[a, b] = Rr[a, 0] * Rx[0, b] + Rr[a, 1] * Rx[1, b] + Rr[a, 2] * Rx[2, b]
+    rv = ws.s3[6]
+    quat = ws.s6[6]
+    rotation_vector_into(Rm, quat, rv)
+    for a in range(3):
+        pos[a] = ws.cut_p[1, a] - ws.cut_p[0, a]
+        pos[3 + a] = Ra[a, 0] * rv[0] + Ra[a, 1] * rv[1] + Ra[a, 2] * rv[2]
+    vr = ws.v_rel
+    for a in range(3):  # the joint's own rotation rate (vr[0]) is free, left out
+        vel[a] = Ra[a, 0] * vr[3] + Ra[a, 1] * vr[4] + Ra[a, 2] * vr[5]
+        vel[3 + a] = Ra[a, 1] * vr[1] + Ra[a, 2] * vr[2]
+    # end points of the cut fold edge: the frame origins and the points L along their x axes
+    L = sys.cut_length
+    g0 = g1 = 0.0
+    for a in range(3):
+        far = pos[a] + L * (Rb[a, 0] - Ra[a, 0])
+        g0 += pos[a] * pos[a]
+        g1 += far * far
+    gap = max(np.sqrt(g0), np.sqrt(g1))
+    # far-end rate in F_a: v + omega × (L e1), omega without its x component
+    f0 = vr[3]
+    f1 = vr[4] + vr[2] * L
+    f2 = vr[5] - vr[1] * L
+    gap_rate = max(
+        np.sqrt(vr[3] ** 2 + vr[4] ** 2 + vr[5] ** 2), np.sqrt(f0 * f0 + f1 * f1 + f2 * f2)
+    )
+    return gap, gap_rate
+
+
+# ------------------------------------------------------------- conveniences (plain Python)
+def _posed(sys: System, R: np.ndarray, p: np.ndarray) -> Workspace:
+    ws = make_workspace(sys)
+    ws.R[:] = R
+    ws.p[:] = p
+    cut_pose_into(sys, ws)
+    return ws
+
+
 def closure_residual(sys: System, R: np.ndarray, p: np.ndarray) -> np.ndarray:
-    """Position-level closure rows ``phi`` (5, dimensionless)."""
-    Rr, pr = relative_pose(sys, R, p)
-    phi = np.zeros(5)
-    phi[0] = -Rr[2, 0]
-    phi[1] = Rr[1, 0]
-    phi[2:] = pr / sys.cut_length
-    return phi
+    """Position-level closure rows ``phi`` (5, dimensionless) of the body poses ``(R, p)``."""
+    return _posed(sys, R, p).phi.copy()
 
 
-@njit(cache=True)
-def relative_velocity(sys: System, Xa: np.ndarray, Xb: np.ndarray, vb: np.ndarray) -> np.ndarray:
-    """Spatial velocity (6) of F_b relative to F_a, F_a coordinates (rad/s, m/s)."""
-    return mv(Xb, vb[sys.cut_bodies[1]]) - mv(Xa, vb[sys.cut_bodies[0]])
+def cut_transforms(sys: System, R: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Motion transforms ``FaX_a`` and ``FaX_b`` (body coordinates -> F_a coordinates)."""
+    ws = _posed(sys, R, p)
+    return ws.Xcut[0].copy(), ws.Xcut[1].copy()
 
 
-@njit(cache=True)
 def closure_jacobian(sys: System, Xa: np.ndarray, Xb: np.ndarray, J: np.ndarray) -> np.ndarray:
-    """Velocity-level closure Jacobian ``G`` (5 x nv): relative-velocity rows 1..5, scaled by 1/L."""
-    Gfull = mm(Xb, J[sys.cut_bodies[1]]) - mm(Xa, J[sys.cut_bodies[0]])
-    G = np.zeros((5, J.shape[2]))
-    for r in range(5):
-        G[r] = Gfull[r + 1]
+    """``G`` (5 x nv) from the cut transforms and the body Jacobians ``J`` (analysis path)."""
+    Gfull = Xb @ J[sys.cut_bodies[1]] - Xa @ J[sys.cut_bodies[0]]
+    G = Gfull[1:].copy()
     G[2:] /= sys.cut_length
     return G
 
 
-@njit(cache=True)
 def closure_bias(
     sys: System, Xa: np.ndarray, Xb: np.ndarray, vb: np.ndarray, a0: np.ndarray
 ) -> np.ndarray:
-    """``G_dot v`` (5, scaled): closure-row acceleration when ``v_dot = 0``.
-
-    ``a0`` are the body spatial accelerations with zero joint and root acceleration. The
-    derivative of the relative velocity in the moving F_a coordinates is
-    ``FaX_b a_b - FaX_a a_a - v_Fa × v_rel``.
-    """
-    a = sys.cut_bodies[0]
-    b = sys.cut_bodies[1]
-    vFa = np.empty(6)
-    vrel = np.empty(6)
-    t = np.empty(6)
-    full = np.empty(6)
-    X = np.empty((6, 6))
-    mv_to(Xa, vb[a], vFa)
-    mv_to(Xb, vb[b], vrel)
-    np.subtract(vrel, vFa, vrel)
-    mv_to(Xb, a0[b], full)
-    mv_to(Xa, a0[a], t)
-    np.subtract(full, t, full)
-    crm_to(vFa, X)
-    mv_to(X, vrel, t)
-    np.subtract(full, t, full)
-    out = full[1:]
+    """``G_dot v`` (5, scaled) from the cut transforms, body velocities and ``a0`` (analysis)."""
+    a, b = sys.cut_bodies
+    vFa = Xa @ vb[a]
+    vrel = Xb @ vb[b] - vFa
+    w, lin = vFa[:3], vFa[3:]
+    cross = np.concatenate([np.cross(w, vrel[:3]), np.cross(w, vrel[3:]) + np.cross(lin, vrel[:3])])
+    full = Xb @ a0[b] - Xa @ a0[a] - cross
+    out = full[1:].copy()
     out[2:] /= sys.cut_length
     return out
-
-
-@njit(cache=True)
-def cut_angle(sys: System, R: np.ndarray, p: np.ndarray) -> float:
-    """Rotation (rad, in (-pi, pi]) of F_b about F_a's x axis: the cut fold's angle."""
-    Rr, _ = relative_pose(sys, R, p)
-    return np.arctan2(Rr[2, 1], Rr[1, 1])
-
-
-@njit(cache=True)
-def closure_error(
-    sys: System, R: np.ndarray, p: np.ndarray, vb: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, float, float]:
-    """World-frame closure errors: ``(pos[6] m|rad, vel[6] m/s|rad/s, gap m, gap rate m/s)``."""
-    Ra, pa, Rb, pb = cut_frames(sys, R, p)
-    Rr = tmm(Ra, Rb)
-    theta = np.arctan2(Rr[2, 1], Rr[1, 1])
-    pos = np.zeros(6)
-    pos[:3] = pb - pa
-    pos[3:] = mv(Ra, rotation_vector(mm(Rr, rot_axis(0, -theta))))
-    Xa, Xb = cut_transforms(sys, R, p)
-    vrel = relative_velocity(sys, Xa, Xb, vb)
-    vrel[0] = 0.0  # the joint's own rotation rate is free
-    vel = np.zeros(6)
-    vel[:3] = mv(Ra, vrel[3:])
-    vel[3:] = mv(Ra, vrel[:3])
-    # end points of the cut fold edge: the frame origins and the points L along their x axes
-    far = sys.cut_length * (Rb[:, 0] - Ra[:, 0])
-    gap = max(np.sqrt(dot(pos[:3], pos[:3])), np.sqrt(dot(pos[:3] + far, pos[:3] + far)))
-    far_rate = vrel[3:] + cross(vrel[:3], np.array([sys.cut_length, 0.0, 0.0]))
-    gap_rate = max(np.sqrt(dot(vrel[3:], vrel[3:])), np.sqrt(dot(far_rate, far_rate)))
-    return pos, vel, gap, gap_rate

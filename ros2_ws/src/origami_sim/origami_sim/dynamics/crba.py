@@ -4,44 +4,54 @@ An independent formulation of the same equations of motion as the articulated-bo
 (:mod:`origami_sim.dynamics.aba`): ``M(q)`` by the composite-rigid-body algorithm,
 ``C(q, v) - J^T f_ext`` by recursive Newton-Euler with zero acceleration, and for a closed loop
 the KKT system ``[[M, G^T], [G, 0]] [v_dot, -lambda] = [tau - C, gamma]`` solved densely (least
-squares, so redundant closure rows are allowed). Used by the tests, never in the step loop.
+squares, so redundant closure rows are allowed). Used by the tests, never in the step loop:
+plain numpy, so it shares no compiled kernel with the path it checks.
 """
 
 import numpy as np
-from numba import njit
 
-from origami_sim.dynamics.linalg import congruence, mm, mv, tmm, tmv
-from origami_sim.dynamics.spatial import crf
 from origami_sim.dynamics.system import System
 
 
-@njit(cache=True)
+def _crf(v: np.ndarray) -> np.ndarray:
+    """Spatial force cross-product matrix ``[v×*]`` (6x6)."""
+    w, lin = v[:3], v[3:]
+
+    def sk(x: np.ndarray) -> np.ndarray:
+        return np.array([[0.0, -x[2], x[1]], [x[2], 0.0, -x[0]], [-x[1], x[0], 0.0]])
+
+    m = np.zeros((6, 6))
+    m[:3, :3] = sk(w)
+    m[:3, 3:] = sk(lin)
+    m[3:, 3:] = sk(w)
+    return m
+
+
 def mass_matrix(sys: System, Xup: np.ndarray, S: np.ndarray) -> np.ndarray:
     """Joint-space mass matrix ``M`` (nv x nv) by the composite-rigid-body algorithm."""
     nb = sys.parent.shape[0]
     nv = sys.dof_start[nb - 1] + sys.dof_count[nb - 1]
     Ic = sys.inertia.copy()
     for i in range(nb - 1, 0, -1):
-        Ic[sys.parent[i]] += congruence(Xup[i], Ic[i])
+        Ic[sys.parent[i]] += Xup[i].T @ Ic[i] @ Xup[i]
     M = np.zeros((nv, nv))
     for i in range(nb):
         ni = sys.dof_count[i]
         si = sys.dof_start[i]
-        F = mm(Ic[i], S[i, :, :ni])
-        M[si : si + ni, si : si + ni] = tmm(S[i, :, :ni], F)
+        F = Ic[i] @ S[i, :, :ni]
+        M[si : si + ni, si : si + ni] = S[i, :, :ni].T @ F
         j = i
         while sys.parent[j] >= 0:
-            F = tmm(Xup[j], F)
+            F = Xup[j].T @ F
             j = sys.parent[j]
             nj = sys.dof_count[j]
             sj = sys.dof_start[j]
-            blk = tmm(F, S[j, :, :nj])
+            blk = F.T @ S[j, :, :nj]
             M[si : si + ni, sj : sj + nj] = blk
             M[sj : sj + nj, si : si + ni] = blk.T
     return M
 
 
-@njit(cache=True)
 def rnea_bias(
     sys: System, Xup: np.ndarray, S: np.ndarray, vb: np.ndarray, c: np.ndarray, f_ext: np.ndarray
 ) -> np.ndarray:
@@ -52,16 +62,16 @@ def rnea_bias(
     f = np.zeros((nb, 6))
     for i in range(nb):
         if i > 0:
-            a[i] = mv(Xup[i], a[sys.parent[i]]) + c[i]
-        Iv = mv(sys.inertia[i], vb[i])
-        f[i] = mv(sys.inertia[i], a[i]) + mv(crf(vb[i]), Iv) - f_ext[i]
+            a[i] = Xup[i] @ a[sys.parent[i]] + c[i]
+        Iv = sys.inertia[i] @ vb[i]
+        f[i] = sys.inertia[i] @ a[i] + _crf(vb[i]) @ Iv - f_ext[i]
     C = np.zeros(nv)
     for i in range(nb - 1, -1, -1):
         n = sys.dof_count[i]
         s = sys.dof_start[i]
-        C[s : s + n] = tmv(S[i, :, :n], f[i])
+        C[s : s + n] = S[i, :, :n].T @ f[i]
         if i > 0:
-            f[sys.parent[i]] += tmv(Xup[i], f[i])
+            f[sys.parent[i]] += Xup[i].T @ f[i]
     return C
 
 

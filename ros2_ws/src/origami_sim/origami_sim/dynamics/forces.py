@@ -15,15 +15,14 @@ inertia neglected): potential ``T |anchor - c|``.
 import numpy as np
 from numba import njit
 
-from origami_sim.dynamics.closure import cut_angle, cut_transforms, relative_velocity
-from origami_sim.dynamics.kinematics import joint_rates_to, joint_state_to
-from origami_sim.dynamics.linalg import cross, dot, mv_to, tmv, tmv_to
 from origami_sim.dynamics.system import System
+from origami_sim.dynamics.workspace import Workspace
 from origami_sim.hinges.kernel import hinge_load
 
 
 @njit(cache=True)
 def _law(sys: System, h: int, q6: np.ndarray, qd6: np.ndarray, out: np.ndarray) -> float:
+    """Hinge ``h``'s packed law at ``(q6, qd6)`` into ``out``; returns its potential (J)."""
     k = sys.hinge_kinds[h]
     o = sys.hinge_offsets[h]
     pp = sys.hinge_params[h]
@@ -38,77 +37,94 @@ def _law(sys: System, h: int, q6: np.ndarray, qd6: np.ndarray, out: np.ndarray) 
 
 
 @njit(cache=True)
-def hinge_loads(
-    sys: System, q: np.ndarray, v: np.ndarray, R: np.ndarray, p: np.ndarray, vb: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray, float, float]:
-    """Hinge loads as generalized and cut-joint spatial forces.
+def loads_into(sys: System, ws: Workspace) -> None:
+    """Hinge, gravity and offload loads: ``ws.tau``, ``ws.f_ext``, ``ws.hq/hqd/hload``, ``ws.energy``.
 
-    Returns:
-        ``(tau[nv], f_cut[nb, 6], hq[nh, 6], hqd[nh, 6], hload[nh, 6], power W, potential J)``:
-        generalized forces, the cut-joint spatial forces per body (body coordinates), every
-        hinge's state, rate and load (SI), the hinge power and the summed potential (NaN when
-        a law has none).
+    Needs :func:`~origami_sim.dynamics.kinematics.kinematics_into`,
+    :func:`~origami_sim.dynamics.kinematics.velocities_into` and, with a cut joint,
+    :func:`~origami_sim.dynamics.closure.cut_kinematics_into`. ``ws.energy`` =
+    ``[hinge power W, hinge potential J (NaN if a law has none), field potential J, 0]``.
     """
     nb = sys.parent.shape[0]
-    nv = v.shape[0]
-    nh = sys.hinge_kinds.shape[0]
-    tau = np.zeros(nv)
-    f_cut = np.zeros((nb, 6))
-    hq = np.zeros((nh, 6))
-    hqd = np.zeros((nh, 6))
-    hload = np.zeros((nh, 6))
-    out = np.zeros(6)
+    nv = ws.tau.shape[0]
+    for k in range(nv):
+        ws.tau[k] = 0.0
+    for i in range(nb):
+        for k in range(6):
+            ws.f_ext[i, k] = 0.0
     power = 0.0
     energy = 0.0
     for i in range(1, nb):
         h = i - 1
-        joint_state_to(sys, q, i, hq[h])
-        joint_rates_to(sys, v, i, hqd[h])
-        energy += _law(sys, h, hq[h], hqd[h], out)
-        hload[h] = out
-        power += dot(out, hqd[h])
+        hq = ws.hq[h]
+        hqd = ws.hqd[h]
+        for k in range(6):
+            hq[k] = ws.q6[i, k]
+            hqd[k] = ws.qd6[i, k]
+        out = ws.hload[h]
+        energy += _law(sys, h, hq, hqd, out)
+        for k in range(6):
+            power += out[k] * hqd[k]
         s = sys.dof_start[i]
         for k in range(sys.dof_count[i]):
-            tau[s + k] = out[sys.dof_comp[i, k]]
+            ws.tau[s + k] = out[sys.dof_comp[i, k]]
     if sys.cut_bodies[0] >= 0:
         h = nb - 1
-        Xa, Xb = cut_transforms(sys, R, p)
-        hq[h, 0] = cut_angle(sys, R, p)
-        hqd[h, 0] = relative_velocity(sys, Xa, Xb, vb)[0]
-        energy += _law(sys, h, hq[h], hqd[h], out)
-        hload[h] = out
-        power += out[0] * hqd[h, 0]
-        f = np.zeros(6)
-        f[0] = out[0]
-        f_cut[sys.cut_bodies[1]] += tmv(Xb, f)
-        f_cut[sys.cut_bodies[0]] -= tmv(Xa, f)
-    return tau, f_cut, hq, hqd, hload, power, energy
+        hq = ws.hq[h]
+        hqd = ws.hqd[h]
+        for k in range(6):
+            hq[k] = 0.0
+            hqd[k] = 0.0
+        hq[0] = np.arctan2(ws.R_rel[2, 1], ws.R_rel[1, 1])  # rotation of F_b about F_a's x axis
+        hqd[0] = ws.v_rel[0]
+        out = ws.hload[h]
+        energy += _law(sys, h, hq, hqd, out)
+        M = out[0]
+        power += M * hqd[0]
+        # +[M e1; 0] (F_a coordinates) on body b, the reaction on body a: f_body = FaX_body^T f
+        a = sys.cut_bodies[0]
+        b = sys.cut_bodies[1]
+        for r in range(6):
+            ws.f_ext[b, r] += ws.Xcut[1, 0, r] * M
+            ws.f_ext[a, r] -= ws.Xcut[0, 0, r] * M
+    ws.energy[0] = power
+    ws.energy[1] = energy
+    ws.energy[2] = _field_into(sys, ws)
 
 
 @njit(cache=True)
-def field_forces(sys: System, R: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, float]:
-    """Gravity and offload-line spatial forces per body (body coordinates) and their potential (J)."""
+def _field_into(sys: System, ws: Workspace) -> float:
+    """Adds gravity and offload-line forces (at the CoMs) to ``ws.f_ext``; returns their potential (J)."""
     nb = sys.parent.shape[0]
-    f = np.zeros((nb, 6))
     energy = 0.0
-    c = np.empty(3)
-    F = np.empty(3)
-    d = np.empty(3)
-    Fb = np.empty(3)
+    c = ws.s3[2]
+    F = ws.s3[3]
+    Fb = ws.s3[4]
     for i in range(nb):
-        mv_to(R[i], sys.com[i], c)
-        np.add(p[i], c, c)
-        for k in range(3):
-            F[k] = sys.mass[i] * sys.gravity[k]
-        energy -= sys.mass[i] * dot(sys.gravity, c)
+        R = ws.R[i]
+        com = sys.com[i]
+        for a in range(3):
+            c[a] = ws.p[i, a] + R[a, 0] * com[0] + R[a, 1] * com[1] + R[a, 2] * com[2]
+        for a in range(3):
+            F[a] = sys.mass[i] * sys.gravity[a]
+            energy -= F[a] * c[a]
         T = sys.offload_tension[i]
         if T > 0.0:
-            np.subtract(sys.offload_anchor[i], c, d)
-            n = np.sqrt(dot(d, d))
-            for k in range(3):
-                F[k] = F[k] + T * d[k] / n
+            d0 = sys.offload_anchor[i, 0] - c[0]
+            d1 = sys.offload_anchor[i, 1] - c[1]
+            d2 = sys.offload_anchor[i, 2] - c[2]
+            n = np.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+            F[0] += T * d0 / n
+            F[1] += T * d1 / n
+            F[2] += T * d2 / n
             energy += T * n
-        tmv_to(R[i], F, Fb)
-        f[i, :3] = cross(sys.com[i], Fb)
-        f[i, 3:] = Fb
-    return f, energy
+        for a in range(3):  # world force in body coordinates, moment com × F about the origin
+            Fb[a] = R[0, a] * F[0] + R[1, a] * F[1] + R[2, a] * F[2]
+        f = ws.f_ext[i]
+        f[0] += com[1] * Fb[2] - com[2] * Fb[1]
+        f[1] += com[2] * Fb[0] - com[0] * Fb[2]
+        f[2] += com[0] * Fb[1] - com[1] * Fb[0]
+        f[3] += Fb[0]
+        f[4] += Fb[1]
+        f[5] += Fb[2]
+    return energy

@@ -3,9 +3,14 @@
 :func:`integrate` is the whole step loop, compiled: it advances ``y`` from ``t0`` over ``n_out``
 output intervals of ``dt_out`` seconds and returns the state at every output time (exactly on
 the grid: RK4 uses ``dt_out / ceil(dt_out / h)``; Dormand-Prince clips its step at the next
-output time). After every accepted step the root MRP switches to its shadow set when
-``|sigma| > 1`` and, with ``projection`` on, the state is projected onto the closure manifolds
-(:func:`origami_sim.dynamics.equations.project`).
+output time). After every step the root MRP switches to its shadow set when ``|sigma| > 1``
+and, with ``projection`` on, the state is projected onto the closure manifolds
+(:func:`origami_sim.dynamics.equations.project_into`). A step whose projection does not
+converge (or that leaves the finite range) is retried: RK4 halves its step (down to 1/64 of
+it) for the rest of that sub-interval, Dormand-Prince treats it as a rejected step.
+
+The loop runs in one :class:`~origami_sim.dynamics.workspace.Workspace` (:func:`run_into`);
+nothing is allocated per step. :class:`LoopOptions` holds the scalar options.
 
 Event: with ``event_index >= 0`` the loop watches ``g = |q[event_index]| - event_threshold`` and
 reports the first time it falls to zero (from above), located on the cubic Hermite interpolant
@@ -15,13 +20,15 @@ stops there.
 Status codes (``STATUS_*``) report how the loop ended; the caller turns failures into errors.
 """
 
+from typing import NamedTuple
+
 import numpy as np
 from numba import njit
 
-from origami_sim.dynamics.equations import project, state_derivative
-from origami_sim.dynamics.linalg import tmv
-from origami_sim.dynamics.spatial import mrp_shadow
+from origami_sim.dynamics.equations import derivative_into, project_into
+from origami_sim.dynamics.spatial import mrp_shadow_into
 from origami_sim.dynamics.system import System
+from origami_sim.dynamics.workspace import Workspace, make_workspace
 
 RK4 = 0
 DOPRI5 = 1
@@ -32,12 +39,51 @@ STATUS_STEP_UNDERFLOW = 3
 STATUS_PROJECTION_FAILED = 4
 STATUS_ENERGY = 5
 """Not produced by the loop: the caller's work-energy balance check failed."""
+STATUS_NAMES = {
+    STATUS_DONE: "done",
+    STATUS_EVENT: "event",
+    STATUS_NONFINITE: "non-finite",
+    STATUS_STEP_UNDERFLOW: "step underflow",
+    STATUS_PROJECTION_FAILED: "projection failed",
+    STATUS_ENERGY: "energy balance broken",
+}
 
 VELOCITY_LIMIT = 1e6
 """Any generalized velocity above this (rad/s or m/s) is treated as divergence."""
+PROJECTION_ITERATIONS = 20
+"""Gauss-Newton iterations of the closure projection after a step."""
+MAX_HALVINGS = 6
+"""RK4 retries a failed step at h/2, h/4, ... down to h/2^MAX_HALVINGS."""
+
+
+class LoopOptions(NamedTuple):
+    """Scalar options of the step loop (SI)."""
+
+    method: int
+    """RK4 or DOPRI5."""
+    h: float
+    """RK4 step (s), or Dormand-Prince initial step (s)."""
+    rtol: float
+    """Dormand-Prince relative tolerance (RMS norm over all state components)."""
+    atol: float
+    """Dormand-Prince absolute tolerance."""
+    alpha: float
+    """Baumgarte velocity gain (1/s); 0 for none."""
+    beta: float
+    """Baumgarte position gain (1/s); 0 for none."""
+    projection: bool
+    """Drift-free projection after each step."""
+    projection_tol: float
+    """Largest closure residual accepted by the projection (dimensionless rows)."""
+    event_index: int
+    """Joint coordinate watched for the deployment event, -1 for none."""
+    event_threshold: float
+    """Event when ``|q[event_index]|`` falls to this (rad)."""
+    stop_at_event: bool
+    """Stop the loop at the event."""
+
 
 # Dormand-Prince 5(4) tableau
-_C = np.array([0.0, 1 / 5, 3 / 10, 4 / 5, 8 / 9, 1.0, 1.0])
 _A = np.array(
     [
         [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
@@ -50,55 +96,84 @@ _A = np.array(
     ]
 )
 _B5 = np.array([35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0.0])
-_B4 = np.array([5179 / 57600, 0.0, 7571 / 16695, 393 / 640, -92097 / 339200, 187 / 2100, 1 / 40])
+_E = _B5 - np.array([5179 / 57600, 0.0, 7571 / 16695, 393 / 640, -92097 / 339200, 187 / 2100, 1 / 40])
 
 
 @njit(cache=True)
-def rk4_step(sys: System, y: np.ndarray, h: float, alpha: float, beta: float) -> np.ndarray:
-    """One classical fourth-order Runge-Kutta step of size ``h`` (s)."""
-    k1 = state_derivative(sys, y, alpha, beta)
-    k2 = state_derivative(sys, y + 0.5 * h * k1, alpha, beta)
-    k3 = state_derivative(sys, y + 0.5 * h * k2, alpha, beta)
-    k4 = state_derivative(sys, y + h * k3, alpha, beta)
-    return y + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
-
-
-@njit(cache=True)
-def dopri5_step(
-    sys: System, y: np.ndarray, h: float, alpha: float, beta: float
-) -> tuple[np.ndarray, np.ndarray]:
-    """One Dormand-Prince step: the fifth-order solution and its (5th - 4th order) error."""
+def _stage_state(y: np.ndarray, k: np.ndarray, coef: np.ndarray, h: float, out: np.ndarray) -> None:
+    """``out = y + h sum_j coef[j] k[j]`` (stages with a zero coefficient skipped)."""
     n = y.shape[0]
-    k = np.zeros((7, n))
-    ys = np.empty(n)
-    for s in range(7):
-        ys[:] = y
-        for j in range(s):
-            f = h * _A[s, j]
+    for i in range(n):
+        out[i] = y[i]
+    for j in range(coef.shape[0]):
+        f = h * coef[j]
+        if f != 0.0:
+            kj = k[j]
             for i in range(n):
-                ys[i] += f * k[j, i]
-        k[s] = state_derivative(sys, ys, alpha, beta)
-    y5 = y + h * tmv(k, _B5)
-    err = h * tmv(k, _B5 - _B4)
-    return y5, err
+                out[i] += f * kj[i]
 
 
 @njit(cache=True)
-def _finish_step(
-    sys: System, y: np.ndarray, projection: bool, tol: float
-) -> tuple[np.ndarray, bool]:
-    """Shadow-set switch of the root MRP, then the optional closure projection."""
-    y[0:3] = mrp_shadow(y[0:3])
-    if projection:
-        return project(sys, y, tol, 20)
-    return y, True
+def _rk4_step_into(
+    sys: System, ws: Workspace, y: np.ndarray, h: float, alpha: float, beta: float
+) -> None:
+    """``ws.y_new`` = one classical fourth-order Runge-Kutta step of size ``h`` (s) from ``y``."""
+    k = ws.k
+    ys = ws.y_stage
+    n = y.shape[0]
+    derivative_into(sys, ws, y, alpha, beta, k[0])
+    for i in range(n):
+        ys[i] = y[i] + 0.5 * h * k[0, i]
+    derivative_into(sys, ws, ys, alpha, beta, k[1])
+    for i in range(n):
+        ys[i] = y[i] + 0.5 * h * k[1, i]
+    derivative_into(sys, ws, ys, alpha, beta, k[2])
+    for i in range(n):
+        ys[i] = y[i] + h * k[2, i]
+    derivative_into(sys, ws, ys, alpha, beta, k[3])
+    for i in range(n):
+        ws.y_new[i] = y[i] + (h / 6.0) * (k[0, i] + 2.0 * k[1, i] + 2.0 * k[2, i] + k[3, i])
 
 
 @njit(cache=True)
-def _healthy(y: np.ndarray, nv: int) -> bool:
-    if not np.all(np.isfinite(y)):
+def _dopri5_step_into(
+    sys: System, ws: Workspace, y: np.ndarray, h: float, alpha: float, beta: float
+) -> None:
+    """``ws.y_new`` = one Dormand-Prince step (5th order), ``ws.y_err`` its 5th - 4th estimate."""
+    for s in range(7):
+        _stage_state(y, ws.k[:s], _A[s, :s], h, ws.y_stage)
+        derivative_into(sys, ws, ws.y_stage, alpha, beta, ws.k[s])
+    _stage_state(y, ws.k, _B5, h, ws.y_new)
+    n = y.shape[0]
+    for i in range(n):
+        acc = 0.0
+        for s in range(7):
+            acc += _E[s] * ws.k[s, i]
+        ws.y_err[i] = h * acc
+
+
+@njit(cache=True)
+def _finish_step(sys: System, ws: Workspace, opts: LoopOptions) -> bool:
+    """Shadow-set switch of ``ws.y_new``'s root MRP, then the optional closure projection;
+    False when the projection did not converge or the state is not finite / too fast."""
+    y = ws.y_new
+    mrp_shadow_into(y[0:3])
+    if opts.projection and not project_into(sys, ws, y, opts.projection_tol, PROJECTION_ITERATIONS):
         return False
-    return np.max(np.abs(y[nv : 2 * nv])) < VELOCITY_LIMIT
+    return _healthy(y)
+
+
+@njit(cache=True)
+def _healthy(y: np.ndarray) -> bool:
+    """All components finite and every generalized velocity below VELOCITY_LIMIT."""
+    nv = (y.shape[0] - 1) // 2
+    for i in range(y.shape[0]):
+        if not np.isfinite(y[i]):
+            return False
+    for i in range(nv, 2 * nv):
+        if abs(y[i]) >= VELOCITY_LIMIT:
+            return False
+    return True
 
 
 @njit(cache=True)
@@ -126,106 +201,123 @@ def _hermite_root(q0: float, d0: float, q1: float, d1: float, h: float, threshol
 
 
 @njit(cache=True)
-def integrate(
+def run_into(
     sys: System,
-    y0: np.ndarray,
+    ws: Workspace,
+    y: np.ndarray,
+    ys: np.ndarray,
     t0: float,
     n_out: int,
     dt_out: float,
-    method: int,
-    h: float,
-    rtol: float,
-    atol: float,
-    alpha: float,
-    beta: float,
-    projection: bool,
-    projection_tol: float,
-    event_index: int,
-    event_threshold: float,
-    stop_at_event: bool,
-) -> tuple[np.ndarray, int, int, float, float, np.ndarray, float, int]:
-    """Advance ``y0`` over ``n_out`` output intervals.
+    opts: LoopOptions,
+) -> tuple[int, int, float, float, float, int]:
+    """Advance ``y`` (in place) over ``n_out`` output intervals; states on the grid into ``ys``.
 
-    Args:
-        h: RK4 step (s), or Dormand-Prince initial step (s).
-        rtol, atol: Dormand-Prince tolerances (RMS norm over all state components).
-        alpha, beta: Baumgarte gains (1/s); 0 for none.
-        projection, projection_tol: drift-free projection after each step and its tolerance.
-        event_index: joint coordinate watched for the deployment event, -1 for none.
-
-    Returns:
-        ``(ys[n_out + 1, ny], n_done, status, t_end, t_event, y_end, h_next, n_steps)``: states
-        on the output grid (rows ``0..n_done`` valid), how the loop ended, the time reached,
-        the event time (NaN if none), the last good state, the step to continue with, the
-        number of accepted steps.
+    ``ys[0] = y`` on entry and ``ys[k]`` the state at ``t0 + k dt_out``. Returns
+    ``(n_done, status, t_end, t_event, h_next, n_steps)``: output rows ``0..n_done`` valid, how
+    the loop ended, the time reached (``y`` is the last good state there), the event time (NaN
+    if none), the step to continue with, the number of accepted steps.
     """
-    nv = (y0.shape[0] - 1) // 2
-    ys = np.zeros((n_out + 1, y0.shape[0]))
-    ys[0] = y0
-    y = y0.copy()
+    nv = (y.shape[0] - 1) // 2
+    ny = y.shape[0]
+    for i in range(ny):
+        ys[0, i] = y[i]
     t = t0
     t_event = np.nan
     n_steps = 0
-    h_next = h
-    watching = event_index >= 0 and abs(y[event_index]) > event_threshold
+    ev = opts.event_index
+    h_next = opts.h
+    watching = ev >= 0 and abs(y[ev]) > opts.event_threshold
     for k in range(n_out):
         t_target = t0 + (k + 1) * dt_out
-        if method == RK4:
-            nsub = int(np.ceil(dt_out / h - 1e-9))
+        if opts.method == 0:
+            nsub = int(np.ceil(dt_out / opts.h - 1e-9))
             hs = dt_out / nsub
         else:
             nsub = 1 << 60
             hs = h_next
-        sub = 0
+        sub = 0  # RK4: sub-intervals of length hs done; a failed step is retried at hs / 2^halved
+        frac = 0.0  # RK4: fraction of the current sub-interval done
+        halved = 0
         while sub < nsub:
-            if method == RK4:
-                y_new = rk4_step(sys, y, hs, alpha, beta)
-                h_used = hs
-                sub += 1
+            if opts.method == 0:
+                h_used = hs / (1 << halved)
+                _rk4_step_into(sys, ws, y, h_used, opts.alpha, opts.beta)
+                if not _finish_step(sys, ws, opts):
+                    if halved < MAX_HALVINGS:
+                        halved += 1
+                        continue
+                    status = STATUS_NONFINITE if not _healthy(ws.y_new) else STATUS_PROJECTION_FAILED
+                    return k, status, t, t_event, hs, n_steps
+                frac += 1.0 / (1 << halved)
+                if frac >= 1.0 - 1e-12:
+                    sub += 1
+                    frac = 0.0
+                    halved = 0
             else:
                 remaining = t_target - t
                 if remaining <= 1e-12 * max(1.0, abs(t_target)):
                     break
                 h_try = min(hs, remaining)
-                y5, err = dopri5_step(sys, y, h_try, alpha, beta)
-                scale = atol + rtol * np.maximum(np.abs(y), np.abs(y5))
-                enorm = np.sqrt(np.mean((err / scale) ** 2))
+                _dopri5_step_into(sys, ws, y, h_try, opts.alpha, opts.beta)
+                acc = 0.0
+                for i in range(ny):
+                    sc = opts.atol + opts.rtol * max(abs(y[i]), abs(ws.y_new[i]))
+                    e = ws.y_err[i] / sc
+                    acc += e * e
+                enorm = np.sqrt(acc / ny)
                 if not np.isfinite(enorm):
                     enorm = 1e10
                 factor = min(5.0, max(0.2, 0.9 * enorm ** (-0.2))) if enorm > 0 else 5.0
-                if enorm > 1.0:
-                    hs = h_try * factor
+                accepted = enorm <= 1.0 and _finish_step(sys, ws, opts)
+                if not accepted:
+                    hs = h_try * (factor if enorm > 1.0 else 0.25)
                     if hs < 1e-14 * max(1.0, abs(t)):
-                        return ys, k, STATUS_STEP_UNDERFLOW, t, t_event, y, hs, n_steps
+                        status = STATUS_STEP_UNDERFLOW
+                        if enorm <= 1.0:
+                            status = STATUS_NONFINITE if not _healthy(ws.y_new) else STATUS_PROJECTION_FAILED
+                        return k, status, t, t_event, hs, n_steps
                     continue
-                y_new = y5
                 h_used = h_try
                 if h_try == hs or factor < 1.0:
                     hs = h_try * factor
                 # a step clipped by the output grid keeps its unclipped proposal
-            y_new, ok = _finish_step(sys, y_new, projection, projection_tol)
-            if not _healthy(y_new, nv):
-                return ys, k, STATUS_NONFINITE, t, t_event, y, hs, n_steps
-            if not ok:
-                return ys, k, STATUS_PROJECTION_FAILED, t, t_event, y, hs, n_steps
+            y_new = ws.y_new
             n_steps += 1
-            q_new = y_new[event_index]
-            if watching and (abs(q_new) <= event_threshold or q_new * y[event_index] < 0.0):
-                s = _hermite_root(
-                    y[event_index],
-                    y[nv + event_index],
-                    y_new[event_index],
-                    y_new[nv + event_index],
-                    h_used,
-                    event_threshold,
-                )
-                t_event = t + s * h_used
-                watching = False
-                if stop_at_event:
-                    return ys, k, STATUS_EVENT, t + h_used, t_event, y_new, hs, n_steps
-            y = y_new
+            if watching:
+                q_new = y_new[ev]
+                if abs(q_new) <= opts.event_threshold or q_new * y[ev] < 0.0:
+                    s = _hermite_root(y[ev], y[nv + ev], q_new, y_new[nv + ev], h_used,
+                                      opts.event_threshold)
+                    t_event = t + s * h_used
+                    watching = False
+                    if opts.stop_at_event:
+                        for i in range(ny):
+                            y[i] = y_new[i]
+                        return k, STATUS_EVENT, t + h_used, t_event, hs, n_steps
+            for i in range(ny):
+                y[i] = y_new[i]
             t = t + h_used
         t = t_target
-        ys[k + 1] = y
+        for i in range(ny):
+            ys[k + 1, i] = y[i]
         h_next = hs
-    return ys, n_out, STATUS_DONE, t, t_event, y, h_next, n_steps
+    return n_out, STATUS_DONE, t, t_event, h_next, n_steps
+
+
+@njit(cache=True)
+def integrate(
+    sys: System, y0: np.ndarray, t0: float, n_out: int, dt_out: float, opts: LoopOptions
+) -> tuple[np.ndarray, int, int, float, float, np.ndarray, float, int]:
+    """Advance ``y0`` over ``n_out`` output intervals of ``dt_out`` s (allocates ws and outputs).
+
+    Returns ``(ys[n_out + 1, ny], n_done, status, t_end, t_event, y_end, h_next, n_steps)``
+    (see :func:`run_into`; ``y_end`` is the last good state).
+    """
+    ws = make_workspace(sys)
+    y = y0.copy()
+    ys = np.zeros((n_out + 1, y0.shape[0]))
+    n_done, status, t_end, t_event, h_next, n_steps = run_into(
+        sys, ws, y, ys, t0, n_out, dt_out, opts
+    )
+    return ys, n_done, status, t_end, t_event, y, h_next, n_steps

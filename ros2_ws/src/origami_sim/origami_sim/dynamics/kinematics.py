@@ -3,161 +3,203 @@
 All spatial quantities of body i are in body-i coordinates (origin = body frame origin). The
 body frames of the prototype are the flat-pattern frame (see :mod:`origami_sim.model`), so in
 the deployed state every panel frame coincides with the root's.
+
+Kernels (compiled, write into the :class:`~origami_sim.dynamics.workspace.Workspace`):
+:func:`kinematics_into` (poses, ``Xup``, ``S``), :func:`velocities_into` (``v_i``, ``c_i``,
+``a0_i``), :func:`configuration_rate_into`. The value-returning functions at the bottom are
+plain-Python conveniences for model assembly, analysis and tests.
 """
 
 import numpy as np
 from numba import njit
 
-from origami_sim.dynamics.joints import hinge_bias_to, hinge_rotations, motion_subspace_to
-from origami_sim.dynamics.linalg import mm, mm_to, mv, mv_to
-from origami_sim.dynamics.spatial import crm_to, mrp_rate_matrix, mrp_to_rot, xform_from_pose_to
+from origami_sim.dynamics.joints import joint_bias_into, joint_rotations_into, motion_subspace_into
+from origami_sim.dynamics.spatial import (
+    crm_mv_into,
+    mrp_rate_into,
+    mrp_to_rot_into,
+    xform_pose_into,
+)
 from origami_sim.dynamics.system import System
+from origami_sim.dynamics.workspace import Workspace, make_workspace
 
 
 @njit(cache=True)
-def joint_state_to(sys: System, q: np.ndarray, i: int, q6: np.ndarray) -> None:
-    """``q6[:] =`` the full hinge state (rad, m) of body i's joint from the configuration ``q``."""
-    q6[:] = sys.q_frozen[i]
-    s = sys.dof_start[i]
-    for k in range(sys.dof_count[i]):
-        q6[sys.dof_comp[i, k]] = q[s + k]
+def kinematics_into(sys: System, ws: Workspace, q: np.ndarray) -> None:
+    """Poses ``ws.R, ws.p`` (world), joint transforms ``ws.Xup`` and subspaces ``ws.S``; ``ws.q6``.
+
+    Root: ``R_0 = R(sigma)``, ``p_0 = r``, ``Xup_0 = 0X_world``, ``S_0 = 1``. Body i with parent
+    j = lambda(i): the child pose in the parent is ``T_pred T_joint(q6) T_succ^-1``, i.e.
+    ``R_pc = R_p R_J R_s^T``, ``p_pc = p_p + R_p (delta - R_J R_s^T p_s)``; then
+    ``R_i = R_j R_pc``, ``p_i = p_j + R_j p_pc``, ``Xup_i = iX_j`` of that pose, and
+    ``S_i = X_succ S_J`` restricted to the free components.
+    """
+    nb = sys.parent.shape[0]
+    mrp_to_rot_into(q[0:3], ws.R[0])
+    for k in range(3):
+        ws.p[0, k] = q[3 + k]
+    xform_pose_into(ws.R[0], ws.p[0], ws.Xup[0])
+    S0 = ws.S[0]
+    for a in range(6):
+        for b in range(6):
+            S0[a, b] = 1.0 if a == b else 0.0
+    Rpc = ws.s33[0]
+    M = ws.s33[1]
+    SJ = ws.s66[0]
+    t = ws.s3[0]
+    ppc = ws.s3[1]
+    for i in range(1, nb):
+        q6 = ws.q6[i]
+        for k in range(6):
+            q6[k] = sys.q_frozen[i, k]
+        s = sys.dof_start[i]
+        for k in range(sys.dof_count[i]):
+            q6[sys.dof_comp[i, k]] = q[s + k]
+        RJ = ws.RJ[i]
+        joint_rotations_into(q6, ws.R2[i], ws.R3[i], RJ)
+        Rp = sys.pred_rot[i]
+        Rs = sys.succ_rot[i]
+        ps = sys.succ_pos[i]
+        # M = R_J R_s^T;  R_pc = R_p M
+        for a in range(3):
+            for b in range(3):
+                M[a, b] = RJ[a, 0] * Rs[b, 0] + RJ[a, 1] * Rs[b, 1] + RJ[a, 2] * Rs[b, 2]
+        for a in range(3):
+            for b in range(3):
+                Rpc[a, b] = Rp[a, 0] * M[0, b] + Rp[a, 1] * M[1, b] + Rp[a, 2] * M[2, b]
+        # t = delta - M p_s;  p_pc = p_p + R_p t
+        for a in range(3):
+            t[a] = q6[3 + a] - (M[a, 0] * ps[0] + M[a, 1] * ps[1] + M[a, 2] * ps[2])
+        for a in range(3):
+            ppc[a] = sys.pred_pos[i, a] + Rp[a, 0] * t[0] + Rp[a, 1] * t[1] + Rp[a, 2] * t[2]
+        j = sys.parent[i]
+        Rj = ws.R[j]
+        for a in range(3):
+            for b in range(3):
+                ws.R[i, a, b] = Rj[a, 0] * Rpc[0, b] + Rj[a, 1] * Rpc[1, b] + Rj[a, 2] * Rpc[2, b]
+            ws.p[i, a] = ws.p[j, a] + Rj[a, 0] * ppc[0] + Rj[a, 1] * ppc[1] + Rj[a, 2] * ppc[2]
+        xform_pose_into(Rpc, ppc, ws.Xup[i])
+        # S_i = X_succ S_J: X_succ = [[R_s, 0], [[p_s×] R_s, R_s]] applied to the free columns
+        motion_subspace_into(ws.R2[i], ws.R3[i], RJ, SJ)
+        Si = ws.S[i]
+        for k in range(6):
+            for a in range(6):
+                Si[a, k] = 0.0
+        for k in range(sys.dof_count[i]):
+            col = sys.dof_comp[i, k]
+            for a in range(3):
+                Si[a, k] = Rs[a, 0] * SJ[0, col] + Rs[a, 1] * SJ[1, col] + Rs[a, 2] * SJ[2, col]
+            w0, w1, w2 = Si[0, k], Si[1, k], Si[2, k]
+            for a in range(3):
+                Si[3 + a, k] = (
+                    Rs[a, 0] * SJ[3, col] + Rs[a, 1] * SJ[4, col] + Rs[a, 2] * SJ[5, col]
+                )
+            Si[3, k] += ps[1] * w2 - ps[2] * w1
+            Si[4, k] += ps[2] * w0 - ps[0] * w2
+            Si[5, k] += ps[0] * w1 - ps[1] * w0
 
 
 @njit(cache=True)
-def joint_state(sys: System, q: np.ndarray, i: int) -> np.ndarray:
-    """Full hinge state ``q6`` (rad, m) of body i's joint from the configuration ``q``."""
-    q6 = np.empty(6)
-    joint_state_to(sys, q, i, q6)
-    return q6
+def velocities_into(sys: System, ws: Workspace, v: np.ndarray) -> None:
+    """Body velocities ``ws.vb``, velocity products ``ws.c`` and ``ws.a0``; joint rates ``ws.qd6``.
+
+    Needs :func:`kinematics_into`. ``v_J = S_i qd_i``; ``v_i = Xup_i v_lambda(i) + v_J``;
+    ``c_i = X_succ c_J + v_i × v_J`` (so ``a_i = Xup_i a_lambda(i) + S_i qdd_i + c_i``);
+    ``a0_i = Xup_i a0_lambda(i) + c_i`` (accelerations with ``v_dot = 0``, ``a0_0 = 0``).
+    """
+    nb = sys.parent.shape[0]
+    for k in range(6):
+        ws.vb[0, k] = v[k]
+        ws.c[0, k] = 0.0
+        ws.a0[0, k] = 0.0
+    vJ = ws.s6[0]
+    cJ = ws.s6[1]
+    w = ws.s6[2]
+    for i in range(1, nb):
+        s = sys.dof_start[i]
+        n = sys.dof_count[i]
+        qd6 = ws.qd6[i]
+        for k in range(6):
+            qd6[k] = 0.0
+        for k in range(n):
+            qd6[sys.dof_comp[i, k]] = v[s + k]
+        Si = ws.S[i]
+        for a in range(6):
+            acc = 0.0
+            for k in range(n):
+                acc += Si[a, k] * v[s + k]
+            vJ[a] = acc
+        X = ws.Xup[i]
+        j = sys.parent[i]
+        vbi = ws.vb[i]
+        vbj = ws.vb[j]
+        a0j = ws.a0[j]
+        for a in range(6):
+            acc = vJ[a]
+            acc0 = 0.0
+            for b in range(6):
+                acc += X[a, b] * vbj[b]
+                acc0 += X[a, b] * a0j[b]
+            vbi[a] = acc
+            ws.a0[i, a] = acc0
+        joint_bias_into(ws.R2[i], ws.R3[i], ws.RJ[i], qd6, cJ)
+        Rs = sys.succ_rot[i]
+        ps = sys.succ_pos[i]
+        ci = ws.c[i]
+        for a in range(3):  # X_succ c_J
+            ci[a] = Rs[a, 0] * cJ[0] + Rs[a, 1] * cJ[1] + Rs[a, 2] * cJ[2]
+        for a in range(3):
+            ci[3 + a] = Rs[a, 0] * cJ[3] + Rs[a, 1] * cJ[4] + Rs[a, 2] * cJ[5]
+        ci[3] += ps[1] * ci[2] - ps[2] * ci[1]
+        ci[4] += ps[2] * ci[0] - ps[0] * ci[2]
+        ci[5] += ps[0] * ci[1] - ps[1] * ci[0]
+        crm_mv_into(vbi, vJ, w)  # + v_i × v_J
+        for a in range(6):
+            ci[a] += w[a]
+            ws.a0[i, a] += ci[a]
 
 
 @njit(cache=True)
-def joint_rates_to(sys: System, v: np.ndarray, i: int, qd6: np.ndarray) -> None:
-    """``qd6[:] =`` the hinge-state rates (rad/s, m/s) of body i's joint (frozen components: 0)."""
-    qd6[:] = 0.0
-    s = sys.dof_start[i]
-    for k in range(sys.dof_count[i]):
-        qd6[sys.dof_comp[i, k]] = v[s + k]
+def configuration_rate_into(ws: Workspace, q: np.ndarray, v: np.ndarray, qd: np.ndarray) -> None:
+    """``qd[:] = q_dot``: ``sigma_dot = B(sigma) omega``, ``r_dot = R_0 v_0``; joints ``v``.
+
+    Needs ``ws.R[0]`` from :func:`kinematics_into`.
+    """
+    mrp_rate_into(q[0:3], v[0:3], qd[0:3])
+    R0 = ws.R[0]
+    for a in range(3):
+        qd[3 + a] = R0[a, 0] * v[3] + R0[a, 1] * v[4] + R0[a, 2] * v[5]
+    for k in range(6, v.shape[0]):
+        qd[k] = v[k]
 
 
-@njit(cache=True)
-def joint_rates(sys: System, v: np.ndarray, i: int) -> np.ndarray:
-    """Hinge-state rates ``qd6`` (rad/s, m/s) of body i's joint (frozen components: 0)."""
-    qd6 = np.empty(6)
-    joint_rates_to(sys, v, i, qd6)
-    return qd6
-
-
-@njit(cache=True)
+# ------------------------------------------------------------- conveniences (plain Python)
 def forward_kinematics(
     sys: System, q: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Body poses in world and the joint transforms.
-
-    Returns:
-        ``(R, p, Xup, S)``: R[nb,3,3] body axes in world, p[nb,3] body origins in world (m),
-        Xup[nb,6,6] motion transform body i <- parent (root: world), S[nb,6,6] joint motion
-        subspace in body coordinates (first ``dof_count[i]`` columns used; root: identity).
-    """
-    nb = sys.parent.shape[0]
-    R = np.zeros((nb, 3, 3))
-    p = np.zeros((nb, 3))
-    Xup = np.zeros((nb, 6, 6))
-    S = np.zeros((nb, 6, 6))
-    R[0] = mrp_to_rot(q[0:3])
-    p[0] = q[3:6]
-    xform_from_pose_to(R[0], p[0], Xup[0])
-    S[0] = np.eye(6)
-    # per-body work buffers, reused down the tree
-    q6 = np.empty(6)
-    M = np.empty((3, 3))
-    Rpc = np.empty((3, 3))
-    t = np.empty(3)
-    u = np.empty(3)
-    ppc = np.empty(3)
-    SJ = np.empty((6, 6))
-    Sj = np.empty((6, 6))
-    for i in range(1, nb):
-        joint_state_to(sys, q, i, q6)
-        R2, R3, RJ = hinge_rotations(q6)
-        Rp = sys.pred_rot[i]
-        RsT = sys.succ_rot[i].T
-        # child pose in parent: T_pred * T_joint * T_succ^-1
-        mm_to(Rp, RJ, M)
-        mm_to(M, RsT, Rpc)
-        mv_to(RsT, sys.succ_pos[i], t)
-        mv_to(RJ, t, u)
-        np.subtract(q6[3:], u, u)
-        mv_to(Rp, u, t)
-        np.add(sys.pred_pos[i], t, ppc)
-        j = sys.parent[i]
-        mm_to(R[j], Rpc, R[i])
-        mv_to(R[j], ppc, t)
-        np.add(p[j], t, p[i])
-        xform_from_pose_to(Rpc, ppc, Xup[i])
-        motion_subspace_to(R2, R3, RJ, SJ)
-        mm_to(sys.X_succ[i], SJ, Sj)
-        for k in range(sys.dof_count[i]):
-            S[i, :, k] = Sj[:, sys.dof_comp[i, k]]
-    return R, p, Xup, S
+    """``(R[nb,3,3], p[nb,3] m, Xup[nb,6,6], S[nb,6,6])`` of configuration ``q`` (copies)."""
+    ws = make_workspace(sys)
+    kinematics_into(sys, ws, np.ascontiguousarray(q, float))
+    return ws.R.copy(), ws.p.copy(), ws.Xup.copy(), ws.S.copy()
 
 
-@njit(cache=True)
 def velocity_pass(
-    sys: System, q: np.ndarray, v: np.ndarray, Xup: np.ndarray, S: np.ndarray
+    sys: System, q: np.ndarray, v: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Body spatial velocities ``vb[nb,6]`` and velocity-product accelerations ``c[nb,6]``.
-
-    ``c_i = X_succ c_J + v_i × v_J`` so that ``a_i = Xup_i a_parent + S_i qdd_i + c_i``.
-    """
-    nb = sys.parent.shape[0]
-    vb = np.zeros((nb, 6))
-    c = np.zeros((nb, 6))
-    vb[0] = v[0:6]
-    # per-body work buffers, reused down the tree
-    q6 = np.empty(6)
-    qd6 = np.empty(6)
-    vJ = np.empty(6)
-    cJ = np.empty(6)
-    w = np.empty(6)
-    X = np.empty((6, 6))
-    for i in range(1, nb):
-        s = sys.dof_start[i]
-        n = sys.dof_count[i]
-        mv_to(S[i, :, :n], v[s : s + n], vJ)
-        mv_to(Xup[i], vb[sys.parent[i]], w)
-        np.add(w, vJ, vb[i])
-        joint_state_to(sys, q, i, q6)
-        joint_rates_to(sys, v, i, qd6)
-        R2, R3, RJ = hinge_rotations(q6)
-        hinge_bias_to(R2, R3, RJ, qd6, cJ)
-        mv_to(sys.X_succ[i], cJ, c[i])
-        crm_to(vb[i], X)
-        mv_to(X, vJ, w)
-        np.add(c[i], w, c[i])
-    return vb, c
+    """``(vb[nb, 6], c[nb, 6])``: body spatial velocities and velocity-product accelerations."""
+    ws = make_workspace(sys)
+    kinematics_into(sys, ws, np.ascontiguousarray(q, float))
+    velocities_into(sys, ws, np.ascontiguousarray(v, float))
+    return ws.vb.copy(), ws.c.copy()
 
 
-@njit(cache=True)
 def body_jacobians(sys: System, Xup: np.ndarray, S: np.ndarray) -> np.ndarray:
-    """Body Jacobians ``J[nb, 6, nv]``: ``v_i = J_i v`` in body-i coordinates."""
-    nb = sys.parent.shape[0]
-    nv = sys.dof_start[nb - 1] + sys.dof_count[nb - 1]
+    """Body Jacobians ``J[nb, 6, nv]`` (``v_i = J_i v``, body-i coordinates), for analysis."""
+    nb, nv = sys.n_bodies, sys.nv
     J = np.zeros((nb, 6, nv))
     J[0, :, 0:6] = np.eye(6)
     for i in range(1, nb):
-        J[i] = mm(Xup[i], J[sys.parent[i]])
-        s = sys.dof_start[i]
-        n = sys.dof_count[i]
+        J[i] = Xup[i] @ J[sys.parent[i]]
+        s, n = sys.dof_start[i], sys.dof_count[i]
         J[i, :, s : s + n] += S[i, :, :n]
     return J
-
-
-@njit(cache=True)
-def configuration_rate(sys: System, q: np.ndarray, v: np.ndarray) -> np.ndarray:
-    """``q_dot`` from ``v``: MRP kinematics and world velocity of the root origin; joints: v."""
-    qd = v.copy()
-    R0 = mrp_to_rot(q[0:3])
-    qd[0:3] = mv(mrp_rate_matrix(q[0:3]), v[0:3])
-    qd[3:6] = mv(R0, v[3:6])
-    return qd

@@ -9,12 +9,11 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from origami_sim.dynamics.closure import closure_error
-from origami_sim.dynamics.forces import field_forces, hinge_loads
-from origami_sim.dynamics.kinematics import forward_kinematics, velocity_pass
-from origami_sim.dynamics.linalg import dot, mv, tmv
-from origami_sim.dynamics.spatial import xform_from_pose
+from origami_sim.dynamics.closure import closure_error_into, cut_pose_into, cut_velocity_into
+from origami_sim.dynamics.forces import loads_into
+from origami_sim.dynamics.kinematics import kinematics_into, velocities_into
 from origami_sim.dynamics.system import System
+from origami_sim.dynamics.workspace import Workspace, make_workspace
 
 
 class Samples(NamedTuple):
@@ -55,11 +54,54 @@ class Samples(NamedTuple):
 
 
 @njit(cache=True)
+def evaluate_into(sys: System, ws: Workspace, y: np.ndarray) -> tuple[float, float, float]:
+    """Kinematics, cut joint and loads at state ``y`` into ``ws``; returns ``(KE J, hinge
+    potential J, field potential J)``. The spatial momentum about the world origin (world
+    coordinates) is left in ``ws.s6[6]``."""
+    nv = (y.shape[0] - 1) // 2
+    kinematics_into(sys, ws, y[:nv])
+    velocities_into(sys, ws, y[nv : 2 * nv])
+    if sys.cut_bodies[0] >= 0:
+        cut_pose_into(sys, ws)
+        cut_velocity_into(sys, ws)
+    loads_into(sys, ws)
+    nb = sys.parent.shape[0]
+    ke = 0.0
+    mom = ws.s6[6]
+    h = ws.s6[7]
+    for k in range(6):
+        mom[k] = 0.0
+    for i in range(nb):
+        I = sys.inertia[i]
+        v = ws.vb[i]
+        for a in range(6):  # h_i = I_i v_i (body coordinates)
+            acc = 0.0
+            for b in range(6):
+                acc += I[a, b] * v[b]
+            h[a] = acc
+        for a in range(6):
+            ke += 0.5 * v[a] * h[a]
+        R = ws.R[i]
+        p = ws.p[i]
+        f0 = R[0, 0] * h[3] + R[0, 1] * h[4] + R[0, 2] * h[5]  # world linear momentum
+        f1 = R[1, 0] * h[3] + R[1, 1] * h[4] + R[1, 2] * h[5]
+        f2 = R[2, 0] * h[3] + R[2, 1] * h[4] + R[2, 2] * h[5]
+        mom[0] += R[0, 0] * h[0] + R[0, 1] * h[1] + R[0, 2] * h[2] + p[1] * f2 - p[2] * f1
+        mom[1] += R[1, 0] * h[0] + R[1, 1] * h[1] + R[1, 2] * h[2] + p[2] * f0 - p[0] * f2
+        mom[2] += R[2, 0] * h[0] + R[2, 1] * h[1] + R[2, 2] * h[2] + p[0] * f1 - p[1] * f0
+        mom[3] += f0
+        mom[4] += f1
+        mom[5] += f2
+    return ke, ws.energy[1], ws.energy[2]
+
+
+@njit(cache=True)
 def _sample_arrays(sys: System, ys: np.ndarray) -> tuple:  # type: ignore[type-arg]
     n = ys.shape[0]
     nb = sys.parent.shape[0]
     nh = sys.hinge_kinds.shape[0]
     nv = (ys.shape[1] - 1) // 2
+    ws = make_workspace(sys)
     rot = np.zeros((n, nb, 3, 3))
     pos = np.zeros((n, nb, 3))
     hq = np.zeros((n, nh, 6))
@@ -77,34 +119,23 @@ def _sample_arrays(sys: System, ys: np.ndarray) -> tuple:  # type: ignore[type-a
     gap = np.zeros(n)
     gap_rate = np.zeros(n)
     for k in range(n):
-        q = ys[k, :nv]
-        v = ys[k, nv : 2 * nv]
-        R, p, Xup, S = forward_kinematics(sys, q)
-        vb, _ = velocity_pass(sys, q, v, Xup, S)
-        _, _, hq_k, hqd_k, hl_k, _, vh_k = hinge_loads(sys, q, v, R, p, vb)
-        hq[k] = hq_k
-        hqd[k] = hqd_k
-        hl[k] = hl_k
-        vh[k] = vh_k
-        vf[k] = field_forces(sys, R, p)[1]
-        rot[k] = R
-        pos[k] = p
-        mrp[k] = q[0:3]
-        rate[k] = v[0:3]
-        work[k] = ys[k, 2 * nv]
-        for i in range(nb):
-            Iv = mv(sys.inertia[i], vb[i])
-            ke[k] += 0.5 * dot(vb[i], Iv)
-            mom[k] += tmv(xform_from_pose(R[i], p[i]), Iv)
+        y = ys[k]
+        ke[k], vh[k], vf[k] = evaluate_into(sys, ws, y)
+        rot[k] = ws.R
+        pos[k] = ws.p
+        hq[k] = ws.hq
+        hqd[k] = ws.hqd
+        hl[k] = ws.hload
+        mom[k] = ws.s6[6]
+        for a in range(3):
+            mrp[k, a] = y[a]
+            rate[k, a] = y[nv + a]
+        work[k] = y[2 * nv]
         if sys.cut_bodies[0] >= 0:
-            cp, cv, g, gr = closure_error(sys, R, p, vb)
-            cpos[k] = cp
-            cvel[k] = cv
-            gap[k] = g
-            gap_rate[k] = gr
+            gap[k], gap_rate[k] = closure_error_into(sys, ws, cpos[k], cvel[k])
     return rot, pos, hq, hqd, hl, mrp, rate, ke, vh, work, vf, mom, cpos, cvel, gap, gap_rate
 
 
 def sample_outputs(sys: System, ys: np.ndarray) -> Samples:
     """Evaluate the outputs of the states ``ys`` ([N, 2 nv + 1]), compiled."""
-    return Samples(*_sample_arrays(sys, np.atleast_2d(ys)))
+    return Samples(*_sample_arrays(sys, np.ascontiguousarray(np.atleast_2d(ys), dtype=float)))

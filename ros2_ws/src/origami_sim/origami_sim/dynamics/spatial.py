@@ -15,54 +15,20 @@ Attitude: modified Rodrigues parameters ``sigma = axis * tan(angle / 4)`` of the
 shadow set ``-sigma / |sigma|^2`` (same attitude). Kinematics with the body-frame angular
 velocity ``omega``: ``sigma_dot = B(sigma) omega``, ``B = ((1 - s²) I + 2 [sigma×] + 2 sigma sigma^T) / 4``.
 
-Every function is numba-``njit`` compiled (cache on disk); the same maths runs interpreted
-through ``.py_func`` (see :mod:`origami_sim.dynamics.backend`).
+The compiled kernels (``*_into``) write into a caller's buffer and are what the step loop
+uses. The value-returning functions at the bottom are plain-Python conveniences for model
+building, analysis and tests: each allocates its result and calls the one kernel.
 """
 
 import numpy as np
 from numba import njit
 
-from origami_sim.dynamics.linalg import dot, mm, mm_to
+from origami_sim.dynamics.linalg import dot
 
 
 @njit(cache=True)
-def skew(v: np.ndarray) -> np.ndarray:
-    """The 3x3 cross-product matrix ``[v×]`` (``[v×] w = v × w``)."""
-    m = np.zeros((3, 3))
-    m[0, 1] = -v[2]
-    m[0, 2] = v[1]
-    m[1, 0] = v[2]
-    m[1, 2] = -v[0]
-    m[2, 0] = -v[1]
-    m[2, 1] = v[0]
-    return m
-
-
-@njit(cache=True)
-def rot_axis(k: int, angle: float) -> np.ndarray:
-    """Active rotation by ``angle`` (rad) about coordinate axis ``k`` (0, 1, 2)."""
-    c = np.cos(angle)
-    s = np.sin(angle)
-    r = np.eye(3)
-    i = (k + 1) % 3
-    j = (k + 2) % 3
-    r[i, i] = c
-    r[j, j] = c
-    r[i, j] = -s
-    r[j, i] = s
-    return r
-
-
-@njit(cache=True)
-def rot_about(axis: np.ndarray, angle: float) -> np.ndarray:
-    """Active rotation by ``angle`` (rad) about the unit vector ``axis`` (Rodrigues)."""
-    k = skew(axis)
-    return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * mm(k, k)
-
-
-@njit(cache=True)
-def skew_to(v: np.ndarray, m: np.ndarray) -> None:
-    """``m[:] = [v×]`` (3x3) in place."""
+def skew_into(v: np.ndarray, m: np.ndarray) -> None:
+    """``m[:] = [v×]`` (3x3): ``[v×] w = v × w``."""
     m[0, 0] = 0.0
     m[0, 1] = -v[2]
     m[0, 2] = v[1]
@@ -75,140 +41,64 @@ def skew_to(v: np.ndarray, m: np.ndarray) -> None:
 
 
 @njit(cache=True)
-def xform_to(E: np.ndarray, r: np.ndarray, X: np.ndarray) -> None:
-    """``X[:] = BX_A`` (6x6) in place from rotation ``E`` (A->B coordinates) and B's origin ``r`` in A."""
-    K = X[:3, 3:]  # the upper-right block holds [r×] until it is zeroed
-    skew_to(r, K)
-    mm_to(E, K, X[3:, :3])
+def rot_axis_into(k: int, angle: float, r: np.ndarray) -> None:
+    """``r[:] =`` the active rotation by ``angle`` (rad) about coordinate axis ``k`` (0, 1, 2)."""
+    c = np.cos(angle)
+    s = np.sin(angle)
     for a in range(3):
         for b in range(3):
-            X[3 + a, b] = -X[3 + a, b]
-            X[a, 3 + b] = 0.0
-            X[a, b] = E[a, b]
-            X[3 + a, 3 + b] = E[a, b]
+            r[a, b] = 1.0 if a == b else 0.0
+    i = (k + 1) % 3
+    j = (k + 2) % 3
+    r[i, i] = c
+    r[j, j] = c
+    r[i, j] = -s
+    r[j, i] = s
 
 
 @njit(cache=True)
-def xform(E: np.ndarray, r: np.ndarray) -> np.ndarray:
-    """Motion transform ``BX_A`` from rotation ``E`` (A->B coordinates) and B's origin ``r`` in A."""
-    X = np.empty((6, 6))
-    xform_to(E, r, X)
-    return X
+def rot_about_into(axis: np.ndarray, angle: float, r: np.ndarray) -> None:
+    """``r[:] =`` the active rotation by ``angle`` (rad) about unit ``axis`` (Rodrigues' formula)."""
+    s = np.sin(angle)
+    c1 = 1.0 - np.cos(angle)
+    x, y, z = axis[0], axis[1], axis[2]
+    # R = I + sin(a) [k×] + (1 - cos(a)) [k×]^2,  [k×]^2 = k k^T - I
+    r[0, 0] = 1.0 + c1 * (x * x - 1.0)
+    r[1, 1] = 1.0 + c1 * (y * y - 1.0)
+    r[2, 2] = 1.0 + c1 * (z * z - 1.0)
+    r[0, 1] = -s * z + c1 * x * y
+    r[1, 0] = s * z + c1 * x * y
+    r[0, 2] = s * y + c1 * x * z
+    r[2, 0] = -s * y + c1 * x * z
+    r[1, 2] = -s * x + c1 * y * z
+    r[2, 1] = s * x + c1 * y * z
 
 
 @njit(cache=True)
-def xform_from_pose_to(R: np.ndarray, p: np.ndarray, X: np.ndarray) -> None:
-    """``X[:] = BX_A`` in place for the pose ``(R, p)`` of frame B in frame A."""
-    xform_to(R.T, p, X)
+def mrp_to_rot_into(sigma: np.ndarray, R: np.ndarray) -> None:
+    """``R[:] =`` the active rotation (body axes in world) of the MRP ``sigma``.
 
-
-@njit(cache=True)
-def xform_from_pose(R: np.ndarray, p: np.ndarray) -> np.ndarray:
-    """``BX_A`` for the pose ``(R, p)`` of frame B in frame A."""
-    X = np.empty((6, 6))
-    xform_from_pose_to(R, p, X)
-    return X
-
-
-@njit(cache=True)
-def xform_to_pose_to(R: np.ndarray, p: np.ndarray, X: np.ndarray) -> None:
-    """``X[:] = AX_B`` (B-coordinates to A-coordinates) in place for the pose ``(R, p)`` of B in A."""
-    K = X[:3, 3:]  # the upper-right block holds [p×] until it is zeroed
-    skew_to(p, K)
-    mm_to(K, R, X[3:, :3])
-    for a in range(3):
-        for b in range(3):
-            X[a, 3 + b] = 0.0
-            X[a, b] = R[a, b]
-            X[3 + a, 3 + b] = R[a, b]
-
-
-@njit(cache=True)
-def xform_to_pose(R: np.ndarray, p: np.ndarray) -> np.ndarray:
-    """``AX_B`` (B-coordinates to A-coordinates) for the pose ``(R, p)`` of B in A."""
-    X = np.empty((6, 6))
-    xform_to_pose_to(R, p, X)
-    return X
-
-
-@njit(cache=True)
-def crm_to(v: np.ndarray, m: np.ndarray) -> None:
-    """``m[:] = [v×]``, the spatial motion cross-product matrix (6x6), in place."""
-    m[:] = 0.0
-    for o in range(0, 6, 3):
-        m[o, o + 1] = -v[2]
-        m[o, o + 2] = v[1]
-        m[o + 1, o] = v[2]
-        m[o + 1, o + 2] = -v[0]
-        m[o + 2, o] = -v[1]
-        m[o + 2, o + 1] = v[0]
-    m[3, 1] = -v[5]
-    m[3, 2] = v[4]
-    m[4, 0] = v[5]
-    m[4, 2] = -v[3]
-    m[5, 0] = -v[4]
-    m[5, 1] = v[3]
-
-
-@njit(cache=True)
-def crm(v: np.ndarray) -> np.ndarray:
-    """Spatial motion cross-product matrix ``[v×]`` (6x6)."""
-    m = np.empty((6, 6))
-    crm_to(v, m)
-    return m
-
-
-@njit(cache=True)
-def crf_to(v: np.ndarray, m: np.ndarray) -> None:
-    """``m[:] = [v×*] = -[v×]^T``, the spatial force cross-product matrix (6x6), in place."""
-    crm_to(v, m)
-    for i in range(6):
-        for j in range(i + 1):
-            t = m[i, j]
-            m[i, j] = -m[j, i]
-            m[j, i] = -t
-
-
-@njit(cache=True)
-def crf(v: np.ndarray) -> np.ndarray:
-    """Spatial force cross-product matrix ``[v×*] = -[v×]^T`` (6x6)."""
-    m = np.empty((6, 6))
-    crf_to(v, m)
-    return m
-
-
-@njit(cache=True)
-def spatial_inertia(mass: float, com: np.ndarray, inertia_com: np.ndarray) -> np.ndarray:
-    """Spatial inertia (6x6) about the frame origin from mass (kg), CoM (m) and CoM inertia (kg·m²)."""
-    c = skew(com)
-    M = np.zeros((6, 6))
-    M[:3, :3] = inertia_com + mass * mm(c, c.T)
-    M[:3, 3:] = mass * c
-    M[3:, :3] = mass * c.T
-    M[3:, 3:] = mass * np.eye(3)
-    return M
-
-
-@njit(cache=True)
-def mrp_to_rot(sigma: np.ndarray) -> np.ndarray:
-    """Active rotation matrix (body axes in world) of the MRP ``sigma``."""
+    ``R = I + (8 [s×]^2 + 4 (1 - s²) [s×]) / (1 + s²)^2``, ``[s×]^2 = s s^T - s² I``.
+    """
     s2 = dot(sigma, sigma)
-    S = skew(sigma)
-    return np.eye(3) + (8.0 * mm(S, S) + 4.0 * (1.0 - s2) * S) / (1.0 + s2) ** 2
+    d = 1.0 / (1.0 + s2) ** 2
+    a = 4.0 * (1.0 - s2) * d
+    b = 8.0 * d
+    for i in range(3):
+        for j in range(3):
+            R[i, j] = b * sigma[i] * sigma[j] + (1.0 - b * s2 if i == j else 0.0)
+    R[0, 1] -= a * sigma[2]
+    R[1, 0] += a * sigma[2]
+    R[0, 2] += a * sigma[1]
+    R[2, 0] -= a * sigma[1]
+    R[1, 2] -= a * sigma[0]
+    R[2, 1] += a * sigma[0]
 
 
 @njit(cache=True)
-def rot_to_mrp(R: np.ndarray) -> np.ndarray:
-    """MRP with ``|sigma| <= 1`` of the active rotation ``R`` (via the unit quaternion, w >= 0)."""
-    q = rot_to_quat(R)
-    return q[:3] / (1.0 + q[3])
-
-
-@njit(cache=True)
-def rot_to_quat(R: np.ndarray) -> np.ndarray:
-    """Unit quaternion ``[x, y, z, w]`` (w >= 0) of the active rotation ``R`` (Shepperd's method)."""
+def rot_to_quat_into(R: np.ndarray, q: np.ndarray) -> None:
+    """``q[:] =`` the unit quaternion ``[x, y, z, w]`` (w >= 0) of ``R`` (Shepperd's method)."""
     tr = R[0, 0] + R[1, 1] + R[2, 2]
-    q = np.zeros(4)
     if tr > 0.0:
         s = 2.0 * np.sqrt(tr + 1.0)
         q[3] = 0.25 * s
@@ -233,32 +123,204 @@ def rot_to_quat(R: np.ndarray) -> np.ndarray:
         q[0] = (R[0, 2] + R[2, 0]) / s
         q[1] = (R[1, 2] + R[2, 1]) / s
         q[2] = 0.25 * s
+    n = np.sqrt(q[0] ** 2 + q[1] ** 2 + q[2] ** 2 + q[3] ** 2)
     if q[3] < 0.0:
-        q = -q
-    return q / np.sqrt(dot(q, q))
+        n = -n
+    for k in range(4):
+        q[k] /= n
 
 
 @njit(cache=True)
-def mrp_rate_matrix(sigma: np.ndarray) -> np.ndarray:
-    """``B(sigma)`` with ``sigma_dot = B(sigma) omega_body``."""
+def rot_to_mrp_into(R: np.ndarray, quat: np.ndarray, sigma: np.ndarray) -> None:
+    """``sigma[:] =`` the MRP with ``|sigma| <= 1`` of ``R`` (``quat`` [4] is scratch)."""
+    rot_to_quat_into(R, quat)
+    for k in range(3):
+        sigma[k] = quat[k] / (1.0 + quat[3])
+
+
+@njit(cache=True)
+def mrp_rate_into(sigma: np.ndarray, omega: np.ndarray, out: np.ndarray) -> None:
+    """``out[:] = B(sigma) omega``: the MRP rate for the body-frame angular velocity ``omega``."""
     s2 = dot(sigma, sigma)
-    return ((1.0 - s2) * np.eye(3) + 2.0 * skew(sigma) + 2.0 * np.outer(sigma, sigma)) / 4.0
+    so = dot(sigma, omega)
+    cx = sigma[1] * omega[2] - sigma[2] * omega[1]
+    cy = sigma[2] * omega[0] - sigma[0] * omega[2]
+    cz = sigma[0] * omega[1] - sigma[1] * omega[0]
+    out[0] = 0.25 * ((1.0 - s2) * omega[0] + 2.0 * cx + 2.0 * sigma[0] * so)
+    out[1] = 0.25 * ((1.0 - s2) * omega[1] + 2.0 * cy + 2.0 * sigma[1] * so)
+    out[2] = 0.25 * ((1.0 - s2) * omega[2] + 2.0 * cz + 2.0 * sigma[2] * so)
 
 
 @njit(cache=True)
-def mrp_shadow(sigma: np.ndarray) -> np.ndarray:
-    """The shadow set ``-sigma / |sigma|^2`` when ``|sigma| > 1``, else ``sigma`` unchanged."""
+def mrp_shadow_into(sigma: np.ndarray) -> None:
+    """Switch ``sigma`` in place to its shadow set ``-sigma / |sigma|^2`` when ``|sigma| > 1``."""
     s2 = dot(sigma, sigma)
     if s2 > 1.0:
-        return -sigma / s2
-    return sigma.copy()
+        for k in range(3):
+            sigma[k] = -sigma[k] / s2
 
 
 @njit(cache=True)
+def xform_pose_into(R: np.ndarray, p: np.ndarray, X: np.ndarray) -> None:
+    """``X[:] = BX_A`` for the pose ``(R, p)`` of B in A: ``E = R^T``, ``r = p``."""
+    for a in range(3):
+        for b in range(3):
+            X[a, b] = R[b, a]
+            X[3 + a, 3 + b] = R[b, a]
+            X[a, 3 + b] = 0.0
+    # lower-left block -E [p×]: row a is -(e^T [p×]) = -(e × p)^T with e = R[:, a] (row a of E)
+    for a in range(3):
+        e0, e1, e2 = R[0, a], R[1, a], R[2, a]
+        X[3 + a, 0] = -(e1 * p[2] - e2 * p[1])
+        X[3 + a, 1] = -(e2 * p[0] - e0 * p[2])
+        X[3 + a, 2] = -(e0 * p[1] - e1 * p[0])
+
+
+@njit(cache=True)
+def xform_inverse_pose_into(R: np.ndarray, p: np.ndarray, X: np.ndarray) -> None:
+    """``X[:] = AX_B`` (B-coordinates to A-coordinates) for the pose ``(R, p)`` of B in A.
+
+    ``AX_B = [[R, 0], [[p×] R, R]]``.
+    """
+    for a in range(3):
+        for b in range(3):
+            X[a, b] = R[a, b]
+            X[3 + a, 3 + b] = R[a, b]
+            X[a, 3 + b] = 0.0
+    for b in range(3):
+        r0, r1, r2 = R[0, b], R[1, b], R[2, b]
+        X[3, b] = p[1] * r2 - p[2] * r1
+        X[4, b] = p[2] * r0 - p[0] * r2
+        X[5, b] = p[0] * r1 - p[1] * r0
+
+
+@njit(cache=True)
+def crm_mv_into(v: np.ndarray, m: np.ndarray, out: np.ndarray) -> None:
+    """``out[:] = v × m`` (spatial motion cross product, Featherstone's ``crm(v) m``)."""
+    w0, w1, w2, l0, l1, l2 = v[0], v[1], v[2], v[3], v[4], v[5]
+    a0, a1, a2, b0, b1, b2 = m[0], m[1], m[2], m[3], m[4], m[5]
+    out[0] = w1 * a2 - w2 * a1
+    out[1] = w2 * a0 - w0 * a2
+    out[2] = w0 * a1 - w1 * a0
+    out[3] = w1 * b2 - w2 * b1 + l1 * a2 - l2 * a1
+    out[4] = w2 * b0 - w0 * b2 + l2 * a0 - l0 * a2
+    out[5] = w0 * b1 - w1 * b0 + l0 * a1 - l1 * a0
+
+
+@njit(cache=True)
+def crf_mv_into(v: np.ndarray, f: np.ndarray, out: np.ndarray) -> None:
+    """``out[:] = v ×* f`` (spatial force cross product, Featherstone's ``crf(v) f``)."""
+    w0, w1, w2, l0, l1, l2 = v[0], v[1], v[2], v[3], v[4], v[5]
+    n0, n1, n2, f0, f1, f2 = f[0], f[1], f[2], f[3], f[4], f[5]
+    out[0] = w1 * n2 - w2 * n1 + l1 * f2 - l2 * f1
+    out[1] = w2 * n0 - w0 * n2 + l2 * f0 - l0 * f2
+    out[2] = w0 * n1 - w1 * n0 + l0 * f1 - l1 * f0
+    out[3] = w1 * f2 - w2 * f1
+    out[4] = w2 * f0 - w0 * f2
+    out[5] = w0 * f1 - w1 * f0
+
+
+@njit(cache=True)
+def rotation_vector_into(R: np.ndarray, quat: np.ndarray, out: np.ndarray) -> None:
+    """``out[:] =`` the rotation vector (axis × angle, angle in [0, pi]) of ``R`` (``quat`` scratch)."""
+    rot_to_quat_into(R, quat)
+    n = np.sqrt(quat[0] ** 2 + quat[1] ** 2 + quat[2] ** 2)
+    f = 0.0 if n < 1e-300 else 2.0 * np.arctan2(n, quat[3]) / n
+    for k in range(3):
+        out[k] = quat[k] * f
+
+
+# ------------------------------------------------------------- conveniences (plain Python)
+def skew(v: np.ndarray) -> np.ndarray:
+    """The 3x3 cross-product matrix ``[v×]``."""
+    m = np.empty((3, 3))
+    skew_into(np.asarray(v, float), m)
+    return m
+
+
+def rot_axis(k: int, angle: float) -> np.ndarray:
+    """Active rotation by ``angle`` (rad) about coordinate axis ``k``."""
+    r = np.empty((3, 3))
+    rot_axis_into(k, float(angle), r)
+    return r
+
+
+def rot_about(axis: np.ndarray, angle: float) -> np.ndarray:
+    """Active rotation by ``angle`` (rad) about the unit vector ``axis``."""
+    r = np.empty((3, 3))
+    rot_about_into(np.asarray(axis, float), float(angle), r)
+    return r
+
+
+def spatial_inertia(mass: float, com: np.ndarray, inertia_com: np.ndarray) -> np.ndarray:
+    """Spatial inertia (6x6) about the frame origin from mass (kg), CoM (m) and CoM inertia (kg·m²).
+
+    ``I = [[I_c + m [c×][c×]^T, m [c×]], [m [c×]^T, m 1]]``.
+    """
+    c = skew(com)
+    M = np.zeros((6, 6))
+    M[:3, :3] = np.asarray(inertia_com, float) + mass * c @ c.T
+    M[:3, 3:] = mass * c
+    M[3:, :3] = mass * c.T
+    M[3:, 3:] = mass * np.eye(3)
+    return M
+
+
+def mrp_to_rot(sigma: np.ndarray) -> np.ndarray:
+    """Active rotation matrix (body axes in world) of the MRP ``sigma``."""
+    R = np.empty((3, 3))
+    mrp_to_rot_into(np.ascontiguousarray(sigma, float), R)
+    return R
+
+
+def rot_to_quat(R: np.ndarray) -> np.ndarray:
+    """Unit quaternion ``[x, y, z, w]`` (w >= 0) of the active rotation ``R``."""
+    q = np.empty(4)
+    rot_to_quat_into(np.ascontiguousarray(R, float), q)
+    return q
+
+
+def rot_to_mrp(R: np.ndarray) -> np.ndarray:
+    """MRP with ``|sigma| <= 1`` of the active rotation ``R``."""
+    q = rot_to_quat(R)
+    return q[:3] / (1.0 + q[3])
+
+
+def mrp_rate_matrix(sigma: np.ndarray) -> np.ndarray:
+    """``B(sigma)`` with ``sigma_dot = B(sigma) omega_body`` (columns = the kernel on unit rates)."""
+    B = np.empty((3, 3))
+    s = np.ascontiguousarray(sigma, float)
+    for k in range(3):
+        col = np.empty(3)
+        mrp_rate_into(s, np.eye(3)[k].copy(), col)
+        B[:, k] = col
+    return B
+
+
+def mrp_shadow(sigma: np.ndarray) -> np.ndarray:
+    """The shadow set ``-sigma / |sigma|^2`` when ``|sigma| > 1``, else a copy of ``sigma``."""
+    s = np.array(sigma, float)
+    mrp_shadow_into(s)
+    return s
+
+
 def rotation_vector(R: np.ndarray) -> np.ndarray:
     """Rotation vector (axis × angle, rad, angle in [0, pi]) of the rotation ``R``."""
-    q = rot_to_quat(R)
-    n = np.sqrt(q[0] ** 2 + q[1] ** 2 + q[2] ** 2)
-    if n < 1e-300:
-        return np.zeros(3)
-    return q[:3] * (2.0 * np.arctan2(n, q[3]) / n)
+    out = np.empty(3)
+    rotation_vector_into(np.ascontiguousarray(R, float), np.empty(4), out)
+    return out
+
+
+def xform_from_pose(R: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """``BX_A`` for the pose ``(R, p)`` of frame B in frame A."""
+    X = np.empty((6, 6))
+    xform_pose_into(np.ascontiguousarray(R, float), np.ascontiguousarray(p, float), X)
+    return X
+
+
+def xform_to_pose(R: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """``AX_B`` (B-coordinates to A-coordinates) for the pose ``(R, p)`` of B in A."""
+    X = np.empty((6, 6))
+    xform_inverse_pose_into(np.ascontiguousarray(R, float), np.ascontiguousarray(p, float), X)
+    return X
+

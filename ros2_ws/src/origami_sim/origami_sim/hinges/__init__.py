@@ -6,10 +6,14 @@ kernel the engine calls with :meth:`HingeModel.pack`), and
 :func:`origami_sim.hinges.energy_budget.energy_budget` (plausibility of a law).
 """
 
-from origami_sim.hinges.base import HingeLaw, HingeModel
-from origami_sim.hinges.energy_budget import EnergyBudget, energy_budget
-from origami_sim.hinges.loader import HingeFileError, load_hinge_file
-from origami_sim.hinges.registry import (
+from origami_sim import numba_cache
+
+numba_cache.install()  # before any kernel module is imported: content-keyed numba cache
+
+from origami_sim.hinges.base import HingeLaw, HingeModel  # noqa: E402
+from origami_sim.hinges.energy_budget import EnergyBudget, energy_budget  # noqa: E402
+from origami_sim.hinges.loader import HingeFileError, load_hinge_file  # noqa: E402
+from origami_sim.hinges.registry import (  # noqa: E402
     HingeSetInfo,
     default_hinge_set,
     hinge_sets,
