@@ -1,23 +1,30 @@
-"""Simulator speed: wall seconds per simulated second, compiled step loop vs its numpy twin.
+"""Simulator speed: wall seconds per simulated second, and what one evaluation costs.
 
-Prints, for the 1-DOF (idealised start) and 4-DOF (cup-down start) prototype with the default
-hinge law, for each integrator (RK4, adaptive Dormand-Prince) and constraint method
-(projection, Baumgarte), the wall time per simulated second of the compiled step loop
-(:func:`origami_sim.dynamics.integrators.integrate`) and the ratio against the SAME loop run
-on numpy in the interpreter (:func:`origami_sim.dynamics.backend.interpreted`), both measured
-in this run over the same span and steps. Compilation (or loading the on-disk cache) is
-timed separately and excluded.
+Prints, on one pinned core (``os.sched_setaffinity``), with the load average of the machine:
 
-The RK4 step of the target is determined here: the largest step (0.01 s / 2^k) whose
-fold-4-3 theta1 stays within 1e-6 rad of a reference run (adaptive, rtol 1e-12) on the 100 Hz
-grid up to the first deployment, and that completes the span. Target: 1 s of 4-DOF
-deployment with the default law, RK4 at that step or adaptive at rtol 1e-8, projection, in
-<= 50 ms of wall time on one core. A stage profile of one
-evaluation of the equations of motion (compiled loops, no dispatch) says where time goes.
+1. the wall (and CPU) time per simulated second of the compiled step loop
+   (:func:`origami_sim.dynamics.integrators.integrate`) for the 1-DOF (idealised start) and
+   4-DOF (cup-down start) prototype with the default hinge law, RK4 at h = 5 ms and adaptive
+   Dormand-Prince at rtol 1e-8, with the drift-free projection and with Baumgarte, and the ratio
+   against the SAME loop run on numpy in the interpreter
+   (:func:`origami_sim.dynamics.backend.interpreted`) over a short span;
+2. the RK4 h = 5 ms accuracy against an adaptive rtol 1e-12 reference over the deployment;
+3. one 4-DOF ``state_derivative`` and one projection (compiled loops, no dispatch), and the heap
+   allocations per step of the whole step loop (numba NRT statistics, in a child process);
+4. the cost of one evaluation on synthetic closed-loop chains and binary trees of 4, 16 and 64
+   bodies (:mod:`origami_sim.dynamics.testbeds`), per body: it should stay flat (linear cost);
+5. the throughput entry point (:mod:`origami_sim.ensemble`): 1,000 independent 1.5 s 4-DOF runs
+   (RK4 5 ms) with the tape law's moments scaled by 0.9..1.1;
+6. the MuJoCo cross-check (``benchmarks/engine_mujoco.py``): the same unit in MuJoCo, the same
+   RK4 step: wall ratio and fold-angle agreement (skipped with a message without ``mujoco``).
 
-Run: ``.venv/bin/python benchmarks/sim_speed.py [--duration 1.0] [--numpy-span 0.02]``.
-Ends with one line ``sim_speed: 4dof_wall_per_sim_s=<x> ratio_vs_numpy=<y>`` (ratio =
-compiled wall / numpy wall; below 1 means the compiled loop is faster).
+Targets (issue 12): 4-DOF RK4 5 ms + projection <= 3 ms per simulated second; adaptive <= 6 ms;
+derivative <= 3 us; projection <= 2 us; 0 allocations per step; 1,000 runs <= 5 s; wall ratio
+to MuJoCo <= 0.5. Compilation (or loading the on-disk cache) is timed separately, excluded.
+
+Run: ``.venv/bin/python benchmarks/sim_speed.py [--duration 1.0] [--numpy-span 0.02]``. Ends with
+``sim_speed: 4dof_wall_per_sim_s=... ratio_vs_numpy=... ratio_vs_mujoco=... derivative_us=...
+allocations_per_step=... runs_per_s=...``.
 """
 
 from __future__ import annotations
@@ -29,36 +36,33 @@ import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numba import njit
 from origami_sim.dynamics import integrators
-from origami_sim.dynamics.aba import aba_solve, articulated_inertias, bias_forces
 from origami_sim.dynamics.backend import interpreted
-from origami_sim.dynamics.closure import (
-    closure_bias,
-    closure_jacobian,
-    closure_residual,
-    cut_transforms,
-)
-from origami_sim.dynamics.equations import inverse_mass_times, pinv_psd, project, state_derivative
-from origami_sim.dynamics.forces import field_forces, hinge_loads
-from origami_sim.dynamics.kinematics import body_jacobians, forward_kinematics, velocity_pass
-from origami_sim.dynamics.linalg import mm
+from origami_sim.dynamics.equations import derivative_into, project_into
 from origami_sim.dynamics.outputs import sample_outputs
+from origami_sim.dynamics.testbeds import synthetic_system
+from origami_sim.dynamics.workspace import make_workspace
+from origami_sim.ensemble import Ensemble
+from origami_sim.hinges.kinds import TAPE_SPRING
 from origami_sim.hinges.registry import default_hinge_set
+from origami_sim.model.prototype import HINGES
 from origami_sim.simulate import SimOptions, Simulation
 
 DT_OUT = 0.01
 """Output interval (s): 100 Hz, as every run of the twin."""
-THETA_TOL = 1e-6
-"""RK4 accuracy the target asks for: fold 4-3 theta1 within this of the reference (rad)."""
-TARGET_S = 0.050
-"""Target wall time (s) for 1 s of 4-DOF deployment."""
+H_RK4 = 5e-3
+"""RK4 step of the targets (s)."""
+TARGETS = {"rk4": 3e-3, "adaptive": 6e-3}
+"""Wall seconds per simulated second, 4-DOF with projection."""
 PROJECTION_TOL = SimOptions().projection_tol
 BAUMGARTE = (SimOptions().baumgarte_alpha, SimOptions().baumgarte_beta)
 MODELS = {"1dof": "idealised", "4dof": "cup_down"}
+STATUS = integrators.STATUS_NAMES
 
 
 @dataclass
@@ -81,10 +85,8 @@ class Run:
     ys: np.ndarray
     n_done: int
     status: int
-    t_end: float
     n_steps: int
     t_event: float
-    """First time fold 4-3 |theta1| falls to 1 deg (s), NaN if not within the span."""
 
 
 def load_case(variant: str) -> Case:
@@ -93,21 +95,24 @@ def load_case(variant: str) -> Case:
     return Case(variant, sim.system, sim.y.copy(), sim.event_index)
 
 
-def integrate_with(
-    fn: Callable[..., Any], case: Case, span: float, method: int, h: float, rtol: float,
-    constraint: str,
-) -> Run:
-    """Run the step loop ``fn`` (compiled or interpreted) over ``span`` s; time it."""
-    n_out = round(span / DT_OUT)
+def loop_options(case: Case, method: int, h: float, rtol: float, constraint: str
+                 ) -> integrators.LoopOptions:
+    """The step-loop options of one benchmark run."""
     baum = constraint == "baumgarte"
     alpha, beta = BAUMGARTE if baum else (0.0, 0.0)
+    return integrators.LoopOptions(method, h, rtol, rtol * 1e-2, alpha, beta, not baum,
+                                   PROJECTION_TOL, case.event_index, float(np.radians(1.0)), False)
+
+
+def integrate_with(fn: Callable[..., Any], case: Case, span: float, method: int, h: float,
+                   rtol: float, constraint: str) -> Run:
+    """Run the step loop ``fn`` (compiled or interpreted) over ``span`` s; time it."""
+    opts = loop_options(case, method, h, rtol, constraint)
     t, c = time.perf_counter(), time.thread_time()
-    ys, n_done, status, t_end, t_event, _, _, n_steps = fn(
-        case.system, case.y0, 0.0, n_out, DT_OUT, method, h, rtol, rtol * 1e-2, alpha, beta,
-        not baum, PROJECTION_TOL, case.event_index, np.radians(1.0), False,
-    )
+    ys, n_done, status, _, t_event, _, _, n_steps = fn(case.system, case.y0, 0.0,
+                                                       round(span / DT_OUT), DT_OUT, opts)
     return Run(time.perf_counter() - t, time.thread_time() - c, ys, int(n_done), int(status),
-               float(t_end), int(n_steps), float(t_event))
+               int(n_steps), float(t_event))
 
 
 def best_of(repeats: int, run: Callable[[], Run]) -> Run:
@@ -118,242 +123,151 @@ def best_of(repeats: int, run: Callable[[], Run]) -> Run:
     return min(runs, key=lambda r: r.wall_s)
 
 
-STATUS = {
-    integrators.STATUS_DONE: "done",
-    integrators.STATUS_EVENT: "event",
-    integrators.STATUS_NONFINITE: "non-finite",
-    integrators.STATUS_STEP_UNDERFLOW: "step underflow",
-    integrators.STATUS_PROJECTION_FAILED: "projection failed",
-}
-
-
-def rk4_step_for_tolerance(case: Case, span: float) -> tuple[float, float, float, list[str]]:
-    """Largest RK4 step holding theta1 within THETA_TOL of the reference; (h, err, span, lines).
-
-    The error is taken over the deployment itself: the 100 Hz samples before the reference
-    first reaches flat (|theta1| <= 1 deg). After that the folds pass the flat state, where the
-    closed loop is a bifurcation and trajectories of any two integrators separate; the error
-    over the whole span is printed as well. "Reaches flat" is the integrator's event (between
-    samples: the deployed stop makes the fold rebound within one output interval). The step
-    must also carry the run through the whole span: the stiff deployed stop (5000 N·m/rad)
-    makes RK4 unstable above a few ms.
-    """
-    compiled = integrators.integrate
-    ref = integrate_with(compiled, case, span, integrators.DOPRI5, 1e-4, 1e-12, "projection")
+def rk4_accuracy(case: Case, span: float) -> list[str]:
+    """RK4 h = 5 ms against an adaptive rtol 1e-12 reference, over the deployment and the span."""
+    ref = integrate_with(integrators.integrate, case, span, integrators.DOPRI5, 1e-4, 1e-12,
+                         "projection")
+    run = integrate_with(integrators.integrate, case, span, integrators.RK4, H_RK4, 0.0,
+                         "projection")
     n_dep = ref.n_done + 1 if np.isnan(ref.t_event) else int(np.floor(ref.t_event / DT_OUT)) + 1
-    lines = [f"  reference: adaptive rtol 1e-12, {ref.n_steps} steps, reached t = "
-             f"{ref.t_end:.3f} s ({STATUS[ref.status]}); deployment phase: the first "
-             f"{(n_dep - 1) * DT_OUT:.2f} s"]
-    h, err = DT_OUT, float("inf")
-    for k in range(10):
-        h = DT_OUT / 2**k
-        run = integrate_with(compiled, case, span, integrators.RK4, h, 0.0, "projection")
-        n = min(run.n_done + 1, n_dep)
-        diff = np.abs(run.ys[:, case.event_index] - ref.ys[:, case.event_index])
-        m = min(run.n_done, ref.n_done) + 1
-        err = float(np.max(diff[:n]))
-        lines.append(f"  RK4 h = {h:.3e} s: max |theta1 - ref| = {err:.2e} rad during deployment, "
-                     f"{np.max(diff[:m]):.2e} rad over {(m - 1) * DT_OUT:.2f} s "
-                     f"({STATUS[run.status]})")
-        if err <= THETA_TOL and run.status == integrators.STATUS_DONE:
-            return h, err, (n - 1) * DT_OUT, lines
-    lines.append(f"  no step down to {h:.2e} s holds theta1 to {THETA_TOL:g} rad")
-    return h, err, (n_dep - 1) * DT_OUT, lines
+    n_dep = min(n_dep, run.n_done + 1)
+    m = min(run.n_done, ref.n_done) + 1
+    diff = np.abs(run.ys[:, case.event_index] - ref.ys[:, case.event_index])
+    return [f"  {case.variant}: RK4 h = {H_RK4:g} s vs adaptive rtol 1e-12: max |theta1 - ref| "
+            f"{np.max(diff[:n_dep]):.2e} rad over the deployment ({(n_dep - 1) * DT_OUT:.2f} s), "
+            f"{np.max(diff[:m]):.2e} rad over {(m - 1) * DT_OUT:.2f} s ({STATUS[run.status]})"]
 
 
-# ---------------------------------------------------------------- stage profile (compiled loops)
-@njit(cache=True)
-def _p_kinematics(sys: Any, y: np.ndarray, n: int) -> float:
-    nv = (y.shape[0] - 1) // 2
+# ---------------------------------------------------------------- one evaluation (compiled loops)
+@njit(cache=False)  # not cached: it inlines engine kernels of any version
+def _p_derivative(sys: Any, ws: Any, y: np.ndarray, dy: np.ndarray, n: int) -> float:
     acc = 0.0
     for _ in range(n):
-        R, _, _, _ = forward_kinematics(sys, y[:nv])
-        acc += R[1, 0, 0]
+        derivative_into(sys, ws, y, 0.0, 0.0, dy)
+        acc += dy[0]
     return acc
 
 
-@njit(cache=True)
-def _p_velocity(sys: Any, y: np.ndarray, n: int) -> float:
-    nv = (y.shape[0] - 1) // 2
-    _, _, Xup, S = forward_kinematics(sys, y[:nv])
+@njit(cache=False)  # not cached: it inlines engine kernels of any version
+def _p_project(sys: Any, ws: Any, y: np.ndarray, work: np.ndarray, n: int) -> float:
     acc = 0.0
     for _ in range(n):
-        _, c = velocity_pass(sys, y[:nv], y[nv : 2 * nv], Xup, S)
-        acc += c[1, 0]
+        work[:] = y
+        project_into(sys, ws, work, PROJECTION_TOL, 20)
+        acc += work[0]
     return acc
 
 
-@njit(cache=True)
-def _p_loads(sys: Any, y: np.ndarray, n: int) -> float:
-    nv = (y.shape[0] - 1) // 2
-    R, p, Xup, S = forward_kinematics(sys, y[:nv])
-    vb, _ = velocity_pass(sys, y[:nv], y[nv : 2 * nv], Xup, S)
-    acc = 0.0
-    for _ in range(n):
-        tau, _, _, _, _, power, _ = hinge_loads(sys, y[:nv], y[nv : 2 * nv], R, p, vb)
-        f_field, _ = field_forces(sys, R, p)
-        acc += tau[6] + f_field[0, 0] + power
-    return acc
-
-
-@njit(cache=True)
-def _p_aba(sys: Any, y: np.ndarray, n: int) -> float:
-    nv = (y.shape[0] - 1) // 2
-    R, p, Xup, S = forward_kinematics(sys, y[:nv])
-    vb, c = velocity_pass(sys, y[:nv], y[nv : 2 * nv], Xup, S)
-    tau, f_cut, _, _, _, _, _ = hinge_loads(sys, y[:nv], y[nv : 2 * nv], R, p, vb)
-    acc = 0.0
-    for _ in range(n):
-        pA = bias_forces(sys, vb, f_cut)
-        IA, Ia, U, Dinv = articulated_inertias(sys, Xup, S)
-        vd = aba_solve(sys, Xup, S, IA, Ia, U, Dinv, pA, c, tau.reshape(tau.shape[0], 1))[0]
-        acc += vd[0, 0]
-    return acc
-
-
-@njit(cache=True)
-def _p_closure_rows(sys: Any, y: np.ndarray, n: int) -> float:
-    nv = (y.shape[0] - 1) // 2
-    R, p, Xup, S = forward_kinematics(sys, y[:nv])
-    vb, _ = velocity_pass(sys, y[:nv], y[nv : 2 * nv], Xup, S)
-    nb = sys.parent.shape[0]
-    acc = 0.0
-    for _ in range(n):
-        Xa, Xb = cut_transforms(sys, R, p)
-        J = body_jacobians(sys, Xup, S)
-        G = closure_jacobian(sys, Xa, Xb, J)
-        a0 = np.zeros((nb, 6))
-        gamma = closure_bias(sys, Xa, Xb, vb, a0)
-        phi = closure_residual(sys, R, p)
-        acc += G[0, 0] + gamma[0] + phi[0]
-    return acc
-
-
-@njit(cache=True)
-def _p_constraint_solve(sys: Any, y: np.ndarray, n: int) -> float:
-    nv = (y.shape[0] - 1) // 2
-    R, p, Xup, S = forward_kinematics(sys, y[:nv])
-    IA, Ia, U, Dinv = articulated_inertias(sys, Xup, S)
-    Xa, Xb = cut_transforms(sys, R, p)
-    G = closure_jacobian(sys, Xa, Xb, body_jacobians(sys, Xup, S))
-    acc = 0.0
-    for _ in range(n):
-        MiG = inverse_mass_times(sys, Xup, S, IA, Ia, U, Dinv, G)
-        acc += MiG[0, 0]
-    return acc
-
-
-@njit(cache=True)
-def _p_pinv(sys: Any, y: np.ndarray, n: int) -> float:
-    nv = (y.shape[0] - 1) // 2
-    R, p, Xup, S = forward_kinematics(sys, y[:nv])
-    IA, Ia, U, Dinv = articulated_inertias(sys, Xup, S)
-    Xa, Xb = cut_transforms(sys, R, p)
-    G = closure_jacobian(sys, Xa, Xb, body_jacobians(sys, Xup, S))
-    MiG = inverse_mass_times(sys, Xup, S, IA, Ia, U, Dinv, G)
-    K = mm(G, MiG)
-    acc = 0.0
-    for _ in range(n):
-        acc += pinv_psd(K)[0, 0]
-    return acc
-
-
-@njit(cache=True)
-def _p_derivative(sys: Any, y: np.ndarray, n: int) -> float:
-    acc = 0.0
-    for _ in range(n):
-        acc += state_derivative(sys, y, 0.0, 0.0)[0]
-    return acc
-
-
-@njit(cache=True)
-def _p_project(sys: Any, y: np.ndarray, n: int) -> float:
-    acc = 0.0
-    for _ in range(n):
-        out, _ = project(sys, y, PROJECTION_TOL, 20)
-        acc += out[0]
-    return acc
-
-
-STAGES: list[tuple[str, Callable[..., float]]] = [
-    ("forward kinematics (poses, X, S)", _p_kinematics),
-    ("velocity pass (v_i, c_i)", _p_velocity),
-    ("hinge + field loads (kernel)", _p_loads),
-    ("ABA (bias, articulated inertias, solve)", _p_aba),
-    ("closure rows (G, gamma, phi)", _p_closure_rows),
-    ("M^-1 G^T (ABA matrix sweep)", _p_constraint_solve),
-    ("(G M^-1 G^T)^+ (eigh)", _p_pinv),
-]
-
-
-def profile(case: Case, y: np.ndarray) -> list[str]:
-    """Per-stage microseconds of one evaluation of the equations of motion at state ``y``."""
-    n = 2000
-    lines = []
-    stage_sum = 0.0
-    for name, fn in [*STAGES, ("= state_derivative (whole)", _p_derivative),
-                     ("projection after a step (drift-free)", _p_project)]:
-        fn(case.system, y, 1)  # compile
-        t, c = time.perf_counter(), time.thread_time()
-        fn(case.system, y, n)
-        us = (time.perf_counter() - t) / n * 1e6
-        cpu = (time.thread_time() - c) / n * 1e6
-        if fn in dict(STAGES).values():
-            stage_sum += cpu
-        lines.append(f"  {name:<42s} {cpu:9.2f} us cpu {us:9.2f} us wall")
-    lines.insert(len(STAGES), f"  {'(sum of the stages above)':<42s} {stage_sum:9.2f} us cpu")
-    state_derivative(case.system, y, 0.0, 0.0)
+def per_call_us(fn: Callable[..., float], sys: Any, y: np.ndarray, n: int = 20000) -> float:
+    """CPU microseconds of one call of the kernel looped by ``fn``."""
+    ws = make_workspace(sys)
+    work = np.empty_like(y)
+    fn(sys, ws, y, work, 1)
     c = time.thread_time()
-    for _ in range(200):
-        state_derivative(case.system, y, 0.0, 0.0)
-    py = (time.thread_time() - c) / 200 * 1e6
-    lines.append(f"  {'state_derivative called from Python':<42s} {py:9.2f} us cpu "
-                 "(dispatch + unboxing of the System tuple; not paid inside the step loop)")
-    return lines
+    fn(sys, ws, y, work, n)
+    return (time.thread_time() - c) / n * 1e6
 
 
 _ALLOCATIONS = """
+import numpy as np
 from numba.core.runtime import rtsys
-from origami_sim.dynamics.equations import project, state_derivative
+from origami_sim.dynamics import integrators
+from origami_sim.dynamics.workspace import make_workspace
 from origami_sim.simulate import Simulation
 sim = Simulation.from_preset("cup_down")
-s, y = sim.system, sim.y
-for name, f in (("state_derivative", lambda: state_derivative(s, y, 0.0, 0.0)),
-                ("projection", lambda: project(s, y, 1e-13, 20))):
-    f()
+s = sim.system
+for method, h in ((integrators.RK4, 5e-3), (integrators.DOPRI5, 1e-4)):
+    opts = integrators.LoopOptions(method, h, 1e-8, 1e-10, 0.0, 0.0, True, 1e-12,
+                                   sim.event_index, 0.0174, False)
+    ws = make_workspace(s)
+    ys = np.zeros((51, sim.y.shape[0]))
+    y = sim.y.copy()
+    integrators.run_into(s, ws, y, ys, 0.0, 2, 0.01, opts)  # compile/load
+    y = sim.y.copy()
     a = rtsys.get_allocation_stats().alloc
-    for _ in range(100):
-        f()
-    print(name, (rtsys.get_allocation_stats().alloc - a) // 100)
+    n_steps = integrators.run_into(s, ws, y, ys, 0.0, 50, 0.01, opts)[5]
+    print(method, n_steps, rtsys.get_allocation_stats().alloc - a)
 """
 
 
-@njit(cache=True)
-def _p_alloc(n: int) -> float:
-    acc = 0.0
-    for i in range(n):
-        a = np.zeros(6)
-        a[0] = i
-        acc += a[0]
-    return acc
-
-
-def allocations() -> list[str]:
-    """Heap allocations per call (NRT statistics, in a child process) and the cost of one."""
+def allocations() -> tuple[list[str], float]:
+    """Heap allocations per step of the step loop (NRT statistics, child process)."""
     env = {**os.environ, "NUMBA_NRT_STATS": "1"}
     out = subprocess.run([sys.executable, "-c", _ALLOCATIONS], env=env, capture_output=True,
                          text=True, check=False)
     if out.returncode != 0:
-        return [f"  allocation count unavailable: {out.stderr.strip().splitlines()[-1:]}"]
-    _p_alloc(10)
-    n = 1_000_000
-    c = time.thread_time()
-    _p_alloc(n)
-    ns = (time.thread_time() - c) / n * 1e9
-    lines = [f"  {name}: {count} heap allocations per call" for name, count in
-             (line.split() for line in out.stdout.strip().splitlines())]
-    lines.append(f"  one small-array allocation + free (np.zeros(6)): {ns:.0f} ns cpu")
+        return [f"  allocation count unavailable: {out.stderr.strip().splitlines()[-1:]}"], np.nan
+    lines, worst = [], 0.0
+    for line in out.stdout.strip().splitlines():
+        method, steps, allocs = (int(x) for x in line.split())
+        per = allocs / max(steps, 1)
+        worst = max(worst, per)
+        name = "RK4 5 ms" if method == integrators.RK4 else "adaptive"
+        lines.append(f"  step loop ({name}, projection, 0.5 s): {allocs} heap allocations in "
+                     f"{steps} steps = {per:.3g} per step")
+    return lines, worst
+
+
+def scaling() -> list[str]:
+    """Derivative cost on synthetic closed-loop chains and binary trees (per body: flat = linear)."""
+    lines = []
+    for label, branching in (("chain", 1), ("binary tree", 2)):
+        for nb in (4, 16, 64):
+            sys_ = synthetic_system(nb, branching=branching, closed=True)
+            rng = np.random.default_rng(1)
+            y = np.concatenate([rng.normal(size=sys_.nv) * 0.1, rng.normal(size=sys_.nv), [0.0]])
+            us = per_call_us(_p_derivative, sys_, y, n=max(200, 40000 // nb))
+            lines.append(f"  {label:<11} {nb:3d} bodies (nv {sys_.nv:3d}): state_derivative "
+                         f"{us:8.2f} us cpu, {us / nb:6.3f} us per body")
     return lines
+
+
+def ensemble(n_runs: int = 1000, duration: float = 1.5) -> tuple[list[str], float]:
+    """1,000 independent 4-DOF runs through :mod:`origami_sim.ensemble`; runs per second."""
+    ens = Ensemble.from_preset("cup_down", default_hinge_set(),
+                               options=SimOptions(duration=duration, step=H_RK4))
+    sys_ = ens.system
+    h = HINGES.index("fold_4_3")
+    k0 = sys_.hinge_kinds[h][0]
+    o0 = sys_.hinge_offsets[h][0]
+    p0 = sys_.hinge_params[h][0]
+    assert sys_.law_kinds[k0] == TAPE_SPRING, "the default fold 4-3 law starts with the tape law"
+    base = p0 + sys_.law_offsets[o0]
+    scale = np.linspace(0.9, 1.1, n_runs)
+    params = np.repeat(sys_.law_params[None, :], n_runs, axis=0)
+    for k in (1, 3, 5):  # stiffness and the steady moments of the tape law
+        params[:, base + k] *= scale
+    ens.run(law_params=params[:2])  # compile / load
+    t, c = time.perf_counter(), time.thread_time()
+    res = ens.run(law_params=params)
+    wall, cpu = time.perf_counter() - t, time.thread_time() - c
+    dep = res.metrics["deployment_time_s"]
+    lines = [f"  {n_runs} runs x {duration:g} s (RK4 {H_RK4:g} s, projection): {wall:.2f} s wall "
+             f"({cpu:.2f} s cpu), {n_runs / wall:.0f} runs/s; {int(np.sum(res.ok))} ok; deployment "
+             f"{np.nanmin(dep):.3f}..{np.nanmax(dep):.3f} s over tape moments x0.9..1.1"]
+    return lines, n_runs / wall
+
+
+def mujoco_check(duration: float) -> tuple[list[str], float]:
+    """The MuJoCo cross-check (same unit, same RK4 step); ratio engine / MuJoCo wall."""
+    try:
+        import mujoco  # noqa: F401  (benchmark/test-only extra)
+    except ImportError as exc:
+        return [f"  skipped: mujoco is not importable ({exc})"], np.nan
+    sys.path.insert(0, str(Path(__file__).parent))
+    from engine_mujoco import ANGLE_TOL_RAD, STEP_S, cross_check
+
+    res = cross_check(duration)
+    ratio = res.engine_wall_per_sim_s / res.mujoco_wall_per_sim_s
+    verdict = "within" if res.max_diff_rad <= ANGLE_TOL_RAD else "OUTSIDE"
+    return [
+        f"  1-DOF unit, linear spring at fold 4-3, RK4 h = {STEP_S:g} s, {duration:g} s: this engine "
+        f"{res.engine_wall_per_sim_s * 1e3:.3f} ms, MuJoCo mj_step {res.mujoco_wall_per_sim_s * 1e3:.3f}"
+        f" ms wall per simulated s (ratio {ratio:.3f})",
+        f"  fold angles over the deployment ({(res.n_deploy - 1) * DT_OUT:.2f} s): max difference "
+        f"{res.max_diff_rad:.2e} rad ({verdict} the expected {ANGLE_TOL_RAD} rad: MuJoCo's soft "
+        f"loop opens by up to {res.mujoco_closure_m * 1e3:.3f} mm)",
+    ], ratio
 
 
 def main() -> None:
@@ -363,7 +277,7 @@ def main() -> None:
     parser.add_argument("--numpy-span", type=float, default=0.02,
                         help="span (s) of the interpreted (numpy) comparison runs")
     parser.add_argument("--repeats", type=int, default=3, help="timed repeats (best is kept)")
-    parser.add_argument("--no-profile", action="store_true", help="skip the stage profile")
+    parser.add_argument("--runs", type=int, default=1000, help="runs of the ensemble figure")
     args = parser.parse_args()
     try:
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})  # one core, as the target says
@@ -372,82 +286,86 @@ def main() -> None:
         core = "not pinned"
     print(f"sim_speed: default hinge law {default_hinge_set()}, output {1 / DT_OUT:g} Hz, "
           f"{core}, load average {os.getloadavg()[0]:.2f}")
-
     t = time.perf_counter()
     cases = {v: load_case(v) for v in MODELS}
-    print(f"model build + assembly (both variants): {time.perf_counter() - t:.2f} s")
     compiled = integrators.integrate
-    numpy_loop = interpreted(integrators.integrate)
-    t = time.perf_counter()
     for case in cases.values():
-        for method in (integrators.RK4, integrators.DOPRI5):
-            for constraint in ("projection", "baumgarte"):
-                integrate_with(compiled, case, DT_OUT, method, DT_OUT / 4, 1e-8, constraint)
+        integrate_with(compiled, case, DT_OUT, integrators.RK4, H_RK4, 0.0, "projection")
         sample_outputs(case.system, case.y0[None, :])
-    print(f"first calls (compile, or load the on-disk numba cache; excluded below): "
+    print(f"model build + first calls (compile, or load the on-disk numba cache): "
           f"{time.perf_counter() - t:.2f} s")
 
-    print(f"\nRK4 step holding 4-DOF theta1 to {THETA_TOL:g} rad over {args.duration:g} s:")
-    h_star, err, span, lines = rk4_step_for_tolerance(cases["4dof"], args.duration)
-    print("\n".join(lines))
-    print(f"  -> RK4 step {h_star:.4e} s (max error {err:.2e} rad over {span:.2f} s)")
-
     print(f"\nwall seconds per simulated second (best of {args.repeats}; compiled over "
-          f"{args.duration:g} s; numpy twin: same loop over the first {args.numpy_span:g} s, "
-          "ratio = compiled / numpy over that span)")
-    header = (f"  {'model':<5} {'integrator':<22} {'constraint':<11} {'steps/s':>8} "
-              f"{'compiled':>10} {'(cpu)':>10} {'numpy':>10} {'ratio':>8}  reached")
-    print(header)
-    results: dict[tuple[str, str, str], tuple[float, float]] = {}
+          f"{args.duration:g} s; numpy twin over the first {args.numpy_span:g} s, ratio = "
+          "compiled / numpy over that span)")
+    print(f"  {'model':<5} {'integrator':<20} {'constraint':<11} {'steps/s':>8} {'wall':>10} "
+          f"{'(cpu)':>10} {'numpy':>10} {'ratio':>8}  reached")
+    numpy_loop = interpreted(integrators.integrate)
+    results: dict[tuple[str, str, str], tuple[float, float, float]] = {}
     for variant, case in cases.items():
         for label, method, h, rtol in (
-            (f"rk4 h={h_star:.3g}", integrators.RK4, h_star, 0.0),
+            (f"rk4 h={H_RK4:g}", integrators.RK4, H_RK4, 0.0),
             ("adaptive rtol=1e-8", integrators.DOPRI5, 1e-4, 1e-8),
         ):
             for constraint in ("projection", "baumgarte"):
-                full = best_of(args.repeats, lambda c=case, m=method, hh=h, r=rtol, k=constraint:
-                               integrate_with(compiled, c, args.duration, m, hh, r, k))
+                def timed(span: float, fn: Callable[..., Any] = compiled, c: Case = case,
+                          m: int = method, hh: float = h, r: float = rtol,
+                          k: str = constraint) -> Run:
+                    return integrate_with(fn, c, span, m, hh, r, k)
+
+                full = best_of(args.repeats, lambda: timed(args.duration))
                 reached = full.n_done * DT_OUT
                 per_s = full.wall_s / reached if reached > 0 else float("nan")
                 cpu_per_s = full.cpu_s / reached if reached > 0 else float("nan")
-                short_c = best_of(args.repeats, lambda c=case, m=method, hh=h, r=rtol,
-                                  k=constraint: integrate_with(compiled, c, args.numpy_span, m,
-                                                               hh, r, k))
-                short_n = best_of(args.repeats, lambda c=case, m=method, hh=h, r=rtol,
-                                  k=constraint: integrate_with(numpy_loop, c, args.numpy_span,
-                                                               m, hh, r, k))
+                short_c = best_of(args.repeats, lambda: timed(args.numpy_span))
+                short_n = timed(args.numpy_span, numpy_loop)
                 assert short_n.n_steps == short_c.n_steps, "numpy twin took different steps"
                 np.testing.assert_allclose(short_n.ys, short_c.ys, rtol=1e-6, atol=1e-9)
                 ratio = short_c.wall_s / short_n.wall_s
-                numpy_per_s = short_n.wall_s / args.numpy_span
                 results[(variant, label.split()[0], constraint)] = (per_s, ratio, cpu_per_s)
                 note = "" if full.status == integrators.STATUS_DONE else f" ({STATUS[full.status]})"
-                print(f"  {variant:<5} {label:<22} {constraint:<11} "
-                      f"{full.n_steps / max(reached, 1e-12):8.0f} {per_s:10.4f} {cpu_per_s:10.4f} "
-                      f"{numpy_per_s:10.3f} {ratio:8.4f}  {reached:.2f} s{note}")
+                print(f"  {variant:<5} {label:<20} {constraint:<11} "
+                      f"{full.n_steps / max(reached, 1e-12):8.0f} {per_s * 1e3:8.3f}ms "
+                      f"{cpu_per_s * 1e3:8.3f}ms {short_n.wall_s / args.numpy_span:9.3f}s "
+                      f"{ratio:8.5f}  {reached:.2f} s{note}")
+
+    print("\naccuracy of the RK4 target step:")
+    for case in cases.values():
+        print("\n".join(rk4_accuracy(case, args.duration)))
 
     case = cases["4dof"]
     run = integrate_with(compiled, case, args.duration, integrators.DOPRI5, 1e-4, 1e-8,
                          "projection")
-    t = time.perf_counter()
-    sample_outputs(case.system, run.ys[: run.n_done + 1])  # compiled already (first calls)
-    print(f"\noutputs of {run.n_done + 1} samples (poses, hinge states, energies, closure): "
-          f"{(time.perf_counter() - t) * 1e3:.2f} ms (not in the figures above)")
+    mid = run.ys[min(run.n_done, round(0.5 / DT_OUT))]
+    derivative_us = per_call_us(_p_derivative, case.system, mid)
+    projection_us = per_call_us(_p_project, case.system, mid)
+    print(f"\none evaluation, 4-DOF at t = 0.5 s (compiled loops, no dispatch): state_derivative "
+          f"{derivative_us:.2f} us cpu; projection after a step {projection_us:.2f} us cpu")
+    alloc_lines, alloc_per_step = allocations()
+    print("\n".join(alloc_lines))
 
-    if not args.no_profile:
-        mid = run.ys[min(run.n_done, round(0.5 / DT_OUT))]
-        print("\nprofile: one evaluation of the 4-DOF equations of motion at t = 0.5 s "
-              "(compiled loops, no dispatch)")
-        print("\n".join(profile(case, mid)))
-        print("\n".join(allocations()))
+    print("\ncost versus size (synthetic closed-loop systems, testbeds, seed 0):")
+    print("\n".join(scaling()))
 
-    best = min(("rk4", "adaptive"), key=lambda k: results[("4dof", k, "projection")][0])
-    per_s, ratio, cpu_per_s = results[("4dof", best, "projection")]
-    verdict = "meets" if per_s <= TARGET_S else "misses"
-    print(f"\n4-DOF target ({TARGET_S * 1e3:.0f} ms per simulated s): best is {best} with "
-          f"projection at {per_s * 1e3:.1f} ms wall ({cpu_per_s * 1e3:.1f} ms cpu): {verdict} "
-          "the target")
-    print(f"sim_speed: 4dof_wall_per_sim_s={per_s:.4g} ratio_vs_numpy={ratio:.4g}")
+    print("\nthroughput entry point (origami_sim.ensemble):")
+    ens_lines, runs_per_s = ensemble(args.runs)
+    print("\n".join(ens_lines))
+
+    print("\nMuJoCo cross-check (benchmarks/engine_mujoco.py):")
+    muj_lines, ratio_mujoco = mujoco_check(args.duration)
+    print("\n".join(muj_lines))
+
+    print("\n4-DOF targets with projection:")
+    for key, target in TARGETS.items():
+        per_s, _, cpu_per_s = results[("4dof", key, "projection")]
+        verdict = "meets" if per_s <= target else "misses"
+        print(f"  {key}: {per_s * 1e3:.2f} ms wall ({cpu_per_s * 1e3:.2f} ms cpu) per simulated s, "
+              f"target {target * 1e3:g} ms: {verdict}")
+    per_s, ratio, _ = results[("4dof", "rk4", "projection")]
+    print(f"sim_speed: 4dof_wall_per_sim_s={per_s:.4g} ratio_vs_numpy={ratio:.4g} "
+          f"ratio_vs_mujoco={ratio_mujoco:.4g} derivative_us={derivative_us:.4g} "
+          f"projection_us={projection_us:.4g} allocations_per_step={alloc_per_step:.4g} "
+          f"runs_per_s={runs_per_s:.4g}")
 
 
 if __name__ == "__main__":

@@ -3,6 +3,8 @@
 Every figure the assertions bound is also printed (run with ``-s`` to see them).
 """
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from origami_sim.dynamics import integrators
@@ -46,8 +48,10 @@ def _report(label: str, traj: Trajectory) -> tuple[float, float, float]:
 def test_conservative_laws_conserve_energy_momentum_and_closure(
     label: str, hinge_set: object, kapton: object
 ) -> None:
+    # Table A1 is the 1-DOF model's set: run on the 4-DOF variant on purpose (a conservative law)
+    opts = replace(TIGHT, allow_hinge_set_mismatch=hinge_set == "published-A1-rad")
     traj = simulate(
-        "cup_down", hinge_set=hinge_set, variant="4dof", options=TIGHT, kapton_laws=kapton
+        "cup_down", hinge_set=hinge_set, variant="4dof", options=opts, kapton_laws=kapton
     )
     assert np.all(np.isfinite(traj.samples.hinge_potential)), (
         "a conservative law must report its potential"

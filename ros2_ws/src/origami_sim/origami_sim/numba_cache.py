@@ -163,9 +163,10 @@ def install() -> None:
     global _installed
     if _installed:
         return
-    from numba.core import event
-    from numba.core.caching import _CacheImpl
+    from numba.core import caching, event
 
-    _CacheImpl._locator_classes.insert(0, _make_locator_class())
+    # numba 0.68 names it CacheImpl (older releases: _CacheImpl)
+    impl = getattr(caching, "CacheImpl", None) or caching._CacheImpl
+    impl._locator_classes.insert(0, _make_locator_class())
     event.register("numba:compile", _make_listener())
     _installed = True

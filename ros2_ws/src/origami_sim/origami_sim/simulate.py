@@ -52,7 +52,7 @@ from origami_sim.dynamics.outputs import Samples, sample_outputs
 from origami_sim.dynamics.spatial import rot_to_mrp, rot_to_quat
 from origami_sim.dynamics.system import System
 from origami_sim.hinges.base import HingeModel
-from origami_sim.hinges.registry import default_hinge_set, load_hinge_model
+from origami_sim.hinges.registry import default_hinge_set, hinge_sets, load_hinge_model
 from origami_sim.model.assembly import (
     InitialState,
     assemble,
@@ -65,6 +65,10 @@ from origami_sim.model.prototype import BODIES, HINGES, PrototypeModel, load_mod
 
 STANDARD_GRAVITY = 9.80665
 """m/s²."""
+
+
+class HingeSetMismatchError(ValueError):
+    """A registered hinge set was asked for on a variant it is not meant for."""
 
 
 class DivergenceError(RuntimeError):
@@ -96,6 +100,8 @@ class SimOptions:
     projection_tol: float = 1e-12
     backend: str = "compiled"
     energy_guard: float = 0.01
+    allow_hinge_set_mismatch: bool = False
+    """Run a registered hinge set on a variant it is not meant for (else HingeSetMismatchError)."""
 
     def validate(self) -> None:
         """Raise ValueError naming the first bad option."""
@@ -273,6 +279,20 @@ def _fold_laws(
     return laws
 
 
+def _check_hinge_set_variant(
+    hinge_set: str | HingeModel | None, variant: str, options: SimOptions
+) -> None:
+    """Raise HingeSetMismatchError when a registered set is meant for another variant."""
+    if not isinstance(hinge_set, str) or options.allow_hinge_set_mismatch:
+        return
+    info = hinge_sets().get(hinge_set)
+    if info is not None and info.variant not in ("any", variant):
+        raise HingeSetMismatchError(
+            f"hinge set {hinge_set} is meant for the {info.variant} model, not {variant} "
+            "(set SimOptions.allow_hinge_set_mismatch to run it anyway)"
+        )
+
+
 class Simulation:
     """A running simulation: state, time and the samples produced so far.
 
@@ -357,6 +377,7 @@ class Simulation:
         """
         model = model or load_model()
         options = options or SimOptions()
+        _check_hinge_set_variant(hinge_set, variant, options)
         laws = _fold_laws(hinge_set if hinge_set is not None else default_hinge_set(), kapton_laws)
         system = model.system(variant, laws)
         req = {k: float(v) for k, v in hinge_states.items() if k != "fold_3_2/angle"}

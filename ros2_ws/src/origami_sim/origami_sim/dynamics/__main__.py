@@ -17,8 +17,8 @@ def warm_up() -> float:
     """Compile or load every engine kernel; returns the wall seconds it took."""
     t0 = time.perf_counter()
     from origami_sim.dynamics import integrators
-    from origami_sim.dynamics.equations import project, state_derivative
     from origami_sim.dynamics.ensemble_kernels import run_ensemble_kernel
+    from origami_sim.dynamics.equations import project, state_derivative
     from origami_sim.dynamics.outputs import sample_outputs
     from origami_sim.dynamics.testbeds import synthetic_system
 

@@ -13,7 +13,6 @@ Equation solved: ``M(q) v_dot + C(q, v) = tau + J^T f_ext``, with the root's gen
 the spatial force on the root (root coordinates). Names follow FDfb.m; ``lambda(i)`` = parent.
 """
 
-import numpy as np
 from numba import njit
 
 from origami_sim.dynamics.linalg import cholesky_solve_to, cholesky_to, spd_inverse_to
@@ -29,12 +28,12 @@ def bias_forces_into(sys: System, ws: Workspace) -> None:
     h = ws.s6[0]
     f = ws.s6[1]
     for i in range(nb):
-        I = sys.inertia[i]
+        Ib = sys.inertia[i]
         v = ws.vb[i]
         for a in range(6):  # h = I_i v_i, the body's spatial momentum
             acc = 0.0
             for b in range(6):
-                acc += I[a, b] * v[b]
+                acc += Ib[a, b] * v[b]
             h[a] = acc
         crf_mv_into(v, h, f)  # v_i ×* h
         for a in range(6):

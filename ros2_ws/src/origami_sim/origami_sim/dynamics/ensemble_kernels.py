@@ -28,6 +28,8 @@ METRICS = (
     "n_steps",
 )
 """Columns of the metrics array, in order (NaN where a run produced no value)."""
+N_METRICS = 9
+"""``len(METRICS)`` (a compile-time constant of the kernel)."""
 
 
 @njit(cache=True)
@@ -56,7 +58,7 @@ def run_ensemble_kernel(
     ny = y0s.shape[1]
     nv = (ny - 1) // 2
     ws = make_workspace(sys)
-    metrics = np.full((n_runs, len(METRICS)), np.nan)
+    metrics = np.full((n_runs, N_METRICS), np.nan)
     status = np.zeros(n_runs, np.int64)
     ys = np.zeros((n_out + 1, ny))
     states = np.zeros((n_runs if keep_states else 0, n_out + 1, ny))

@@ -170,7 +170,7 @@ def _healthy(y: np.ndarray) -> bool:
     for i in range(y.shape[0]):
         if not np.isfinite(y[i]):
             return False
-    for i in range(nv, 2 * nv):
+    for i in range(nv, 2 * nv):  # noqa: SIM110 (a loop compiles; a generator does not)
         if abs(y[i]) >= VELOCITY_LIMIT:
             return False
     return True

@@ -72,12 +72,12 @@ def evaluate_into(sys: System, ws: Workspace, y: np.ndarray) -> tuple[float, flo
     for k in range(6):
         mom[k] = 0.0
     for i in range(nb):
-        I = sys.inertia[i]
+        Ib = sys.inertia[i]
         v = ws.vb[i]
         for a in range(6):  # h_i = I_i v_i (body coordinates)
             acc = 0.0
             for b in range(6):
-                acc += I[a, b] * v[b]
+                acc += Ib[a, b] * v[b]
             h[a] = acc
         for a in range(6):
             ke += 0.5 * v[a] * h[a]

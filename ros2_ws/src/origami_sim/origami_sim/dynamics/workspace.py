@@ -59,7 +59,7 @@ class Workspace(NamedTuple):
     a0: np.ndarray
     """[nb, 6] body accelerations with v_dot = 0 (the velocity products propagated)."""
     # --- cut joint (cut_kinematics) ---
-    cut_R: np.ndarray
+    cut_R: np.ndarray  # noqa: N815
     """[2, 3, 3] world axes of the cut frames F_a, F_b."""
     cut_p: np.ndarray
     """[2, 3] world origins of F_a, F_b (m)."""
@@ -97,7 +97,7 @@ class Workspace(NamedTuple):
     """[6, 6] Cholesky factor of the root's articulated inertia IA_0."""
     rhs: np.ndarray
     """[nv, NCOL] generalized forces of the sweep: column 0 tau, columns 1.. G^T."""
-    pA: np.ndarray
+    pA: np.ndarray  # noqa: N815
     """[nb, 6, NCOL] articulated bias forces per column."""
     u: np.ndarray
     """[nb, 6, NCOL] u_i = tau_i - S_i^T pA_i per column (first dof_count rows)."""

@@ -1,0 +1,75 @@
+"""The compiled engine's disk cache is keyed on source content: a second install location of
+the same sources (a ``pip install --target``-style copy of the package) loads every kernel
+from the cache the source tree filled, and compiles nothing; a compile announces itself."""
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import origami_sim
+
+SOURCE_PACKAGE = Path(origami_sim.__file__).resolve().parent
+
+_COUNT_COMPILES = """
+import sys
+from numba.core import event
+import origami_sim
+from origami_sim import numba_cache
+compiles = []
+
+class Count(event.Listener):
+    def on_start(self, ev):
+        mod = ev.data["dispatcher"].py_func.__module__
+        if mod.startswith("origami_sim."):
+            compiles.append(mod + "." + ev.data["dispatcher"].py_func.__name__)
+
+    def on_end(self, ev):
+        pass
+
+event.register("numba:compile", Count())
+from origami_sim.dynamics.__main__ import warm_up
+warm_up()
+print(origami_sim.__file__)
+print(numba_cache.cache_dir())
+print(len(compiles), compiles[:5])
+"""
+
+
+def _run(pythonpath: str, script: str) -> subprocess.CompletedProcess[str]:
+    env = {**os.environ, "PYTHONPATH": pythonpath}
+    return subprocess.run([sys.executable, "-c", script], env=env, capture_output=True,
+                          text=True, timeout=1800, check=False)
+
+
+def test_a_second_install_location_loads_the_cache_without_compiling(tmp_path: Path) -> None:
+    src_root = str(SOURCE_PACKAGE.parent)
+    first = _run(src_root, _COUNT_COMPILES)  # warms the cache (a no-op when make test warmed it)
+    assert first.returncode == 0, first.stderr
+    site = tmp_path / "site"
+    shutil.copytree(SOURCE_PACKAGE, site / "origami_sim",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    second = _run(str(site), _COUNT_COMPILES)
+    assert second.returncode == 0, second.stderr
+    where, cache, count = second.stdout.strip().splitlines()[-3:]
+    assert where.startswith(str(site)), f"imported {where}, not the second install"
+    assert cache == first.stdout.strip().splitlines()[-2], "the two installs key different caches"
+    assert count.startswith("0 "), f"the second install compiled: {count}"
+    assert "compiling" not in second.stderr
+
+
+def test_a_compile_is_announced_at_once_on_stderr(tmp_path: Path) -> None:
+    site = tmp_path / "site"
+    shutil.copytree(SOURCE_PACKAGE, site / "origami_sim",
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    # a module outside the hashed subpackages, not cached: it always compiles
+    (site / "origami_sim" / "probe_kernel.py").write_text(
+        "from numba import njit\n\n\n@njit(cache=False)\ndef twice(x):\n    return 2 * x\n"
+    )
+    out = _run(str(site), "from origami_sim import numba_cache\nnumba_cache.install()\n"
+                          "from origami_sim.probe_kernel import twice\nprint(twice(2))\n")
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "4"
+    notice = [line for line in out.stderr.splitlines() if "compiling" in line]
+    assert len(notice) == 1 and "s of CPU" in notice[0], out.stderr
