@@ -28,8 +28,10 @@ import time
 from dataclasses import dataclass
 
 import numpy as np
+from origami_sim.dynamics import integrators
 from origami_sim.dynamics.closure import cut_pose_into
 from origami_sim.dynamics.kinematics import kinematics_into
+from origami_sim.dynamics.outputs import sample_outputs
 from origami_sim.dynamics.spatial import rot_to_quat
 from origami_sim.dynamics.workspace import make_workspace
 from origami_sim.hinges.base import HingeModel
@@ -147,18 +149,24 @@ class CrossCheck:
 
 
 def _engine_run(duration: float, repeats: int) -> tuple[np.ndarray, np.ndarray, float]:
-    """Fold angles [N, 4] of this engine, its deployment sample count, best wall per sim s."""
+    """Fold angles [N, 4] of this engine, the output times, best wall per simulated second.
+
+    The compiled step loop alone is timed (as ``mj_step`` alone is): the outputs (poses, hinge
+    states) are evaluated afterwards from its 100 Hz states.
+    """
+    sim = engine_simulation(duration)
+    n_out = round(duration / 0.01)
+    opts = integrators.LoopOptions(integrators.RK4, STEP_S, 0.0, 0.0, 0.0, 0.0, True,
+                                   sim.options.projection_tol, sim.event_index,
+                                   sim.options.deploy_threshold, False)
     best = np.inf
-    traj = None
-    for _ in range(repeats):
-        sim = engine_simulation(duration)
+    for _ in range(repeats + 1):  # the first call loads the compiled loop
         t0 = time.perf_counter()
-        sim.advance_to(duration)  # the compiled loop (outputs are sampled after it)
+        ys, n_done, *_ = integrators.integrate(sim.system, sim.y, 0.0, n_out, 0.01, opts)
         best = min(best, (time.perf_counter() - t0) / duration)
-        traj = sim.trajectory()
-    assert traj is not None
-    folds = np.stack([traj.samples.hinge_q[:, HINGES.index(f), 0] for f in FOLDS], axis=1)
-    return folds, traj.t, best
+    hq = sample_outputs(sim.system, ys[: n_done + 1]).hinge_q
+    folds = np.stack([hq[:, HINGES.index(f), 0] for f in FOLDS], axis=1)
+    return folds, np.arange(n_done + 1) * 0.01, best
 
 
 def cross_check(duration: float = 1.0, repeats: int = 3) -> CrossCheck:

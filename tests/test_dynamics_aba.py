@@ -23,6 +23,7 @@ from origami_sim.dynamics.spatial import (
     spatial_inertia,
 )
 from origami_sim.dynamics.system import System, pack_system
+from origami_sim.dynamics.testbeds import synthetic_system
 from origami_sim.dynamics.workspace import Workspace, make_workspace
 from origami_sim.hinges.base import HingeModel
 from origami_sim.hinges.spring_damper import LinearSpringDamper
@@ -115,6 +116,19 @@ def test_aba_equals_crba_kkt_at_random_states(closed: bool) -> None:
         ref = _reference(sys, q, v)
         err = np.max(np.abs(vd - ref)) / max(1.0, np.max(np.abs(ref)))
         assert err <= 1e-9, f"seed {seed}: ABA vs CRBA/KKT relative error {err:.2e}"
+
+
+@pytest.mark.parametrize(("n_bodies", "branching"), [(8, 1), (12, 2)], ids=["chain8", "tree12"])
+def test_aba_equals_crba_kkt_on_larger_synthetic_closed_loops(n_bodies: int, branching: int) -> None:
+    """The engine is general in bodies: chains and trees (testbeds) with a loop through the root."""
+    sys = synthetic_system(n_bodies, branching=branching, closed=True, damping=0.05)
+    rng = np.random.default_rng(n_bodies)
+    q = rng.normal(size=sys.nv) * 0.3
+    v = rng.normal(size=sys.nv)
+    vd = state_derivative(sys, np.concatenate([q, v, [0.0]]), 0.0, 0.0)[sys.nv : 2 * sys.nv]
+    ref = _reference(sys, q, v)
+    err = np.max(np.abs(vd - ref)) / max(1.0, np.max(np.abs(ref)))
+    assert err <= 1e-9, f"ABA vs CRBA/KKT relative error {err:.2e}"
 
 
 def test_tree_aba_alone_equals_mass_matrix_solve() -> None:

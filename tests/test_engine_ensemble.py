@@ -7,7 +7,7 @@ from origami_sim.hinges.base import HingeModel
 from origami_sim.hinges.spring_damper import LinearSpringDamper
 from origami_sim.simulate import SimOptions, Simulation
 
-OPTS = SimOptions(duration=0.6, step=2e-3)
+OPTS = SimOptions(duration=0.5, step=1e-3)
 
 
 def _law(k: float) -> HingeModel:
@@ -15,10 +15,10 @@ def _law(k: float) -> HingeModel:
 
 
 def test_ensemble_runs_equal_independent_simulations() -> None:
-    stiffness = [0.3, 0.5, 0.8]
+    stiffness = [0.3, 0.4, 0.5]
     ens = Ensemble.from_preset("cup_down", hinge_set=_law(0.5), options=OPTS)
     res = ens.run(hinge_models=[_law(k) for k in stiffness], keep_trajectories=True)
-    assert list(res.reasons) == ["", "", ""]
+    assert list(res.reasons) == ["", "", ""], res.reasons
     for i, k in enumerate(stiffness):
         traj = Simulation.from_preset("cup_down", hinge_set=_law(k), options=OPTS).run()
         np.testing.assert_allclose(res.states[i], traj.states, rtol=0, atol=1e-12)

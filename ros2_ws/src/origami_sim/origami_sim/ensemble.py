@@ -29,14 +29,16 @@ of any run.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 
 import numpy as np
 
 from origami_sim.dynamics import integrators
 from origami_sim.dynamics.ensemble_kernels import METRICS, run_ensemble_kernel
+from origami_sim.dynamics.outputs import sample_outputs
 from origami_sim.dynamics.system import System
 from origami_sim.hinges.base import HingeModel
+from origami_sim.model.assembly import joint_names
 from origami_sim.model.prototype import HINGES, PrototypeModel
 from origami_sim.simulate import SimOptions, Simulation, Trajectory
 
@@ -73,14 +75,17 @@ class EnsembleResult:
         states = self.states[run]
         good = np.all(np.isfinite(states), axis=1)
         sim = self.template
-        sim._states = list(states[good])
-        sim._times = list(self.t[good])
-        traj = sim.trajectory()
-        traj.deployment_time = (
-            None if np.isnan(self.metrics["deployment_time_s"][run])
-            else float(self.metrics["deployment_time_s"][run])
+        dep = float(self.metrics["deployment_time_s"][run])
+        return Trajectory(
+            t=self.t[good],
+            samples=sample_outputs(sim.system, states[good]),
+            states=states[good],
+            variant=sim.variant,
+            joint_names=joint_names(sim.system),
+            deployment_time=None if np.isnan(dep) else dep,
+            notes=[*sim.notes, f"ensemble run {run} of {len(self)}"],
+            meta={"model": str(sim.model.source), "options": asdict(sim.options)},
         )
-        return traj
 
     def hinge_states(self, run: int) -> dict[str, np.ndarray]:
         """Contract hinge states (rad, m) of run ``run`` on the 100 Hz grid."""
