@@ -181,12 +181,14 @@ for method, h in ((integrators.RK4, 5e-3), (integrators.DOPRI5, 1e-4)):
                                    sim.event_index, 0.0174, False)
     ws = make_workspace(s)
     ys = np.zeros((51, sim.y.shape[0]))
-    y = sim.y.copy()
-    integrators.run_into(s, ws, y, ys, 0.0, 2, 0.01, opts)  # compile/load
-    y = sim.y.copy()
-    a = rtsys.get_allocation_stats().alloc
-    n_steps = integrators.run_into(s, ws, y, ys, 0.0, 50, 0.01, opts)[5]
-    print(method, n_steps, rtsys.get_allocation_stats().alloc - a)
+    counts = []
+    for n_out in (2, 10, 50):  # the first call compiles/loads; the call itself unboxes arrays
+        y = sim.y.copy()
+        a = rtsys.get_allocation_stats().alloc
+        n_steps = integrators.run_into(s, ws, y, ys, 0.0, n_out, 0.01, opts)[5]
+        counts.append((n_steps, rtsys.get_allocation_stats().alloc - a))
+    (s1, a1), (s2, a2) = counts[1], counts[2]
+    print(method, s2 - s1, a2 - a1, a1)
 """
 
 
@@ -199,12 +201,13 @@ def allocations() -> tuple[list[str], float]:
         return [f"  allocation count unavailable: {out.stderr.strip().splitlines()[-1:]}"], np.nan
     lines, worst = [], 0.0
     for line in out.stdout.strip().splitlines():
-        method, steps, allocs = (int(x) for x in line.split())
+        method, steps, allocs, per_call = (int(x) for x in line.split())
         per = allocs / max(steps, 1)
         worst = max(worst, per)
         name = "RK4 5 ms" if method == integrators.RK4 else "adaptive"
-        lines.append(f"  step loop ({name}, projection, 0.5 s): {allocs} heap allocations in "
-                     f"{steps} steps = {per:.3g} per step")
+        lines.append(f"  step loop ({name}, projection): {allocs} heap allocations in {steps} more "
+                     f"steps = {per:.3g} per step (each call: {per_call}, the unboxing of the "
+                     "model's and the workspace's arrays)")
     return lines, worst
 
 

@@ -456,9 +456,13 @@ class Simulation:
             event_threshold=opts.deploy_threshold,
             stop_at_event=opts.stop_at_deployment,
         )
-        ys, n_done, status, t_end, t_event, y_end, h_next, _ = self._integrate(
-            self.system, self.y, self.t, n_out, dt, loop
-        )
+        try:
+            ys, n_done, status, t_end, t_event, y_end, h_next, _ = self._integrate(
+                self.system, self.y, self.t, n_out, dt, loop
+            )
+        except ZeroDivisionError:  # a singular state inside the compiled loop
+            self._check(integrators.STATUS_NONFINITE, self.t, self.y)
+            raise
         for k in range(1, n_done + 1):
             self._states.append(ys[k].copy())
             self._times.append(self.t + k * dt)
