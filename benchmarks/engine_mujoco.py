@@ -7,7 +7,7 @@ of the fold edge, which together leave exactly the revolute about the fold), a l
 spring at fold 4-3 (``k`` N·m/rad towards 0, no damping: both engines express it exactly: ours a
 ``LinearSpringDamper`` law, MuJoCo's joint ``stiffness``/``springref``), free-floating, no
 gravity, no contact. Both integrate with RK4 at the same step from the same assembled
-start (the cup-down start of folds 1-4, 2-1 and 4-3 on the Miura motion).
+start (fold 4-3 at START_DEG on the Miura motion).
 
 Expected agreement: MuJoCo's equality constraints are soft (a spring-damper in constraint
 space with time constant ``solref[0]`` >= 2 steps and impedance ``solimp``), so its loop is
@@ -48,11 +48,18 @@ ANGLE_TOL_RAD = 0.035
 FOLDS = ("fold_1_4", "fold_2_1", "fold_4_3", "fold_3_2")
 
 
+START_DEG = -150.0
+"""Fold 4-3 at the start (deg), on the Miura motion: far enough from the flat-folded
+bifurcation (MODEL.md) that MuJoCo's soft loop does not take the fold-in-half branch, which
+it does from the measured 1-deg-open starts."""
+
+
 def engine_simulation(duration: float, step: float = STEP_S) -> Simulation:
-    """This engine's run: 1-DOF variant, cup-down start, the spring at fold 4-3, RK4."""
+    """This engine's run: 1-DOF variant, fold 4-3 at START_DEG, the spring at fold 4-3, RK4."""
     law = HingeModel([LinearSpringDamper([SPRING_N_M_PER_RAD, 0, 0, 0, 0, 0])])
     opts = SimOptions(duration=duration, step=step, integrator="rk4")
-    return Simulation.from_preset("cup_down", hinge_set=law, variant="1dof", options=opts)
+    return Simulation.from_hinge_states({"fold_4_3/theta1": float(np.radians(START_DEG))},
+                                        variant="1dof", hinge_set=law, options=opts)
 
 
 def _quat_wxyz(R: np.ndarray) -> str:
@@ -119,6 +126,7 @@ def mujoco_xml(sim: Simulation, step: float = STEP_S) -> str:
     )
     return (
         '<mujoco model="origami four-panel unit (1-DOF variant), synthetic cross-check">\n'
+        '  <compiler angle="radian"/>\n'  # joint ref in rad (MJCF's default unit is degrees)
         f'  <option timestep="{step:.17g}" integrator="RK4" gravity="0 0 0">\n'
         '    <flag contact="disable"/>\n  </option>\n'
         f"  <worldbody>\n{body(0, 2)}  </worldbody>\n"
@@ -208,7 +216,9 @@ def cross_check(duration: float = 1.0, repeats: int = 3) -> CrossCheck:
     for k in range(1, n):
         mujoco.mj_step(model, data, nstep=per_sample)
         record(k, muj, gap)
-    flat = np.nonzero(np.abs(engine[:, 2]) <= np.radians(1.0))[0]
+    theta = engine[:, 2]  # fold 4-3: flat is reached within 1 deg, or crossed between samples
+    flat = np.nonzero((np.abs(theta) <= np.radians(1.0))
+                      | (np.sign(theta) != np.sign(theta[0])))[0]
     n_dep = int(flat[0]) + 1 if flat.size else n
     diff = np.abs(np.angle(np.exp(1j * (engine[:n_dep] - muj[:n_dep]))))
     return CrossCheck(t, engine, muj, n_dep, float(np.max(diff)), engine_wall, best,

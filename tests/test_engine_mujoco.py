@@ -32,6 +32,6 @@ def test_mujoco_and_this_engine_agree_on_the_fold_angles() -> None:
     print(f"\nMuJoCo cross-check: deployment {(res.n_deploy - 1) * 0.01:.2f} s, max fold-angle "
           f"difference {res.max_diff_rad:.2e} rad, MuJoCo loop gap {res.mujoco_closure_m:.2e} m")
     assert res.n_deploy < len(res.t), "the spring did not deploy the unit within the span"
-    assert np.max(np.abs(res.engine[: res.n_deploy, 2])) > np.radians(170)  # it moved a lot
+    assert np.max(np.abs(res.engine[: res.n_deploy, 2])) > np.radians(140)  # it moved a lot
     assert res.max_diff_rad <= em.ANGLE_TOL_RAD
     assert res.mujoco_closure_m < 2e-3  # MuJoCo's soft loop stays nearly closed
