@@ -3,6 +3,8 @@
 Every figure the assertions bound is also printed (run with ``-s`` to see them).
 """
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from origami_sim.dynamics import integrators
@@ -46,8 +48,10 @@ def _report(label: str, traj: Trajectory) -> tuple[float, float, float]:
 def test_conservative_laws_conserve_energy_momentum_and_closure(
     label: str, hinge_set: object, kapton: object
 ) -> None:
+    # Table A1 is the 1-DOF model's set: run on the 4-DOF variant on purpose (a conservative law)
+    opts = replace(TIGHT, allow_hinge_set_mismatch=hinge_set == "published-A1-rad")
     traj = simulate(
-        "cup_down", hinge_set=hinge_set, variant="4dof", options=TIGHT, kapton_laws=kapton
+        "cup_down", hinge_set=hinge_set, variant="4dof", options=opts, kapton_laws=kapton
     )
     assert np.all(np.isfinite(traj.samples.hinge_potential)), (
         "a conservative law must report its potential"
@@ -126,9 +130,8 @@ def _two_bodies(k: float, I1: float, I2: float) -> System:
 def _run(
     sys: System, y0: np.ndarray, n_out: int, dt: float, method: int = integrators.DOPRI5
 ) -> np.ndarray:
-    ys, n, status, *_ = integrators.integrate(
-        sys, y0, 0.0, n_out, dt, method, 1e-4, 1e-12, 1e-14, 0.0, 0.0, False, 1e-13, -1, 0.0, False
-    )
+    opts = integrators.LoopOptions(method, 1e-4, 1e-12, 1e-14, 0.0, 0.0, False, 1e-13, -1, 0.0, False)
+    ys, n, status, *_ = integrators.integrate(sys, y0, 0.0, n_out, dt, opts)
     assert status == integrators.STATUS_DONE and n == n_out
     return ys
 
