@@ -24,6 +24,7 @@ KEY_OF_MODULE = {
     "numpy": "python3-numpy",
     "scipy": "python3-scipy",
     "numba": "python3-numba",
+    "llvmlite": "python3-numba",  # numba's compiler, installed with it
     "yaml": "python3-yaml",
     "tqdm": "python3-tqdm",
     "matplotlib": "python3-matplotlib",
