@@ -24,7 +24,7 @@ def test_batch_run_writes_csv_and_npz_and_prints_summary(
     assert "first deployment:" in printed and "closure error: max gap" in printed
     assert "note: fold_1_4/angle: requested 179.600 deg" in printed
     with (out.with_suffix(".csv")).open() as fh:
-        rows = list(csv.reader(fh))
+        rows = list(csv.reader(line for line in fh if not line.startswith("#")))
     header = rows[0]
     assert {
         "t_s",

@@ -30,6 +30,7 @@ setup(
             "origami_report = origami_sim.cli.report:main",
             "hinge_fit = origami_sim.cli.fit:main",
             "origami_synth = origami_sim.cli.synth:main",
+            "panel_markers = origami_sim.nodes.panel_markers_node:main",
         ],
     },
 )

@@ -36,12 +36,20 @@ class ContractBagWriter:
     Args:
         path: Bag directory to create (must not exist).
         subject: Vicon subject name used for the panel-pose topics.
+        custom_data: String pairs for ``metadata.yaml``'s ``custom_data`` (e.g. provenance).
     """
 
-    def __init__(self, path: str | Path, subject: str = contract.SUBJECT) -> None:
+    def __init__(
+        self,
+        path: str | Path,
+        subject: str = contract.SUBJECT,
+        custom_data: dict[str, str] | None = None,
+    ) -> None:
         self.path = Path(path)
         self.subject = subject
         self._writer = Writer(self.path, version=9, storage_plugin=StoragePlugin.MCAP)
+        for key, value in (custom_data or {}).items():  # metadata.yaml custom_data (strings)
+            self._writer.set_custom_data(str(key), str(value))
         self._connections: dict[str, Connection] = {}
         self.counts: dict[str, int] = {}
 

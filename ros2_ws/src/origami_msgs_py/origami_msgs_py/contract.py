@@ -184,6 +184,11 @@ def panel_child_frame(panel: str, subject: str = SUBJECT, source: str = MEASURED
     return f"{source}/{subject}/{panel}"
 
 
+MARKER_LIFETIME_NS = 20_000_000
+"""Lifetime of every ``visualization_msgs/Marker`` the suite publishes: two frames at 100 Hz
+(in the viewer's clock, bag time under ``use_sim_time``), so a marker that is occluded, or a
+panel that is no longer known, vanishes at the next frame but one instead of freezing."""
+
 MARKERS = TopicSpec(
     name="/vicon/markers",
     msgtype="visualization_msgs/msg/MarkerArray",
@@ -193,9 +198,36 @@ MARKERS = TopicSpec(
     qos=STREAM_QOS,
     description=(
         "Labelled markers of one frame: one SPHERE marker each, ns = subject, text = label, "
-        "id = index of the label in the frame's label list; occluded markers are left out."
+        "id = index of the label in the frame's label list, lifetime 20 ms (two frames); "
+        "occluded markers are left out and so vanish."
     ),
 )
+
+
+def panel_mesh_topic(source: str = MEASURED_SOURCE) -> TopicSpec:
+    """The ``MarkerArray`` of the measured (``vicon``) or predicted panels as meshes."""
+    what, name = (
+        ("Measured", "/measured/panel_meshes")
+        if source == MEASURED_SOURCE
+        else ("Predicted", "/predicted/panel_meshes")
+    )
+    return TopicSpec(
+        name=name,
+        msgtype="visualization_msgs/msg/MarkerArray",
+        frame_id=WORLD_FRAME,
+        units="m",
+        rate_hz=100.0,
+        qos=STREAM_QOS,
+        description=(
+            f"{what} panels for RViz / Foxglove (panel_markers node): one TRIANGLE_LIST marker "
+            "per panel, the model file's outline in the panel frame, pose = the panel pose, "
+            "ns = the panel's child frame, colour of the suite palette, lifetime 20 ms."
+        ),
+    )
+
+
+MEASURED_PANEL_MESHES = panel_mesh_topic(MEASURED_SOURCE)
+PREDICTED_PANEL_MESHES = panel_mesh_topic(PREDICTED_SOURCE)
 
 MEASURED_HINGE_STATES = TopicSpec(
     name="/measured/hinge_states",
@@ -328,6 +360,9 @@ PREDICTED_TOPICS: tuple[TopicSpec, ...] = (
 
 COMPARISON_TOPICS: tuple[TopicSpec, ...] = (RESIDUALS, POSE_ERRORS, METRICS)
 
+VIEWER_TOPICS: tuple[TopicSpec, ...] = (MEASURED_PANEL_MESHES, PREDICTED_PANEL_MESHES)
+"""What the ``panel_markers`` node publishes for RViz and Foxglove."""
+
 
 def all_topics(subject: str = SUBJECT) -> tuple[TopicSpec, ...]:
     """Every topic of the contract, in the order of the README's table."""
@@ -338,6 +373,7 @@ def all_topics(subject: str = SUBJECT) -> tuple[TopicSpec, ...]:
         *predicted_panel_topics(subject),
         *PREDICTED_TOPICS,
         *COMPARISON_TOPICS,
+        *VIEWER_TOPICS,
         CLOCK,
     )
 

@@ -7,7 +7,8 @@ duck-typed: :func:`from_message` accepts a rosbags or an rclpy message, since bo
 same field names.
 
 Never published: a NaN or non-unit pose (:class:`InvalidSampleError`), or an occluded marker
-(left out of the ``MarkerArray``).
+(left out of the ``MarkerArray``). Every marker carries
+:data:`~origami_msgs_py.contract.MARKER_LIFETIME_NS`, so what is no longer sent vanishes.
 """
 
 from __future__ import annotations
@@ -27,15 +28,18 @@ from origami_msgs_py.samples import (
     HingeStates,
     MarkerFrame,
     Metrics,
+    PanelMeshes,
     PanelPose,
     Pose,
     Twist,
 )
 
-Sample = PanelPose | MarkerFrame | HingeStates | Twist | Energy | Metrics
+Sample = PanelPose | MarkerFrame | HingeStates | Twist | Energy | Metrics | PanelMeshes
 
 MARKER_DIAMETER_M = 0.014
 """Diameter of the retro-reflective targets (14 mm), used as the marker sphere scale."""
+SPHERE, TRIANGLE_LIST, ADD = 2, 11, 0
+"""``visualization_msgs/Marker`` type and action constants used here."""
 
 
 class InvalidSampleError(ValueError):
@@ -173,6 +177,8 @@ def to_message(sample: Sample) -> Any:
             return _transform_stamped(sample.stamp_ns, child, pose)
         case MarkerFrame():
             return _marker_array(sample)
+        case PanelMeshes():
+            return _mesh_array(sample)
         case HingeStates():
             if not np.all(np.isfinite(sample.position)):
                 raise InvalidSampleError(f"hinge states at {sample.stamp_ns} ns hold NaN")
@@ -218,6 +224,7 @@ def _marker_array(frame: MarkerFrame) -> Any:
     orientation = _quaternion(np.array([0.0, 0.0, 0.0, 1.0]))
     scale = _vector3("geometry_msgs/msg/Vector3", np.full(3, MARKER_DIAMETER_M))
     color = new_message("std_msgs/msg/ColorRGBA", r=0.9, g=0.9, b=0.9, a=1.0)
+    lifetime = _lifetime()
     markers = []
     for index in np.flatnonzero(frame.visible):  # occluded: absent from the array, never a zero
         subject, _, name = frame.labels[index].rpartition(":")
@@ -228,11 +235,12 @@ def _marker_array(frame: MarkerFrame) -> Any:
                 header=header,
                 ns=subject,
                 id=int(index),
-                type=2,  # SPHERE
-                action=0,  # ADD
+                type=SPHERE,
+                action=ADD,
                 pose=new_message("geometry_msgs/msg/Pose", position=position, orientation=orientation),
                 scale=scale,
                 color=color,
+                lifetime=lifetime,
                 text=name,
             )
         )
@@ -240,11 +248,70 @@ def _marker_array(frame: MarkerFrame) -> Any:
     return new_message("visualization_msgs/msg/MarkerArray", markers=markers)
 
 
+def _lifetime() -> Any:
+    sec, nanosec = divmod(contract.MARKER_LIFETIME_NS, 1_000_000_000)
+    return new_message("builtin_interfaces/msg/Duration", sec=sec, nanosec=nanosec)
+
+
+def _mesh_array(meshes: PanelMeshes) -> Any:
+    """One TRIANGLE_LIST marker per panel: vertices in the panel frame, pose = panel pose."""
+    header = _header(meshes.stamp_ns, contract.WORLD_FRAME)
+    r, g, b, a = (c / 255.0 for c in meshes.color)
+    color = new_message("std_msgs/msg/ColorRGBA", r=r, g=g, b=b, a=a)
+    unit = _vector3("geometry_msgs/msg/Vector3", np.ones(3))
+    lifetime = _lifetime()
+    markers = []
+    for panel, triangles in meshes.triangles.items():
+        pose = _checked_pose(meshes.poses[panel], f"panel {panel} mesh")
+        points = [_vector3("geometry_msgs/msg/Point", v) for v in triangles.reshape(-1, 3)]
+        markers.append(
+            new_message(
+                "visualization_msgs/msg/Marker",
+                header=header,
+                ns=contract.panel_child_frame(panel, meshes.subject, meshes.source),
+                id=contract.PANELS.index(panel) if panel in contract.PANELS else 0,
+                type=TRIANGLE_LIST,
+                action=ADD,
+                pose=new_message(
+                    "geometry_msgs/msg/Pose",
+                    position=_vector3("geometry_msgs/msg/Point", pose.translation),
+                    orientation=_quaternion(pose.quaternion),
+                ),
+                scale=unit,
+                color=color,
+                lifetime=lifetime,
+                points=points,
+            )
+        )
+    return new_message("visualization_msgs/msg/MarkerArray", markers=markers)
+
+
+def _panel_meshes(msg: Any) -> PanelMeshes:
+    first = msg.markers[0]
+    source, subject, _ = first.ns.split("/")
+    c = first.color
+    poses, triangles = {}, {}
+    for m in msg.markers:
+        panel = m.ns.rsplit("/", 1)[-1]
+        p, q = m.pose.position, m.pose.orientation
+        poses[panel] = Pose([p.x, p.y, p.z], [q.x, q.y, q.z, q.w])
+        triangles[panel] = np.array([[v.x, v.y, v.z] for v in m.points]).reshape(-1, 3, 3)
+    return PanelMeshes(
+        stamp_ns=stamp_to_ns(first.header.stamp),
+        poses=poses,
+        triangles=triangles,
+        color=tuple(round(float(v) * 255.0) for v in (c.r, c.g, c.b, c.a)),  # type: ignore[arg-type]
+        source=source,
+        subject=subject,
+    )
+
+
 def msgtype_of(sample: Sample) -> str:
     """ROS 2 type name of the message a sample converts to."""
     return {
         PanelPose: "geometry_msgs/msg/TransformStamped",
         MarkerFrame: "visualization_msgs/msg/MarkerArray",
+        PanelMeshes: "visualization_msgs/msg/MarkerArray",
         HingeStates: "sensor_msgs/msg/JointState",
         Twist: "geometry_msgs/msg/TwistStamped",
         Energy: "geometry_msgs/msg/Vector3Stamped",
@@ -292,6 +359,8 @@ def from_message(msg: Any, msgtype: str, *, panel: str | None = None) -> Sample:
             source=source,
         )
     if msgtype == "visualization_msgs/msg/MarkerArray":
+        if msg.markers and int(msg.markers[0].type) == TRIANGLE_LIST:
+            return _panel_meshes(msg)
         return _marker_frame(msg)
     if msgtype == "sensor_msgs/msg/JointState":
         return HingeStates(

@@ -138,3 +138,33 @@ class Metrics:
     stamp_ns: int
     values: dict[str, float]
     name: str = "origami_twin/comparison"
+
+
+@dataclass
+class PanelMeshes:
+    """Panel outlines as triangle meshes placed at their poses in ``world`` (RViz, Foxglove).
+
+    ``triangles[panel]`` is ``(k, 3, 3)``: ``k`` triangles of three vertices in the panel frame
+    (m); ``poses[panel]`` places that frame in ``world``. ``color`` is 8-bit RGBA (the palette's
+    colour of ``source``: ``vicon`` measured, ``predicted``). Only panels known at ``stamp_ns``
+    are present.
+    """
+
+    stamp_ns: int
+    poses: dict[str, Pose]
+    triangles: dict[str, FloatArray]
+    color: tuple[int, int, int, int]
+    source: str = "vicon"
+    subject: str = "origami"
+
+    def __post_init__(self) -> None:
+        self.color = tuple(int(c) for c in self.color)  # type: ignore[assignment]
+        self.triangles = {
+            panel: np.asarray(t, dtype=np.float64).reshape(-1, 3, 3)
+            for panel, t in self.triangles.items()
+        }
+        if set(self.triangles) != set(self.poses):
+            raise ValueError(
+                f"panel meshes: poses for {sorted(self.poses)} but triangles for "
+                f"{sorted(self.triangles)}"
+            )

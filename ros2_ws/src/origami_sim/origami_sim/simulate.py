@@ -44,6 +44,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+from origami_msgs_py.provenance import Provenance
 
 from origami_sim.dynamics import integrators
 from origami_sim.dynamics.backend import interpreted
@@ -223,18 +224,21 @@ class Trajectory:
         cols["closure_gap_rate_m_per_s"] = s.closure_gap_rate
         return cols
 
-    def to_csv(self, path: str | Path) -> Path:
-        """Write one row per sample, named columns with units in their names."""
+    def to_csv(self, path: str | Path, provenance: Provenance | None = None) -> Path:
+        """Write one row per sample, named columns with units in their names, after
+        ``# provenance/<field>: value`` comment lines (default: this process's)."""
         path = Path(path)
         cols = self.columns()
         with path.open("w", newline="") as fh:
+            fh.write((provenance or Provenance.of_process()).csv_header())
             w = csv.writer(fh)
             w.writerow(cols)
             w.writerows(np.column_stack(list(cols.values())).tolist())
         return path
 
-    def to_npz(self, path: str | Path) -> Path:
-        """Write every sample array (SI) plus metadata (JSON-like strings) to a compressed NPZ."""
+    def to_npz(self, path: str | Path, provenance: Provenance | None = None) -> Path:
+        """Write every sample array (SI) plus metadata (JSON-like strings) and the provenance
+        (a JSON string; default: this process's) to a compressed NPZ."""
         path = Path(path)
         meta = {
             **self.meta,
@@ -246,7 +250,12 @@ class Trajectory:
             "hinge_order": list(HINGES),
         }
         np.savez_compressed(
-            path, t=self.t, states=self.states, meta=np.array(repr(meta)), **self.samples._asdict()
+            path,
+            t=self.t,
+            states=self.states,
+            meta=np.array(repr(meta)),
+            provenance=np.array((provenance or Provenance.of_process()).as_json()),
+            **self.samples._asdict(),
         )
         return path
 

@@ -23,10 +23,12 @@ import yaml
 from origami_msgs_py import contract
 from origami_msgs_py.bag import read_samples
 from origami_msgs_py.convert import Sample, deserialize, from_message
+from origami_msgs_py.provenance import Provenance
 from origami_msgs_py.samples import HingeStates, PanelPose, Pose
 from origami_sim.compare.geometry import geometry_from_model
 from origami_sim.compare.rerun_log import RerunLog
 from origami_sim.compare.session import ComparisonSession, SessionSettings, in_contract_order
+from origami_sim.hinges.registry import default_hinge_set
 from origami_sim.measured.release import ReleaseDetector, relative_coordinates
 from origami_sim.model.hinge_states import hinge_states_from_panel_poses
 from origami_sim.model.prototype import PrototypeModel, load_model
@@ -51,6 +53,8 @@ class TrialResult:
     release_state: dict[str, float] = field(default_factory=dict)
     synthetic: bool = False
     error: str | None = None
+    provenance: dict[str, str] = field(default_factory=dict)
+    """:class:`~origami_msgs_py.provenance.Provenance` fields of the comparison."""
 
 
 @dataclass
@@ -202,11 +206,19 @@ def compare_trial(
     """Compare one trial bag against the model (see the module docstring)."""
     bag = Path(bag)
     model = model or load_model()
+    provenance = Provenance.of_trial(
+        bag, model=model.source, hinge_set=hinge_set or f"{default_hinge_set()} (default)"
+    )
     measured = read_measured(bag, model, variant)
     predicted, error = predict(measured, model, variant, hinge_set, options or SimOptions())
     log = None
     if rrd:
-        log = RerunLog(rrd, geometry=geometry_from_model(model, variant), recording_name=bag.name)
+        log = RerunLog(
+            rrd,
+            geometry=geometry_from_model(model, variant),
+            recording_name=bag.name,
+            provenance=provenance,
+        )
     session = ComparisonSession(settings, log)
     session.on_sample(contract.RELEASE.name, measured.release_state)
     for topic, sample in sorted(measured.samples + predicted, key=lambda item: item[1].stamp_ns):
@@ -223,4 +235,5 @@ def compare_trial(
         ),
         synthetic=is_synthetic(bag),
         error=error,
+        provenance=provenance.as_dict(),
     )

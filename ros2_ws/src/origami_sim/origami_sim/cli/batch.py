@@ -20,6 +20,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
+from origami_msgs_py.provenance import Provenance
 from tqdm import tqdm
 
 from origami_sim.hinges.registry import default_hinge_set, hinge_sets
@@ -33,28 +34,56 @@ from origami_sim.simulate import (
     Trajectory,
 )
 
-_UNITS = {"deg": np.pi / 180.0, "rad": 1.0, "mm": 1e-3, "m": 1.0}
+_ANGLE_UNITS = {"deg": np.pi / 180.0, "rad": 1.0}
+_LENGTH_UNITS = {"mm": 1e-3, "m": 1.0}
+ANGLE_LIMIT_RAD = np.pi
+"""Physical range of every joint angle: a fold cannot turn past +-180 deg."""
+LENGTH_LIMIT_M = 0.05
+"""Physical range of the tape-spring hinge displacements delta1..3 (+-50 mm: beyond it the
+tape has left its clamp)."""
 
 
 def parse_state(text: str) -> tuple[str, float]:
-    """``NAME=VALUE[unit]`` (unit deg, rad, mm or m; default SI) -> (name, SI value)."""
+    """``NAME=VALUE[unit]`` -> (name, SI value).
+
+    Angles take ``deg`` or ``rad``, displacements ``mm`` or ``m``; a bare number is SI (rad,
+    m). A value outside the physical range (|angle| <= 180 deg, |delta| <= 50 mm) or a unit of
+    the wrong kind is refused with one line naming the state, the value and the range.
+    """
     name, sep, value = text.partition("=")
     name = name.strip()
     if not sep or name not in JOINT_NAMES:
         raise argparse.ArgumentTypeError(
             f"expected NAME=VALUE with NAME in {list(JOINT_NAMES)}, got {text!r}"
         )
+    is_length = "delta" in name
+    units, limit = (_LENGTH_UNITS, LENGTH_LIMIT_M) if is_length else (_ANGLE_UNITS, ANGLE_LIMIT_RAD)
     value = value.strip()
-    for unit in ("deg", "rad", "mm", "m"):
-        if value.endswith(unit):
-            try:
-                return name, float(value[: -len(unit)]) * _UNITS[unit]
-            except ValueError:
-                break
+    number, unit = value, "m" if is_length else "rad"
+    for suffix in ("deg", "rad", "mm", "m"):
+        if value.endswith(suffix):
+            number, unit = value[: -len(suffix)], suffix
+            break
+    if unit not in units:
+        raise argparse.ArgumentTypeError(
+            f"{name}: unit {unit!r} is not a {'length' if is_length else 'angle'} unit "
+            f"(use {' or '.join(units)})"
+        )
     try:
-        return name, float(value)
+        si = float(number) * units[unit]
     except ValueError as exc:
-        raise argparse.ArgumentTypeError(f"bad value in {text!r} (number + deg|rad|mm|m)") from exc
+        raise argparse.ArgumentTypeError(
+            f"bad value in {text!r} (a number, then {' or '.join(units)})"
+        ) from exc
+    if not np.isfinite(si) or abs(si) > limit + 1e-12:
+        shown = "50 mm" if is_length else "180 deg"
+        hint = "" if value != number else f"; a bare number is {unit}: did you mean {number}deg?"
+        if is_length and value == number:
+            hint = f"; a bare number is m: did you mean {number}mm?"
+        raise argparse.ArgumentTypeError(
+            f"{name}={value}: outside the physical range +-{shown}{hint}"
+        )
+    return name, si
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -85,7 +114,8 @@ def build_parser() -> argparse.ArgumentParser:
         default=None,
         metavar="NAME=VALUE",
         help="initial joint coordinate, repeatable, e.g. fold_4_3/theta1=-179deg "
-        "(units deg|rad|mm|m, default SI); fold_4_3/theta1 is required and held",
+        "(angles deg|rad, displacements mm|m, default SI; |angle| <= 180 deg, "
+        "|delta| <= 50 mm); fold_4_3/theta1 is required and held",
     )
     p.add_argument(
         "--variant",
@@ -184,9 +214,12 @@ def _options(args: argparse.Namespace) -> SimOptions:
     )
 
 
-def _write(traj: Trajectory, out: Path) -> tuple[Path, Path]:
+def _write(traj: Trajectory, out: Path, provenance: Provenance) -> tuple[Path, Path]:
     out.parent.mkdir(parents=True, exist_ok=True)
-    return traj.to_csv(out.with_suffix(".csv")), traj.to_npz(out.with_suffix(".npz"))
+    return (
+        traj.to_csv(out.with_suffix(".csv"), provenance),
+        traj.to_npz(out.with_suffix(".npz"), provenance),
+    )
 
 
 def _summary(traj: Trajectory) -> str:
@@ -248,7 +281,15 @@ def main(argv: Sequence[str] | None = None) -> int:
             )
             status = 130
     traj = sim.trajectory()
-    csv_path, npz_path = _write(traj, args.out)
+    provenance = Provenance.of_process(
+        source="initial state " + (", ".join(f"{n}={v:.6g}" for n, v in args.state))
+        if args.state
+        else f"preset {args.preset or 'cup_down'}",
+        data="synthetic",
+        model=str(model.source),
+        hinge_set=args.hinge_set or f"{default_hinge_set()} (default)",
+    )
+    csv_path, npz_path = _write(traj, args.out, provenance)
     print(_summary(traj))
     print(f"wrote {csv_path} and {npz_path} ({len(traj)} samples at {opts.output_rate:g} Hz)")
     return status

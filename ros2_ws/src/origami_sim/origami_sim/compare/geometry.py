@@ -2,7 +2,8 @@
 
 One definition: the panel outlines and hinge-frame placements come from
 :mod:`origami_sim.model` (the file the simulator and the replay's hinge-state derivation use);
-this module only turns them into :class:`~origami_sim.compare.rerun_log.SceneGeometry`.
+this module only turns them into :class:`~origami_sim.compare.rerun_log.SceneGeometry` (Rerun)
+and into triangle lists (RViz / Foxglove markers, :func:`panel_triangles`).
 Outlines are convex polygons in the panel frame (m), drawn as triangle fans; the hinge frames
 are drawn as axes.
 """
@@ -28,6 +29,16 @@ def fan_mesh(outline: np.ndarray) -> PanelMesh:
     n = len(outline)
     triangles = np.array([[0, k, k + 1] for k in range(1, n - 1)], dtype=np.int64)
     return PanelMesh(vertices=outline, triangles=triangles)
+
+
+def panel_triangles(model: PrototypeModel) -> dict[str, np.ndarray]:
+    """Each panel's outline (model file) as triangle vertices ``(k, 3, 3)`` in its frame (m):
+    the fan of :func:`fan_mesh`, expanded for ``visualization_msgs`` TRIANGLE_LIST markers."""
+    triangles = {}
+    for panel, outline in model.outlines.items():
+        mesh = fan_mesh(np.column_stack([outline, np.zeros(len(outline))]))
+        triangles[panel] = mesh.vertices[mesh.triangles]
+    return triangles
 
 
 def geometry_from_model(model: PrototypeModel, variant: str = "4dof") -> SceneGeometry:

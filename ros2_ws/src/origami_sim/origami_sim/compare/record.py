@@ -3,6 +3,7 @@
 mcap storage, metadata version 9, written with :class:`origami_msgs_py.bag.ContractBagWriter`
 (the contract's QoS recorded as each topic's offered profile), so that plain rosbags reads it
 and ``vicon_replay`` replays it. Received messages are stored as the bytes that arrived.
+``custom_data`` carries the :class:`~origami_msgs_py.provenance.Provenance`.
 
 Log time (what replay schedules by) is the recorder's clock at receipt, as ``ros2 bag record``
 does: bag time when the comparator follows ``/clock``. Before the first ``/clock`` the clock
@@ -17,6 +18,7 @@ from pathlib import Path
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
 from origami_msgs_py.convert import Sample
+from origami_msgs_py.provenance import Provenance
 
 
 class ComparisonBag:
@@ -26,10 +28,16 @@ class ComparisonBag:
         path: Bag directory to create.
         subject: Vicon subject of the panel-pose topics.
         overwrite: Replace an existing bag at ``path`` (else refuse, naming it).
+        provenance: Written to ``custom_data`` (default: this process's version and command
+            line, source unknown).
     """
 
     def __init__(
-        self, path: str | Path, subject: str = contract.SUBJECT, overwrite: bool = False
+        self,
+        path: str | Path,
+        subject: str = contract.SUBJECT,
+        overwrite: bool = False,
+        provenance: Provenance | None = None,
     ) -> None:
         self.path = Path(path)
         if self.path.exists():
@@ -39,7 +47,8 @@ class ComparisonBag:
                 )
             _remove_bag(self.path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._writer = ContractBagWriter(self.path, subject)
+        self.provenance = provenance or Provenance.of_process()
+        self._writer = ContractBagWriter(self.path, subject, self.provenance.as_metadata())
         self._writer.__enter__()
         self._last_log_ns = 0
         self.closed = False

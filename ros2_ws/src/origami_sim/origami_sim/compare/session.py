@@ -111,7 +111,7 @@ class ComparisonSession:
         elif topic == contract.RELEASE.name and isinstance(sample, HingeStates):
             self.metrics.set_release(sample.stamp_ns)
             if self.log:
-                self.log.event(sample.stamp_ns, "clamp release (measured)")
+                self.log.release(sample.stamp_ns, sample.names, sample.position)
         elif isinstance(sample, Twist) and topic in (
             contract.PREDICTED_CONSTRAINT_VIOLATION.name,
             contract.PREDICTED_CONSTRAINT_VIOLATION_RATE.name,
@@ -227,9 +227,7 @@ class ComparisonSession:
             if tracker.deployed_ns is not None and label not in self._announced:
                 self._announced.add(label)
                 if self.log:
-                    self.log.event(
-                        int(tracker.deployed_ns), f"{label} deployment (theta1 within threshold)"
-                    )
+                    self.log.deployment(label, int(tracker.deployed_ns))
 
     def counts(self) -> dict[str, AlignCounts]:
         """Alignment counts per stream (hinge states and each panel)."""
@@ -261,4 +259,6 @@ class ComparisonSession:
         out += self._pose_outputs(final=True)
         self._announce_deployments()
         out.append(self._metrics_output())
+        if self.log:
+            self.log.summary_document(self.values())
         return out

@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from origami_msgs_py.contract import HINGE_STATE_UNITS, HINGE_STATES, PANELS
+from origami_msgs_py.provenance import Provenance, escape_markdown
 
 DEG = 180.0 / math.pi
 
@@ -142,13 +143,15 @@ def format_table(metrics: Mapping[str, float], title: str = "Comparison summary"
 
 
 def format_markdown(metrics: Mapping[str, float], title: str = "Comparison summary") -> str:
-    """The same tables in Markdown (for the ``.rrd`` Metrics view)."""
-    lines = [f"# {title}"]
+    """The same tables in Markdown (for the ``.rrd`` Metrics view), every cell escaped
+    (:func:`~origami_msgs_py.provenance.escape_markdown`: ``max |error|`` stays one cell)."""
+    lines = [f"# {escape_markdown(title)}"]
     for heading, rows in summary_rows(metrics):
-        lines += ["", f"## {heading}", ""]
-        lines.append("| " + " | ".join(rows[0]) + " |")
-        lines.append("|" + "---|" * len(rows[0]))
-        lines += ["| " + " | ".join(row) + " |" for row in rows[1:]]
+        lines += ["", f"## {escape_markdown(heading)}", ""]
+        cells = [[escape_markdown(cell) for cell in row] for row in rows]
+        lines.append("| " + " | ".join(cells[0]) + " |")
+        lines.append("|" + "---|" * len(cells[0]))
+        lines += ["| " + " | ".join(row) + " |" for row in cells[1:]]
     return "\n".join(lines)
 
 
@@ -162,10 +165,17 @@ def _json_safe(value: Any) -> Any:
     return value
 
 
-def write_json(path: str | Path, document: Mapping[str, Any]) -> Path:
-    """Write ``document`` (SI, NaN as null) to ``path`` atomically; returns the path."""
+def write_json(
+    path: str | Path, document: Mapping[str, Any], provenance: Provenance | None = None
+) -> Path:
+    """Write ``document`` (SI, NaN as null) to ``path`` atomically, with a ``"provenance"``
+    object (``provenance``, else this process's version and command line, unless the document
+    has one); returns the path."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    document = dict(document)
+    if provenance is not None or "provenance" not in document:
+        document["provenance"] = (provenance or Provenance.of_process()).as_dict()
     tmp = path.with_suffix(path.suffix + ".tmp")
     tmp.write_text(json.dumps(_json_safe(document), indent=2) + "\n")
     tmp.replace(path)  # a reader never sees a half-written summary

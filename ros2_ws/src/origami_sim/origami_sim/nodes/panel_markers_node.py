@@ -1,0 +1,153 @@
+"""``panel_markers``: the measured and predicted panels as ``MarkerArray`` meshes for RViz and
+Foxglove (which have no display for bare ``TransformStamped`` topics).
+
+Thin rclpy shell around :class:`origami_sim.panel_markers.PanelMeshFrames`: subscribes to the
+measured (``/vicon/<subject>/<panel>``) and predicted (``/predicted/<subject>/<panel>``) panel
+poses and publishes, per capture frame / prediction sample, one ``TRIANGLE_LIST`` marker per
+panel on ``/measured/panel_meshes`` and ``/predicted/panel_meshes`` (the model file's outlines,
+the suite palette, lifetime 20 ms). Nothing is drawn for the prediction before it starts.
+
+Run: ``panel_markers --ros-args -p use_sim_time:=true`` beside the replay and the simulator;
+in RViz add two MarkerArray displays on those topics (or open the shipped
+``origami_twin/config/twin.rviz``). Parameters: ``subject``, ``model`` (model file, empty = the
+shipped prototype), ``prediction`` (``a_priori`` or ``calibrated``: colour of the predicted
+meshes). SIGINT / SIGTERM stop it at any moment.
+"""
+
+from __future__ import annotations
+
+import signal
+import sys
+from typing import Any
+
+import rclpy
+from origami_msgs_py import contract
+from origami_msgs_py.convert import (
+    InvalidSampleError,
+    deserialize,
+    from_message,
+    rclpy_class,
+    serialize,
+)
+from origami_msgs_py.samples import PanelMeshes, PanelPose
+from rcl_interfaces.msg import ParameterDescriptor, ParameterType
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
+
+from origami_sim.model.prototype import load_model
+from origami_sim.panel_markers import PanelMeshFrames
+
+NODE_NAME = "panel_markers"
+PARAMETERS: tuple[tuple[str, str, str], ...] = (
+    ("subject", contract.SUBJECT, "Vicon subject of the panel-pose topics"),
+    ("model", "", "Model file whose panel outlines are drawn; empty = the shipped prototype"),
+    ("prediction", "a_priori", "Colour of the predicted meshes: a_priori or calibrated"),
+)
+"""Every parameter: name, default, description (all strings)."""
+
+
+class PanelMarkersNode(Node):
+    """Subscribes to the panel poses, publishes the panel meshes (see the module docstring)."""
+
+    def __init__(self, **kwargs: Any) -> None:
+        super().__init__(NODE_NAME, **kwargs)
+        for name, default, description in PARAMETERS:
+            self.declare_parameter(
+                name,
+                default,
+                ParameterDescriptor(
+                    description=description,
+                    type=ParameterType.PARAMETER_STRING,
+                    read_only=True,
+                ),
+            )
+        subject = self.get_parameter("subject").value
+        model_path = self.get_parameter("model").value or None
+        prediction = self.get_parameter("prediction").value
+        model = load_model(model_path)
+        self.frames = {
+            source: PanelMeshFrames(model, source, subject, prediction)
+            for source in (contract.MEASURED_SOURCE, contract.PREDICTED_SOURCE)
+        }
+        self.published = {source: 0 for source in self.frames}
+        marker_class = rclpy_class(contract.MEASURED_PANEL_MESHES.msgtype)
+        self._publishers = {
+            source: self.create_publisher(
+                marker_class, contract.panel_mesh_topic(source).name, spec.qos.to_rclpy()
+            )
+            for source, spec in (
+                (contract.MEASURED_SOURCE, contract.MEASURED_PANEL_MESHES),
+                (contract.PREDICTED_SOURCE, contract.PREDICTED_PANEL_MESHES),
+            )
+        }
+        pose_class = rclpy_class("geometry_msgs/msg/TransformStamped")
+        self._subscriptions = [
+            self.create_subscription(
+                pose_class,
+                spec.name,
+                self._receiver(source, panel),
+                spec.qos.to_rclpy(),
+                raw=True,
+            )
+            for source in self.frames
+            for panel in contract.PANELS
+            for spec in (contract.panel_pose_topic(panel, subject, source),)
+        ]
+
+    def _receiver(self, source: str, panel: str) -> Any:
+        def receive(data: bytes) -> None:
+            msgtype = "geometry_msgs/msg/TransformStamped"
+            sample = from_message(deserialize(bytes(data), msgtype), msgtype, panel=panel)
+            assert isinstance(sample, PanelPose)
+            self._publish(source, self.frames[source].add(sample))
+
+        return receive
+
+    def _publish(self, source: str, frames: list[PanelMeshes]) -> None:
+        for frame in frames:
+            try:
+                data = serialize(frame)
+            except InvalidSampleError as exc:
+                self.get_logger().warning(f"panel meshes not published ({exc})", once=True)
+                continue
+            self._publishers[source].publish(data)
+            self.published[source] += 1
+
+    def finish(self) -> None:
+        """Publish the frames still being filled."""
+        for source, frames in self.frames.items():
+            self._publish(source, frames.finish())
+
+
+def main(args: list[str] | None = None) -> int:
+    """Console entry: ``panel_markers --ros-args -p name:=value ...``."""
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    stop: list[int] = []
+
+    def on_signal(signum: int, _frame: object) -> None:
+        stop.append(signum)
+
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, on_signal)
+    try:
+        node = PanelMarkersNode()
+    except (OSError, ValueError) as exc:  # ModelFileError is a ValueError
+        print(f"panel_markers: error: {exc}", file=sys.stderr)
+        rclpy.try_shutdown()
+        return 1
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    try:
+        while not stop and rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
+        node.finish()
+    finally:
+        executor.shutdown(timeout_sec=1.0)
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
