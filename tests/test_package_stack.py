@@ -32,10 +32,20 @@ KEY_OF_MODULE = {
     # backport is a dependency of rosbags, so the rosbags key brings it.
     "compression": "python3-rosbags-pip",
     "backports": "python3-rosbags-pip",
-    "rerun": "python3-rerun-sdk-pip",
-    "ezc3d": "python3-ezc3d-pip",
 }
 """Third-party import name -> the package.xml key that installs it (ROS packages: their name)."""
+PIP_ONLY = {"rerun": "rerun-sdk", "ezc3d": "ezc3d"}
+"""Third-party import name -> its PyPI distribution, for what has no rosdep key: not in any
+package.xml (``rosdep install`` would fail on an unknown key), pinned in requirements.txt and
+stated in the README."""
+ROSDEP_KEYS = {
+    "python3-numpy", "python3-scipy", "python3-numba", "python3-yaml", "python3-tqdm",
+    "python3-matplotlib", "python3-rosbags-pip", "python3-pytest",
+}
+"""Non-ROS keys the package.xml files use, each checked to exist in the public rosdep database
+(ros/rosdistro ``rosdep/python.yaml``, August 2026); neither rerun-sdk nor ezc3d has a key there."""
+ROS_PACKAGES = {"launch", "launch_ros", "ament_index_python", "rviz2"}
+"""ROS packages declared for files that are not Python modules (the launch file)."""
 ROS_MODULES = {
     "rclpy", "rcl_interfaces", "std_msgs", "std_srvs", "geometry_msgs", "sensor_msgs",
     "visualization_msgs", "diagnostic_msgs", "rosgraph_msgs", "builtin_interfaces", "test_msgs",
@@ -96,6 +106,8 @@ def test_package_xml_declares_every_import(package: str) -> None:
             key = module
         elif module in KEY_OF_MODULE:
             key = KEY_OF_MODULE[module]
+        elif module in PIP_ONLY:
+            continue
         else:
             pytest.fail(f"{package}: {files[0]} imports {module!r}, which has no package.xml key here")
         if key not in declared:
@@ -112,3 +124,26 @@ def test_the_check_catches_an_upward_import(tmp_path: Path, monkeypatch: pytest.
     assert "origami_twin" in imported_modules("origami_msgs_py")
     with pytest.raises(AssertionError, match="above it in the stack"):
         test_no_import_runs_up_the_stack("origami_msgs_py")
+
+
+@pytest.mark.parametrize("package", STACK)
+def test_every_package_xml_key_resolves(package: str) -> None:
+    """``rosdep install --from-paths src``: every key is a ROS package or a public rosdep key."""
+    ros = ROS_MODULES | set(STACK) | ROS_PACKAGES
+    unknown = {key for key in declared_keys(package) if key not in ros and key not in ROSDEP_KEYS}
+    assert not unknown, f"{package}/package.xml: not rosdep keys: {sorted(unknown)}"
+
+
+def test_pip_only_packages_are_pinned() -> None:
+    pins = (SRC.parents[1] / "requirements.txt").read_text().splitlines()
+    for distribution in PIP_ONLY.values():
+        assert any(line.startswith(f"{distribution}==") for line in pins), distribution
+
+
+@pytest.mark.xfail(
+    strict=True, reason="the README paragraph on pip-only packages is pasted at merge"
+)
+def test_pip_only_packages_are_stated_in_the_readme() -> None:
+    readme = (SRC.parents[1] / "README.md").read_text()
+    paragraph = next((p for p in readme.split("\n\n") if "no rosdep key" in p), "")
+    assert all(name in paragraph for name in PIP_ONLY.values()), "README: state what is pip-only"

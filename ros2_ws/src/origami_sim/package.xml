@@ -23,7 +23,7 @@
   <exec_depend>python3-tqdm</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-rosbags-pip</exec_depend>
-  <exec_depend>python3-rerun-sdk-pip</exec_depend>
+  <!-- pip-only, no rosdep key: rerun-sdk (pinned in requirements.txt; see the README) -->
 
   <test_depend>python3-pytest</test_depend>
 

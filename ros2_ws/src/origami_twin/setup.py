@@ -11,6 +11,11 @@ setup(
     data_files=[
         ("share/ament_index/resource_index/packages", [f"resource/{PACKAGE}"]),
         (f"share/{PACKAGE}", ["package.xml"]),
+        (f"share/{PACKAGE}/launch", ["launch/twin.launch.py"]),
+        (
+            f"share/{PACKAGE}/config",
+            ["config/twin.yaml", "config/twin.rviz", "config/twin.foxglove.json"],
+        ),
     ],
     install_requires=["setuptools"],
     zip_safe=True,

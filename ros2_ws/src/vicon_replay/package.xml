@@ -21,7 +21,7 @@
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-scipy</exec_depend>
   <exec_depend>python3-rosbags-pip</exec_depend>
-  <exec_depend>python3-ezc3d-pip</exec_depend>
+  <!-- pip-only, no rosdep key: ezc3d (pinned in requirements.txt; see the README) -->
 
   <test_depend>python3-pytest</test_depend>
 
