@@ -9,6 +9,12 @@ descriptors 3 and 4), so nothing beyond the standard library is needed.
 Usage::
 
     .venv/bin/python tools/screenshot_rrd.py out/comparison.rrd --png out/comparison.png
+    .venv/bin/python tools/screenshot_rrd.py out/comparison.rrd --tab Residuals --png res.png
+    .venv/bin/python tools/screenshot_rrd.py out/comparison.rrd --all-tabs --png docs/review/
+
+``--tab`` opens the file with the suite's default blueprint on that tab (a ``.rbl`` blueprint
+file loaded after the recording, with the 3D eye framing every panel pose of the file);
+``--all-tabs`` writes one ``<stem>_<tab>.png`` per tab into the ``--png`` folder.
 
 Needs ``chromium`` (Debian: ``apt-get install -y chromium``) and the ``rerun`` CLI of the venv.
 Exit status 0 when the screenshot was written.
@@ -148,10 +154,41 @@ class DevTools:
         self._log.close()
 
 
+def tab_blueprint(rrd: Path, tab: str, folder: Path) -> Path:
+    """A ``.rbl`` of the default blueprint on ``tab``, framing the panel poses of ``rrd``."""
+    import numpy as np
+    from origami_sim.compare.rerun_log import APPLICATION_ID, TABS, blueprint, framing_eye
+    from origami_sim.compare.rrd_read import read_rrd
+
+    if tab not in TABS:
+        raise ValueError(f"unknown tab {tab!r}; the tabs are {', '.join(TABS)}")
+    contents = read_rrd(rrd)
+    translations = [
+        np.asarray(values, dtype=float).reshape(-1, 3)
+        for (entity, component), parts in contents.temporal.items()
+        if entity.startswith("/world/") and component == "Transform3D:translation"
+        for _, values in parts
+    ]
+    eye = None
+    if translations:
+        points = np.vstack(translations)
+        eye = framing_eye(points.min(axis=0), points.max(axis=0))
+    path = folder / f"{tab.replace(' ', '_').replace('&', 'and')}.rbl"
+    blueprint(eye=eye, active_tab=tab).save(APPLICATION_ID, path)
+    return path
+
+
 def screenshot(
-    rrd: Path, png: Path, *, width: int = 1600, height: int = 1000, settle_s: float = 20.0
+    rrd: Path,
+    png: Path,
+    *,
+    width: int = 1600,
+    height: int = 1000,
+    settle_s: float = 20.0,
+    tab: str | None = None,
 ) -> Path:
-    """Serve ``rrd`` with ``rerun --web-viewer`` on 127.0.0.1 and write a screenshot to ``png``."""
+    """Serve ``rrd`` with ``rerun --web-viewer`` on 127.0.0.1 and write a screenshot to ``png``
+    (of ``tab`` of the default blueprint when given, see :func:`tab_blueprint`)."""
     if not rrd.is_file():
         raise FileNotFoundError(f"{rrd}: no such .rrd file")
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
@@ -164,6 +201,7 @@ def screenshot(
     png.parent.mkdir(parents=True, exist_ok=True)
     env = dict(os.environ, BROWSER="true")  # the viewer must not try to open a browser itself
     logs = Path(tempfile.mkdtemp(prefix="screenshot_rrd_"))  # named in errors, else removed
+    extra = [str(tab_blueprint(rrd, tab, logs))] if tab else []
     server_log = (logs / "rerun.log").open("wb")
     server = subprocess.Popen(
         [
@@ -178,6 +216,7 @@ def screenshot(
             "--renderer",
             "webgl",
             str(rrd),
+            *extra,
         ],
         stdout=server_log,
         stderr=subprocess.STDOUT,
@@ -221,14 +260,27 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--width", type=int, default=1600, help="viewport width (px)")
     parser.add_argument("--height", type=int, default=1000, help="viewport height (px)")
     parser.add_argument("--settle", type=float, default=20.0, help="seconds to let it draw")
+    parser.add_argument("--tab", help="open this tab of the default blueprint")
+    parser.add_argument(
+        "--all-tabs", action="store_true", help="one screenshot per tab into the --png folder"
+    )
     args = parser.parse_args(argv)
-    png = args.png or args.rrd.with_suffix(".png")
-    try:
-        screenshot(args.rrd, png, width=args.width, height=args.height, settle_s=args.settle)
-    except (OSError, RuntimeError, TimeoutError) as exc:
-        print(f"screenshot_rrd: error: {exc}", file=sys.stderr)
-        return 1
-    print(f"screenshot: {png}")
+    if args.all_tabs:
+        from origami_sim.compare.rerun_log import TABS
+
+        folder = args.png or args.rrd.parent
+        jobs = [(t, folder / f"{args.rrd.stem}_{t.replace(' ', '_').replace('&', 'and')}.png") for t in TABS]
+    else:
+        jobs = [(args.tab, args.png or args.rrd.with_suffix(".png"))]
+    for tab, png in jobs:
+        try:
+            screenshot(
+                args.rrd, png, width=args.width, height=args.height, settle_s=args.settle, tab=tab
+            )
+        except (OSError, RuntimeError, TimeoutError, ValueError) as exc:
+            print(f"screenshot_rrd: error: {exc}", file=sys.stderr)
+            return 1
+        print(f"screenshot: {png}")
     return 0
 
 

@@ -613,7 +613,7 @@ def blueprint(
             rrb.TextLogView(origin="/events", name="Events"),
             name="Metrics",
         ),
-        active_tab=active_tab,
+        active_tab=None if active_tab is None else TABS.index(active_tab),
     )
     return rrb.Blueprint(
         rrb.Horizontal(scene, tabs, column_shares=[2, 3]),
