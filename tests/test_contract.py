@@ -24,6 +24,7 @@ from origami_msgs_py.samples import (
     HingeStates,
     MarkerFrame,
     Metrics,
+    PanelMeshes,
     PanelPose,
     Pose,
     Twist,
@@ -91,6 +92,19 @@ def one_of_each() -> list[tuple[str, object]]:
         ),
         (contract.METRICS.name, Metrics(stamp, {"deployment_time_s": 0.61, "rmse_rad": 1e-3})),
     ]
+    pairs += [
+        (
+            contract.panel_mesh_topic(source).name,
+            PanelMeshes(
+                stamp,
+                poses={p: _pose() for p in contract.PANELS},
+                triangles={p: RNG.normal(size=(2, 3, 3)) for p in contract.PANELS},
+                color=(0, 114, 178, 200),
+                source=source,
+            ),
+        )
+        for source in (contract.MEASURED_SOURCE, contract.PREDICTED_SOURCE)
+    ]
     return pairs
 
 
@@ -106,6 +120,8 @@ def assert_same(a: object, b: object) -> None:
             for k in value:
                 if isinstance(value[k], Pose):
                     assert_same(value[k], other[k])
+                elif isinstance(value[k], np.ndarray):
+                    np.testing.assert_array_equal(value[k], other[k])
                 else:
                     assert value[k] == other[k]
         elif isinstance(value, np.ndarray):
