@@ -1,6 +1,7 @@
 """``origami_batch``: help with units, outputs, summary, clear errors, divergence handling."""
 
 import csv
+import json
 from pathlib import Path
 
 import numpy as np
@@ -24,7 +25,10 @@ def test_batch_run_writes_csv_and_npz_and_prints_summary(
     assert "first deployment:" in printed and "closure error: max gap" in printed
     assert "note: fold_1_4/angle: requested 179.600 deg" in printed
     with (out.with_suffix(".csv")).open() as fh:
-        rows = list(csv.reader(line for line in fh if not line.startswith("#")))
+        lines = fh.readlines()
+    comments = [line for line in lines if line.startswith("#")]
+    assert "# provenance/source: preset cup_down\n" in comments  # the CSV says what made it
+    rows = list(csv.reader(line for line in lines if not line.startswith("#")))
     header = rows[0]
     assert {
         "t_s",
@@ -36,6 +40,7 @@ def test_batch_run_writes_csv_and_npz_and_prints_summary(
     assert len(rows) == 1 + 11  # 0..0.1 s at 100 Hz
     data = np.load(out.with_suffix(".npz"))
     assert data["t"].shape == (11,) and data["hinge_q"].shape == (11, 4, 6)
+    assert json.loads(str(data["provenance"]))["data"] == "synthetic"
     th = np.array([float(r[header.index("fold_4_3/theta1_rad")]) for r in rows[1:]])
     np.testing.assert_allclose(th, data["hinge_q"][:, 2, 0])
     assert th[-1] > th[0]  # deploying (theta1 from -179 deg towards 0)

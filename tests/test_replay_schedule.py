@@ -286,3 +286,16 @@ def test_rate_change_mid_replay_has_no_jump() -> None:
     assert np.all(np.diff(times[50:]) == PERIOD // 2)
     with pytest.raises(ValueError, match="rate"):
         player.set_rate(-1.0)
+
+
+def test_an_overflowed_quantile_is_printed_as_a_bound() -> None:
+    """Beyond the 100 ms histogram the quantile is only known to be >= 100 ms: said so."""
+    stats = ReplayStats()
+    for _ in range(3):
+        stats.published("/a", 1_000)  # 1 ms
+    for _ in range(7):
+        stats.published("/a", 250_000_000)  # 250 ms: overflow bin
+    assert stats.quantile_overflowed(0.5) and not stats.quantile_overflowed(0.2)
+    assert "p50 >= 100.000 ms" in stats.format()
+    assert stats.as_dict()["timing_error_ms"]["overflowed"] == {"p50": True, "p99": True}
+    assert stats.error_quantile_text(0.2) == "0.001 ms"

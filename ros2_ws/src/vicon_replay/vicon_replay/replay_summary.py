@@ -60,12 +60,26 @@ class ReplayStats:
         with self._lock:
             self.events[name] += 1
 
+    def _quantile_bin(self, q: float) -> int:
+        return int(np.searchsorted(np.cumsum(self._histogram), q * self.timed, side="left"))
+
     def error_quantile_ms(self, q: float) -> float:
-        """Quantile ``q`` of the timing error (ms, 1 µs resolution); NaN before any publish."""
+        """Quantile ``q`` of the timing error (ms, 1 µs resolution); NaN before any publish.
+
+        In the overflow bin this is the histogram's upper end, a lower bound of the quantile
+        (see :meth:`quantile_overflowed`)."""
         if self.timed == 0:
             return float("nan")
-        index = int(np.searchsorted(np.cumsum(self._histogram), q * self.timed, side="left"))
-        return min(index * _BIN_NS, self.max_error_ns) / 1e6
+        return min(self._quantile_bin(q) * _BIN_NS, self.max_error_ns) / 1e6
+
+    def quantile_overflowed(self, q: float) -> bool:
+        """Whether quantile ``q`` lies beyond the histogram (>= its upper end)."""
+        return self.timed > 0 and self._quantile_bin(q) >= _BINS
+
+    def error_quantile_text(self, q: float) -> str:
+        """Quantile ``q`` for people: ``0.120 ms``, or ``>= 100.000 ms`` when it overflowed."""
+        value = f"{self.error_quantile_ms(q):.3f} ms"
+        return f">= {value}" if self.quantile_overflowed(q) else value
 
     @property
     def total_published(self) -> int:
@@ -87,6 +101,10 @@ class ReplayStats:
                 "p99": self.error_quantile_ms(0.99),
                 "max": self.max_error_ns / 1e6,
                 "scheduled_messages": self.timed,
+                "overflowed": {
+                    "p50": self.quantile_overflowed(0.5),
+                    "p99": self.quantile_overflowed(0.99),
+                },
             },
             "events": dict(self.events),
             "topics": {
@@ -99,8 +117,8 @@ class ReplayStats:
         """The multi-line summary printed and logged at the end of a replay."""
         lines = [
             f"replay summary: {self.total_published} published, {self.total_skipped} skipped",
-            f"  timing error (actual - deadline): p50 {self.error_quantile_ms(0.5):.3f} ms, "
-            f"p99 {self.error_quantile_ms(0.99):.3f} ms, max {self.max_error_ns / 1e6:.3f} ms "
+            f"  timing error (actual - deadline): p50 {self.error_quantile_text(0.5)}, "
+            f"p99 {self.error_quantile_text(0.99)}, max {self.max_error_ns / 1e6:.3f} ms "
             f"over {self.timed} scheduled messages",
         ]
         if self.events:
