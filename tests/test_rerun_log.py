@@ -13,10 +13,10 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from origami_msgs_py.contract import HINGE_STATES, PANELS
-from origami_sim.compare.geometry import scene_geometry
 from origami_msgs_py import palette
+from origami_msgs_py.contract import HINGE_STATES, PANELS
 from origami_msgs_py.provenance import Provenance, escape_markdown
+from origami_sim.compare.geometry import scene_geometry
 from origami_sim.compare.rerun_log import (
     COLORS,
     RELEASE_TIMELINE,
@@ -27,8 +27,8 @@ from origami_sim.compare.rerun_log import (
     display_unit,
     framing_eye,
 )
-from origami_sim.compare.summary import format_markdown
 from origami_sim.compare.rrd_read import read_rrd
+from origami_sim.compare.summary import format_markdown
 from origami_sim.model.hinge_states import FOLD_PANELS
 from origami_sim.model.prototype import load_model
 
@@ -199,13 +199,20 @@ def test_one_palette_for_every_role() -> None:
     roles = list(palette.ROLES.values())
     assert len(set(roles)) == 4  # measured, a-priori, calibrated, residual: each its own
     hues = sorted(360.0 * colorsys.rgb_to_hsv(*(c / 255.0 for c in rgb))[0] for rgb in roles)
-    gaps = np.diff(hues + [hues[0] + 360.0])
+    gaps = np.diff([*hues, hues[0] + 360.0])
     assert gaps.min() > 30.0  # four hues at least 30 deg apart on the colour wheel
     assert COLORS == {"measured": palette.MEASURED, "predicted": palette.A_PRIORI}
     assert "measured blue" in palette.legend() and "residual purple" in palette.legend()
     names = [v.name for v in _views(blueprint().root_container)]
     assert any("measured (blue) vs predicted (orange)" in str(n) for n in names)
-    calibrated = [v.name for v in _views(blueprint({"measured": palette.MEASURED, "predicted": palette.CALIBRATED}).root_container)]
+    calibrated = [
+        v.name
+        for v in _views(
+            blueprint(
+                {"measured": palette.MEASURED, "predicted": palette.CALIBRATED}
+            ).root_container
+        )
+    ]
     assert any("predicted (green)" in str(n) for n in calibrated)
 
 

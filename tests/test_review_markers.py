@@ -42,9 +42,16 @@ def test_meshes_round_trip_and_equal_the_model_outlines() -> None:
         # and the triangles tile the polygon (areas add up to the shoelace area).
         vertices = {tuple(np.round(v[:2], 12)) for v in triangles.reshape(-1, 3)}
         assert vertices == {tuple(np.round(v, 12)) for v in outline}
-        np.testing.assert_array_equal(triangles[:, 0], np.tile(triangles[0, 0], (len(triangles), 1)))
+        np.testing.assert_array_equal(
+            triangles[:, 0], np.tile(triangles[0, 0], (len(triangles), 1))
+        )
         np.testing.assert_allclose(triangles[..., 2], 0.0)
-        area = 0.5 * np.abs(np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0])[:, 2]).sum()
+        area = (
+            0.5
+            * np.abs(
+                np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0])[:, 2]
+            ).sum()
+        )
         x, y = outline[:, 0], outline[:, 1]
         shoelace = 0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
         assert abs(area - shoelace) < 1e-12

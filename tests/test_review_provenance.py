@@ -14,8 +14,16 @@ from origami_sim.compare.record import ComparisonBag
 from origami_sim.compare.summary import write_json
 
 BAGS = Path(__file__).resolve().parents[1] / "bags"
-FIELDS = {"source", "source_sha256", "data", "model", "hinge_set", "software_version",
-          "command_line", "created_utc"}
+FIELDS = {
+    "source",
+    "source_sha256",
+    "data",
+    "model",
+    "hinge_set",
+    "software_version",
+    "command_line",
+    "created_utc",
+}
 
 
 def test_a_trial_provenance_names_its_source_checksum_and_label(tmp_path: Path) -> None:

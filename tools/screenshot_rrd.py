@@ -269,7 +269,10 @@ def main(argv: list[str] | None = None) -> int:
         from origami_sim.compare.rerun_log import TABS
 
         folder = args.png or args.rrd.parent
-        jobs = [(t, folder / f"{args.rrd.stem}_{t.replace(' ', '_').replace('&', 'and')}.png") for t in TABS]
+        jobs = [
+            (t, folder / f"{args.rrd.stem}_{t.replace(' ', '_').replace('&', 'and')}.png")
+            for t in TABS
+        ]
     else:
         jobs = [(args.tab, args.png or args.rrd.with_suffix(".png"))]
     for tab, png in jobs:

@@ -45,6 +45,4 @@ def rgba_float(rgb: RGB, alpha: float = 1.0) -> tuple[float, float, float, float
 
 def legend() -> str:
     """One line naming each role's colour, e.g. for a view title or a README."""
-    return ", ".join(
-        f"{role.replace('_', '-')} {COLOR_NAMES[rgb]}" for role, rgb in ROLES.items()
-    )
+    return ", ".join(f"{role.replace('_', '-')} {COLOR_NAMES[rgb]}" for role, rgb in ROLES.items())

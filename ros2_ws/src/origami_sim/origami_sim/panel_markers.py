@@ -29,7 +29,9 @@ def source_color(source: str, prediction: str = "a_priori") -> tuple[int, int, i
     elif prediction in PREDICTION_COLORS:
         rgb = PREDICTION_COLORS[prediction]
     else:
-        raise ValueError(f"prediction must be one of {sorted(PREDICTION_COLORS)}, got {prediction!r}")
+        raise ValueError(
+            f"prediction must be one of {sorted(PREDICTION_COLORS)}, got {prediction!r}"
+        )
     return (*rgb, MESH_ALPHA)
 
 

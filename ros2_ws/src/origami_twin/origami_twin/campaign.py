@@ -4,7 +4,9 @@ Each trial bag goes through :func:`origami_twin.trial.compare_trial` (the same
 derivations, simulation and comparison as the three nodes, as function calls). The printed
 campaign table has one row per trial and, per orientation (cup-up vs cup-down), the mean and
 standard deviation of the measured and predicted deployment times, of their difference and of
-the fold 4-3 theta1 RMSE. ``--json`` also writes every trial's full metrics (SI).
+the fold 4-3 theta1 RMSE. ``--json`` also writes every trial's full metrics (SI) and
+provenance; ``--rrd-dir`` writes each trial's ``.rrd`` and ``campaign.rrd``, one recording
+comparing the trials.
 
 Usage: ``origami_campaign bags/ [--json out/campaign.json] [--rrd-dir out/campaign]``.
 """
@@ -19,11 +21,16 @@ from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
+import rerun as rr
+import rerun.blueprint as rrb
+from origami_msgs_py import palette
+from origami_msgs_py.provenance import Provenance
 from origami_sim.compare.metrics import MetricSettings
 from origami_sim.compare.session import SessionSettings
 from origami_sim.compare.summary import write_json
 from origami_sim.model.prototype import load_model
 from origami_sim.simulate import SimOptions
+from tqdm import tqdm
 
 from origami_twin.trial import TrialError, TrialResult, compare_trial
 
@@ -130,6 +137,65 @@ def campaign_table(results: list[TrialResult]) -> str:
     return "\n".join(lines)
 
 
+CAMPAIGN_TIMELINE = "trial"
+"""Sequence timeline of the campaign recording: the trial's index in the table."""
+
+
+def write_campaign_rrd(results: list[TrialResult], path: Path) -> Path:
+    """One recording comparing the trials: measured (blue) and predicted (orange) deployment
+    times per trial, cup-up (circles) vs cup-down (squares), on the ``trial`` timeline, beside
+    the campaign table; every trial's provenance in the recording properties."""
+    rec = rr.RecordingStream("origami_twin", recording_id=f"campaign-{path.stem}")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    rec.save(str(path))
+    rec.send_recording_name(f"campaign: {len(results)} trials")
+    shapes = {"cup_up": "circle", "cup_down": "square"}
+    for source, color in (("measured", palette.MEASURED), ("predicted", palette.A_PRIORI)):
+        for orientation, shape in shapes.items():
+            rec.log(
+                f"/deployment_time/{source}/{orientation}",
+                rr.SeriesPoints(
+                    names=f"{source} {orientation.replace('_', '-')}",
+                    colors=color,
+                    markers=shape,
+                    marker_sizes=6.0,
+                ),
+                static=True,
+            )
+    for k, result in enumerate(results):
+        rec.set_time(CAMPAIGN_TIMELINE, sequence=k)
+        for source in ("measured", "predicted"):
+            value = result.metrics.get(f"{source}/deployment_time_s", math.nan)
+            if math.isfinite(value) and result.orientation in shapes:
+                rec.log(f"/deployment_time/{source}/{result.orientation}", rr.Scalars(value))
+        rec.log("/trials", rr.TextLog(f"{k}: {result.name} ({result.orientation})"))
+    fence = "`" * 3  # the plain-text table, verbatim: nothing in it is read as Markdown
+    table = f"{fence}\n{campaign_table(results).replace(fence, '')}\n{fence}\n"
+    rec.log("/table", rr.TextDocument(table, media_type="text/markdown"), static=True)
+    for k, result in enumerate(results):
+        rec.send_property(f"trial_{k}", rr.AnyValues(name=result.name, **result.provenance))
+    rec.send_property("provenance", rr.AnyValues(**Provenance.of_process().as_dict()))
+    rec.send_blueprint(
+        rrb.Blueprint(
+            rrb.Horizontal(
+                rrb.TimeSeriesView(
+                    origin="/deployment_time",
+                    name="Deployment time (s) per trial: measured blue, predicted orange; "
+                    "cup-up circles, cup-down squares",
+                ),
+                rrb.Vertical(
+                    rrb.TextDocumentView(origin="/table", name="Campaign table"),
+                    rrb.TextLogView(origin="/trials", name="Trials"),
+                ),
+            ),
+            rrb.TimePanel(state="collapsed", timeline=CAMPAIGN_TIMELINE),
+        )
+    )
+    rec.flush()
+    rec.disconnect()
+    return path
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Command line (see the module docstring)."""
     parser = argparse.ArgumentParser(description="Compare every trial of a folder with the model.")
@@ -144,6 +210,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--deployment-threshold-deg", type=float, default=5.0)
     parser.add_argument("--json", type=Path, help="write every trial's metrics here")
     parser.add_argument("--rrd-dir", type=Path, help="also write <trial>.rrd files here")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     args = parser.parse_args(argv)
     try:
         bags = trial_bags(args.folder)
@@ -159,8 +226,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     results: list[TrialResult] = []
     failed: dict[str, str] = {}
-    for k, bag in enumerate(bags, 1):
-        print(f"[{k}/{len(bags)}] {bag.name} ...", flush=True)
+    progress = tqdm(bags, unit="trial", file=sys.stderr, disable=args.no_progress)
+    for bag in progress:
+        progress.set_description(bag.name)
         options = SimOptions(integrator=args.integrator, step=args.step)
         rrd = args.rrd_dir / f"{bag.name}.rrd" if args.rrd_dir else None
         try:
@@ -175,15 +243,18 @@ def main(argv: Sequence[str] | None = None) -> int:
             )
         except TrialError as exc:
             failed[bag.name] = str(exc)
-            print(f"  skipped: {exc}", flush=True)
+            progress.write(f"{bag.name}: skipped: {exc}")
             continue
         results.append(result)
         if result.error:
-            print(f"  prediction diverged: {result.error}", flush=True)
+            progress.write(f"{bag.name}: prediction diverged: {result.error}")
+    progress.close()
     if results:
         print("\n" + campaign_table(results))
     for name, reason in failed.items():
         print(f"not compared: {name}: {reason}")
+    if args.rrd_dir and results:
+        print(f"campaign recording: {write_campaign_rrd(results, args.rrd_dir / 'campaign.rrd')}")
     if args.json:
         write_json(args.json, {"trials": [asdict(r) for r in results], "failed": failed})
         print(f"\nmetrics of every trial: {args.json}")

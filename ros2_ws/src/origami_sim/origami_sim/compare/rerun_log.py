@@ -70,7 +70,11 @@ MARKER_COLOR = palette.MARKER
 MARKER_RADIUS_M = 0.007
 AXES = ("x", "y", "z")
 ROT_AXES = ("rx", "ry", "rz")
-INSTANTS = {"release": "release", "deployed_measured": "measured", "deployed_predicted": "predicted"}
+INSTANTS = {
+    "release": "release",
+    "deployed_measured": "measured",
+    "deployed_predicted": "predicted",
+}
 """Instant marks on the hinge-state plots: entity leaf -> the source whose colour it takes."""
 PANEL_RADIUS_M = 0.25
 """Margin around the panel origins when framing the 3D view (about a panel's extent)."""
@@ -300,7 +304,9 @@ class RerunLog:
             value = self._last_value.get(f"/hinge_states/{name}/{source}")
             if value is not None:
                 self.rec.log(f"/hinge_states/{name}/deployed_{source}", rr.Scalars(value))
-        since = "" if self.release_ns is None else f" at {(stamp_ns - self.release_ns) * 1e-9:.3f} s"
+        since = (
+            "" if self.release_ns is None else f" at {(stamp_ns - self.release_ns) * 1e-9:.3f} s"
+        )
         text = f"{source} deployment (theta1 within threshold){since}"
         self.rec.log("/events", rr.TextLog(text, level="INFO"))
 
