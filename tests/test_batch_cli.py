@@ -99,3 +99,25 @@ def test_divergence_names_time_and_state_and_keeps_the_samples(
     assert "diverged at t =" in err and "fold_4_3/theta1=" in err
     data = np.load(tmp_path / "d.npz")
     assert len(data["t"]) >= 1 and np.all(np.isfinite(data["states"]))
+
+
+def test_state_values_take_units_and_stay_in_the_physical_range(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    from origami_sim.cli.batch import parse_state
+
+    assert parse_state("fold_4_3/theta1=-179deg") == pytest.approx(
+        ("fold_4_3/theta1", np.radians(-179.0))
+    )
+    assert parse_state("fold_4_3/delta2=2mm") == pytest.approx(("fold_4_3/delta2", 0.002))
+    assert parse_state("fold_2_1/angle=1.5") == pytest.approx(("fold_2_1/angle", 1.5))  # rad
+    for bad, says in (
+        ("fold_4_3/theta1=-179", "did you mean -179deg"),  # -179 rad: refused, not taken
+        ("fold_4_3/theta1=190deg", "+-180 deg"),
+        ("fold_4_3/delta2=2", "did you mean 2mm"),
+        ("fold_4_3/theta1=5mm", "not an angle unit"),
+    ):
+        with pytest.raises(SystemExit):
+            main(["--state", bad])
+        err = capsys.readouterr().err.strip().splitlines()
+        assert says in err[-1], err  # one line naming the state, the value and the range

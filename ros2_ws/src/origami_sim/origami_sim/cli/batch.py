@@ -66,7 +66,7 @@ def parse_state(text: str) -> tuple[str, float]:
             break
     if unit not in units:
         raise argparse.ArgumentTypeError(
-            f"{name}: unit {unit!r} is not a {'length' if is_length else 'angle'} unit "
+            f"{name}: unit {unit!r} is not {'a length' if is_length else 'an angle'} unit "
             f"(use {' or '.join(units)})"
         )
     try:
