@@ -147,7 +147,7 @@ def test_rrd_holds_every_stream_with_the_values_fed_in(tmp_path: Path) -> None:
     result = subprocess.run([RERUN, "rrd", "verify", rrd], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     contents = read_rrd(rrd)
-    assert contents.blueprints == 1
+    assert contents.blueprints == 2  # the default, then at close the one framing the deployment
     measured = [s for t, s in trial if t == contract.MEASURED_HINGE_STATES.name]
     for k, name in enumerate(contract.HINGE_STATES):
         times, values = contents.scalars(f"/hinge_states/{name}/measured")
