@@ -70,3 +70,36 @@ def test_csv_header_and_metadata_round_trip() -> None:
     assert len(lines) == len(FIELDS) and all(line.startswith("# provenance/") for line in lines)
     assert "# provenance/source: a b" in lines  # one line per field, whatever the value
     assert Provenance.from_metadata(json.loads(json.dumps(provenance.as_metadata()))) == provenance
+
+
+def test_the_campaign_recording_compares_the_trials_with_their_provenance(tmp_path: Path) -> None:
+    from origami_twin.campaign import CAMPAIGN_TIMELINE, write_campaign_rrd
+    from origami_twin.trial import TrialResult
+    from rerun.chunk import RrdReader
+
+    def trial(name: str, orientation: str, measured_s: float) -> TrialResult:
+        metrics = {
+            "measured/deployment_time_s": measured_s,
+            "predicted/deployment_time_s": measured_s + 0.01,
+            "deployment_time_error_s": 0.01,
+            "fold_4_3/theta1/rmse_rad": 0.01,
+            "measured/overshoot_rad": 0.1,
+            "predicted/overshoot_rad": 0.1,
+        }
+        provenance = {"source": f"bags/{name}", "data": "synthetic"}
+        return TrialResult(name, orientation, metrics, {}, True, None, provenance)
+
+    results = [trial("cup_up_01", "cup_up", 0.6), trial("cup_down_01", "cup_down", 0.5)]
+    path = write_campaign_rrd(results, tmp_path / "campaign.rrd")
+    times: dict[str, list[int]] = {}
+    sources: list[object] = []
+    for chunk in RrdReader(path).stream():
+        batch = chunk.to_record_batch()
+        if chunk.entity_path.startswith("/deployment_time/") and not chunk.is_static:
+            times[chunk.entity_path] = batch.column(CAMPAIGN_TIMELINE).to_pylist()
+        if chunk.entity_path.startswith("/__properties/trial_"):
+            sources += batch.column("source").to_pylist()
+    assert times["/deployment_time/measured/cup_up"] == [0]
+    assert times["/deployment_time/measured/cup_down"] == [1]
+    assert times["/deployment_time/predicted/cup_down"] == [1]
+    assert sorted(str(s) for s in sources) == ["['bags/cup_down_01']", "['bags/cup_up_01']"]
