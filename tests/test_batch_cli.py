@@ -1,6 +1,7 @@
 """``origami_batch``: help with units, outputs, summary, clear errors, divergence handling."""
 
 import csv
+import json
 from pathlib import Path
 
 import numpy as np
@@ -24,7 +25,10 @@ def test_batch_run_writes_csv_and_npz_and_prints_summary(
     assert "first deployment:" in printed and "closure error: max gap" in printed
     assert "note: fold_1_4/angle: requested 179.600 deg" in printed
     with (out.with_suffix(".csv")).open() as fh:
-        rows = list(csv.reader(fh))
+        lines = fh.readlines()
+    comments = [line for line in lines if line.startswith("#")]
+    assert "# provenance/source: preset cup_down\n" in comments  # the CSV says what made it
+    rows = list(csv.reader(line for line in lines if not line.startswith("#")))
     header = rows[0]
     assert {
         "t_s",
@@ -36,6 +40,7 @@ def test_batch_run_writes_csv_and_npz_and_prints_summary(
     assert len(rows) == 1 + 11  # 0..0.1 s at 100 Hz
     data = np.load(out.with_suffix(".npz"))
     assert data["t"].shape == (11,) and data["hinge_q"].shape == (11, 4, 6)
+    assert json.loads(str(data["provenance"]))["data"] == "synthetic"
     th = np.array([float(r[header.index("fold_4_3/theta1_rad")]) for r in rows[1:]])
     np.testing.assert_allclose(th, data["hinge_q"][:, 2, 0])
     assert th[-1] > th[0]  # deploying (theta1 from -179 deg towards 0)
@@ -94,3 +99,25 @@ def test_divergence_names_time_and_state_and_keeps_the_samples(
     assert "diverged at t =" in err and "fold_4_3/theta1=" in err
     data = np.load(tmp_path / "d.npz")
     assert len(data["t"]) >= 1 and np.all(np.isfinite(data["states"]))
+
+
+def test_state_values_take_units_and_stay_in_the_physical_range(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    from origami_sim.cli.batch import parse_state
+
+    assert parse_state("fold_4_3/theta1=-179deg") == pytest.approx(
+        ("fold_4_3/theta1", np.radians(-179.0))
+    )
+    assert parse_state("fold_4_3/delta2=2mm") == pytest.approx(("fold_4_3/delta2", 0.002))
+    assert parse_state("fold_2_1/angle=1.5") == pytest.approx(("fold_2_1/angle", 1.5))  # rad
+    for bad, says in (
+        ("fold_4_3/theta1=-179", "did you mean -179deg"),  # -179 rad: refused, not taken
+        ("fold_4_3/theta1=190deg", "+-180 deg"),
+        ("fold_4_3/delta2=2", "did you mean 2mm"),
+        ("fold_4_3/theta1=5mm", "not an angle unit"),
+    ):
+        with pytest.raises(SystemExit):
+            main(["--state", bad])
+        err = capsys.readouterr().err.strip().splitlines()
+        assert says in err[-1], err  # one line naming the state, the value and the range
