@@ -39,7 +39,7 @@ from __future__ import annotations
 
 import csv
 from collections.abc import Mapping, Sequence
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -267,10 +267,21 @@ def _fold_laws(
     if "fold_4_3" in laws:
         raise ValueError("give fold 4-3's law as hinge_set, not among the Kapton fold laws")
     if hinge_set is not None:
-        laws["fold_4_3"] = (
-            hinge_set if isinstance(hinge_set, HingeModel) else load_hinge_model(hinge_set)
-        )
+        fold_4_3 = hinge_set if isinstance(hinge_set, HingeModel) else load_hinge_model(hinge_set)
+        laws["fold_4_3"] = fold_4_3
+        if kapton is None:  # a calibrated hinge set carries its Kapton folds' laws
+            laws.update(fold_4_3.other_folds)
     return laws
+
+
+def _with_lab_loads(options: SimOptions, fold_4_3: HingeModel | None) -> SimOptions:
+    """``options`` with the hinge set's lab loads (gravity along world -z, offload lines) when
+    the caller set no gravity of its own; the caller's options are not modified."""
+    lab = None if fold_4_3 is None else fold_4_3.lab_loads
+    if lab is None or options.gravity is not None:
+        return options
+    return replace(options, gravity=(0.0, 0.0, -lab.gravity_m_per_s2),
+                   offload_line_length=lab.offload_line_length_m)
 
 
 class Simulation:
@@ -358,6 +369,7 @@ class Simulation:
         model = model or load_model()
         options = options or SimOptions()
         laws = _fold_laws(hinge_set if hinge_set is not None else default_hinge_set(), kapton_laws)
+        options = _with_lab_loads(options, laws.get("fold_4_3"))
         system = model.system(variant, laws)
         req = {k: float(v) for k, v in hinge_states.items() if k != "fold_3_2/angle"}
         init = assemble(model, system, variant, req, rates)

@@ -17,7 +17,8 @@ kernel and the Python methods below both call that function.
 """
 
 from abc import ABC, abstractmethod
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass
 from typing import ClassVar
 
 import numpy as np
@@ -69,16 +70,43 @@ class HingeLaw(ABC):
         return f"{type(self).__name__}(name={self.name!r})"
 
 
-class HingeModel:
-    """A hinge force model: the sum of zero or more :class:`HingeLaw` (both tapes as ONE hinge)."""
+@dataclass(frozen=True)
+class LabLoads:
+    """The laboratory's loads a hinge-set file can carry (a calibrated twin's rig, SI).
 
-    def __init__(self, laws: Iterable[HingeLaw] = (), name: str = "hinge") -> None:
+    Attributes:
+        gravity_m_per_s2: gravity magnitude along -z of the world frame (m/s²).
+        offload_line_length_m: length of the counterweighted offload lines (m), or None.
+    """
+
+    gravity_m_per_s2: float
+    offload_line_length_m: float | None = None
+
+
+class HingeModel:
+    """A hinge force model: the sum of zero or more :class:`HingeLaw` (both tapes as ONE hinge).
+
+    A hinge-set file may also carry the laws of the OTHER folds (``other_folds``: fold name ->
+    model, e.g. calibrated Kapton damping) and the lab's loads (``lab_loads``); the simulator
+    applies them when its caller gives none of its own (see :mod:`origami_sim.simulate`).
+    """
+
+    def __init__(
+        self,
+        laws: Iterable[HingeLaw] = (),
+        name: str = "hinge",
+        other_folds: Mapping[str, "HingeModel"] | None = None,
+        lab_loads: LabLoads | None = None,
+    ) -> None:
         self.laws: list[HingeLaw] = list(laws)
         self.name = name
+        self.other_folds: dict[str, HingeModel] = dict(other_folds or {})
+        self.lab_loads = lab_loads
 
     def __add__(self, other: "HingeLaw | HingeModel") -> "HingeModel":
         extra = other.laws if isinstance(other, HingeModel) else [other]
-        return HingeModel([*self.laws, *extra], name=self.name)
+        return HingeModel([*self.laws, *extra], name=self.name, other_folds=self.other_folds,
+                          lab_loads=self.lab_loads)
 
     def pack(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """``(kinds int64[n], offsets int64[n + 1], params float64[m])`` for the compiled kernel."""

@@ -11,11 +11,13 @@ from numba import njit
 from origami_sim.hinges.contact import contact_load
 from origami_sim.hinges.kinds import (
     CONTACT_STOP,
+    MONOTONE_MOMENT,
     PRIMARY_EQ5,
     SECONDARY_EQ4,
     SPRING_DAMPER,
     TAPE_SPRING,
 )
+from origami_sim.hinges.monotone_moment import monotone_moment_load
 from origami_sim.hinges.primary_moment import eq5_load
 from origami_sim.hinges.secondary_loads import eq4_load
 from origami_sim.hinges.spring_damper import spring_damper_load
@@ -61,6 +63,8 @@ def hinge_load(
             energy += tape_spring_load(p, q, qd, out)
         elif k == CONTACT_STOP:
             energy += contact_load(p, q, qd, out)
+        elif k == MONOTONE_MOMENT:
+            energy += monotone_moment_load(p, q, qd, out)
         else:
             raise ValueError("hinge_load: unknown hinge-law kind")
     return energy

@@ -15,6 +15,8 @@ TAPE_SPRING = 3
 """Physics-based tape-spring moment-rotation law (Seffen & Pellegrino)."""
 CONTACT_STOP = 4
 """One-sided stiff, damped penalty contact at a stop on one hinge-state component."""
+MONOTONE_MOMENT = 5
+"""Shape-constrained primary moment: a monotone PCHIP spline M(theta1) through a few knots."""
 
 NAMES: dict[int, str] = {
     SPRING_DAMPER: "spring_damper",
@@ -22,4 +24,5 @@ NAMES: dict[int, str] = {
     SECONDARY_EQ4: "eq4_secondary_loads",
     TAPE_SPRING: "tape_spring",
     CONTACT_STOP: "contact_stop",
+    MONOTONE_MOMENT: "monotone_moment",
 }

@@ -18,6 +18,14 @@ Law keys per ``law:`` value:
   optional linear_stiffness (per tape).
 - ``spring_damper``: stiffness, damping, rest: {state name: quantity}; absent states are 0.
 - ``contact_stop``: component (state name), sign_map {<component>}, stop, stiffness, damping.
+- ``monotone_moment``: sign_map {theta1}, knots [angles, the first 0], moments [moments at the
+  knots, non-decreasing].
+
+A ``laws:`` file (a hinge set for fold 4-3) may also hold ``other_folds: {fold_1_4: [laws],
+fold_2_1: [...], fold_3_2: [...]}`` (laws of the Kapton folds, same item format) and
+``lab_loads: {gravity: "9.81 m/s^2", offload_line_length: "1.83 m"}`` (the rig's loads; the
+line length is optional): a calibrated twin (``origami_calibrate``) writes both. Other top-level
+keys (``provenance``, ``parameters``, ...) are documentation and ignored here.
 """
 
 from collections.abc import Callable, Mapping
@@ -26,8 +34,9 @@ from typing import Any
 
 import yaml
 
-from origami_sim.hinges.base import HingeLaw, HingeModel
+from origami_sim.hinges.base import HingeLaw, HingeModel, LabLoads
 from origami_sim.hinges.contact import ContactStop
+from origami_sim.hinges.monotone_moment import MonotoneMomentLaw
 from origami_sim.hinges.primary_moment import COEFFICIENT_NAMES, PrimaryMomentEq5
 from origami_sim.hinges.secondary_loads import STATE_NAMES, SecondaryLoadsEq4
 from origami_sim.hinges.spring_damper import LinearSpringDamper
@@ -202,12 +211,28 @@ def _contact(spec: Mapping[str, Any], where: str) -> HingeLaw:
     )
 
 
+def _monotone(spec: Mapping[str, Any], where: str) -> HingeLaw:
+    knots, moments = _need(spec, "knots", where), _need(spec, "moments", where)
+    if not isinstance(knots, list) or not isinstance(moments, list):
+        raise HingeFileError(f"{where}: 'knots' and 'moments' must be lists of quantities")
+    try:
+        x = [parse_quantity(k, "angle") for k in knots]
+        m = [parse_quantity(v, "moment") for v in moments]
+    except UnitError as err:
+        raise HingeFileError(f"{where}: {err}") from err
+    return MonotoneMomentLaw(
+        x, m, angle_sign=_sign(_need(_need(spec, "sign_map", where), "theta1", where), where),
+        name=where,
+    )
+
+
 LAW_BUILDERS: dict[str, Callable[[Mapping[str, Any], str], HingeLaw]] = {
     "eq5_primary_moment": _eq5,
     "eq4_secondary_loads": _eq4,
     "tape_spring": _tape,
     "spring_damper": _spring,
     "contact_stop": _contact,
+    "monotone_moment": _monotone,
 }
 """``law:`` value -> builder taking (spec with reading applied, label for messages)."""
 
@@ -254,6 +279,34 @@ def model_from_laws(items: Any, base_dir: Path, where: str, name: str) -> HingeM
     return HingeModel(laws, name=name)
 
 
+OTHER_FOLDS = ("fold_1_4", "fold_2_1", "fold_3_2")
+"""Folds a hinge-set file's ``other_folds`` may name (fold 4-3 is the set's own ``laws``)."""
+
+
+def _other_folds(spec: Any, path: Path) -> dict[str, HingeModel]:
+    if spec is None:
+        return {}
+    where = f"{path}: other_folds"
+    if not isinstance(spec, dict) or set(spec) - set(OTHER_FOLDS):
+        raise HingeFileError(f"{where}: expected a mapping with keys among {OTHER_FOLDS}")
+    return {fold: model_from_laws(items, path.parent, f"{where}: {fold}", fold)
+            for fold, items in spec.items()}
+
+
+def _lab_loads(spec: Any, path: Path) -> LabLoads | None:
+    if spec is None:
+        return None
+    where = f"{path}: lab_loads"
+    if not isinstance(spec, dict) or set(spec) - {"gravity", "offload_line_length"}:
+        raise HingeFileError(f"{where}: expected keys 'gravity' and optional 'offload_line_length'")
+    gravity = _quantity(spec, "gravity", "acceleration", where)
+    line = spec.get("offload_line_length")
+    length = None if line is None else _quantity(spec, "offload_line_length", "length", where)
+    if not gravity >= 0 or (length is not None and not length > 0):
+        raise HingeFileError(f"{where}: need gravity >= 0 and a positive line length")
+    return LabLoads(gravity, length)
+
+
 def load_hinge_file(path: str | Path, reading: str | None = None) -> HingeModel:
     """Load a coefficient file (one law, or a ``laws:`` sum) as a :class:`HingeModel` in SI."""
     path = Path(path)
@@ -262,7 +315,10 @@ def load_hinge_file(path: str | Path, reading: str | None = None) -> HingeModel:
     if "laws" in data:
         if reading is not None:
             raise HingeFileError(f"{path}: readings apply to single-law files, not to a 'laws' sum")
-        return model_from_laws(data["laws"], path.parent, str(path), name)
+        model = model_from_laws(data["laws"], path.parent, str(path), name)
+        model.other_folds = _other_folds(data.get("other_folds"), path)
+        model.lab_loads = _lab_loads(data.get("lab_loads"), path)
+        return model
     if "law" not in data:
         raise HingeFileError(f"{path}: neither a 'law' nor a 'laws' key")
     law = law_from_spec(data, str(path), reading)

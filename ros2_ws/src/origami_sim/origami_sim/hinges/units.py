@@ -17,6 +17,8 @@ _SI_PER_UNIT: dict[str, dict[str, float]] = {
     "linear_stiffness": {"N/m": 1.0, "N/mm": 1e3},
     "rotational_damping": {"N*m*s/rad": 1.0, "N*mm*s/rad": 1e-3},
     "linear_damping": {"N*s/m": 1.0, "N*s/mm": 1e3},
+    "acceleration": {"m/s^2": 1.0, "m/s2": 1.0},
+    "time": {"s": 1.0, "ms": 1e-3},
 }
 QUANTITIES = tuple(_SI_PER_UNIT)
 

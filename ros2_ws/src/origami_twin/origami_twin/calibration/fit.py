@@ -1,0 +1,363 @@
+"""The fit: bounded, multi-start, robust weighted least squares of the measured hinge states.
+
+Residuals: for every trial, every fitted hinge state and every measured sample in the trial's
+window (from ``pre_release_s`` before the detected release to ``window_s`` after it), the
+difference predicted - measured divided by the state's noise sigma (:mod:`.trials`); dropped
+frames simply have no residual. Several trials are fitted jointly: the ``shared`` parameters are
+common to all, the ``trial`` parameters (initial fold, release offset) belong to one trial.
+Gaussian priors add one residual ``(x - nominal) / prior_sd`` each.
+
+The optimiser (``scipy.optimize.least_squares``, trust-region reflective, robust loss) works in
+the unit box ``z = (x - lower) / (upper - lower)``; its Jacobian is a forward difference whose
+columns are independent simulations: a shared parameter's column re-simulates every trial, a
+trial parameter's column only its own trial. Those simulations, and the multi-start screening,
+go through ``map_fn`` (a ``map``-like callable, serial by default) so a parallel executor can
+run them. A candidate whose simulation diverges gets a large constant residual on the samples
+it did not reach (``divergence_penalty`` sigmas), is logged, and never stops the fit.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any, TypeVar
+
+import numpy as np
+from origami_msgs_py import contract
+from scipy.optimize import least_squares
+
+from origami_twin.calibration.parameters import Parameter, ParameterSet
+from origami_twin.calibration.trials import CalibrationTrial
+from origami_twin.calibration.twin import EngineSettings, SimulatedTrial, simulate_trial
+
+LOG = logging.getLogger("origami_twin.calibration")
+T = TypeVar("T")
+R = TypeVar("R")
+MapFn = Callable[[Callable[[T], R], Sequence[T]], list[R]]
+
+
+def serial_map(fn: Callable[[T], R], items: Sequence[T]) -> list[R]:
+    """The default ``map_fn``: one item after the other in this process."""
+    return [fn(item) for item in items]
+
+
+@dataclass(frozen=True)
+class FitSettings:
+    """How a fit runs (SI).
+
+    Attributes:
+        states: contract hinge states fitted (fold 4-3 theta1 and the Kapton fold angles).
+        window_s: fitted time after the detected release (s); None: each trial's measured
+            deployment time plus ``margin_s``.
+        margin_s: see ``window_s`` (s): the arrival on the stop belongs to the window.
+        pre_release_s: fitted time before the detected release (s): it locates the release.
+        loss: robust loss of ``least_squares`` (``linear``, ``soft_l1``, ``huber``, ``cauchy``).
+        f_scale: residual (in noise sigmas) beyond which the robust loss tempers outliers.
+        starts: local least-squares runs, from the best screened candidates.
+        screen: candidates screened (the a-priori start, then Latin-hypercube draws in the box).
+        max_nfev: residual evaluations per local run.
+        diff_step: forward-difference step in the unit box.
+        divergence_penalty: residual (sigmas) of a sample a diverged candidate did not reach.
+        seed: seed of the screening draws.
+        engine: integration settings of the residual model.
+    """
+
+    states: tuple[str, ...] = ("fold_4_3/theta1", "fold_2_1/angle", "fold_1_4/angle",
+                               "fold_3_2/angle")
+    window_s: float | None = None
+    margin_s: float = 0.25
+    pre_release_s: float = 0.05
+    loss: str = "soft_l1"
+    f_scale: float = 5.0
+    starts: int = 2
+    screen: int = 6
+    max_nfev: int = 30
+    diff_step: float = 1e-3
+    divergence_penalty: float = 1e3
+    seed: int = 0
+    engine: EngineSettings = field(default_factory=EngineSettings)
+
+
+@dataclass
+class Problem:
+    """The parameter layout and residual masks of one fit (built by :func:`make_problem`)."""
+
+    trials: list[CalibrationTrial]
+    pset: ParameterSet
+    settings: FitSettings
+    columns: list[tuple[Parameter, int | None]]
+    """One entry per unknown: (parameter, trial index or None for shared)."""
+    lower: np.ndarray
+    upper: np.ndarray
+    start: np.ndarray
+    """Start of the fit (SI); also the prior centre (``initial_fold``: the measured one)."""
+    prior_sd: np.ndarray
+    """Prior standard deviation per unknown (SI), NaN for a flat prior."""
+    windows: list[float]
+    masks: list[np.ndarray]
+    state_index: list[int]
+
+    @property
+    def n(self) -> int:
+        """Number of unknowns."""
+        return len(self.columns)
+
+    def to_x(self, z: np.ndarray) -> np.ndarray:
+        """Unit box -> SI."""
+        return self.lower + np.clip(z, 0.0, 1.0) * (self.upper - self.lower)
+
+    def to_z(self, x: np.ndarray) -> np.ndarray:
+        """SI -> unit box."""
+        return (x - self.lower) / (self.upper - self.lower)
+
+    def values(self, x: np.ndarray, trial: int) -> dict[str, float]:
+        """All catalogue values (SI) of one trial at unknowns ``x`` (SI)."""
+        t = self.trials[trial]
+        own = {"initial_fold": t.initial_fold}
+        own.update({p.name: float(v) for (p, i), v in zip(self.columns, x, strict=True)
+                    if i is None or i == trial})
+        return self.pset.values(own)
+
+    def label(self, j: int) -> str:
+        """Name of unknown ``j``: the parameter, with ``[trial]`` for a per-trial one."""
+        p, i = self.columns[j]
+        return p.name if i is None else f"{p.name}[{self.trials[i].name}]"
+
+
+def make_problem(trials: Sequence[CalibrationTrial], pset: ParameterSet,
+                 settings: FitSettings) -> Problem:
+    """Lay out the unknowns (shared, then per trial) and the residual masks."""
+    trials = list(trials)
+    if not trials:
+        raise ValueError("a fit needs at least one trial")
+    if not pset.estimate:
+        raise ValueError("a fit needs at least one parameter to estimate")
+    columns: list[tuple[Parameter, int | None]] = [(p, None) for p in pset.shared]
+    for i in range(len(trials)):
+        columns += [(p, i) for p in pset.per_trial]
+    lower, upper, start = [], [], []
+    for p, i in columns:
+        lo, hi, x0 = p.lower, p.upper, p.nominal
+        if p.name == "initial_fold" and i is not None:
+            x0 = trials[i].initial_fold
+            lo, hi = max(lo, x0 - np.radians(3.0)), min(hi, x0 + np.radians(3.0))
+            x0 = float(np.clip(x0, lo + 1e-9, hi - 1e-9))
+        lower.append(lo)
+        upper.append(hi)
+        start.append(x0)
+    index = [contract.HINGE_STATES.index(s) for s in settings.states]
+    windows, masks = [], []
+    for t in trials:
+        w = settings.window_s if settings.window_s is not None else t.deployment_time + settings.margin_s
+        w = min(w, float(t.t[-1]))
+        windows.append(w)
+        inside = (t.t >= -settings.pre_release_s) & (t.t <= w)
+        masks.append(inside[:, None] & np.isfinite(t.measured[:, index]))
+    prior = np.array([np.nan if p.prior_sd is None else p.prior_sd for p, _ in columns])
+    return Problem(trials, pset, settings, columns, np.array(lower), np.array(upper),
+                   np.array(start), prior, windows, masks, index)
+
+
+def trial_residuals(problem: Problem, i: int, sim: SimulatedTrial) -> np.ndarray:
+    """Normalised residuals of trial ``i`` (predicted - measured over sigma), flat."""
+    t = problem.trials[i]
+    idx = problem.state_index
+    diff = (sim.states[:, idx] - t.measured[:, idx]) / t.sigma[idx]
+    r = diff[problem.masks[i]]
+    return np.where(np.isfinite(r), r, problem.settings.divergence_penalty)
+
+
+def _prior(problem: Problem, x: np.ndarray) -> np.ndarray:
+    has = np.isfinite(problem.prior_sd)
+    return (x[has] - problem.start[has]) / problem.prior_sd[has]
+
+
+class Evaluator:
+    """Simulates (trial, unknowns) pairs through ``map_fn`` and counts and logs rejections."""
+
+    def __init__(self, problem: Problem, map_fn: MapFn) -> None:
+        self.problem = problem
+        self.map_fn = map_fn
+        self.evaluations = 0
+        self.rejected: list[str] = []
+
+    def simulate(self, tasks: Sequence[tuple[int, np.ndarray]]) -> list[SimulatedTrial]:
+        """Simulate each (trial index, unknowns SI) task."""
+        pb = self.problem
+
+        def one(task: tuple[int, np.ndarray]) -> SimulatedTrial:
+            i, x = task
+            return simulate_trial(pb.trials[i], pb.values(x, i), pb.pset.law, pb.windows[i],
+                                  settings=pb.settings.engine)
+
+        sims = self.map_fn(one, list(tasks))
+        self.evaluations += len(tasks)
+        for sim in sims:
+            if sim.error:
+                self.rejected.append(sim.error)
+                LOG.warning("penalised candidate: %s", sim.error.splitlines()[0][:300])
+        return sims
+
+    def residuals(self, x: np.ndarray) -> tuple[np.ndarray, list[SimulatedTrial]]:
+        """All residuals (trials in order, then priors) at unknowns ``x`` (SI)."""
+        sims = self.simulate([(i, x) for i in range(len(self.problem.trials))])
+        parts = [trial_residuals(self.problem, i, s) for i, s in enumerate(sims)]
+        return np.concatenate([*parts, _prior(self.problem, x)]), sims
+
+    def jacobian(self, z: np.ndarray, r0: np.ndarray) -> np.ndarray:
+        """Forward-difference Jacobian in the unit box (only the affected trials re-run)."""
+        pb = self.problem
+        h = pb.settings.diff_step
+        sizes = [int(m.sum()) for m in pb.masks]
+        offsets = np.concatenate([[0], np.cumsum(sizes)])
+        tasks, where = [], []
+        steps = np.empty(pb.n)
+        for j, (_, owner) in enumerate(pb.columns):
+            zj = z.copy()
+            steps[j] = h if z[j] + h <= 1.0 else -h
+            zj[j] += steps[j]
+            for i in (range(len(pb.trials)) if owner is None else [owner]):
+                tasks.append((i, pb.to_x(zj)))
+                where.append((j, i))
+        sims = self.simulate(tasks)
+        J = np.zeros((r0.size, pb.n))
+        for (j, i), sim in zip(where, sims, strict=True):
+            r = trial_residuals(pb, i, sim)
+            J[offsets[i]:offsets[i + 1], j] = (r - r0[offsets[i]:offsets[i + 1]]) / steps[j]
+        # Prior rows: analytic.
+        row = offsets[-1]
+        for j in np.nonzero(np.isfinite(pb.prior_sd))[0]:
+            J[row, j] = (pb.upper[j] - pb.lower[j]) / pb.prior_sd[j]
+            row += 1
+        return J
+
+
+@dataclass
+class FitResult:
+    """The outcome of :func:`fit` (SI).
+
+    Attributes:
+        problem: the layout (trials, parameters, masks).
+        x: estimated unknowns (SI), in ``problem.columns`` order.
+        jacobian: Jacobian of the normalised residuals at ``x``, in the unit box.
+        residuals: normalised residuals at ``x`` (trials then priors).
+        sims: each trial simulated at ``x``.
+        cost: final robust cost (0.5 sum rho(r^2)).
+        evaluations: trial simulations run.
+        rejected: messages of the penalised (diverged) candidates.
+        starts: (start unknowns SI, final cost) of each local run.
+        wall_s: wall time of the fit (s).
+    """
+
+    problem: Problem
+    x: np.ndarray
+    jacobian: np.ndarray
+    residuals: np.ndarray
+    sims: list[SimulatedTrial]
+    cost: float
+    evaluations: int
+    rejected: list[str]
+    starts: list[tuple[np.ndarray, float]]
+    wall_s: float
+
+    def values(self, trial: int) -> dict[str, float]:
+        """All catalogue values (SI) the fit gives trial ``trial``."""
+        return self.problem.values(self.x, trial)
+
+    def shared_values(self) -> dict[str, float]:
+        """The catalogue values (SI) common to every trial (per-trial ones at their nominal)."""
+        pb = self.problem
+        own = {p.name: float(v) for (p, i), v in zip(pb.columns, self.x, strict=True) if i is None}
+        return pb.pset.values(own)
+
+
+def _screen_points(problem: Problem, settings: FitSettings) -> np.ndarray:
+    """The a-priori start, then Latin-hypercube points of the unit box (per-trial at their start)."""
+    rng = np.random.default_rng(settings.seed)
+    z0 = problem.to_z(problem.start)
+    n = max(0, settings.screen - 1)
+    pts = [z0]
+    if n:
+        lhs = (rng.permuted(np.tile(np.arange(n), (problem.n, 1)), axis=1).T
+               + rng.random((n, problem.n))) / n
+        for row in lhs:
+            z = z0.copy()
+            shared = [j for j, (_, i) in enumerate(problem.columns) if i is None]
+            z[shared] = 0.1 + 0.8 * row[shared]  # keep away from the box edges
+            pts.append(z)
+    return np.array(pts)
+
+
+def fit(
+    trials: Sequence[CalibrationTrial],
+    pset: ParameterSet,
+    settings: FitSettings | None = None,
+    map_fn: MapFn = serial_map,
+    progress: Callable[[str], None] | None = None,
+    start: Mapping[str, float] | None = None,
+) -> FitResult:
+    """Estimate ``pset`` from ``trials`` jointly (see the module docstring).
+
+    Args:
+        trials: the trials (:func:`origami_twin.calibration.trials.load_trial`).
+        pset: what to estimate and what to hold fixed.
+        settings: :class:`FitSettings` (defaults if None).
+        map_fn: ``map``-like callable running independent simulations (serial by default).
+        progress: called with one line per stage (console progress), optional.
+        start: start values (SI) by unknown label (:meth:`Problem.label`), e.g. a previous
+            fit's estimate; the screening's first candidate (priors stay where they are).
+    """
+    settings = settings or FitSettings()
+    say = progress or (lambda line: LOG.info("%s", line))
+    t_wall = time.perf_counter()
+    problem = make_problem(trials, pset, settings)
+    ev = Evaluator(problem, map_fn)
+    # Screening: one simulation per trial per candidate, through map_fn at once.
+    points = _screen_points(problem, settings)
+    for j in range(problem.n):
+        if start and problem.label(j) in start:
+            span = problem.upper[j] - problem.lower[j]
+            points[0, j] = float(np.clip((start[problem.label(j)] - problem.lower[j]) / span,
+                                         0.0, 1.0))
+    tasks = [(i, problem.to_x(z)) for z in points for i in range(len(problem.trials))]
+    sims = ev.simulate(tasks)
+    k = len(problem.trials)
+    costs = []
+    for c, z in enumerate(points):
+        r = np.concatenate([*(trial_residuals(problem, i, sims[c * k + i]) for i in range(k)),
+                            _prior(problem, problem.to_x(z))])
+        costs.append(float(np.sum(r * r)))
+    order = np.argsort(costs)[: max(1, settings.starts)]
+    say(f"screened {len(points)} candidates x {k} trials: best chi2 {costs[order[0]]:.4g}")
+    best: Any = None
+    runs: list[tuple[np.ndarray, float]] = []
+    cache: dict[bytes, np.ndarray] = {}
+
+    def fun(z: np.ndarray) -> np.ndarray:
+        r, _ = ev.residuals(problem.to_x(z))
+        cache[z.tobytes()] = r
+        return r
+
+    def jac(z: np.ndarray) -> np.ndarray:
+        r0 = cache.get(z.tobytes())
+        if r0 is None:
+            r0 = fun(z)
+        return ev.jacobian(z, r0)
+
+    for run, c in enumerate(order):
+        res = least_squares(fun, points[c], jac=jac, bounds=(0.0, 1.0), loss=settings.loss,
+                            f_scale=settings.f_scale, max_nfev=settings.max_nfev,
+                            x_scale="jac", method="trf")
+        runs.append((problem.to_x(points[c]), float(res.cost)))
+        say(f"local run {run + 1}/{len(order)}: cost {res.cost:.4g} after {res.nfev} evaluations"
+            f" ({res.message})")
+        if best is None or res.cost < best.cost:
+            best = res
+        cache.clear()
+    x = problem.to_x(best.x)
+    r, sims_best = ev.residuals(x)
+    J = ev.jacobian(best.x, r)
+    return FitResult(problem, x, J, r, sims_best, float(best.cost), ev.evaluations,
+                     ev.rejected, runs, time.perf_counter() - t_wall)
