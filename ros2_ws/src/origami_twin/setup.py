@@ -22,6 +22,8 @@ setup(
     ),
     license="Apache-2.0",
     entry_points={
-        "console_scripts": [],
+        "console_scripts": [
+            "origami_calibrate = origami_twin.cli.calibrate:main",
+        ],
     },
 )

@@ -10,6 +10,7 @@ Potential (J): ``V(x) = integral_0^x M``, exact on every cubic segment.
 """
 
 from collections.abc import Sequence
+from itertools import pairwise
 
 import numpy as np
 from numba import njit
@@ -93,7 +94,7 @@ class MonotoneMomentLaw(HingeLaw):
         spline = PchipInterpolator(x, m)
         slopes = spline.derivative()(x)
         energy = np.concatenate([[0.0], np.cumsum([spline.integrate(a, b)
-                                                   for a, b in zip(x[:-1], x[1:], strict=True)])])
+                                                   for a, b in pairwise(x)])])
         self._params = np.concatenate([[angle_sign, x.size], x, m, slopes, energy])
 
     def params(self) -> np.ndarray:

@@ -19,12 +19,12 @@ import matplotlib
 import numpy as np
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-from origami_msgs_py import contract  # noqa: E402
+import matplotlib.pyplot as plt
+from origami_msgs_py import contract
 
-from origami_twin.calibration.fit import FitResult  # noqa: E402
-from origami_twin.calibration.twin import SimulatedTrial  # noqa: E402
-from origami_twin.calibration.uncertainty import Uncertainty  # noqa: E402
+from origami_twin.calibration.fit import FitResult
+from origami_twin.calibration.twin import SimulatedTrial
+from origami_twin.calibration.uncertainty import Uncertainty
 
 COLOURS = {"measured": (31, 119, 180), "calibrated": (44, 160, 44), "apriori": (214, 39, 40),
            "held_out": (148, 103, 189)}

@@ -6,7 +6,7 @@ the clamp release), puts the states on the bag's own 100 Hz stamps (s since the 
 release; a dropped frame is a NaN row, never interpolated), estimates the measurement noise of
 every state from the clamped segment before the release, and reads the rig description (gravity,
 offload lines) from the bag's ``truth.yaml`` when there is one. A trial that never deploys or a
-bag with no release is refused with a :class:`TrialRefused` naming the reason.
+bag with no release is refused with a :class:`TrialRefusedError` naming the reason.
 """
 
 from __future__ import annotations
@@ -32,7 +32,7 @@ NOISE_FLOOR = {"angle": np.radians(0.02), "length": 2e-5}
 infinitely trusted (model error at that scale is always present)."""
 
 
-class TrialRefused(ValueError):
+class TrialRefusedError(ValueError):
     """A trial the calibration cannot use; the message names the bag and the reason."""
 
 
@@ -120,7 +120,7 @@ def _rig(bag: Path) -> tuple[float | None, float | None, dict[str, Any]]:
     try:
         doc = yaml.safe_load(path.read_text()) or {}
     except yaml.YAMLError as err:
-        raise TrialRefused(f"{path}: not valid YAML: {err}") from err
+        raise TrialRefusedError(f"{path}: not valid YAML: {err}") from err
     params = dict(doc.get("parameters") or {})
     derived = dict(doc.get("derived") or {})
     truth = {**params, **{k: derived[k] for k in ("deployment_time_s", "release_stamp_ns")
@@ -135,14 +135,14 @@ def load_trial(bag: str | Path, model: PrototypeModel | None = None) -> Calibrat
     """Read one trial bag for calibration (see the module docstring).
 
     Raises:
-        TrialRefused: unreadable bag, no panel poses, no release, or no deployment.
+        TrialRefusedError: unreadable bag, no panel poses, no release, or no deployment.
     """
     bag = Path(bag)
     model = model or load_model()
     try:
         measured = read_measured(bag, model, "4dof")
     except TrialError as err:
-        raise TrialRefused(f"refused: {err}") from err
+        raise TrialRefusedError(f"refused: {err}") from err
     states = [s for topic, s in measured.samples if topic == contract.MEASURED_HINGE_STATES.name]
     states = [s for s in states if isinstance(s, HingeStates)]
     stamps = np.array(sorted({s.stamp_ns for s in states}), dtype=np.int64)
@@ -155,7 +155,7 @@ def load_trial(bag: str | Path, model: PrototypeModel | None = None) -> Calibrat
     t = (grid - measured.release_ns) * 1e-9
     quiet = (t < -0.02) & np.all(np.isfinite(values), axis=1)
     if quiet.sum() < 5:
-        raise TrialRefused(f"refused: {bag}: fewer than 5 clamped frames before the release "
+        raise TrialRefusedError(f"refused: {bag}: fewer than 5 clamped frames before the release "
                            "to estimate the measurement noise")
     before = values[quiet]
     mad = 1.4826 * np.median(np.abs(before - np.median(before, axis=0)), axis=0)
@@ -163,7 +163,7 @@ def load_trial(bag: str | Path, model: PrototypeModel | None = None) -> Calibrat
                       for n in contract.HINGE_STATES])
     sigma = np.maximum(mad, floor)
     if deployment_time(t, values[:, 0], DEPLOY_THRESHOLD_RAD) is None:
-        raise TrialRefused(
+        raise TrialRefusedError(
             f"refused: {bag}: the trial never deploys (fold 4-3 never comes within "
             f"{np.degrees(DEPLOY_THRESHOLD_RAD):g} deg of deployed after the release), so its "
             "deployment cannot calibrate the hinge")

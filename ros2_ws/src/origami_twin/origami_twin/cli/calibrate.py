@@ -1,0 +1,121 @@
+"""``origami_calibrate``: identify the hinges, damping and lab loads from deployment-test bags.
+
+Examples::
+
+    origami_calibrate bags/cup_down_01 bags/cup_up_01 --out fits
+    origami_calibrate bags/* --out fits --validate loo transfer --mcmc
+    origami_calibrate bags/cup_down_01 --parameters my_params.yaml --window 0.8 --out fits
+
+Writes ``<out>/calibrated.yaml`` (a hinge set: ``origami_batch --hinge-set <out>/calibrated.yaml``,
+``origami_sim --ros-args -p hinge_set:=<out>/calibrated.yaml``), per-trial hinge sets for a joint
+fit, ``calibration.json``, PNG diagnostics and ``calibration.rrd``; prints the parameter table
+(unidentifiable parameters named, without sigma) and the calibrated-vs-a-priori metrics.
+Exit status: 0 done, 1 refused input (named on stderr), 2 bad arguments.
+"""
+
+from __future__ import annotations
+
+import argparse
+import logging
+import shlex
+import sys
+from collections.abc import Sequence
+from dataclasses import replace
+from pathlib import Path
+
+from origami_twin.calibration.fit import FitSettings
+from origami_twin.calibration.outputs import format_metrics, format_parameters
+from origami_twin.calibration.parameters import (
+    CATALOGUE,
+    ParameterError,
+    parameter_set,
+    read_parameter_file,
+)
+from origami_twin.calibration.run import calibrate, default_parameters
+from origami_twin.calibration.trials import TrialRefusedError
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="origami_calibrate", description=__doc__.split("\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter,
+                                epilog="parameters: " + ", ".join(CATALOGUE))
+    p.add_argument("bags", nargs="+", type=Path, help="trial bag directories")
+    p.add_argument("--out", type=Path, default=Path("fits"), help="output folder (default fits)")
+    p.add_argument("--parameters", type=Path,
+                   help="YAML parameter file (what to estimate, bounds, priors, units)")
+    p.add_argument("--estimate", nargs="+", metavar="NAME",
+                   help="catalogue names to estimate (instead of a parameter file)")
+    p.add_argument("--per-trial", nargs="*", default=None, metavar="NAME",
+                   help="of those, the ones estimated once per trial")
+    p.add_argument("--law", choices=("tape_spring", "monotone_spline"), default="tape_spring")
+    p.add_argument("--window", type=float, help="fitted time after the release (s); default: "
+                   "each trial's deployment time + margin")
+    p.add_argument("--margin", type=float, default=0.25, help="see --window (s)")
+    p.add_argument("--starts", type=int, default=2, help="local least-squares runs")
+    p.add_argument("--screen", type=int, default=6, help="screened start candidates")
+    p.add_argument("--max-nfev", type=int, default=30, help="evaluations per local run")
+    p.add_argument("--loss", default="soft_l1", choices=("linear", "soft_l1", "huber", "cauchy"))
+    p.add_argument("--validate", nargs="*", default=[], choices=("loo", "transfer"),
+                   help="leave-one-trial-out and/or orientation transfer")
+    p.add_argument("--mcmc", action="store_true", help="sample the posterior with emcee")
+    p.add_argument("--mcmc-steps", type=int, default=40)
+    p.add_argument("--no-plots", action="store_true", help="skip the PNGs and the Rerun file")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("-q", "--quiet", action="store_true")
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of ``origami_calibrate``."""
+    args = _parser().parse_args(argv)
+    logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
+
+    def say(line: str) -> None:
+        if not args.quiet:
+            print(line, flush=True)
+
+    try:
+        if args.parameters:
+            pset = read_parameter_file(args.parameters)
+        elif args.estimate:
+            pset = parameter_set(args.estimate, law=args.law, per_trial=args.per_trial or ())
+        else:
+            pset = default_parameters(len(args.bags))
+            if args.law != pset.law:
+                raise ParameterError("--law monotone_spline needs --estimate or --parameters "
+                                     "naming the spline_moment_<k> knots")
+    except ParameterError as err:
+        print(f"origami_calibrate: {err}", file=sys.stderr)
+        return 1
+    settings = replace(FitSettings(), window_s=args.window, margin_s=args.margin,
+                       starts=args.starts, screen=args.screen, max_nfev=args.max_nfev,
+                       loss=args.loss, seed=args.seed)
+    mcmc = {"steps": args.mcmc_steps, "burn": max(1, args.mcmc_steps // 4)} if args.mcmc else None
+    try:
+        cal = calibrate(args.bags, pset, settings, args.out, validate=args.validate, mcmc=mcmc,
+                        progress=say, plots=not args.no_plots,
+                        command=shlex.join(["origami_calibrate", *(argv or sys.argv[1:])]))
+    except (TrialRefusedError, ParameterError, ValueError) as err:
+        print(f"origami_calibrate: {err}", file=sys.stderr)
+        return 1
+    print(format_parameters(cal.uncertainty))
+    rows = [("a-priori", m) for m in cal.apriori] + [("calibrated", m) for m in cal.metrics]
+    for key, held in cal.held_out.items():
+        rows += [(key[:14], h.metrics) for h in held]
+    print(format_metrics(rows))
+    for key, held in cal.held_out.items():
+        for h in held:
+            lo, hi = h.deploy_band_s
+            print(f"{key}: {h.metrics.trial}: deployment {h.metrics.deploy_measured_s:.4f} s "
+                  f"measured, 95 % band [{lo:.4f}, {hi:.4f}] s"
+                  f"{'' if h.inside_band else '  (OUTSIDE)'}")
+    if cal.result.rejected:
+        print(f"{len(cal.result.rejected)} candidate simulation(s) diverged and were penalised "
+              f"(first: {cal.result.rejected[0].splitlines()[0][:200]})")
+    for name, path in cal.files.items():
+        say(f"wrote {name}: {path}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
