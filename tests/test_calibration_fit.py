@@ -1,0 +1,110 @@
+"""The fit recovers known parameters from trials generated with them (noise, dropouts, outliers),
+names an unidentifiable parameter, and its calibrated hinge-set file loads in the tools that take
+a hinge set and reproduces the fitted trajectory.
+
+Short windows and few parameters keep each fit to a few dozen simulations of 0.35 s.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+from origami_sim.compare.batch import compare_trial
+from origami_sim.hinges.registry import load_hinge_model
+from origami_sim.simulate import SimOptions, Simulation
+from origami_twin.calibration.fit import FitSettings, fit
+from origami_twin.calibration.outputs import write_hinge_set
+from origami_twin.calibration.parameters import CATALOGUE, parameter_set
+from origami_twin.calibration.trials import CalibrationTrial, load_trial
+from origami_twin.calibration.twin import simulate_trial
+from origami_twin.calibration.uncertainty import analyse
+from origami_twin.calibration.validation import fitted_metrics
+
+ROOT = Path(__file__).resolve().parents[1]
+WINDOW_S = 0.35
+"""Fitted time after the release (s): the first part of the deployment, before the stop."""
+TRUE = {"tape_modulus_scale": 1.08, "damping_4_3": 4.0e-3, "tape_peak_to_steady": 2.5,
+        "preload_onset": math.radians(175.0), "preload_stiffness": 30.0, "damping_kapton": 1e-3,
+        "stop_stiffness": 2000.0, "stop_damping": 1.5, "release_offset": 0.0}
+
+
+@pytest.fixture(scope="module")
+def base() -> CalibrationTrial:
+    return load_trial(ROOT / "bags" / "cup_down_01")
+
+
+def _generated(base: CalibrationTrial, seed: int) -> CalibrationTrial:
+    """``base``'s stamps and release, with states simulated from TRUE plus noise, dropped frames
+    and a few outliers."""
+    values = {**{n: p.nominal for n, p in CATALOGUE.items()}, **TRUE,
+              "initial_fold": base.initial_fold}
+    sim = simulate_trial(base, values, "tape_spring", WINDOW_S)
+    assert sim.error is None
+    rng = np.random.default_rng(seed)
+    sigma = np.full(7, math.radians(0.05))
+    measured = sim.states + sigma * rng.standard_normal(sim.states.shape)
+    measured[rng.random(len(measured)) < 0.05] = np.nan  # dropped frames
+    spikes = rng.choice(np.nonzero((base.t > 0) & (base.t < WINDOW_S))[0], 3, replace=False)
+    measured[spikes, 0] += math.radians(3.0)  # outliers (marker swaps)
+    return dataclasses.replace(base, measured=measured, sigma=sigma)
+
+
+def _settings() -> FitSettings:
+    return FitSettings(window_s=WINDOW_S, screen=3, starts=1, max_nfev=12)
+
+
+@pytest.fixture(scope="module")
+def recovered(base: CalibrationTrial):
+    trial = _generated(base, seed=3)
+    fixed = {k: v for k, v in TRUE.items() if k not in ("tape_modulus_scale", "damping_4_3",
+                                                          "stop_damping")}
+    pset = parameter_set(["tape_modulus_scale", "damping_4_3", "stop_damping"], fixed=fixed)
+    result = fit([trial], pset, _settings())
+    return trial, result, analyse(result)
+
+
+def test_known_parameters_are_recovered_within_their_sigma(recovered) -> None:
+    _, result, unc = recovered
+    est = unc.by_label()
+    for name in ("tape_modulus_scale", "damping_4_3"):
+        e = est[name]
+        assert e.identifiable, (name, e.reason)
+        assert e.sigma is not None and e.sigma > 0
+        assert abs(e.value - TRUE[name]) <= 3 * e.sigma, (name, e.value, e.sigma)
+    assert abs(est["tape_modulus_scale"].value - TRUE["tape_modulus_scale"]) < 0.01
+    assert fitted_metrics(result)[0].theta1_rmse_deg < 0.2
+
+
+def test_stop_damping_is_named_unidentifiable_before_the_stop(recovered) -> None:
+    _, _, unc = recovered
+    e = unc.by_label()["stop_damping"]
+    assert not e.identifiable and e.sigma is None
+    assert "does not depend on it" in e.reason
+
+
+def test_the_calibrated_file_loads_everywhere_and_reproduces_the_fit(recovered, tmp_path: Path,
+                                                                     base: CalibrationTrial) -> None:
+    trial, result, unc = recovered
+    path = write_hinge_set(tmp_path / "calibrated.yaml", result, unc, fitted_metrics(result),
+                           trial=0)
+    model = load_hinge_model(path)  # what the sim node, batch, campaign and report call
+    assert model.lab_loads is not None and set(model.other_folds) == {"fold_1_4", "fold_2_1",
+                                                                     "fold_3_2"}
+    fitted = result.sims[0].states[:, 0]
+    again = simulate_trial(trial, result.values(0), "tape_spring", WINDOW_S, hinge_set=path)
+    np.testing.assert_allclose(again.states[:, 0], fitted, atol=1e-9, equal_nan=True)
+    # The simulator's own API (the node's path), from the measured release state at 100 Hz.
+    sim = Simulation.from_hinge_states(base.release_state, variant="4dof", hinge_set=str(path),
+                                       options=SimOptions(duration=WINDOW_S),
+                                       root_pose=base.root_pose)
+    theta1 = sim.run().hinge_states()["fold_4_3/theta1"]
+    on_grid = [np.argmin(np.abs(trial.t - k / 100.0)) for k in range(len(theta1))]
+    assert np.max(np.abs(theta1 - fitted[on_grid])) < math.radians(0.05)
+    # The batch comparison of the bag with --hinge-set <file> runs with the file's lab loads.
+    res = compare_trial(ROOT / "bags" / "cup_down_01", hinge_set=str(path),
+                        options=SimOptions(step=2e-4))
+    assert res.error is None and math.isfinite(res.metrics["predicted/deployment_time_s"])
