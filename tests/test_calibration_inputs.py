@@ -43,11 +43,11 @@ def test_parameter_file_units_are_converted_and_a_wrong_unit_is_refused(tmp_path
         read_parameter_file(bad)
     bare = tmp_path / "bare.yaml"
     bare.write_text("estimate:\n  stop_angle: {start: 1}\n")
-    with pytest.raises(ParameterError, match="stop_angle.*no unit"):
+    with pytest.raises(ParameterError, match=r"stop_angle.*no unit"):
         read_parameter_file(bare)
     unknown = tmp_path / "unknown.yaml"
     unknown.write_text("estimate:\n  tape_colour: {}\n")
-    with pytest.raises(ParameterError, match="unknown parameter 'tape_colour'"):
+    with pytest.raises(ParameterError, match=r"unknown parameter .tape_colour."):
         read_parameter_file(unknown)
 
 
@@ -94,7 +94,8 @@ def test_monotone_moment_law_is_monotone_restoring_and_conservative() -> None:
     h = 1e-6
     for xi in np.radians([-2.0, 10.0, 30.0, 60.0, 120.0, 179.0, 184.0]):
         q = np.array([-xi, 0, 0, 0, 0, 0])
-        dv = (law.potential(q + [h, 0, 0, 0, 0, 0]) - law.potential(q - [h, 0, 0, 0, 0, 0])) / 2 / h
+        step = np.array([h, 0, 0, 0, 0, 0])
+        dv = (law.potential(q + step) - law.potential(q - step)) / 2 / h
         assert law.load(q)[0] == pytest.approx(-dv, rel=1e-5, abs=1e-9)
     with pytest.raises(ValueError, match="non-decreasing"):
         MonotoneMomentLaw(knots, [0.0, 0.2, 0.1, 0.3])

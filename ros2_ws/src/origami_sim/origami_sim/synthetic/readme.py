@@ -62,6 +62,35 @@ def _trial_row(path: Path, truth: dict[str, Any]) -> str:
     )
 
 
+CALIBRATION_SECTION = [
+    "## What a calibration can recover (`origami_calibrate`)",
+    "",
+    "The truth uses the same kinds of terms as the calibration's parameter catalogue",
+    "(`origami_twin.calibration.parameters`), so these have a truth to recover:",
+    "",
+    "| calibrated parameter | truth in `truth.yaml` `parameters` | scope |",
+    "|---|---|---|",
+    "| `tape_modulus_scale` | `tape_stiffness_scale` | per trial |",
+    "| `tape_peak_to_steady` | `tape_peak_to_steady` | campaign |",
+    "| `preload_onset`, `preload_stiffness` | `closure_preload_from_rad`, "
+    "`closure_preload_stiffness_n_m_per_rad` | campaign |",
+    "| `damping_4_3`, `damping_kapton` | `fold_4_3_damping_n_m_s_per_rad`, "
+    "`kapton_damping_n_m_s_per_rad` | per trial |",
+    "| `stop_angle`, `stop_stiffness`, `stop_damping` | `stop_angle_rad`, "
+    "`stop_stiffness_n_m_per_rad`, `stop_damping_n_m_s_per_rad` | campaign |",
+    "| `offload_line_length` (gravity on) | `offload_line_length_m`, `gravity_m_per_s2` | per trial |",
+    "| `initial_fold` | `initial_fold_rad` | per trial |",
+    "| `release_offset` | `start_stamp_ns + release_time_s` minus the detected release | per trial |",
+    "",
+    "These have NO truth: `tape_prebuckling_scale` (the truth tapes have the beam stiffness",
+    "E I / L of their scaled modulus, i.e. a scale of exactly 1) and the alternative monotone",
+    "moment law `spline_moment_<k>` (the truth is the tape law; a spline fit can only be judged",
+    "by its residuals and predictions).",
+    "",
+]
+"""The README section that says which calibrated parameters have a truth (bags/README.md)."""
+
+
 def render(
     trials: list[tuple[Path, dict[str, Any]]],
     *,
@@ -156,5 +185,6 @@ def render(
         "(see `truth.yaml`, `parameters.start_stamp_ns`); log times trail them by the transport",
         "latency. The release instant is `start_stamp_ns + release_time_s`.",
         "",
+        *CALIBRATION_SECTION,
     ]
     return "\n".join(out)

@@ -12,6 +12,7 @@ scalars in deg for ``measured``, ``calibrated``, ``apriori`` (one colour each) a
 
 from __future__ import annotations
 
+import uuid
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
@@ -126,7 +127,7 @@ def record_rerun(path: Path, result: FitResult, unc: Uncertainty,
 
     from origami_twin.calibration.outputs import format_parameters
 
-    rec = rr.RecordingStream("origami_twin_calibration")
+    rec = rr.RecordingStream("origami_twin_calibration", recording_id=uuid.uuid4())
     rec.save(str(path))
     pb = result.problem
     twins = {"calibrated": result.sims, **(others or {})}
@@ -146,6 +147,6 @@ def record_rerun(path: Path, result: FitResult, unc: Uncertainty,
                          columns=rr.Scalars.columns(scalars=np.degrees(
                              result.sims[i].states[keep, 0] - trial.measured[keep, 0])))
     rec.log("/parameters", rr.TextDocument(format_parameters(unc)), static=True)
-    rec.flush()
-    rr.disconnect(recording=rec)
+    rec.flush(timeout_sec=10.0)
+    rec.disconnect()
     return path
