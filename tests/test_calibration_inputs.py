@@ -87,7 +87,8 @@ def test_monotone_moment_law_is_monotone_restoring_and_conservative() -> None:
     knots = np.radians([0.0, 30.0, 90.0, 180.0])
     law = MonotoneMomentLaw(knots, [0.0, 0.1, 0.12, 0.2], angle_sign=-1.0)
     x = np.radians(np.linspace(-5.0, 185.0, 400))
-    m = np.array([-law.load([-xi, 0, 0, 0, 0, 0])[0] for xi in x])  # restoring magnitude
+    # theta1 = -x: a positive M01 drives theta1 toward 0, so +M01 is the restoring magnitude.
+    m = np.array([law.load([-xi, 0, 0, 0, 0, 0])[0] for xi in x])
     assert np.all(np.diff(m) >= -1e-12)  # monotone
     assert np.all(m[x > 0] > 0) and np.all(m[x < 0] < 0)  # restoring on both sides
     # Load = -dV/dq (central differences of the potential).
