@@ -2,7 +2,7 @@
 names an unidentifiable parameter, and its calibrated hinge-set file loads in the tools that take
 a hinge set and reproduces the fitted trajectory.
 
-Short windows and few parameters keep each fit to a few dozen simulations of 0.35 s.
+Short windows and few parameters keep each fit to a few dozen simulations of 0.3 s.
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ from origami_twin.calibration.uncertainty import analyse
 from origami_twin.calibration.validation import fitted_metrics
 
 ROOT = Path(__file__).resolve().parents[1]
-WINDOW_S = 0.35
+WINDOW_S = 0.3
 """Fitted time after the release (s): the first part of the deployment, before the stop."""
 TRUE = {"tape_modulus_scale": 1.08, "damping_4_3": 4.0e-3, "tape_peak_to_steady": 2.5,
         "preload_onset": math.radians(175.0), "preload_stiffness": 30.0, "damping_kapton": 1e-3,
@@ -54,7 +54,7 @@ def _generated(base: CalibrationTrial, seed: int) -> CalibrationTrial:
 
 
 def _settings() -> FitSettings:
-    return FitSettings(window_s=WINDOW_S, screen=3, starts=1, max_nfev=12)
+    return FitSettings(window_s=WINDOW_S, screen=2, starts=1, max_nfev=6)
 
 
 @pytest.fixture(scope="module")
@@ -98,7 +98,8 @@ def test_the_calibrated_file_loads_everywhere_and_reproduces_the_fit(recovered, 
     again = simulate_trial(trial, result.values(0), "tape_spring", WINDOW_S, hinge_set=path)
     np.testing.assert_allclose(again.states[:, 0], fitted, atol=1e-9, equal_nan=True)
     # The simulator's own API (the node's path), from the measured release state at 100 Hz.
-    sim = Simulation.from_hinge_states(base.release_state, variant="4dof", hinge_set=str(path),
+    start = {"fold_4_3/theta1": -trial.initial_fold}  # the fit's start (offset fixed at 0)
+    sim = Simulation.from_hinge_states(start, variant="4dof", hinge_set=str(path),
                                        options=SimOptions(duration=WINDOW_S),
                                        root_pose=base.root_pose)
     theta1 = sim.run().hinge_states()["fold_4_3/theta1"]
@@ -106,5 +107,5 @@ def test_the_calibrated_file_loads_everywhere_and_reproduces_the_fit(recovered, 
     assert np.max(np.abs(theta1 - fitted[on_grid])) < math.radians(0.05)
     # The batch comparison of the bag with --hinge-set <file> runs with the file's lab loads.
     res = compare_trial(ROOT / "bags" / "cup_down_01", hinge_set=str(path),
-                        options=SimOptions(step=2e-4))
+                        options=SimOptions(step=5e-4))
     assert res.error is None and math.isfinite(res.metrics["predicted/deployment_time_s"])

@@ -74,10 +74,10 @@ class CalibrationTrial:
 
     @property
     def deployment_time(self) -> float:
-        """Measured deployment time (s after the detected release)."""
+        """Measured deployment time (s after the detected release); NaN if the data end first
+        (never for a loaded bag: :func:`load_trial` refuses trials that never deploy)."""
         value = deployment_time(self.t, self.measured[:, 0], self.deploy_threshold_rad)
-        assert value is not None  # load_trial refuses trials that never deploy
-        return value
+        return float("nan") if value is None else value
 
     @property
     def initial_fold(self) -> float:

@@ -137,8 +137,8 @@ class EngineSettings:
             continuously).
     """
 
-    step: float = 2e-4
-    output_rate: float = 1000.0
+    step: float = 5e-4
+    output_rate: float = 500.0
 
 
 def simulate_trial(
@@ -153,8 +153,8 @@ def simulate_trial(
 ) -> SimulatedTrial:
     """Simulate ``trial`` with catalogue ``values`` (SI) over ``window_s`` after the release.
 
-    The run starts from the measured release state with fold 4-3 at ``values["initial_fold"]``
-    (rad; the other states follow from the closure), P4's measured pose, rates zero, at the
+    The run starts from the measured release with fold 4-3 at ``values["initial_fold"]`` (rad;
+    the other states follow from the closure), P4's measured pose, rates zero, at the
     instant ``trial.release_s + values["release_offset"]``. The hinge laws and lab loads are
     those of ``values`` (with the trial's rig gravity), or those of ``hinge_set`` (a set name, a
     hinge-set file such as a calibrated one, or a model) when given. Never raises for a bad
@@ -172,8 +172,8 @@ def simulate_trial(
             fold = hinge_model(values, law, gravity)
         else:
             fold = hinge_set if isinstance(hinge_set, HingeModel) else load_hinge_model(hinge_set)
-        start = dict(trial.release_state)
-        start["fold_4_3/theta1"] = -values["initial_fold"]
+        # As the truth of a clamped start: the fold angle; the closure gives the other states.
+        start = {"fold_4_3/theta1": -values["initial_fold"]}
         sim = Simulation.from_hinge_states(start, variant=VARIANT, hinge_set=fold,
                                            options=options, model=model or load_model(),
                                            root_pose=trial.root_pose)
