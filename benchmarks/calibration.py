@@ -44,6 +44,8 @@ def main() -> int:
     ap.add_argument("--coverage-trials", type=int, default=30,
                     help="campaign trials fitted for the coverage (full mode)")
     ap.add_argument("--skip-loo", action="store_true", help="skip the leave-one-out part")
+    ap.add_argument("--per-orientation", type=int, default=3,
+                    help="shipped trials per orientation used (default all 3)")
     args = ap.parse_args()
 
     from origami_sim.simulate import SimOptions, simulate
@@ -59,9 +61,10 @@ def main() -> int:
         uncalibrated_metrics,
     )
 
-    settings = FitSettings(screen=2 if args.quick else 4, starts=1 if args.quick else 2,
-                           max_nfev=8 if args.quick else 30)
-    bags = sorted(p for p in (ROOT / "bags").iterdir() if (p / "truth.yaml").is_file())
+    settings = FitSettings(screen=1 if args.quick else 4, starts=1 if args.quick else 2,
+                           max_nfev=4 if args.quick else 30, margin_s=0.1 if args.quick else 0.25)
+    bags = sorted(p for p in (ROOT / "bags").iterdir() if (p / "truth.yaml").is_file()
+                  and int(p.name.rsplit("_", 1)[-1]) <= args.per_orientation)
     trials = [load_trial(b) for b in bags]
     print(f"[1] joint calibration of {len(trials)} shipped trials (synthetic, seed 20200211)")
     t0 = time.perf_counter()

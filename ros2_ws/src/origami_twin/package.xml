@@ -12,6 +12,12 @@
   <exec_depend>origami_sim</exec_depend>
   <exec_depend>vicon_replay</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-emcee-pip</exec_depend>
+  <exec_depend>python3-corner-pip</exec_depend>
+  <exec_depend>python3-rerun-sdk-pip</exec_depend>
 
   <test_depend>python3-pytest</test_depend>
 
