@@ -131,13 +131,14 @@ class EngineSettings:
     """Integration settings of the residual model (SI).
 
     Attributes:
-        step: fixed RK4 step (s).
+        step: fixed RK4 step (s); 0.5 ms breaks the engine's work-energy guard at a stiff
+            (5000 N·m/rad) deployed stop, 0.25 ms keeps it.
         output_rate: output grid of the engine (Hz); the states are interpolated linearly from it
             onto the measured stamps (finer than the 100 Hz capture so the release offset acts
             continuously).
     """
 
-    step: float = 5e-4
+    step: float = 2.5e-4
     output_rate: float = 500.0
 
 
