@@ -12,6 +12,9 @@ from origami_sim.hinges.registry import load_hinge_model
 from origami_twin.cli.calibrate import main
 
 ROOT = Path(__file__).resolve().parents[1]
+# Each fit is tens of short simulations: well under a minute on a quiet 2-core machine with
+# today's engine, several minutes under heavy shared load; the timeout only guards a hang.
+pytestmark = pytest.mark.timeout(1200)
 BAG = ROOT / "bags" / "cup_down_01"
 
 

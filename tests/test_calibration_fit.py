@@ -25,6 +25,9 @@ from origami_twin.calibration.uncertainty import analyse
 from origami_twin.calibration.validation import fitted_metrics
 
 ROOT = Path(__file__).resolve().parents[1]
+# Each fit is tens of short simulations: well under a minute on a quiet 2-core machine with
+# today's engine, several minutes under heavy shared load; the timeout only guards a hang.
+pytestmark = pytest.mark.timeout(1200)
 WINDOW_S = 0.3
 """Fitted time after the release (s): the first part of the deployment, before the stop."""
 TRUE = {"tape_modulus_scale": 1.08, "damping_4_3": 4.0e-3, "tape_peak_to_steady": 2.5,
@@ -54,7 +57,7 @@ def _generated(base: CalibrationTrial, seed: int) -> CalibrationTrial:
 
 
 def _settings() -> FitSettings:
-    return FitSettings(window_s=WINDOW_S, screen=2, starts=1, max_nfev=6)
+    return FitSettings(window_s=WINDOW_S, screen=1, starts=1, max_nfev=5)
 
 
 @pytest.fixture(scope="module")

@@ -78,9 +78,8 @@ def truth_check(result: FitResult, unc: Uncertainty) -> list[dict[str, Any]]:
         for t in trials:
             if not t.truth:
                 continue
-            if e.name == "release_offset":
-                truth = (t.truth["start_stamp_ns"] + round(t.truth["release_time_s"] * 1e9)) * 1e-9 \
-                    - (t.truth["start_stamp_ns"] * 1e-9 + t.release_s)
+            if e.name == "release_offset":  # both since the first stamp (= start_stamp_ns)
+                truth = float(t.truth["release_time_s"]) - t.release_s
             elif e.name in names and names[e.name] in t.truth:
                 truth = float(t.truth[names[e.name]])
             else:
