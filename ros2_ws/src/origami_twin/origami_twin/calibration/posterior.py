@@ -101,8 +101,8 @@ def sample_posterior(
     sd = np.minimum(sd, 0.05 * (pb.upper - pb.lower))
     p0 = np.clip(result.x + 0.3 * sd * rng.standard_normal((walkers, n)),
                  pb.lower + 1e-9, pb.upper - 1e-9)
-    sampler = emcee.EnsembleSampler(walkers, n, log_prob, pool=_Pool(map_fn),
-                                    seed=int(rng.integers(2**31)))
+    sampler = emcee.EnsembleSampler(walkers, n, log_prob, pool=_Pool(map_fn))
+    sampler.random_state = np.random.RandomState(int(rng.integers(2**31))).get_state()
     sampler.run_mcmc(p0, steps, progress=False)
     chain = sampler.get_chain(discard=min(burn, steps - 1), flat=True)
     picks = chain[rng.choice(chain.shape[0], size=min(draws, chain.shape[0]), replace=False)]

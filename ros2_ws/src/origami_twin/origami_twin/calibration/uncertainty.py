@@ -5,11 +5,12 @@ normalised residuals (priors included) and ``s^2`` the reduced chi-square of the
 floored at 1 (a fit better than the noise estimate does not shrink the sigmas).
 
 A parameter is named **unidentifiable** (no sigma is reported for it) when the data alone do
-not determine it: its data-only information ``J_d^T J_d`` (prior rows removed) gives a marginal
-standard deviation larger than ``prior_fraction`` of its prior sd (the estimate is the prior's),
-or, with a flat prior, larger than ``range_fraction`` of its bound range; or it lies in a
-near-null direction of ``J_d^T J_d`` (eigenvalue below ``rcond`` of the largest) with a large
-share of that direction. The reason says which.
+not determine it: the fitted window does not depend on it; or it has a share of a near-null
+direction of the data-only information ``J_d^T J_d`` (prior rows removed; eigenvalue below
+``rcond`` of the largest: only a combination with other parameters is determined); or the data
+alone give it a marginal standard deviation larger than ``prior_fraction`` of its prior sd (the
+estimate is the prior's) or, with a flat prior, larger than ``range_fraction`` of its bound range.
+The reason says which.
 """
 
 from __future__ import annotations
@@ -85,17 +86,21 @@ def analyse(result: FitResult, *, prior_fraction: float = 0.7, range_fraction: f
     corr = np.nan_to_num(corr)
     info = Jd.T @ Jd
     eigval, eigvec = np.linalg.eigh(info)
-    tiny = eigval < rcond * max(float(eigval.max()), 1e-300)
-    data_cov = s2 * np.linalg.pinv(info, rcond=1e-12, hermitian=True) * np.outer(span, span)
-    data_sd = np.sqrt(np.clip(np.diag(data_cov), 0.0, None))
+    floor = rcond * max(float(eigval.max()), 1e-300)
+    tiny = eigval < floor
+    # Data-only marginal variances: near-null directions count with the floor as eigenvalue,
+    # so a parameter that only a combination determines gets a huge variance (not pinv's 0).
+    data_var = s2 * (eigvec**2) @ (1.0 / np.maximum(eigval, floor))
+    data_sd = np.sqrt(data_var) * span
     z = pb.to_z(result.x)
     estimates = []
     for j, (p, owner) in enumerate(pb.columns):
         reasons = []
         if not np.any(Jd[:, j]):
             reasons.append("the fitted window does not depend on it at all")
-        elif tiny.any() and float(np.sum(eigvec[j, tiny] ** 2)) > 0.5:
-            others = [pb.label(k) for k in np.argsort(-np.abs(eigvec[:, tiny][:, 0]))[:3] if k != j]
+        elif tiny.any() and float(np.sum(eigvec[j, tiny] ** 2)) > 1e-3:
+            null = eigvec[:, tiny][:, 0]
+            others = [pb.label(k) for k in np.argsort(-np.abs(null)) if k != j][:3]
             reasons.append(f"only a combination with {', '.join(others)} is determined")
         elif np.isfinite(pb.prior_sd[j]) and data_sd[j] > prior_fraction * pb.prior_sd[j]:
             reasons.append(f"the data alone give sigma {p.display(data_sd[j]):.3g} {p.unit}, "
