@@ -92,8 +92,9 @@ def test_joint_fit_recovers_per_trial_scatter_and_names_a_degenerate_parameter(t
 
 
 def test_leave_one_out_transfer_and_posterior_bands(trials) -> None:
-    pset = parameter_set(**PSET, fixed={"damping_4_3": 4e-3})
-    settings = FitSettings(window_s=0.9, screen=2, starts=1, max_nfev=40)
+    pset = parameter_set(["tape_modulus_scale", "initial_fold", "release_offset"],
+                         per_trial=["tape_modulus_scale"], fixed={"damping_4_3": 4e-3})
+    settings = FitSettings(screen=2, starts=1, max_nfev=40)  # window: deployment + margin
     warm = fit(trials, pset, settings)
     unc = analyse(warm)
     for e in unc.estimates:
