@@ -57,7 +57,7 @@ def _generated(base: CalibrationTrial, seed: int) -> CalibrationTrial:
 
 
 def _settings() -> FitSettings:
-    return FitSettings(window_s=WINDOW_S, screen=1, starts=1, max_nfev=5)
+    return FitSettings(window_s=WINDOW_S, screen=1, starts=1, max_nfev=12)
 
 
 @pytest.fixture(scope="module")
@@ -103,11 +103,13 @@ def test_the_calibrated_file_loads_everywhere_and_reproduces_the_fit(recovered, 
     # The simulator's own API (the node's path), from the measured release state at 100 Hz.
     start = {"fold_4_3/theta1": -trial.initial_fold}  # the fit's start (offset fixed at 0)
     sim = Simulation.from_hinge_states(start, variant="4dof", hinge_set=str(path),
-                                       options=SimOptions(duration=WINDOW_S),
+                                       options=SimOptions(duration=WINDOW_S, step=2.5e-4,
+                                                          output_rate=500.0),
                                        root_pose=base.root_pose)
-    theta1 = sim.run().hinge_states()["fold_4_3/theta1"]
-    on_grid = [np.argmin(np.abs(trial.t - k / 100.0)) for k in range(len(theta1))]
-    assert np.max(np.abs(theta1 - fitted[on_grid])) < math.radians(0.05)
+    run = sim.run()
+    inside = (trial.t >= 0) & (trial.t <= run.t[-1])
+    theta1 = np.interp(trial.t[inside], run.t, run.hinge_states()["fold_4_3/theta1"])
+    assert np.max(np.abs(theta1 - fitted[inside])) < math.radians(0.01)
     # The batch comparison of the bag with --hinge-set <file> runs with the file's lab loads.
     res = compare_trial(ROOT / "bags" / "cup_down_01", hinge_set=str(path),
                         options=SimOptions(step=2.5e-4))
