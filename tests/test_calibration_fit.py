@@ -40,9 +40,9 @@ def base() -> CalibrationTrial:
     return load_trial(ROOT / "bags" / "cup_down_01")
 
 
-def _generated(base: CalibrationTrial, seed: int) -> CalibrationTrial:
+def _generated(base: CalibrationTrial, seed: int) -> tuple[CalibrationTrial, np.ndarray]:
     """``base``'s stamps and release, with states simulated from TRUE plus noise, dropped frames
-    and a few outliers."""
+    and a few outliers; and the noise-free states."""
     values = {**{n: p.nominal for n, p in CATALOGUE.items()}, **TRUE,
               "initial_fold": base.initial_fold}
     sim = simulate_trial(base, values, "tape_spring", WINDOW_S)
@@ -53,7 +53,7 @@ def _generated(base: CalibrationTrial, seed: int) -> CalibrationTrial:
     measured[rng.random(len(measured)) < 0.05] = np.nan  # dropped frames
     spikes = rng.choice(np.nonzero((base.t > 0) & (base.t < WINDOW_S))[0], 3, replace=False)
     measured[spikes, 0] += math.radians(3.0)  # outliers (marker swaps)
-    return dataclasses.replace(base, measured=measured, sigma=sigma)
+    return dataclasses.replace(base, measured=measured, sigma=sigma), sim.states
 
 
 def _settings() -> FitSettings:
@@ -62,16 +62,16 @@ def _settings() -> FitSettings:
 
 @pytest.fixture(scope="module")
 def recovered(base: CalibrationTrial):
-    trial = _generated(base, seed=3)
+    trial, clean = _generated(base, seed=3)
     fixed = {k: v for k, v in TRUE.items() if k not in ("tape_modulus_scale", "damping_4_3",
                                                           "stop_damping")}
     pset = parameter_set(["tape_modulus_scale", "damping_4_3", "stop_damping"], fixed=fixed)
     result = fit([trial], pset, _settings())
-    return trial, result, analyse(result)
+    return trial, result, analyse(result), clean
 
 
 def test_known_parameters_are_recovered_within_their_sigma(recovered) -> None:
-    _, result, unc = recovered
+    _, result, unc, clean = recovered
     est = unc.by_label()
     for name in ("tape_modulus_scale", "damping_4_3"):
         e = est[name]
@@ -79,11 +79,13 @@ def test_known_parameters_are_recovered_within_their_sigma(recovered) -> None:
         assert e.sigma is not None and e.sigma > 0
         assert abs(e.value - TRUE[name]) <= 3 * e.sigma, (name, e.value, e.sigma)
     assert est["tape_modulus_scale"].sigma < 0.06  # determined: the prior sd is 0.25
-    assert fitted_metrics(result)[0].theta1_rmse_deg < 0.2
+    # The fitted trajectory follows the noise-free truth, not the outliers.
+    err = result.sims[0].states[:, 0] - clean[:, 0]
+    assert np.degrees(np.sqrt(np.nanmean(err**2))) < 0.05
 
 
 def test_stop_damping_is_named_unidentifiable_before_the_stop(recovered) -> None:
-    _, _, unc = recovered
+    _, _, unc, _ = recovered
     e = unc.by_label()["stop_damping"]
     assert not e.identifiable and e.sigma is None
     assert "does not depend on it" in e.reason
@@ -91,7 +93,7 @@ def test_stop_damping_is_named_unidentifiable_before_the_stop(recovered) -> None
 
 def test_the_calibrated_file_loads_everywhere_and_reproduces_the_fit(recovered, tmp_path: Path,
                                                                      base: CalibrationTrial) -> None:
-    trial, result, unc = recovered
+    trial, result, unc, _ = recovered
     path = write_hinge_set(tmp_path / "calibrated.yaml", result, unc, fitted_metrics(result),
                            trial=0)
     model = load_hinge_model(path)  # what the sim node, batch, campaign and report call
@@ -119,7 +121,7 @@ def test_the_calibrated_file_loads_everywhere_and_reproduces_the_fit(recovered, 
 def test_a_held_out_trial_is_predicted_with_a_band(recovered, base: CalibrationTrial) -> None:
     from origami_twin.calibration.validation import predict_held_out
 
-    _, result, _ = recovered
+    _, result, _, _ = recovered
     held = predict_held_out(result, base, window_s=0.6)
     lo, hi = held.deploy_band_s
     assert lo <= held.metrics.deploy_predicted_s <= hi and hi - lo > 0
