@@ -29,6 +29,7 @@ setup(
     license="Apache-2.0",
     entry_points={
         "console_scripts": [
+            "origami_calibrate = origami_twin.cli.calibrate:main",
             "origami_campaign = origami_twin.campaign:main",
             "origami_demo = origami_twin.demo:main",
             "origami_resume = origami_twin.cli.resume:main",
