@@ -251,7 +251,7 @@ def test_loop_and_offset(ros_graph, tmp_path) -> None:
     ("params", "reason"),
     [
         ({"bag": "/nonexistent/bag"}, "no such bag"),
-        ({"bag": "''"}, "parameter 'bag' is required"),
+        ({"bag": "''"}, "parameter bag is required"),
         ({"topics": ["/vicon/origami/P9"]}, "expected topic"),
         ({"until": 0.1, "start_offset": 0.5}, "until"),
     ],
@@ -260,7 +260,8 @@ def test_loop_and_offset(ros_graph, tmp_path) -> None:
 def test_bad_input_is_refused_with_the_reason(ros_graph, tmp_path, params, reason) -> None:
     bag = deployment_bag(tmp_path / "bag", frames=5)
     replay = start_replay(ros_graph, params.pop("bag", bag), name="bad", **params)
-    assert replay.wait(timeout=30.0) == 1
+    bad_parameter = reason in ("parameter bag is required", "until")
+    assert replay.wait(timeout=30.0) == (2 if bad_parameter else 1)  # 2: a bad parameter
     assert reason in ros_graph.log("bad")
 
 

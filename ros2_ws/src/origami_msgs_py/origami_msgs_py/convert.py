@@ -270,9 +270,18 @@ def to_rclpy(sample: Sample) -> Any:
 
 
 def rclpy_class(msgtype: str) -> Any:
-    """The rclpy message class of a ROS 2 type name such as ``sensor_msgs/msg/JointState``."""
+    """The rclpy message class of a ROS 2 type name such as ``sensor_msgs/msg/JointState``, or
+    of a service event ``pkg/srv/Name_Event`` (as ``ros2 bag record --all-services`` stores).
+
+    Raises:
+        ImportError, AttributeError, ValueError: The interface package is not installed, or the
+            name is not ``pkg/kind/Name``.
+    """
     package, kind, name = msgtype.split("/")
-    return getattr(importlib.import_module(f"{package}.{kind}"), name)
+    module = importlib.import_module(f"{package}.{kind}")
+    if kind == "srv" and name.endswith("_Event"):
+        return getattr(module, name.removesuffix("_Event")).Event
+    return getattr(module, name)
 
 
 def from_message(msg: Any, msgtype: str, *, panel: str | None = None) -> Sample:

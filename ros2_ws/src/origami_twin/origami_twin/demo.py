@@ -12,9 +12,10 @@ When the replay reaches the end of the bag the simulator and then the comparator
 with SIGINT (their clean-shutdown path), and the demo prints where the outputs are and how to
 open them. Ctrl-C stops everything cleanly at any moment; what was received is kept.
 
-Usage: ``python -m origami_twin.demo --out out [--bag bags/<trial>] [--rate 1.0]``.
+Usage: ``python -m origami_twin.demo --out out [--bags bags | --bag bags/<trial>] [--rate 1.0]``
+(default trial: the first of ``./bags`` by recorded trial id).
 Outputs in ``--out``: ``comparison.rrd``, ``comparison_bag/``, ``summary.json``,
-``logs/<process>.log``.
+``replay_summary.json`` (what was replayed), ``logs/<process>.log``.
 """
 
 from __future__ import annotations
@@ -22,7 +23,6 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
-import re
 import shutil
 import signal
 import subprocess
@@ -33,33 +33,49 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
 
+from origami_msgs_py.bagio import Bag, BagError
+
 from origami_twin.graph import NoFreeDomainError, claim_domain, isolated_env
 
-REPO = Path(__file__).resolve().parents[4]
-"""Checkout root (``ros2_ws/src/origami_twin/origami_twin/demo.py`` is four levels down)."""
-BAGS = REPO / "bags"
-DEFAULT_BAG_LINE = re.compile(r"Default bag for `make demo`: \*\*`(bags/[^`]+)`\*\*")
-"""How ``bags/README.md`` (written by the synthetic-campaign generator) names the default."""
+BAGS = Path("bags")
+"""Where trials are looked for by default: ``bags/`` of the current directory."""
+REPLAY_SUMMARY = "replay_summary.json"
+"""The replay's summary file in the output folder (what was replayed, per topic)."""
+
+
 class DemoError(RuntimeError):
     """The demo cannot run (missing bag or executable, a process failed); the text says why."""
 
 
-def default_bag() -> Path:
-    """The shipped default trial, as ``bags/README.md`` names it, else the first bag there."""
-    readme = BAGS / "README.md"
-    named = DEFAULT_BAG_LINE.search(readme.read_text()) if readme.is_file() else None
-    if named:
-        path = (REPO / named.group(1)).resolve()
-        if (path / "metadata.yaml").is_file():
-            return path
-        raise DemoError(f"{readme} names {named.group(1)} as the default bag, but it is not a bag")
-    trials = (
-        sorted(p for p in BAGS.iterdir() if (p / "metadata.yaml").is_file())
-        if BAGS.is_dir()
-        else []
-    )
+def trials_in(bags: Path) -> list[Path]:
+    """The trial bags in ``bags`` (folders the bag reader opens), by recorded trial id.
+
+    The trial id is the bag's ``custom_data`` ``trial_id`` (what the campaign generator and a
+    lab recorder write), else the folder's name.
+    """
+    if not bags.is_dir():
+        return []
+    trials: list[tuple[str, Path]] = []
+    for folder in sorted(p for p in bags.iterdir() if p.is_dir()):
+        try:
+            with Bag(folder) as bag:
+                custom = bag.metadata.custom_data if bag.metadata else {}
+                if bag.message_count:
+                    trials.append((custom.get("trial_id", folder.name), folder))
+        except BagError:
+            continue  # not a bag: a notes folder, a half-copied trial
+    return [path for _, path in sorted(trials)]
+
+
+def default_bag(bags: Path = BAGS) -> Path:
+    """The default trial: the first of ``bags`` by recorded trial id (:func:`trials_in`)."""
+    trials = trials_in(bags)
     if not trials:
-        raise DemoError(f"no bag in {BAGS}: generate the synthetic campaign (see bags/README.md)")
+        raise DemoError(
+            f"no trial bag in {bags.resolve()} (looked for bag folders: metadata.yaml or "
+            ".mcap/.db3 storage files); pass --bag <trial> or --bags <folder>, or generate the "
+            "synthetic campaign: origami_synth --out bags"
+        )
     return trials[0]
 
 
@@ -317,7 +333,13 @@ class Demo:
         with Probe(self.domain) as probe:
             self.wait_for_graph(probe)
             replay = self.start(
-                "vicon_replay", {"bag": self.bag, "rate": self.rate, "start_paused": True}
+                "vicon_replay",
+                {
+                    "bag": self.bag,
+                    "rate": self.rate,
+                    "start_paused": True,
+                    "summary_file": self.out / REPLAY_SUMMARY,
+                },
             )
             probe.resume_when_matched("vicon_replay", recorded_topics(self.bag))
             while replay.process.poll() is None:
@@ -364,37 +386,43 @@ class Demo:
 
 
 def bag_duration_s(bag: Path) -> float:
-    """Recorded duration of a bag (s), from its metadata; what the prediction must cover."""
-    from rosbags.rosbag2 import Reader
-
+    """Recorded duration of a bag (s, first to last stored message); what the prediction must
+    cover. Read through the bag reader: also without ``metadata.yaml``, also split."""
     try:
-        with Reader(bag) as reader:
-            return round(max(reader.duration * 1e-9, 0.01), 3)
-    except Exception as exc:  # rosbags raises several types; name the bag
-        raise DemoError(f"{bag}: cannot read the bag's metadata ({exc})") from exc
+        with Bag(bag) as opened:
+            span = opened.time_range
+    except BagError as exc:
+        raise DemoError(f"cannot read the bag: {exc}") from exc
+    if span is None:
+        raise DemoError(f"{bag}: the bag holds no message")
+    return round(max((span[1] - span[0]) * 1e-9, 0.01), 3)
 
 
 def recorded_topics(bag: Path) -> list[str]:
-    """The topics a bag holds (from its metadata)."""
-    from rosbags.rosbag2 import Reader
+    """The topics a bag's storage holds messages on."""
+    try:
+        with Bag(bag) as opened:
+            return sorted(t.name for t in opened.topics.values() if t.count)
+    except BagError as exc:
+        raise DemoError(f"cannot read the bag: {exc}") from exc
 
-    with Reader(bag) as reader:
-        return sorted({c.topic for c in reader.connections if c.msgcount})
 
-
-def replayed_counts(replay_log: str) -> dict[str, int]:
-    """Per-topic ``published`` counts from a ``vicon_replay`` end-of-replay summary."""
-    return {
-        m.group(1): int(m.group(2))
-        for m in re.finditer(r"^\s+(/\S+)\s+published\s+(\d+)", replay_log, re.MULTILINE)
-    }
+def replayed_counts(summary_file: Path) -> dict[str, int]:
+    """Per-topic ``published`` counts from a ``vicon_replay`` summary file (``summary_file``)."""
+    try:
+        document = json.loads(Path(summary_file).read_text())
+        return {topic: int(c["published"]) for topic, c in document["topics"].items()}
+    except (OSError, ValueError, KeyError, TypeError) as exc:
+        raise DemoError(f"{summary_file}: not a vicon_replay summary ({exc})") from exc
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Command line (see the module docstring)."""
     parser = argparse.ArgumentParser(description="Replay a deployment bag through the twin.")
     parser.add_argument("--out", type=Path, default=Path("out"), help="output folder")
-    parser.add_argument("--bag", type=Path, help="trial bag (default: the shipped default)")
+    parser.add_argument("--bag", type=Path, help="trial bag (default: the first trial of --bags)")
+    parser.add_argument("--bags", type=Path, default=BAGS,
+                        help="folder of trial bags (default: ./bags of the current directory)")
     parser.add_argument("--rate", type=float, default=1.0, help="replay speed factor")
     parser.add_argument("--domain-id", type=int, help="ROS_DOMAIN_ID (default: a free one)")
     parser.add_argument(
@@ -405,7 +433,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.error(f"--rate must be positive, got {args.rate}")
     demo: Demo | None = None
     try:
-        bag = (args.bag or default_bag()).resolve()
+        bag = (args.bag or default_bag(args.bags)).resolve()
         if not bag.exists():
             raise DemoError(f"{bag}: no such bag")
         with claim_domain(args.domain_id) as domain:

@@ -8,7 +8,7 @@ type, serialization format, offered QoS and message count).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -50,6 +50,7 @@ class BagMetadata:
         compression_mode: ``"file"``, ``"message"`` or ``None``.
         compression_format: ``"zstd"`` or ``None``.
         topics: Per-topic entries, in file order.
+        custom_data: The recorder's ``custom_data`` (string keys and values; empty if none).
     """
 
     path: Path
@@ -62,6 +63,7 @@ class BagMetadata:
     compression_mode: str | None
     compression_format: str | None
     topics: tuple[MetadataTopic, ...]
+    custom_data: dict[str, str] = field(default_factory=dict)
 
 
 def read_metadata(path: Path) -> BagMetadata:
@@ -103,6 +105,9 @@ def read_metadata(path: Path) -> BagMetadata:
             compression_mode=compression_mode,
             compression_format=compression_format,
             topics=topics,
+            custom_data={
+                str(k): str(v) for k, v in dict(info.get("custom_data") or {}).items()
+            },
         )
     except BagFormatError:
         raise

@@ -14,38 +14,45 @@ Run: ``comparator --ros-args -p use_sim_time:=true -p output_dir:=out`` (follow 
 
 from __future__ import annotations
 
-import math
-import signal
-import sys
-import time
-from collections.abc import Callable
-from pathlib import Path
-from typing import Any
+from origami_msgs_py.stop_signals import StopSignals, install_for
 
-import rclpy
-from origami_msgs_py import contract
-from origami_msgs_py.convert import (
+EARLY_STOP = install_for("comparator", "origami_sim.nodes.comparator_node", second="ignore")
+"""Signals taken over before the heavy imports when this process runs the node; a second
+signal is ignored: the outputs are being closed."""
+
+import sys  # noqa: E402 (after the signals are taken over)
+import threading  # noqa: E402
+import time  # noqa: E402
+from collections.abc import Callable  # noqa: E402
+from typing import Any  # noqa: E402
+
+import rclpy  # noqa: E402
+from origami_msgs_py import contract, parameters  # noqa: E402
+from origami_msgs_py.convert import (  # noqa: E402
     InvalidSampleError,
     deserialize,
     from_message,
     rclpy_class,
     serialize,
 )
-from rcl_interfaces.msg import ParameterDescriptor, ParameterType
-from rclpy.executors import SingleThreadedExecutor
-from rclpy.node import Node
-from rclpy.signals import SignalHandlerOptions
+from rclpy.executors import SingleThreadedExecutor  # noqa: E402
+from rclpy.node import Node  # noqa: E402
+from rclpy.signals import SignalHandlerOptions  # noqa: E402
 
-from origami_sim.compare.align import AlignTolerances
-from origami_sim.compare.geometry import scene_geometry
-from origami_sim.compare.metrics import MetricSettings
-from origami_sim.compare.record import ComparisonBag
-from origami_sim.compare.rerun_log import RerunLog
-from origami_sim.compare.session import ComparisonSession, Output, SessionSettings
-from origami_sim.compare.summary import format_markdown, format_table, write_json
+from origami_sim.compare.comparator_options import (  # noqa: E402
+    NODE_NAME,
+    PARAMETERS,
+    SUMMARY,
+    output_paths,
+    settings_from,
+)
+from origami_sim.compare.geometry import scene_geometry  # noqa: E402
+from origami_sim.compare.record import ComparisonBag  # noqa: E402
+from origami_sim.compare.rerun_log import RerunLog  # noqa: E402
+from origami_sim.compare.session import ComparisonSession, Output  # noqa: E402
+from origami_sim.compare.summary import format_markdown, format_table, write_json  # noqa: E402
 
-NODE_NAME = "comparator"
-NS_PER_S = 1_000_000_000
+EXIT_OK, EXIT_OUTPUT, EXIT_PARAMETER = 0, 1, 2
 
 
 def input_topics(subject: str) -> tuple[contract.TopicSpec, ...]:
@@ -76,37 +83,20 @@ class ComparatorNode(Node):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(NODE_NAME, **kwargs)
-        self._declare_parameters()
-        p = self._param
-        out = Path(p("output_dir"))
-        self.rrd_path = Path(p("rrd_path") or out / "comparison.rrd")
-        self.bag_path = Path(p("bag_path") or out / "comparison_bag")
-        self.summary_path = Path(p("summary_path") or out / "summary.json")
-        self.subject = p("subject")
-        settings = SessionSettings(
-            tolerances=AlignTolerances(
-                exact_ns=round(p("exact_tolerance_s") * NS_PER_S),
-                interpolation_ns=round(p("interpolation_tolerance_s") * NS_PER_S),
-                max_wait_ns=round(p("max_wait_s") * NS_PER_S),
-            ),
-            metrics=MetricSettings(
-                deployment_threshold_rad=math.radians(p("deployment_threshold_deg")),
-                deployed_theta1_rad=math.radians(p("deployed_theta1_deg")),
-                window_margin_s=p("window_margin_s"),
-            ),
-            subject=self.subject,
-            metrics_period_ns=round(p("metrics_period_s") * NS_PER_S),
-        )
-        self.bag = ComparisonBag(self.bag_path, self.subject, overwrite=p("overwrite"))
-        geometry = scene_geometry(p("model") or None, p("variant"), warn=self.get_logger().warning)
+        values = parameters.declare(self, PARAMETERS)
+        self.rrd_path, self.bag_path, self.summary_path = output_paths(values)
+        self.subject = values["subject"]
+        self.bag = ComparisonBag(self.bag_path, self.subject, overwrite=values["overwrite"])
+        geometry = scene_geometry(values["model"] or None, values["variant"],
+                                  warn=self.get_logger().warning)
         self.log = RerunLog(
             self.rrd_path,
-            viewer_url=p("viewer_url") or None,
+            viewer_url=values["viewer_url"] or None,
             geometry=geometry,
-            recording_name=p("recording_name") or self.bag_path.name,
-            chunk_rows=p("rerun_chunk_rows"),
+            recording_name=values["recording_name"] or self.bag_path.name,
+            chunk_rows=values["rerun_chunk_rows"],
         )
-        self.session = ComparisonSession(settings, self.log)
+        self.session = ComparisonSession(settings_from(values), self.log)
         self.undecodable: dict[str, int] = {}
         self._outputs = {
             spec.name: self.create_publisher(
@@ -114,6 +104,15 @@ class ComparatorNode(Node):
             )
             for spec in contract.COMPARISON_TOPICS
         }
+        self._create_subscriptions()
+        self.create_timer(values["flush_period_s"], self.log.flush)
+        self.finished = False
+        self.get_logger().info(
+            f"comparing; writing {self.bag_path}, {self.rrd_path} and {self.summary_path}"
+        )
+
+    def _create_subscriptions(self) -> None:
+        """Every measured and predicted contract topic, raw (the bytes go into the bag)."""
         self._inputs = [
             self.create_subscription(
                 rclpy_class(spec.msgtype),
@@ -124,70 +123,6 @@ class ComparatorNode(Node):
             )
             for spec in input_topics(self.subject)
         ]
-        self.create_timer(p("flush_period_s"), self.log.flush)
-        self.finished = False
-        self.get_logger().info(
-            f"comparing; writing {self.bag_path}, {self.rrd_path} and {self.summary_path}"
-        )
-
-    def _declare_parameters(self) -> None:
-        double, string = ParameterType.PARAMETER_DOUBLE, ParameterType.PARAMETER_STRING
-        boolean, integer = ParameterType.PARAMETER_BOOL, ParameterType.PARAMETER_INTEGER
-        spec: list[tuple[str, Any, int, str]] = [
-            ("output_dir", "out", string, "Folder of the outputs (bag, .rrd, summary.json)"),
-            ("rrd_path", "", string, "Rerun file; empty = <output_dir>/comparison.rrd"),
-            (
-                "bag_path",
-                "",
-                string,
-                "Comparison bag directory; empty = <output_dir>/comparison_bag",
-            ),
-            ("summary_path", "", string, "Metrics JSON; empty = <output_dir>/summary.json"),
-            ("overwrite", False, boolean, "Replace an existing comparison bag at bag_path"),
-            (
-                "viewer_url",
-                "",
-                string,
-                "Stream to a viewer, e.g. rerun+http://127.0.0.1:9876/proxy",
-            ),
-            ("recording_name", "", string, "Recording name shown in Rerun; empty = the bag's name"),
-            ("model", "", string, "Model file for panel meshes and hinge frames; empty = default"),
-            ("variant", "4dof", string, "Model variant whose hinge frames are drawn (1dof, 4dof)"),
-            ("subject", contract.SUBJECT, string, "Vicon subject of the panel-pose topics"),
-            ("exact_tolerance_s", 0.001, double, "Same grid point within this (s of bag time)"),
-            (
-                "interpolation_tolerance_s",
-                0.02,
-                double,
-                "Interpolate only between predictions this close to the measured stamp (s)",
-            ),
-            (
-                "max_wait_s",
-                5.0,
-                double,
-                "Give up on a measured sample after this much newer data (s)",
-            ),
-            ("deployment_threshold_deg", 5.0, double, "Deployed when theta1 is this close (deg)"),
-            ("deployed_theta1_deg", 0.0, double, "Fold 4-3 theta1 of the deployed state (deg)"),
-            ("window_margin_s", 0.5, double, "Error window ends this long after deployment (s)"),
-            ("metrics_period_s", 1.0, double, "Publish metrics every this much bag time (s)"),
-            ("rerun_chunk_rows", 100, integer, "Rows per entity per columnar Rerun send"),
-            (
-                "flush_period_s",
-                0.5,
-                double,
-                "Send buffered Rerun rows at least this often (s wall)",
-            ),
-        ]
-        for name, default, kind, description in spec:
-            self.declare_parameter(
-                name,
-                default,
-                ParameterDescriptor(description=description, type=kind, read_only=True),
-            )
-
-    def _param(self, name: str) -> Any:
-        return self.get_parameter(name).value
 
     def _receiver(self, topic: str, msgtype: str) -> Callable[[bytes], None]:
         def receive(data: bytes) -> None:
@@ -276,33 +211,36 @@ def _panel(topic: str, msgtype: str) -> str | None:
 def main(args: list[str] | None = None) -> int:
     """Console entry: ``comparator --ros-args -p name:=value ...``.
 
-    SIGINT / SIGTERM only raise a flag: the loop then takes every message already delivered
-    (so nothing that reached the process is dropped), finishes the bag, the .rrd and the
-    summary, and exits 0. Both signals are ignored while the outputs are being closed.
+    SIGINT / SIGTERM before the node is made exit at once (nothing created yet); afterwards
+    they only raise a flag: the loop then takes every message already delivered (so nothing that reached
+    the process is dropped), finishes the bag, the .rrd and the summary, and exits 0. A second
+    signal is ignored while the outputs are being closed.
     """
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    argv = sys.argv[1:] if args is None else args
+    if parameters.wants_help(argv):
+        print(parameters.help_text(NODE_NAME, SUMMARY, PARAMETERS), end="")
+        return EXIT_OK
+    signals = EARLY_STOP or StopSignals(NODE_NAME, second="ignore").install()
+    try:
+        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    except Exception as exc:  # rcl's parse errors of --ros-args come as a private RCLError
+        print(f"{NODE_NAME}: error: {exc}", file=sys.stderr)
+        return EXIT_PARAMETER
+    stop = threading.Event()
+    signals.running(stop.set)  # from here a signal never cuts the outputs short
     try:
         node = ComparatorNode()
-    except (OSError, ValueError) as exc:
-        print(f"comparator: error: {exc}", file=sys.stderr)
+    except (OSError, ValueError) as exc:  # a ParameterError, an existing bag, a bad model
+        print(f"{NODE_NAME}: error: {exc}", file=sys.stderr)
         rclpy.try_shutdown()
-        return 1
-    stop: list[int] = []
-
-    def on_signal(signum: int, _frame: object) -> None:
-        stop.append(signum)
-
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, on_signal)
+        return EXIT_PARAMETER if isinstance(exc, parameters.ParameterError) else EXIT_OUTPUT
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     try:
-        while not stop and rclpy.ok():
+        while not stop.is_set() and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)
         drained = node.drain(executor)
     finally:
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            signal.signal(sig, signal.SIG_IGN)
         started = time.monotonic()
         table = node.finish(publish=rclpy.ok())
         print(table, flush=True)
@@ -314,8 +252,8 @@ def main(args: list[str] | None = None) -> int:
         executor.shutdown(timeout_sec=1.0)
         node.destroy_node()
         rclpy.try_shutdown()
-    node.get_logger().info(f"stopped; {drained} queued messages taken after the signal")
-    return 0
+    print(f"stopped; {drained} queued messages taken after the signal", flush=True)
+    return EXIT_OK
 
 
 if __name__ == "__main__":

@@ -1,0 +1,349 @@
+"""One replay, ROS-free: the bag, where each topic goes, the player, and the measured path.
+
+The node (:mod:`vicon_replay.nodes.replay_node`) only makes publishers for the
+:class:`Route` s planned here and hands their ``publish`` to :meth:`ReplaySession.start`.
+:class:`ReplaySession` opens the bag through :class:`origami_msgs_py.bagio.Bag`, selects and
+routes the topics, vets panel poses while they wait for their deadline (no decoding on the
+critical path), and runs the measured path (:mod:`origami_sim.measured.measurement`: capture
+frames, derived hinge states, the release and the state then) in a worker thread so it never
+delays a deadline. Times: ns of bag time unless named otherwise.
+"""
+
+from __future__ import annotations
+
+import json
+import queue
+import threading
+from collections.abc import Callable, Generator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from origami_msgs_py import contract
+from origami_msgs_py.bagio import Bag, BagError, BagMessage, parse_remaps, select_topics
+from origami_msgs_py.convert import deserialize, from_message, rclpy_class, serialize
+from origami_msgs_py.samples import HingeStates, PanelPose, Pose
+from origami_sim.measured import deriver as hinge_states
+from origami_sim.measured.measurement import FrameAssembler, Measurement
+from origami_sim.measured.release import Release, relative_coordinates
+
+from vicon_replay.player import Player
+from vicon_replay.qos import QosOverrideError, load_overrides, scaled_depth, topic_qos
+from vicon_replay.replay_options import ReplayOptions
+from vicon_replay.schedule import NS_PER_S, playback_window
+
+POSE_TYPE = "geometry_msgs/msg/TransformStamped"
+MEASUREMENT_BACKLOG = 1000
+"""Frames (10 s at 100 Hz) that may wait for hinge states and release detection; beyond that
+(replaying far faster than they can be computed) frames are dropped from the measurement and
+counted, so memory stays bounded."""
+
+
+@dataclass
+class Route:
+    """Where one recorded topic goes: its output topic, class and QoS, or why it is skipped."""
+
+    topic: str
+    output: str
+    msgtype: str
+    message_class: Any = None
+    qos: contract.QosSpec | None = None
+    skip_reason: str | None = None
+    panel: str | None = None
+
+
+class ReplaySession:
+    """The replay of one bag (see the module docstring).
+
+    Args:
+        options: Validated options.
+        warn: Where warnings go (the node's logger).
+
+    Raises:
+        BagError: The bag cannot be replayed (the text names it and why).
+    """
+
+    def __init__(self, options: ReplayOptions, warn: Callable[[str], None]) -> None:
+        self.options = options
+        self.warn = warn
+        self.bag = Bag(options.bag)
+        self.bag.open()
+        for finding in self.bag.consistency.findings:
+            warn(f"{self.bag.path}: {finding}")
+        if not self.bag.consistency.consistent:
+            warn(f"{self.bag.path}: {self.bag.consistency.verdict()}")
+        self.topics = select_topics(self.bag.topics, options.topics, options.topics_regex)
+        time_range = self.bag.time_range
+        self.selected_count = sum(self.bag.topics[t].count for t in self.topics)
+        if time_range is None or self.selected_count == 0:
+            raise BagError(
+                f"{self.bag.path}: nothing to replay: the storage holds no message on "
+                f"{', '.join(self.topics) or 'any topic'}"
+            )
+        self.bag_start_ns = time_range[0]
+        try:
+            self.window = playback_window(
+                self.bag_start_ns, options.start_offset, options.duration, options.until
+            )
+        except ValueError as exc:
+            raise BagError(str(exc)) from exc
+        self.routes = self._routes()
+        self.panel_routes = {r.panel: r for r in self.routes.values() if r.panel is not None}
+        self.measured = len(self.panel_routes) == len(contract.PANELS)
+        self.deriver = self._deriver()
+        self.measurement = Measurement(self.deriver)
+        self.release: Release | None = None  # once announced
+        self.player: Player | None = None
+        self._frames = FrameAssembler(contract.PANELS)
+        self._pending_pose: PanelPose | None = None  # vetted by _check, used by _deliver
+        self._last_pose_stamp: dict[str, int] = {}
+        self._measurements: queue.Queue[Any] = queue.Queue(maxsize=MEASUREMENT_BACKLOG)
+        self._measurer: threading.Thread | None = None
+
+    # Plan.
+
+    def _routes(self) -> dict[str, Route]:
+        try:
+            overrides = load_overrides(self.options.qos_overrides) if self.options.qos_overrides else {}
+        except QosOverrideError as exc:
+            raise BagError(str(exc)) from exc
+        remaps = parse_remaps(self.options.remap)
+        subject = self.options.subject
+        panels = {contract.panel_pose_topic(p, subject).name: p for p in contract.PANELS}
+        routes: dict[str, Route] = {}
+        for topic in self.topics:
+            info = self.bag.topics[topic]
+            output = remaps.get(topic, topic)
+            panel = panels.get(topic) if info.msgtype == POSE_TYPE else None
+            route = Route(topic, output, info.msgtype, panel=panel)
+            try:
+                route.message_class = rclpy_class(info.msgtype)
+            except (ImportError, AttributeError, ValueError):
+                route.skip_reason = f"no rclpy interface for {info.msgtype}"
+                self.warn(f"{topic}: {route.skip_reason}: its messages are skipped")
+            else:
+                override = overrides.get(output, overrides.get(topic))
+                recorded = topic_qos(output, info.offered_qos)
+                route.qos = override or scaled_depth(recorded, self.options.rate)
+            routes[topic] = route
+        with_messages = [r for r in routes.values() if self.bag.topics[r.topic].count]
+        if all(r.skip_reason is not None for r in with_messages):
+            raise BagError(
+                f"{self.bag.path}: nothing to replay: "
+                + "; ".join(f"{r.topic}: {r.skip_reason}" for r in with_messages)
+            )
+        return routes
+
+    def _deriver(self) -> hinge_states.HingeStateDeriver | None:
+        """The hinge-state deriver when the bag has all panel poses but no hinge states."""
+        if self.panel_routes and not self.measured:
+            missing = [
+                contract.panel_pose_topic(p, self.options.subject).name
+                for p in contract.PANELS
+                if p not in self.panel_routes
+            ]
+            self.warn(
+                f"expected panel topic(s) not replayed: {', '.join(missing)}: no measured hinge "
+                "states and no release detection"
+            )
+        recorded = contract.MEASURED_HINGE_STATES.name in self.bag.topics
+        if not (self.options.derive_hinge_states and self.measured and not recorded):
+            return None
+        try:
+            return hinge_states.HingeStateDeriver.from_model_file(self.options.model or None)
+        except hinge_states.HingeDerivationUnavailableError as exc:
+            self.warn(f"measured hinge states not derived: {exc}")
+            return None
+
+    # Run.
+
+    def start(
+        self,
+        publish: Callable[[Route, bytes], None],
+        publish_hinge_states: Callable[[bytes], None] | None,
+        announce: Callable[[Release, bytes], None] | None,
+    ) -> Player:
+        """Make the player and start the measurement worker; returns the player (not run)."""
+        self._publish_route = publish
+        self._publish_hinge_states = publish_hinge_states
+        self._announce = announce
+        self.player = Player(
+            self._open_stream,
+            self.window,
+            self._deliver,
+            check=self._check,
+            on_jump=self._on_jump,
+            rate=self.options.rate,
+            loop=self.options.loop,
+            start_paused=self.options.start_paused,
+        )
+        self._warm_up()
+        self._measurer = threading.Thread(target=self._measure, name="measure", daemon=True)
+        self._measurer.start()
+        return self.player
+
+    def _open_stream(self, start_ns: int, stop_ns: int | None) -> Generator[BagMessage]:
+        """The selected topics from ``start_ns``; from the very first record at the bag start,
+        since storage statistics may date it later than a message stamped earlier."""
+        start = None if start_ns <= self.bag_start_ns else start_ns
+        return self.bag.messages(self.topics, start, stop_ns)
+
+    def _warm_up(self) -> None:
+        """Build rosbags' (de)serializers and import lazily loaded code before the first deadline,
+        so that the first messages are not late."""
+        if self.panel_routes:
+            route = next(iter(self.panel_routes.values()))
+            first = next(self.bag.messages([route.topic]), None)
+            if first is not None:
+                from_message(deserialize(first.data, POSE_TYPE), POSE_TYPE, panel=route.panel)
+            identity = Pose(np.zeros(3), np.array([0.0, 0.0, 0.0, 1.0]))
+            frame = {p: identity for p in contract.PANELS}
+            relative_coordinates(frame, contract.PANELS[-1])
+            if self.deriver is not None:
+                self.deriver.derive(0, frame)
+        serialize(HingeStates(0, np.zeros(len(contract.HINGE_STATES))))
+
+    def _check(self, message: BagMessage) -> str | None:
+        """Runs while the message waits for its deadline: no decoding on the critical path."""
+        assert self.player is not None
+        self._pending_pose = None  # a message read before a seek is never published
+        route = self.routes[message.topic]
+        if route.skip_reason is not None:
+            return route.skip_reason
+        if route.panel is not None:
+            try:
+                sample = from_message(
+                    deserialize(message.data, POSE_TYPE), POSE_TYPE, panel=route.panel
+                )
+            except Exception:  # a payload rosbags cannot decode is not a pose we may publish
+                return "undecodable pose"
+            assert isinstance(sample, PanelPose)
+            if not sample.pose.is_valid:
+                return "invalid pose (NaN or non-unit quaternion)"
+            last = self._last_pose_stamp.get(route.panel)
+            if last is not None and sample.stamp_ns <= last:
+                # Published as recorded, but kept out of the measurements, which need time order.
+                self.player.stats.event("non_monotonic_pose_stamp")
+            else:
+                self._last_pose_stamp[route.panel] = sample.stamp_ns
+                self._pending_pose = sample
+        return None
+
+    def _on_jump(self) -> None:
+        """After a seek or loop, stamps start over: a new time order and new frames."""
+        self._last_pose_stamp.clear()
+        self._frames = FrameAssembler(contract.PANELS)
+
+    def _deliver(self, message: BagMessage) -> None:
+        route = self.routes[message.topic]
+        self._publish_route(route, message.data)
+        if route.panel is not None and self._pending_pose is not None:
+            pose, self._pending_pose = self._pending_pose, None
+            frame = self._frames.add(pose)
+            if frame is not None:
+                self._queue_measurement((pose.stamp_ns, frame))
+        elif message.topic == contract.MEASURED_HINGE_STATES.name:
+            self._queue_measurement(message.data)
+
+    def _queue_measurement(self, item: Any) -> None:
+        assert self.player is not None
+        try:
+            self._measurements.put_nowait(item)
+        except queue.Full:
+            self.player.stats.skipped(contract.MEASURED_HINGE_STATES.name, "measurement backlog")
+
+    def _measure(self) -> None:
+        """Worker thread: hinge states and release detection, off the replay's critical path."""
+        assert self.player is not None
+        msgtype = contract.MEASURED_HINGE_STATES.msgtype
+        name = contract.MEASURED_HINGE_STATES.name
+        while (item := self._measurements.get()) is not None:
+            if isinstance(item, bytes):  # recorded hinge states
+                states = from_message(deserialize(item, msgtype), msgtype)
+                assert isinstance(states, HingeStates)
+                self.measurement.remember(states)
+                continue
+            result = self.measurement.on_frame(*item)
+            if result.hinge_states is not None and self._publish_hinge_states is not None:
+                self._publish_hinge_states(serialize(result.hinge_states))
+                self.player.stats.published(name, None)
+            elif result.failure is not None:
+                self.player.stats.skipped(name, result.failure)
+            if result.release is not None and result.release_state is not None:
+                self.release = result.release
+                self.player.stats.event("release")
+                if self._announce is not None:
+                    self._announce(result.release, serialize(result.release_state))
+
+    def finish_measurements(self) -> None:
+        """Let the worker handle every queued frame, then stop it."""
+        if self._measurer is not None:
+            self._measurements.put(None)
+            self._measurer.join()
+            self._measurer = None
+
+    # Texts.
+
+    def bag_time_s(self, stamp_ns: int) -> float:
+        """Seconds of bag time from the bag start."""
+        return (stamp_ns - self.bag_start_ns) / NS_PER_S
+
+    def status(self) -> str:
+        """``~/status``: state, bag time, rate and counts."""
+        assert self.player is not None
+        stats, range_ns = self.player.stats, self.bag.time_range
+        state = "finished" if self.player.finished.is_set() else (
+            "paused" if self.player.paused else "playing"
+        )
+        end_s = 0.0 if range_ns is None else self.bag_time_s(range_ns[1])
+        return (
+            f"{state} at bag time {self.bag_time_s(self.player.bag_time_ns()):.3f} s of "
+            f"{end_s:.3f} s, rate {self.player.rate}, {stats.total_published} published, "
+            f"{stats.total_skipped} skipped"
+        )
+
+    def summary(self) -> str:
+        """The end-of-replay summary (also written to ``summary_file`` when set)."""
+        assert self.player is not None
+        text = self.player.stats.format()
+        short = self.short_reads()
+        text += "".join(
+            f"\n  SHORT READ {topic}: {seen} of {stored} stored messages"
+            for topic, (seen, stored) in short.items()
+        )
+        if self.options.summary_file:
+            document = {
+                "bag": str(self.bag.path),
+                "consistency": self.bag.consistency.verdict(),
+                "findings": [str(f) for f in self.bag.consistency.findings],
+                "stored": {t: self.bag.topics[t].count for t in self.topics},
+                "short_reads": {t: {"read": a, "stored": b} for t, (a, b) in short.items()},
+                "release_stamp_ns": None if self.release is None else self.release.stamp_ns,
+                **self.player.stats.as_dict(),
+            }
+            Path(self.options.summary_file).write_text(json.dumps(document, indent=2) + "\n")
+        return text
+
+    def short_reads(self) -> dict[str, tuple[int, int]]:
+        """Topics of which a full pass read fewer messages than the storage holds."""
+        assert self.player is not None
+        stats = self.player.stats
+        full_pass = (
+            self.window.end_ns is None
+            and self.window.begin_ns == self.bag_start_ns
+            and not stats.events.get("seek")
+            and not stats.events.get("loop")
+        )
+        short: dict[str, tuple[int, int]] = {}
+        if full_pass and self.player.completed:
+            for topic in self.topics:
+                counts = stats.topics.get(topic)
+                seen = 0 if counts is None else counts.published + sum(counts.skipped.values())
+                if seen != self.bag.topics[topic].count:
+                    short[topic] = (seen, self.bag.topics[topic].count)
+        return short
+
+    def close(self) -> None:
+        """Close the bag."""
+        self.bag.close()
