@@ -94,6 +94,7 @@ class ReplaySession:
         self.deriver = self._deriver()
         self.measurement = Measurement(self.deriver)
         self.release: Release | None = None  # once announced
+        self.release_state: HingeStates | None = None  # the measured state then
         self.player: Player | None = None
         self._frames = FrameAssembler(contract.PANELS)
         self._pending_pose: PanelPose | None = None  # vetted by _check, used by _deliver
@@ -271,7 +272,7 @@ class ReplaySession:
             elif result.failure is not None:
                 self.player.stats.skipped(name, result.failure)
             if result.release is not None and result.release_state is not None:
-                self.release = result.release
+                self.release, self.release_state = result.release, result.release_state
                 self.player.stats.event("release")
                 if self._announce is not None:
                     self._announce(result.release, serialize(result.release_state))
@@ -320,6 +321,10 @@ class ReplaySession:
                 "stored": {t: self.bag.topics[t].count for t in self.topics},
                 "short_reads": {t: {"read": a, "stored": b} for t, (a, b) in short.items()},
                 "release_stamp_ns": None if self.release is None else self.release.stamp_ns,
+                "release_state": None if self.release_state is None else dict(
+                    zip(self.release_state.names, self.release_state.position.tolist(),
+                        strict=True)
+                ),
                 **self.player.stats.as_dict(),
             }
             Path(self.options.summary_file).write_text(json.dumps(document, indent=2) + "\n")
