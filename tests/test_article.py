@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from origami_sim.model.rigid_fit import fit_rigid
 from scipy.spatial.transform import Rotation
-from vicon_replay.cli.article import main as article_main
+from vicon_replay.cli.make_article import main as article_main
 from vicon_replay.importers.article import (
     ArticleError,
     Panel,

@@ -21,7 +21,7 @@ from origami_sim.model.hinge_states import hinge_states_from_panel_poses
 from origami_sim.model.prototype import load_model
 from origami_sim.simulate import SimOptions, simulate
 from origami_sim.synthetic import trial_files
-from origami_sim.synthetic.campaign import (
+from origami_sim.synthetic.generator import (
     DEFAULT_TRIAL,
     DEPLOYED_THRESHOLD_RAD,
     generate_trial,

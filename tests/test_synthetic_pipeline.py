@@ -18,7 +18,7 @@ from origami_msgs_py import contract
 from origami_msgs_py.bag import read_samples
 from origami_msgs_py.samples import MarkerFrame, PanelPose
 from origami_sim.synthetic import trial_files
-from origami_sim.synthetic.campaign import generate_trial, write_readme
+from origami_sim.synthetic.generator import generate_trial, write_readme
 from origami_sim.synthetic.trials import CampaignDesign, TrialTruth, sample_trial
 from origami_sim.synthetic.truth import TruthMotion
 from rosbags.highlevel import AnyReader

@@ -25,7 +25,7 @@ setup(
         "console_scripts": [
             "vicon_replay = vicon_replay.nodes.replay_node:main",
             "vicon_import = vicon_replay.cli.import_mocap:main",
-            "vicon_article = vicon_replay.cli.article:main",
+            "vicon_article = vicon_replay.cli.make_article:main",
             "vicon_bag_check = vicon_replay.cli.bag_check:main",
         ],
     },

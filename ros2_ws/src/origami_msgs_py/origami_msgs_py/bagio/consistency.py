@@ -4,7 +4,7 @@ rosbags' ``DirectoryReader`` matches every metadata topic with the storage topic
 name, type, serialization format and offered QoS; when one of them differs it opens the bag
 without error and yields **no message** for that topic. ``ros2 bag`` plays such bags from the
 storage. This module finds every such disagreement (and count mismatches) so that a bag is never
-replayed as silently empty: :class:`~origami_msgs_py.bagio.bag.Bag` replays the storage and reports
+replayed as silently empty: :class:`~origami_msgs_py.bagio.reader.Bag` replays the storage and reports
 the findings, or refuses the bag when asked to be strict.
 """
 

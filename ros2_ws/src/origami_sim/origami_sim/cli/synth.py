@@ -13,7 +13,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from origami_sim.synthetic.campaign import DEFAULT_SEED, FULL_TRIALS, generate_campaign
+from origami_sim.synthetic.generator import DEFAULT_SEED, FULL_TRIALS, generate_campaign
 
 
 def _parser() -> argparse.ArgumentParser:

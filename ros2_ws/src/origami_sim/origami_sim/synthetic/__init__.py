@@ -13,5 +13,5 @@ modelled on the published one (MODEL.md section 4). The pipeline, one module per
   :func:`origami_sim.model.rigid_fit.fit_rigid`, 100 Hz stamps);
 - :mod:`~origami_sim.synthetic.trial_files`: the bag, its SYNTHETIC label and the truth file;
 - :mod:`~origami_sim.synthetic.readme`: ``bags/README.md``;
-- :mod:`~origami_sim.synthetic.campaign`: one trial or a whole campaign, end to end.
+- :mod:`~origami_sim.synthetic.generator`: one trial or a whole campaign, end to end.
 """
