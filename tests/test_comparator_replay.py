@@ -88,6 +88,8 @@ def test_three_processes_at_5x_record_everything_replayed_and_compare_to_zero(
                 f"rate:={RATE}",
                 "-p",
                 "start_paused:=true",
+                "-p",
+                f"summary_file:={tmp_path / name}.json",
                 *extra,
             ]
             replays.append(ros_graph.start(command, name))
@@ -97,8 +99,8 @@ def test_three_processes_at_5x_record_everything_replayed_and_compare_to_zero(
     time.sleep(1.0)  # the last messages are in flight
     assert ros_graph.interrupt(comparator, signal.SIGINT) == 0, ros_graph.log("comparator")
 
-    replayed = replayed_counts(ros_graph.log("replay_measured")) | replayed_counts(
-        ros_graph.log("replay_predicted")
+    replayed = replayed_counts(tmp_path / "replay_measured.json") | replayed_counts(
+        tmp_path / "replay_predicted.json"
     )
     recorded = check_outputs(out, replayed)
     residuals = [

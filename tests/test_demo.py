@@ -11,15 +11,17 @@ import sys
 from pathlib import Path
 
 import pytest
-from origami_twin.demo import DemoError, default_bag, replayed_counts
+from origami_twin.demo import REPLAY_SUMMARY, DemoError, default_bag, replayed_counts
 from test_comparator_replay import check_outputs
+
+BAGS = Path(__file__).resolve().parents[1] / "bags"
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
 
 def _missing() -> str | None:
     try:
-        default_bag()
+        default_bag(BAGS)
     except DemoError as exc:
         return f"no shipped default bag yet ({exc})"
     if importlib.util.find_spec("origami_sim.nodes.sim_node") is None:
@@ -41,6 +43,8 @@ def test_demo_replays_the_default_bag_through_three_processes(ros_graph, tmp_pat
             "origami_twin.demo",
             "--out",
             out,
+            "--bags",
+            BAGS,
             "--rate",
             "5",
             "--domain-id",
@@ -51,7 +55,7 @@ def test_demo_replays_the_default_bag_through_three_processes(ros_graph, tmp_pat
     assert demo.wait(timeout=600) == 0, ros_graph.log("demo")
     printed = ros_graph.log("demo")
     assert f"rerun {out / 'comparison.rrd'}" in printed and "Comparison summary" in printed
-    replayed = replayed_counts((out / "logs" / "vicon_replay.log").read_text())
+    replayed = replayed_counts(out / REPLAY_SUMMARY)
     recorded = check_outputs(out, replayed)
     summary = json.loads((out / "summary.json").read_text())
     assert summary["recorded"] == recorded

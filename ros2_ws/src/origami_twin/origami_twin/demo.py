@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import json
+import math
 import shutil
 import signal
 import subprocess
@@ -357,7 +358,7 @@ class Demo:
             raise DemoError(
                 f"comparator failed (code {comparator_code}), see {comparator.log_path}"
             )
-        self.report(comparator.log_path)
+        self.report()
         return 0
 
     def stop_all(self) -> None:
@@ -365,14 +366,16 @@ class Demo:
         for child in reversed(self.children):
             child.stop()
 
-    def report(self, comparator_log: Path) -> None:
-        """Print the summary table and how to open each output."""
-        text = comparator_log.read_text(errors="replace")
-        start = text.find("Comparison summary")
-        if start >= 0:
-            print("\n" + text[start:].split("\ncomparison bag:")[0].rstrip())
+    def report(self) -> None:
+        """Print the summary table (from ``summary.json``) and how to open each output."""
+        from origami_sim.compare.summary import format_table
+
         summary = self.out / "summary.json"
-        recorded = json.loads(summary.read_text()).get("recorded", {}) if summary.exists() else {}
+        document = json.loads(summary.read_text()) if summary.exists() else {}
+        metrics = {k: math.nan if v is None else v for k, v in document.get("metrics", {}).items()}
+        if metrics:
+            print("\n" + format_table(metrics, f"Comparison summary: {self.bag.name}"))
+        recorded = document.get("recorded", {})
         rrd, bag = self.out / "comparison.rrd", self.out / "comparison_bag"
         print(
             f"\nOutputs in {self.out}/:\n"
@@ -446,7 +449,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("\ninterrupted: the processes were stopped cleanly; partial outputs are kept")
         if demo is not None:
             demo.stop_all()
-            demo.report(demo.logs / "comparator.log")
+            demo.report()
         return 130
     except (DemoError, NoFreeDomainError) as exc:
         print(f"demo: error: {exc}", file=sys.stderr)
