@@ -13,13 +13,14 @@ import sys
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 import yaml
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
 from origami_msgs_py.bagio import Bag
 from origami_msgs_py.samples import HingeStates
-from origami_sim.measured.measurement import STATE_TOLERANCE_NS, measured_start
+from origami_sim.measured.measurement import STATE_TOLERANCE_NS, measured_start, state_at
 from origami_sim.model.prototype import load_model
 from origami_twin import demo
 from origami_twin.trial import orientation_of, read_measured, release_sample
@@ -150,3 +151,15 @@ def test_the_demo_finds_its_default_bag_from_data(tmp_path: Path) -> None:
     copy = without_metadata(tmp_path)  # no custom_data: its folder name is its trial id
     assert demo.trials_in(tmp_path) == [tmp_path / "zz_folder", copy]
     assert demo.default_bag(tmp_path) == tmp_path / "zz_folder"
+
+
+def test_the_state_at_release_is_taken_within_the_documented_tolerance() -> None:
+    history = [HingeStates(k * 10_000_000, np.full(7, float(k))) for k in range(10)]
+    assert state_at(history, 42_000_000).position[0] == 4.0
+    assert state_at(history, 42_000_000).stamp_ns == 42_000_000  # restamped at the release
+    assert state_at(history, 90_000_000 + STATE_TOLERANCE_NS) is not None
+    assert state_at(history, 90_000_000 + STATE_TOLERANCE_NS + 1) is None
+    assert measured_start(HingeStates(500_000_000, [], names=()), history) is None  # waits
+    bad = HingeStates(0, np.full(7, np.nan))
+    with pytest.raises(ValueError, match="no value for"):
+        measured_start(bad)

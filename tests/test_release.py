@@ -123,7 +123,7 @@ def test_frames_are_complete_only_with_every_panel_at_one_stamp() -> None:
 
 def test_release_state_is_the_hinge_state_nearest_the_instant() -> None:
     rng = np.random.default_rng(4)
-    measurement = Measurement("P4")
+    measurement = Measurement()
     release = None
     for k in range(300):
         t = k / RATE_HZ
@@ -138,4 +138,4 @@ def test_release_state_is_the_hinge_state_nearest_the_instant() -> None:
     index = round((release.release.stamp_ns - T0_NS) / 1e7)
     np.testing.assert_array_equal(release.release_state.position, np.full(7, float(index)))
     assert release.release_state.stamp_ns == release.release.stamp_ns
-    assert Measurement("P4").state_at(5).names == ()  # nothing measured: stamp only
+    assert Measurement().state_at(5).names == ()  # nothing measured: stamp only

@@ -70,7 +70,7 @@ def test_release_instant_and_state_match_the_truth(bag_path: Path, deriver) -> N
     panel poses with the model's hinge frames) are the truth's initial state within 2 mrad and
     0.5 mm."""
     known = truth(bag_path)
-    frames, measurement = FrameAssembler(PANELS), Measurement("P4", deriver)
+    frames, measurement = FrameAssembler(PANELS), Measurement(deriver)
     result = None
     with Bag(bag_path) as bag:
         assert {t: i.count for t, i in bag.topics.items()} == known["counts"]

@@ -65,8 +65,7 @@ def state_at(history: Iterable[HingeStates], stamp_ns: int) -> HingeStates | Non
     found = nearest(history, stamp_ns)
     if found is None:
         return None
-    velocity = found.velocity if len(found.velocity) else None
-    return HingeStates(stamp_ns, found.position, velocity, names=found.names)
+    return HingeStates(stamp_ns, found.position, found.velocity, names=found.names)
 
 
 class FrameAssembler:
