@@ -257,7 +257,7 @@ def help_text(node: str, summary: str, table: ParameterTable) -> str:
         "parameters (type, default, unit and range; read-only unless marked 'settable'):",
     ]
     for spec in table:
-        facts = [spec.type, f"default {spec.default_text}"]
+        facts = [spec.type, "required" if spec.required else f"default {spec.default_text}"]
         if spec.unit:
             facts.append(spec.unit)
         if spec.range_text:
