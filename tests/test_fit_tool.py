@@ -11,9 +11,9 @@ import pytest
 from origami_sim.cli.fit import main
 from origami_sim.fitting.eq4_fit import select_terms
 from origami_sim.fitting.eq5_fit import fit_eq5
+from origami_sim.fitting.hinge_csv import HingeDataError, read_hinge_csv
 from origami_sim.fitting.linear_fit import FitError, fit_linear
 from origami_sim.fitting.pipeline import FitOptions, run_fit
-from origami_sim.fitting.hinge_csv import HingeDataError, read_hinge_csv
 from origami_sim.hinges import load_hinge_model
 
 HEADER = "theta1 [deg],theta2 [deg],delta2 [mm],delta3 [mm],M01 [N*mm],M02 [N*mm],N03 [N],weight"

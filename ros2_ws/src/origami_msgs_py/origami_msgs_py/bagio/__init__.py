@@ -5,7 +5,6 @@ zstd-compressed) and ROS 1 bags, reports where ``metadata.yaml`` disagrees with 
 (:mod:`~origami_msgs_py.bagio.consistency`), and streams the stored CDR bytes in log-time order.
 """
 
-from origami_msgs_py.bagio.reader import Bag, BagMessage, TopicInfo, normalize_msgtype
 from origami_msgs_py.bagio.consistency import ConsistencyReport, Finding, Kind
 from origami_msgs_py.bagio.errors import (
     BagError,
@@ -14,6 +13,7 @@ from origami_msgs_py.bagio.errors import (
     MissingTopicError,
     UnsupportedSerializationError,
 )
+from origami_msgs_py.bagio.reader import Bag, BagMessage, TopicInfo, normalize_msgtype
 from origami_msgs_py.bagio.selection import parse_remaps, select_topics
 
 __all__ = [

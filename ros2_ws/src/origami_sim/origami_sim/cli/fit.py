@@ -16,9 +16,9 @@ import argparse
 import sys
 from pathlib import Path
 
+from origami_sim.fitting.hinge_csv import HingeDataError, read_hinge_csv
 from origami_sim.fitting.linear_fit import LOSSES, FitError
 from origami_sim.fitting.pipeline import DEFAULT_SIGN_MAP, FitOptions, run_fit
-from origami_sim.fitting.hinge_csv import HingeDataError, read_hinge_csv
 
 
 def _names(text: str) -> tuple[str, ...]:

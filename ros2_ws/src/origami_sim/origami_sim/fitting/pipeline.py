@@ -7,8 +7,8 @@ from origami_sim.fitting import plots
 from origami_sim.fitting.coefficient_file import write_coefficient_file
 from origami_sim.fitting.eq4_fit import fit_eq4, select_terms
 from origami_sim.fitting.eq5_fit import Eq5Fit, fit_eq5
-from origami_sim.fitting.linear_fit import FitError, LinearFit
 from origami_sim.fitting.hinge_csv import HingeTable
+from origami_sim.fitting.linear_fit import FitError, LinearFit
 from origami_sim.hinges.primary_moment import COEFFICIENT_NAMES
 from origami_sim.hinges.secondary_loads import STATE_NAMES
 
