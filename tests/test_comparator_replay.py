@@ -83,14 +83,15 @@ def test_three_processes_at_5x_record_everything_replayed_and_compare_to_zero(
     ):
         command = [VENV_BIN / "vicon_replay", "--ros-args", "-r", f"__node:={name}"]
         command += ["-p", f"bag:={bag}", "-p", f"rate:={RATE}", "-p", "start_paused:=true"]
+        command += ["-p", f"summary_file:={tmp_path / name}.json"]
         replays[name] = ros_graph.start([*command, *extra], name)
     # Both replays paused until every stream (theirs and the probe's) is matched on both sides.
     ros_graph.resume_when_matched(["comparator", "replay_measured"], "replay_predicted", 600.0)
     ros_graph.resume_when_matched(["comparator", "replay_predicted"], "replay_measured", 60.0)
     for replay in replays.values():
         assert replay.wait(timeout=120) == 0
-    replayed = replayed_counts(ros_graph.log("replay_measured")) | replayed_counts(
-        ros_graph.log("replay_predicted")
+    replayed = replayed_counts(tmp_path / "replay_measured.json") | replayed_counts(
+        tmp_path / "replay_predicted.json"
     )
     # The last residuals are in flight when the replays end: wait for them, not a fixed time.
     expected = replayed[contract.PREDICTED_HINGE_STATES.name]

@@ -12,7 +12,7 @@ import yaml
 from origami_msgs_py.bagio import Bag
 from origami_sim.cli.synth import main
 from origami_sim.model.prototype import PANELS
-from origami_sim.synthetic.campaign import generate_trial
+from origami_sim.synthetic.generator import generate_trial
 from origami_sim.synthetic.rigs import RigVariant
 from origami_sim.synthetic.trials import sample_trial
 from scipy.spatial.transform import Rotation

@@ -31,7 +31,7 @@ from origami_sim.compare.crossings import first_band_entry
 from origami_sim.measured.release import ReleaseDetector, relative_coordinates
 from origami_sim.model.hinge_states import hinge_states_from_panel_poses
 from origami_sim.model.prototype import PANELS
-from origami_sim.synthetic.campaign import generate_trial
+from origami_sim.synthetic.generator import generate_trial
 from origami_sim.synthetic.rigs import RigVariant
 from origami_sim.synthetic.trials import CampaignDesign, sample_trial
 from scipy.spatial.transform import Rotation

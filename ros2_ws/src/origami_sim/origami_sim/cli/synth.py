@@ -16,7 +16,7 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
-from origami_sim.synthetic.campaign import DEFAULT_SEED, FULL_TRIALS, generate_campaign
+from origami_sim.synthetic.generator import DEFAULT_SEED, FULL_TRIALS, generate_campaign
 from origami_sim.synthetic.rigs import MESSAGES, SEGMENT_FRAMES, SUBJECTS, RigVariant
 from origami_sim.synthetic.trials import CampaignDesign
 
