@@ -136,6 +136,8 @@ class RerunLog:
         self.column_sends = 0
         """``send_columns`` calls so far (each carries up to ``chunk_rows`` rows)."""
         self._closed = False
+        self.flush_error = ""
+        """Why the last periodic :meth:`flush` failed (empty when it did not)."""
         self._log_static()
 
     # -- streams -------------------------------------------------------------------------
@@ -259,17 +261,24 @@ class RerunLog:
         columns.values.clear()
         columns.labels.clear()
 
-    def flush(self) -> None:
-        """Send every buffered row now (keeps a live viewer current)."""
+    def flush(self, timeout_s: float = 0.5) -> None:
+        """Send every buffered row now (keeps a live viewer current) and push it to the file,
+        waiting at most ``timeout_s``: a SIGKILL loses only what came after. A flush that
+        fails (a slow viewer, a full disk) is kept in :attr:`flush_error`, not raised."""
         for entity, columns in self._buffers.items():
             self._send(entity, columns)
+        try:
+            self.rec.flush(timeout_sec=timeout_s)
+        except Exception as exc:
+            self.flush_error = str(exc)
 
     def close(self, timeout_s: float = 10.0) -> None:
         """Send everything, flush to disk and finalize the file (idempotent; signal-safe)."""
         if self._closed:
             return
         self._closed = True
-        self.flush()
+        for entity, columns in self._buffers.items():
+            self._send(entity, columns)
         self.rec.flush(timeout_sec=timeout_s)
         self.rec.disconnect()
 

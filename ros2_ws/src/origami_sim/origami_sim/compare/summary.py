@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from origami_msgs_py.contract import HINGE_STATE_UNITS, HINGE_STATES, PANELS
+from origami_msgs_py.output_files import write_text
 
 DEG = 180.0 / math.pi
 
@@ -162,11 +163,39 @@ def _json_safe(value: Any) -> Any:
     return value
 
 
-def write_json(path: str | Path, document: Mapping[str, Any]) -> Path:
-    """Write ``document`` (SI, NaN as null) to ``path`` atomically; returns the path."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    tmp.write_text(json.dumps(_json_safe(document), indent=2) + "\n")
-    tmp.replace(path)  # a reader never sees a half-written summary
-    return path
+def write_json(path: str | Path, document: Mapping[str, Any], overwrite: bool = False) -> Path:
+    """Write ``document`` (SI, NaN as null) to ``path`` atomically; returns the path.
+
+    Through :mod:`origami_msgs_py.output_files`: a reader never sees a half-written file, an
+    existing ``path`` is replaced only with ``overwrite`` (never a symlink or a device node).
+
+    Raises:
+        OutputError: ``path`` exists, or cannot be written (disk full, permission).
+    """
+    return write_text(path, json.dumps(_json_safe(document), indent=2) + "\n", overwrite)
+
+
+def comparison_document(
+    metrics: Mapping[str, float],
+    files: Mapping[str, str],
+    received: Mapping[str, int],
+    recorded: Mapping[str, int],
+    undecodable: Mapping[str, int],
+    complete: bool,
+    error: str = "",
+) -> dict[str, Any]:
+    """The comparator's ``summary.json``: metrics (SI), output files, counts per topic.
+
+    ``complete`` is false in the copies refreshed while the comparison runs (a SIGKILL leaves
+    the last of them) and true once every output was closed; ``error`` names what stopped the
+    run early (a full disk), empty when nothing did.
+    """
+    return {
+        "complete": complete,
+        "error": error or None,
+        "metrics": dict(metrics),
+        "files": dict(files),
+        "received": dict(received),
+        "recorded": dict(recorded),
+        "undecodable": dict(undecodable),
+    }
