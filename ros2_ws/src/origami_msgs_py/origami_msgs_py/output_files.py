@@ -91,6 +91,34 @@ def check_replaceable(path: str | Path, overwrite: bool, *, directory: bool = Fa
         raise OutputExistsError(path, "exists; pass --force (overwrite:=true) to replace it")
 
 
+BAG_SUFFIXES = (".mcap", ".db3", ".yaml", ".zstd")
+"""Files a rosbag2 bag directory may hold (anything else stops :func:`remove_bag`)."""
+
+
+def remove_bag(path: str | Path) -> None:
+    """Delete a rosbag2 bag directory that ``overwrite`` allowed to replace: only a directory
+    with ``metadata.yaml`` holding nothing but bag files (no symlink, no folder) is removed.
+
+    Raises:
+        OutputError: ``path`` is not such a bag (nothing is removed) or cannot be removed.
+    """
+    path = Path(path)
+    if path.is_symlink() or not path.is_dir() or not (path / "metadata.yaml").is_file():
+        raise OutputExistsError(path, "exists and is not a rosbag2 bag; refusing to replace it")
+    children = list(path.iterdir())
+    for child in children:
+        if child.is_symlink() or not child.is_file() or child.suffix not in BAG_SUFFIXES:
+            raise OutputExistsError(
+                path, f"holds {child.name}, not a bag file; refusing to replace it"
+            )
+    try:
+        for child in children:
+            child.unlink()
+        path.rmdir()
+    except OSError as exc:
+        raise output_error(path, exc) from exc
+
+
 def ensure_parent(path: str | Path) -> Path:
     """Create the folder of ``path`` (and its parents); :class:`OutputError` when it cannot."""
     parent = Path(path).parent

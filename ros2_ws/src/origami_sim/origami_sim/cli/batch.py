@@ -20,6 +20,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
+from origami_msgs_py.output_files import OutputError, check_writable, replacing
 from tqdm import tqdm
 
 from origami_sim.hinges.registry import default_hinge_set, hinge_sets
@@ -160,6 +161,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="output path stem: writes <out>.csv and <out>.npz",
     )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--force", action="store_true", help="replace existing <out>.csv and <out>.npz")
     return p
 
 
@@ -184,9 +186,18 @@ def _options(args: argparse.Namespace) -> SimOptions:
     )
 
 
-def _write(traj: Trajectory, out: Path) -> tuple[Path, Path]:
-    out.parent.mkdir(parents=True, exist_ok=True)
-    return traj.to_csv(out.with_suffix(".csv")), traj.to_npz(out.with_suffix(".npz"))
+def _outputs(out: Path) -> tuple[Path, Path]:
+    return out.with_suffix(".csv"), out.with_suffix(".npz")
+
+
+def _write(traj: Trajectory, out: Path, force: bool) -> tuple[Path, Path]:
+    """Both files through the output policy (atomic; replaced only with ``force``)."""
+    csv_path, npz_path = _outputs(out)
+    with replacing(csv_path, force) as tmp:
+        traj.to_csv(tmp)
+    with replacing(npz_path, force) as tmp:
+        traj.to_npz(tmp)
+    return csv_path, npz_path
 
 
 def _summary(traj: Trajectory) -> str:
@@ -217,7 +228,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             sim = Simulation.from_preset(
                 args.preset or "cup_down", args.hinge_set, args.variant, opts, model=model
             )
-    except (ValueError, OSError) as exc:
+        check_writable(list(_outputs(args.out)), args.force)  # before the whole simulation
+    except (ValueError, OSError, OutputError) as exc:
         print(f"origami_batch: error: {exc}", file=sys.stderr)
         return 2
     for note in sim.notes:
@@ -248,7 +260,11 @@ def main(argv: Sequence[str] | None = None) -> int:
             )
             status = 130
     traj = sim.trajectory()
-    csv_path, npz_path = _write(traj, args.out)
+    try:
+        csv_path, npz_path = _write(traj, args.out, args.force)
+    except OutputError as exc:
+        print(f"origami_batch: error: {exc}", file=sys.stderr)
+        return 2
     print(_summary(traj))
     print(f"wrote {csv_path} and {npz_path} ({len(traj)} samples at {opts.output_rate:g} Hz)")
     return status

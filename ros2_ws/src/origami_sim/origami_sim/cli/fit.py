@@ -16,6 +16,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from origami_msgs_py.output_files import OutputError, check_writable, output_error
+
 from origami_sim.fitting.linear_fit import LOSSES, FitError
 from origami_sim.fitting.pipeline import DEFAULT_SIGN_MAP, FitOptions, run_fit
 from origami_sim.fitting.table import HingeDataError, read_hinge_csv
@@ -56,7 +58,15 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--load-sign", type=int, choices=(1, -1), default=1,
                    help="table load = sign × load on the outbound body (default 1)")
     p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
+    p.add_argument("--force", action="store_true",
+                   help="replace an existing coefficient file and plots of this --name")
     return p
+
+
+def _check_outputs(out: Path, name: str, force: bool) -> None:
+    """Refuse (before fitting) to replace this ``name``'s coefficient file or plots without
+    ``force``, and an ``out`` folder that does not take new files."""
+    check_writable([out / f"{name}.yaml", *sorted(out.glob(f"{name}_*.png"))], force)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -71,8 +81,12 @@ def main(argv: list[str] | None = None) -> int:
             load_sign=args.load_sign, plots=not args.no_plots,
         )
         table = read_hinge_csv(args.csv)
-        report = run_fit(table, args.out, options)
-    except (argparse.ArgumentTypeError, HingeDataError, FitError) as err:
+        _check_outputs(args.out, args.name, args.force)
+        try:
+            report = run_fit(table, args.out, options)
+        except OSError as exc:  # a full disk or an unwritable folder while writing
+            raise output_error(args.out, exc) from exc
+    except (argparse.ArgumentTypeError, HingeDataError, FitError, OutputError) as err:
         print(f"hinge_fit: error: {err}", file=sys.stderr)
         return 2
     print(f"{'load':5} {'law':15} {'points':>7} {'coefs':>6} {'R^2':>10} {'RMSE':>12}")

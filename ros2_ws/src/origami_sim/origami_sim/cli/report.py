@@ -29,6 +29,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
+from origami_msgs_py.output_files import OutputError, check_writable, write_text
 
 from origami_sim.hinges.energy_budget import energy_budget
 from origami_sim.hinges.registry import (
@@ -210,6 +211,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="deployed when fold 4-3 |theta1| <= this (deg)")
     p.add_argument("--json", metavar="PATH", help="also write the rows as JSON ('-' = stdout only)")
     p.add_argument("--jobs", type=int, default=1, help="runs in parallel (processes)")
+    p.add_argument("--force", action="store_true", help="replace an existing --json file")
     return p
 
 
@@ -224,7 +226,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     )
     try:
         options.validate()
-    except ValueError as exc:
+        if args.json and args.json != "-":
+            check_writable([Path(args.json)], args.force)  # before the runs
+    except (ValueError, OutputError) as exc:
         print(f"origami_report: {exc}", file=sys.stderr)
         return 2
     initial = [s.replace("-", "_") for s in args.initial] if args.initial else None
@@ -251,7 +255,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     print(header)
     print(table(rows))
     if args.json:
-        Path(args.json).write_text(json.dumps(document, indent=2) + "\n")
+        try:
+            write_text(args.json, json.dumps(document, indent=2) + "\n", overwrite=args.force)
+        except OutputError as exc:
+            print(f"origami_report: error: {exc}", file=sys.stderr)
+            return 2
         print(f"rows written to {args.json}")
     return 0
 

@@ -13,6 +13,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from origami_msgs_py.output_files import OutputError, output_error
+
 from origami_sim.synthetic.campaign import DEFAULT_SEED, FULL_TRIALS, generate_campaign
 
 
@@ -53,8 +55,11 @@ def main(argv: list[str] | None = None) -> int:
             overwrite=args.force,
             progress=lambda trial: print(f"origami_synth: {trial} ...", flush=True),
         )
-    except (FileExistsError, FileNotFoundError, ValueError) as err:
+    except (FileExistsError, FileNotFoundError, ValueError, OutputError) as err:
         print(f"origami_synth: error: {err}", file=sys.stderr)
+        return 2
+    except OSError as err:  # a full disk, an unwritable --out: one line
+        print(f"origami_synth: error: {output_error(args.out, err)}", file=sys.stderr)
         return 2
     size = sum(f.stat().st_size for p in paths for f in p.rglob("*") if f.is_file())
     print(f"origami_synth: wrote {len(paths)} SYNTHETIC trials ({size / 1e6:.2f} MB) to {args.out}")

@@ -22,7 +22,12 @@ from pathlib import Path
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
 from origami_msgs_py.convert import Sample
-from origami_msgs_py.output_files import OutputError, check_replaceable, check_writable
+from origami_msgs_py.output_files import (
+    OutputError,
+    check_replaceable,
+    check_writable,
+    remove_bag,
+)
 
 FLUSH_PERIOD_S = 0.5
 """Wall time between chunk closes (s): a SIGKILL loses at most this much of the recording."""
@@ -70,7 +75,7 @@ class ComparisonBag:
         self.path = Path(path)
         check_replaceable(self.path, overwrite, directory=True)
         if self.path.exists():
-            _remove_bag(self.path)
+            remove_bag(self.path)
         try:
             self.path.parent.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
@@ -117,18 +122,3 @@ class ComparisonBag:
         if not self.closed:
             self.closed = True
             self._writer.close()
-
-
-BAG_SUFFIXES = (".mcap", ".db3", ".yaml", ".zstd")
-
-
-def _remove_bag(path: Path) -> None:
-    """Delete a previous rosbag2 bag directory (only bag files, refuse anything else)."""
-    if not path.is_dir() or not (path / "metadata.yaml").exists():
-        raise OutputError(path, "exists and is not a rosbag2 bag; refusing to replace it")
-    for child in path.iterdir():
-        if not child.is_file() or child.is_symlink() or child.suffix not in BAG_SUFFIXES:
-            raise OutputError(path, f"holds {child.name}, not a bag file; refusing to replace it")
-    for child in path.iterdir():
-        child.unlink()
-    path.rmdir()

@@ -6,7 +6,10 @@ the comparison bag, and the contract converters decode them for the comparison. 
 pose errors and metrics are published on the comparison topics (and recorded). On SIGINT or
 SIGTERM, at any moment, the pending samples are decided, the bag is finished, the ``.rrd`` is
 flushed and finalized and the summary (console table + JSON) is written: everything received
-up to then is kept.
+up to then is kept. Every ``flush_period_s`` the bag closes a chunk, the ``.rrd`` is flushed and
+``summary.json`` is refreshed (``"complete": false``), so a SIGKILL loses at most that period
+(``vicon_bag_check --repair`` finishes the bag). Existing outputs are replaced only with
+``overwrite:=true``; a full disk or an unwritable output is one line on stderr and exit 1.
 
 Run: ``comparator --ros-args -p use_sim_time:=true -p output_dir:=out`` (follow the replay's
 ``/clock``), with ``-p viewer_url:=rerun+http://127.0.0.1:9876/proxy`` to stream to a viewer.
@@ -31,6 +34,7 @@ from origami_msgs_py.convert import (
     rclpy_class,
     serialize,
 )
+from origami_msgs_py.output_files import OutputError
 from rcl_interfaces.msg import ParameterDescriptor, ParameterType
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
@@ -39,10 +43,15 @@ from rclpy.signals import SignalHandlerOptions
 from origami_sim.compare.align import AlignTolerances
 from origami_sim.compare.geometry import scene_geometry
 from origami_sim.compare.metrics import MetricSettings
-from origami_sim.compare.record import ComparisonBag
+from origami_sim.compare.record import ComparisonBag, check_outputs
 from origami_sim.compare.rerun_log import RerunLog
 from origami_sim.compare.session import ComparisonSession, Output, SessionSettings
-from origami_sim.compare.summary import format_markdown, format_table, write_json
+from origami_sim.compare.summary import (
+    comparison_document,
+    format_markdown,
+    format_table,
+    write_json,
+)
 
 NODE_NAME = "comparator"
 NS_PER_S = 1_000_000_000
@@ -97,7 +106,13 @@ class ComparatorNode(Node):
             subject=self.subject,
             metrics_period_ns=round(p("metrics_period_s") * NS_PER_S),
         )
-        self.bag = ComparisonBag(self.bag_path, self.subject, overwrite=p("overwrite"))
+        check_outputs(self.bag_path, [self.rrd_path, self.summary_path], p("overwrite"))
+        self.bag = ComparisonBag(
+            self.bag_path,
+            self.subject,
+            overwrite=p("overwrite"),
+            flush_period_s=p("flush_period_s"),
+        )
         geometry = scene_geometry(p("model") or None, p("variant"), warn=self.get_logger().warning)
         self.log = RerunLog(
             self.rrd_path,
@@ -124,7 +139,7 @@ class ComparatorNode(Node):
             )
             for spec in input_topics(self.subject)
         ]
-        self.create_timer(p("flush_period_s"), self.log.flush)
+        self.create_timer(p("flush_period_s"), self.flush)
         self.finished = False
         self.get_logger().info(
             f"comparing; writing {self.bag_path}, {self.rrd_path} and {self.summary_path}"
@@ -143,7 +158,12 @@ class ComparatorNode(Node):
                 "Comparison bag directory; empty = <output_dir>/comparison_bag",
             ),
             ("summary_path", "", string, "Metrics JSON; empty = <output_dir>/summary.json"),
-            ("overwrite", False, boolean, "Replace an existing comparison bag at bag_path"),
+            (
+                "overwrite",
+                False,
+                boolean,
+                "Replace existing outputs (bag, .rrd, summary); else refuse to start",
+            ),
             (
                 "viewer_url",
                 "",
@@ -176,7 +196,7 @@ class ComparatorNode(Node):
                 "flush_period_s",
                 0.5,
                 double,
-                "Send buffered Rerun rows at least this often (s wall)",
+                "Close a bag chunk, flush the .rrd, refresh the summary this often (s wall)",
             ),
         ]
         for name, default, kind, description in spec:
@@ -241,31 +261,58 @@ class ComparatorNode(Node):
             total = now
         return total - start
 
-    def finish(self, publish: bool) -> str:
-        """Decide what is pending, close the bag and the .rrd, write the summary (idempotent)."""
+    def flush(self) -> None:
+        """Make what was received durable: a bag chunk, the .rrd, a refreshed summary
+        (``OutputError`` when the disk is full: the caller stops the run)."""
+        if not self.finished:
+            self.bag.flush()
+            self.log.flush()
+            self._write_summary(self.session.values(), complete=False)
+
+    def _write_summary(self, metrics: dict[str, float], complete: bool, error: str = "") -> None:
+        files = {"rrd": self.rrd_path, "bag": self.bag_path, "summary": self.summary_path}
+        document = comparison_document(
+            metrics,
+            {k: str(v) for k, v in files.items()},
+            self.session.received,
+            self.bag.counts,
+            self.undecodable,
+            complete=complete,
+            error=error,
+        )
+        write_json(self.summary_path, document, overwrite=True)  # ours since check_outputs
+
+    def finish(self, publish: bool, failure: OutputError | None = None) -> str:
+        """Decide what is pending, close the bag and the .rrd, write the summary (idempotent).
+
+        Each output is closed even when another fails; ``failure`` (what stopped the run) or
+        else the first close that failed is raised after all were tried.
+        """
         if self.finished:
             return ""
         self.finished = True
-        self._emit(self.session.finish(), publish=publish)
+        outputs = self.session.finish()  # decides what is pending: the metrics count it
+        if failure is None:  # a failed bag takes no more messages
+            self._emit(outputs, publish=publish)
         metrics = self.session.values()
         title = f"Comparison summary: {self.bag_path.name}"
-        self.log.metrics_document(format_markdown(metrics, title))
-        self.bag.close()
-        self.log.close()
-        write_json(
-            self.summary_path,
-            {
-                "metrics": metrics,
-                "files": {
-                    "rrd": str(self.rrd_path),
-                    "bag": str(self.bag_path),
-                    "summary": str(self.summary_path),
-                },
-                "received": dict(self.session.received),
-                "recorded": self.bag.counts,
-                "undecodable": dict(self.undecodable),
-            },
-        )
+        errors = [failure] if failure else []
+        for close in (
+            lambda: self.log.metrics_document(format_markdown(metrics, title)),
+            self.bag.close,
+            self.log.close,
+            lambda: self._write_summary(
+                metrics, complete=not errors, error=str(errors[0]) if errors else ""
+            ),
+        ):
+            try:
+                close()
+            except OutputError as exc:
+                errors.append(exc)
+            except Exception as exc:  # the Rerun bindings raise their own types
+                errors.append(OutputError(self.rrd_path, f"cannot finish ({exc})"))
+        if errors:
+            raise errors[0]
         return format_table(metrics, title)
 
 
@@ -283,7 +330,7 @@ def main(args: list[str] | None = None) -> int:
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     try:
         node = ComparatorNode()
-    except (OSError, ValueError) as exc:
+    except (OSError, ValueError, OutputError) as exc:
         print(f"comparator: error: {exc}", file=sys.stderr)
         rclpy.try_shutdown()
         return 1
@@ -296,15 +343,23 @@ def main(args: list[str] | None = None) -> int:
         signal.signal(sig, on_signal)
     executor = SingleThreadedExecutor()
     executor.add_node(node)
+    failure: OutputError | None = None
+    drained = 0
     try:
         while not stop and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)
         drained = node.drain(executor)
+    except OutputError as exc:  # a full disk, raised in a callback: stop, keep what is written
+        failure = exc
     finally:
         for sig in (signal.SIGINT, signal.SIGTERM):
             signal.signal(sig, signal.SIG_IGN)
         started = time.monotonic()
-        table = node.finish(publish=rclpy.ok())
+        try:
+            table = node.finish(publish=rclpy.ok(), failure=failure)
+        except OutputError as exc:
+            failure = failure or exc
+            table = ""
         print(table, flush=True)
         print(
             f"\ncomparison bag: {node.bag_path}\nrerun file:     {node.rrd_path}\n"
@@ -314,6 +369,9 @@ def main(args: list[str] | None = None) -> int:
         executor.shutdown(timeout_sec=1.0)
         node.destroy_node()
         rclpy.try_shutdown()
+    if failure is not None:
+        print(f"comparator: error: {failure}", file=sys.stderr, flush=True)
+        return 1
     node.get_logger().info(f"stopped; {drained} queued messages taken after the signal")
     return 0
 

@@ -20,6 +20,7 @@ from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
+from origami_msgs_py.output_files import OutputError, check_writable, replacing
 from origami_sim.model.rigid_fit import Refusal
 
 from vicon_replay.cli.import_mocap import ros_args_to_options
@@ -104,10 +105,8 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``vicon_article``."""
     args = build_parser().parse_args(ros_args_to_options(sys.argv[1:] if argv is None else argv))
-    if args.output.exists() and not args.force:
-        print(f"vicon_article: error: {args.output} exists (use --force)", file=sys.stderr)
-        return 1
     try:
+        check_writable([args.output], args.force)  # before reading the recording
         recording = read_recording(args.file, args.format)
         panels = {name: _expand(recording, markers, args.subject) for name, markers in args.panel}
         axes: dict[str, tuple[str, str, str]] = {}
@@ -118,9 +117,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         article = article_from_frame(
             recording, args.frame, panels, axes=axes, subject=args.subject, average=args.average
         )
-        save_article(article, args.output)
+        with replacing(args.output, args.force) as tmp:
+            save_article(article, tmp)
         tracks = fit_panels(recording, article, args.max_residual_mm * 1e-3)
-    except (MocapImportError, ArticleError, ValueError, KeyError) as error:
+    except (MocapImportError, ArticleError, ValueError, KeyError, OutputError) as error:
         message = error.args[0] if isinstance(error, KeyError) else error
         print(f"vicon_article: error: {message}", file=sys.stderr)
         return 1

@@ -1,6 +1,10 @@
 """``vicon_bag_check``: a bag's topics, counts and consistency verdict, before replaying it.
 
-Usage: ``vicon_bag_check BAG [--topics T ...] [--regex RE] [--deep] [--strict]``.
+Usage: ``vicon_bag_check BAG [--topics T ...] [--regex RE] [--deep] [--strict]``, or
+``vicon_bag_check --repair BAG [--force]`` to rebuild a recording that was killed or ran out of
+disk (no mcap footer, no or stale ``metadata.yaml``) from its complete chunks, as
+``ros2 bag reindex`` does; one line says what was recovered and what was lost, the damaged
+original is kept as ``BAG.damaged`` (``--force`` replaces an earlier one).
 
 Exit status: 0 when ``metadata.yaml`` and the storage agree, 2 when they disagree (the bag is
 still replayable from its storage; the findings say what plain rosbags would hide), 1 when the
@@ -15,6 +19,8 @@ from collections import Counter
 from collections.abc import Sequence
 
 from origami_msgs_py.bagio import Bag, BagError, select_topics
+from origami_msgs_py.bagio.reindex import reindex_bag
+from origami_msgs_py.output_files import OutputError
 
 EXIT_OK, EXIT_REFUSED, EXIT_INCONSISTENT = 0, 1, 2
 
@@ -30,7 +36,25 @@ def _parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--strict", action="store_true", help="treat a metadata/storage disagreement as an error"
     )
+    parser.add_argument(
+        "--repair",
+        action="store_true",
+        help="rebuild a bag without footer or metadata from its complete chunks, then check it",
+    )
+    parser.add_argument(
+        "--force", action="store_true", help="with --repair: replace an earlier BAG.damaged"
+    )
     return parser
+
+
+def repair_bag(path: str, force: bool) -> int:
+    """Rebuild ``path`` from its complete chunks (one line of what was kept); exit status."""
+    try:
+        print(reindex_bag(path, force=force).line())
+    except (BagError, OutputError) as exc:
+        print(f"vicon_bag_check: error: {exc}", file=sys.stderr)
+        return EXIT_REFUSED
+    return EXIT_OK
 
 
 def check_bag(path: str, topics: Sequence[str], regex: str, *, deep: bool, strict: bool) -> int:
@@ -78,6 +102,8 @@ def check_bag(path: str, topics: Sequence[str], regex: str, *, deep: bool, stric
 def main(argv: Sequence[str] | None = None) -> int:
     """Console entry point."""
     args = _parser().parse_args(argv)
+    if args.repair and (status := repair_bag(args.bag, args.force)) != EXIT_OK:
+        return status
     return check_bag(args.bag, args.topics, args.regex, deep=args.deep, strict=args.strict)
 
 

@@ -23,6 +23,8 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import TypeVar
 
+from origami_msgs_py.output_files import OutputError, check_writable, output_error, remove_bag
+
 from vicon_replay.importers import (
     READERS,
     MarkerRecording,
@@ -146,6 +148,7 @@ def build_parser() -> argparse.ArgumentParser:
         action="store_true",
         help="refuse a file with any defect instead of reporting it",
     )
+    parser.add_argument("--force", action="store_true", help="replace an existing output bag")
     return parser
 
 
@@ -167,6 +170,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``vicon_import``."""
     args = build_parser().parse_args(ros_args_to_options(sys.argv[1:] if argv is None else argv))
     try:
+        check_writable([], args.force, directories=(args.output,))  # before reading the file
         markers, segments = read_capture(args.file, args.format)
         captures = [c for c in (markers, segments) if c is not None]
         defects = [d for c in captures for d in c.defects]
@@ -187,6 +191,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         start = args.start_time
         if start is None:
             start = os.stat(args.file).st_mtime_ns
+        if args.output.exists():  # --force was given (checked above)
+            remove_bag(args.output)
         summary = recording_to_bag(
             markers,
             args.output,
@@ -196,8 +202,11 @@ def main(argv: Sequence[str] | None = None) -> int:
             max_residual_m=args.max_residual_mm * 1e-3,
             timing=args.timing,
         )
-    except (MocapImportError, ArticleError, ValueError) as error:
+    except (MocapImportError, ArticleError, ValueError, OutputError) as error:
         print(f"vicon_import: error: {error}", file=sys.stderr)
+        return 1
+    except OSError as error:  # a full disk while writing the bag: one line
+        print(f"vicon_import: error: {output_error(args.output, error)}", file=sys.stderr)
         return 1
     except KeyboardInterrupt:
         kept = " holds the frames written so far" if args.output.exists() else " was not started"
