@@ -19,7 +19,7 @@ $(STAMP): requirements.txt $(PKG_FILES)
 
 demo: $(STAMP)
 	$(PY) -m origami_sim.dynamics
-	$(PY) -m origami_twin.demo --out out
+	$(PY) -m origami_twin.demo --out out --force
 
 test: $(STAMP)
 	@# Compile (or load from numba's cache) every engine kernel once, before tests fan out.

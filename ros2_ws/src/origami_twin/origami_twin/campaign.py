@@ -19,6 +19,7 @@ from dataclasses import asdict
 from pathlib import Path
 
 import numpy as np
+from origami_msgs_py.output_files import OutputError, check_writable
 from origami_sim.compare.metrics import MetricSettings
 from origami_sim.compare.session import SessionSettings
 from origami_sim.compare.summary import write_json
@@ -144,10 +145,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--deployment-threshold-deg", type=float, default=5.0)
     parser.add_argument("--json", type=Path, help="write every trial's metrics here")
     parser.add_argument("--rrd-dir", type=Path, help="also write <trial>.rrd files here")
+    parser.add_argument("--force", action="store_true", help="replace existing --json / .rrd files")
     args = parser.parse_args(argv)
     try:
         bags = trial_bags(args.folder)
-    except FileNotFoundError as exc:
+        rrds = [args.rrd_dir / f"{bag.name}.rrd" for bag in bags] if args.rrd_dir else []
+        check_writable([*rrds, *([args.json] if args.json else [])], args.force)  # before the runs
+    except (FileNotFoundError, OutputError) as exc:
         print(f"origami_campaign: error: {exc}", file=sys.stderr)
         return 1
     if not bags:
@@ -185,7 +189,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     for name, reason in failed.items():
         print(f"not compared: {name}: {reason}")
     if args.json:
-        write_json(args.json, {"trials": [asdict(r) for r in results], "failed": failed})
+        try:
+            document = {"trials": [asdict(r) for r in results], "failed": failed}
+            write_json(args.json, document, overwrite=args.force)
+        except OutputError as exc:
+            print(f"origami_campaign: error: {exc}", file=sys.stderr)
+            return 1
         print(f"\nmetrics of every trial: {args.json}")
     return 0 if results else 1
 

@@ -12,9 +12,11 @@ When the replay reaches the end of the bag the simulator and then the comparator
 with SIGINT (their clean-shutdown path), and the demo prints where the outputs are and how to
 open them. Ctrl-C stops everything cleanly at any moment; what was received is kept.
 
-Usage: ``python -m origami_twin.demo --out out [--bag bags/<trial>] [--rate 1.0]``.
+Usage: ``python -m origami_twin.demo --out out [--bag bags/<trial>] [--rate 1.0] [--force]``.
 Outputs in ``--out``: ``comparison.rrd``, ``comparison_bag/``, ``summary.json``,
-``logs/<process>.log``.
+``logs/<process>.log``; the outputs of an earlier run are replaced only with ``--force``
+(``make demo`` passes it), and an unwritable ``--out`` is one line and exit 1 before anything
+starts.
 """
 
 from __future__ import annotations
@@ -33,6 +35,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO
 
+from origami_msgs_py.output_files import OutputError
+from origami_sim.compare.record import check_outputs
+
 from origami_twin.graph import NoFreeDomainError, claim_domain, isolated_env
 
 REPO = Path(__file__).resolve().parents[4]
@@ -40,6 +45,8 @@ REPO = Path(__file__).resolve().parents[4]
 BAGS = REPO / "bags"
 DEFAULT_BAG_LINE = re.compile(r"Default bag for `make demo`: \*\*`(bags/[^`]+)`\*\*")
 """How ``bags/README.md`` (written by the synthetic-campaign generator) names the default."""
+
+
 class DemoError(RuntimeError):
     """The demo cannot run (missing bag or executable, a process failed); the text says why."""
 
@@ -213,8 +220,17 @@ class Probe:
 class Demo:
     """Runs the three processes for one bag (see the module docstring)."""
 
-    def __init__(self, bag: Path, out: Path, rate: float, domain: int, viewer_url: str) -> None:
+    def __init__(
+        self,
+        bag: Path,
+        out: Path,
+        rate: float,
+        domain: int,
+        viewer_url: str,
+        force: bool = False,
+    ) -> None:
         self.bag, self.out, self.rate, self.domain = bag, out, rate, domain
+        self.force = force
         self.viewer_url = viewer_url
         self.logs = out / "logs"
         self.children: list[Child] = []
@@ -293,15 +309,19 @@ class Demo:
             probe.spin(0.1)
 
     def run(self) -> int:
-        """The whole job; returns the exit status."""
-        self.out.mkdir(parents=True, exist_ok=True)
+        """The whole job; returns the exit status (``OutputError`` before anything starts
+        when an output exists without ``force`` or the folder is not writable)."""
+        out = self.out
+        check_outputs(
+            out / "comparison_bag", [out / "comparison.rrd", out / "summary.json"], self.force
+        )
         print(f"origami twin demo: {self.bag} at {self.rate}x, ROS_DOMAIN_ID={self.domain}")
         comparator = self.start(
             "comparator",
             {
                 "use_sim_time": True,
                 "output_dir": self.out,
-                "overwrite": True,
+                "overwrite": self.force,
                 "recording_name": self.bag.name,
                 "viewer_url": self.viewer_url,
             },
@@ -400,6 +420,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument(
         "--viewer-url", default="", help="also stream to a viewer: rerun+http://HOST:PORT/proxy"
     )
+    parser.add_argument("--force", action="store_true", help="replace an earlier run's outputs")
     args = parser.parse_args(argv)
     if not args.rate > 0.0:
         parser.error(f"--rate must be positive, got {args.rate}")
@@ -409,7 +430,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if not bag.exists():
             raise DemoError(f"{bag}: no such bag")
         with claim_domain(args.domain_id) as domain:
-            demo = Demo(bag, args.out.resolve(), args.rate, domain, args.viewer_url)
+            demo = Demo(bag, args.out.resolve(), args.rate, domain, args.viewer_url, args.force)
             try:
                 return demo.run()
             finally:
@@ -420,7 +441,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             demo.stop_all()
             demo.report(demo.logs / "comparator.log")
         return 130
-    except (DemoError, NoFreeDomainError) as exc:
+    except (DemoError, NoFreeDomainError, OutputError) as exc:
         print(f"demo: error: {exc}", file=sys.stderr)
         return 1
 

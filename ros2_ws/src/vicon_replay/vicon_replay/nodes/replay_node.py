@@ -30,6 +30,7 @@ import rclpy
 from origami_msgs_py import contract
 from origami_msgs_py.bagio import Bag, BagError, BagMessage, parse_remaps, select_topics
 from origami_msgs_py.convert import deserialize, from_message, serialize
+from origami_msgs_py.output_files import OutputError, check_writable, write_text
 from origami_msgs_py.samples import HingeStates, PanelPose, Pose
 from origami_sim.measured import deriver as hinge_states
 from origami_sim.measured.measurement import FrameAssembler, Measurement
@@ -93,6 +94,8 @@ class ReplayNode(Node):
         p = self._param
         if not p("bag"):
             raise BagError("parameter 'bag' is required: --ros-args -p bag:=<bag directory or file>")
+        if p("summary_file"):  # refused now, not after the whole replay
+            check_writable([Path(p("summary_file"))], p("overwrite"))
         self.bag = Bag(p("bag"))
         self.bag.open()
         for finding in self.bag.consistency.findings:
@@ -171,6 +174,7 @@ class ReplayNode(Node):
             ("subject", contract.SUBJECT, d("Vicon subject of the measured panels", string)),
             ("realtime_priority", 0, d("SCHED_FIFO priority of the replay thread (1-99); 0 = off", integer)),
             ("summary_file", "", d("Also write the end-of-replay summary to this JSON file", string)),
+            ("overwrite", False, d("Replace an existing summary_file (else refuse to start)", boolean)),
             ("seek_to", 0.0, d("Bag time (s from the bag start) for ~/seek; setting it seeks", double)),
         ]
         runtime = {"rate", "seek_to"}
@@ -463,7 +467,7 @@ class ReplayNode(Node):
                 "release_stamp_ns": None if self.release is None else self.release.stamp_ns,
                 **self.player.stats.as_dict(),
             }
-            Path(path).write_text(json.dumps(document, indent=2) + "\n")
+            write_text(path, json.dumps(document, indent=2) + "\n", overwrite=self._param("overwrite"))
         return text
 
     def short_reads(self) -> dict[str, tuple[int, int]]:
@@ -525,7 +529,7 @@ def main(args: list[str] | None = None) -> int:
     sys.setswitchinterval(2e-4)
     try:
         node = ReplayNode()
-    except (BagError, ValueError) as exc:
+    except (BagError, ValueError, OutputError) as exc:
         print(f"vicon_replay: error: {exc}", file=sys.stderr)
         rclpy.try_shutdown()
         return 1
@@ -550,7 +554,11 @@ def main(args: list[str] | None = None) -> int:
         node.get_logger().error(f"replay stopped: {exc}")
         code = 1
     node.finish_measurements()
-    summary = node.summary()
+    try:
+        summary = node.summary()
+    except OutputError as exc:  # summary_file: a full disk, an unwritable folder
+        print(f"vicon_replay: error: {exc}", file=sys.stderr)
+        summary, code = node.player.stats.format(), 1
     print(summary, flush=True)
     node.get_logger().info(summary)
     node.linger()
