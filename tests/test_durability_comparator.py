@@ -1,0 +1,138 @@
+"""The comparator's outputs survive SIGKILL and a full disk, against a real replay of a shipped
+(SYNTHETIC, bags/README.md) bag: ``vicon_bag_check --repair`` makes the killed bag readable with
+all but at most the last second (wall) of what was received, ``read_rrd`` returns the readable
+rows of the killed ``.rrd``, and a file-size limit mid-run is one line, exit 1, and outputs that
+read back.
+
+The replay runs at 0.25x (the 3 s bag lasts 12 s) so that a kill at 10 s is mid-replay. The
+test waits for events (subscriptions matched, the bag file growing), never for fixed times;
+the 2 s and 10 s before the kill are the point of the test.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+import warnings
+from pathlib import Path
+
+import pytest
+from origami_msgs_py import contract
+from origami_msgs_py.bag import read_samples
+from origami_sim.compare.rrd_read import read_rrd
+from origami_twin.demo import Probe, recorded_topics
+from rosgraph_msgs.msg import Clock
+
+pytestmark = [pytest.mark.ros]
+REPO = Path(__file__).resolve().parents[1]
+SHIPPED_BAG = REPO / "bags" / "cup_up_01"
+RATE = 0.25
+LOSS_ALLOWED_S = 1.0
+P1 = contract.panel_pose_topic("P1").name
+PY = [sys.executable, "-m"]
+
+
+def start_comparator(ros_graph, out: Path, *prefix: str):
+    args = [*prefix, *PY, "origami_sim.nodes.comparator_node", "--ros-args"]
+    for item in ("use_sim_time:=true", f"output_dir:={out}", "flush_period_s:=0.5"):
+        args += ["-p", item]
+    process = ros_graph.start(args, "comparator")
+    probe = ros_graph.node("probe")
+    assert ros_graph.spin_until(lambda: probe.count_subscribers(P1) >= 1, 90.0), ros_graph.log(
+        "comparator"
+    )
+    return process
+
+
+def start_replay(ros_graph, rate: float):
+    command = [*PY, "vicon_replay.nodes.replay_node", "--ros-args", "-r", "__node:=replay"]
+    for item in (f"bag:={SHIPPED_BAG}", f"rate:={rate}", "start_paused:=true"):
+        command += ["-p", item]
+    replay = ros_graph.start(command, "replay")
+    with Probe(ros_graph.domain_id) as probe:
+        probe.resume_when_matched("replay", recorded_topics(SHIPPED_BAG))
+    return replay
+
+
+def source_log_times(topic: str) -> list[int]:
+    return [stamp for _, stamp, _ in read_samples(SHIPPED_BAG, [topic])]
+
+
+@pytest.mark.parametrize("after_s", [2.0, 10.0], ids=["2s", "10s"])
+def test_sigkill_leaves_a_repairable_bag_and_a_readable_rrd(
+    ros_graph, tmp_path: Path, after_s: float
+) -> None:
+    out = tmp_path / "out"
+    comparator = start_comparator(ros_graph, out)
+    clock: list[tuple[float, int]] = []
+    watch = ros_graph.node("clock_watch")
+    watch.create_subscription(
+        Clock,
+        "/clock",
+        lambda m: clock.append((time.monotonic(), m.clock.sec * 10**9 + m.clock.nanosec)),
+        10,
+    )
+    start_replay(ros_graph, RATE)
+    started = time.monotonic()
+    mcap = out / "comparison_bag" / "comparison_bag.mcap"
+    assert ros_graph.spin_until(lambda: mcap.exists() and mcap.stat().st_size > 4096, 60.0), (
+        "the comparator wrote no chunk: " + ros_graph.log("comparator")
+    )
+    ros_graph.spin_until(lambda: time.monotonic() >= started + after_s, after_s + 1.0)
+    os.killpg(comparator.pid, signal.SIGKILL)
+    killed_at = time.monotonic()
+    assert comparator.wait(timeout=10) == -signal.SIGKILL
+    assert clock, "no /clock seen"
+    # What was received up to one second before the kill must be in the repaired bag.
+    due_ns = max((ns for wall, ns in clock if wall <= killed_at - LOSS_ALLOWED_S), default=0)
+
+    bag = out / "comparison_bag"
+    repair = subprocess.run(
+        [*PY, "vicon_replay.cli.bag_check", "--repair", bag], capture_output=True, text=True
+    )
+    assert repair.returncode == 0, repair.stdout + repair.stderr
+    assert repair.stdout.splitlines()[0].startswith(f"{bag}: repaired, "), repair.stdout
+    source = source_log_times(P1)
+    recorded = [s.stamp_ns for _, _, s in read_samples(bag, [P1])]
+    source_stamps = [s.stamp_ns for _, _, s in read_samples(SHIPPED_BAG, [P1])]
+    assert recorded == source_stamps[: len(recorded)]  # a prefix: nothing missing inside
+    assert len(recorded) >= sum(1 for t in source if t <= due_ns), (len(recorded), due_ns)
+    assert len(recorded) < len(source)  # killed mid-replay
+    assert (out / "comparison_bag.damaged").is_dir()  # the original is kept
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # a truncated file warns; its rows are what counts
+        contents = read_rrd(out / "comparison.rrd")
+    times, _ = contents.series("/world/measured/P1", "Transform3D:translation")
+    assert set(times.tolist()) <= set(source_stamps)
+    assert len(times) >= sum(1 for t in source if t <= due_ns)
+    summary = json.loads((out / "summary.json").read_text())  # refreshed while running
+    assert summary["complete"] is False and summary["received"].get(P1, 0) > 0
+
+
+def test_a_full_disk_mid_run_is_one_line_exit_1_and_readable_outputs(
+    ros_graph, tmp_path: Path
+) -> None:
+    out = tmp_path / "out"
+    limit = 400_000  # bytes per file: the bag passes it after about a second of markers
+    comparator = start_comparator(ros_graph, out, "prlimit", f"--fsize={limit}")
+    start_replay(ros_graph, 1.0)
+    assert comparator.wait(timeout=90) == 1, ros_graph.log("comparator")
+    log = ros_graph.log("comparator")
+    errors = [line for line in log.splitlines() if line.startswith("comparator: error:")]
+    assert len(errors) == 1 and "file size limit reached" in errors[0], log
+    assert "Traceback" not in log
+    bag = out / "comparison_bag"
+    if subprocess.run([*PY, "vicon_replay.cli.bag_check", bag], capture_output=True).returncode:
+        repair = subprocess.run([*PY, "vicon_replay.cli.bag_check", "--repair", bag])
+        assert repair.returncode == 0
+    recorded = [s.stamp_ns for _, _, s in read_samples(bag, [P1])]
+    source_stamps = [s.stamp_ns for _, _, s in read_samples(SHIPPED_BAG, [P1])]
+    assert 0 < len(recorded) < len(source_stamps)
+    assert recorded == source_stamps[: len(recorded)]
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["complete"] is False and "file size limit" in summary["error"]
