@@ -3,9 +3,9 @@ output is never replaced without --force / overwrite:=true, a symlink or a devic
 temporary files have unique names beside the target, and a full disk (``prlimit --fsize``) or an
 unwritable folder is one line on stderr and a non-zero exit, with no traceback.
 
-Unwritable folders: mode 0555; when the tests run as root (who ignores modes) the tool runs as
-``nobody`` through ``setpriv``. Inputs are SYNTHETIC (tests/test_fit_tool.py, seed 404) or the
-shipped synthetic bags."""
+Unwritable folders: mode 0555, and immutable (``chattr +i``) when the tests run as root, who
+ignores modes. Inputs are SYNTHETIC (tests/test_fit_tool.py, seed 404) or the shipped synthetic
+bags."""
 
 from __future__ import annotations
 
@@ -33,7 +33,7 @@ from test_fit_tool import write_synthetic_csv
 
 REPO = Path(__file__).resolve().parents[1]
 SHIPPED_BAG = REPO / "bags" / "cup_up_01"
-NOBODY = 65534
+UNWRITABLE = ("permission denied", "operation not permitted")
 
 
 # -- the policy ------------------------------------------------------------------------------
@@ -42,7 +42,7 @@ NOBODY = 65534
 def test_an_existing_file_is_replaced_only_with_overwrite(tmp_path: Path) -> None:
     target = tmp_path / "summary.json"
     write_text(target, "first")
-    with pytest.raises(OutputExistsError, match="summary.json: exists; pass --force"):
+    with pytest.raises(OutputExistsError, match=r"summary\.json: exists; pass --force"):
         write_text(target, "second")
     assert target.read_text() == "first"
     write_text(target, "second", overwrite=True)
@@ -116,38 +116,43 @@ def test_check_replaceable_names_the_path_and_the_way_out(tmp_path: Path) -> Non
 # -- every tool --------------------------------------------------------------------------------
 
 
-def run(args: list[str], as_nobody: bool = False, env: dict[str, str] | None = None, **kw):
-    """Run a tool; as ``nobody`` when asked and this process is root (modes do not bind root)."""
-    prefix = []
-    if as_nobody and os.geteuid() == 0:
-        prefix = ["setpriv", f"--reuid={NOBODY}", f"--regid={NOBODY}", "--clear-groups"]
-    return subprocess.run(
-        [*prefix, *map(str, args)], capture_output=True, text=True, timeout=240, env=env, **kw
-    )
+def run(args: list[str], env: dict[str, str] | None = None) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([str(a) for a in args], capture_output=True, text=True, timeout=300, env=env)
+
+
+def lock(folder: Path, locked: bool) -> None:
+    """Make ``folder`` unwritable (or writable again), for root too."""
+    if locked:
+        folder.chmod(0o555)
+    if os.geteuid() == 0:
+        flag = "+i" if locked else "-i"
+        failed = subprocess.run(["chattr", flag, str(folder)], capture_output=True).returncode
+        if failed and locked:
+            pytest.skip("running as root and chattr +i is not available here")
+    if not locked:
+        folder.chmod(0o755)
 
 
 @pytest.fixture
 def world(tmp_path: Path) -> Iterator[Path]:
-    """A folder every user may read (inputs) with ``locked/`` that nobody may write."""
+    """Inputs (a hinge CSV, a trial folder) and ``locked/``, a folder no one may write."""
     base = Path(tempfile.mkdtemp(prefix="output-policy-", dir="/tmp"))
-    base.chmod(0o755)
-    (base / "home").mkdir(mode=0o777)
-    (base / "home").chmod(0o777)
+    (base / "home").mkdir()
     write_synthetic_csv(base / "hinge.csv")
-    (base / "hinge.csv").chmod(0o644)
     (base / "locked").mkdir()
-    (base / "locked").chmod(0o555)
+    (base / "trials").mkdir()
+    shutil.copytree(SHIPPED_BAG, base / "trials" / SHIPPED_BAG.name)
+    lock(base / "locked", True)
     try:
         yield base
     finally:
-        (base / "locked").chmod(0o755)
+        lock(base / "locked", False)
         shutil.rmtree(base, ignore_errors=True)
 
 
 def tool_env(base: Path, domain: int) -> dict[str, str]:
     env = isolated_env(domain)
     env.update(HOME=str(base / "home"), ROS_LOG_DIR=str(base / "home" / "ros"))
-    env["NUMBA_CACHE_DIR"] = str(base / "home" / "numba")
     return env
 
 
@@ -200,11 +205,10 @@ def one_line_error(result: subprocess.CompletedProcess[str], *expected: str) -> 
 @pytest.mark.parametrize("tool", TOOLS)
 def test_an_unwritable_folder_is_one_line_and_a_non_zero_exit(world: Path, tool: str) -> None:
     out = world / "locked" / "out"
-    (world / "trials").mkdir()
-    shutil.copytree(SHIPPED_BAG, world / "trials" / SHIPPED_BAG.name)
     with claim_domain() as domain:
-        result = run(commands(world, out, domain)[tool], as_nobody=True, env=tool_env(world, domain))
-    one_line_error(result, str(world / "locked"), "permission denied")
+        result = run(commands(world, out, domain)[tool], env=tool_env(world, domain))
+    line = one_line_error(result, str(world / "locked"))
+    assert any(reason in line for reason in UNWRITABLE), line
     assert not out.exists()
 
 
@@ -212,8 +216,6 @@ def test_an_unwritable_folder_is_one_line_and_a_non_zero_exit(world: Path, tool:
 def test_an_existing_output_is_never_replaced_without_force(world: Path, tool: str) -> None:
     out = world / "out"
     out.mkdir()
-    (world / "trials").mkdir()
-    shutil.copytree(SHIPPED_BAG, world / "trials" / SHIPPED_BAG.name)
     existing = out / FIRST_OUTPUT[tool]
     if tool == "origami_synth":
         existing.mkdir()
@@ -237,7 +239,6 @@ def test_a_full_disk_is_one_line_and_a_non_zero_exit(world: Path, tool: str) -> 
     """``prlimit --fsize`` on the tool: every write past 200 bytes fails with EFBIG."""
     out = world / "out"
     with claim_domain() as domain:
-        env = tool_env(world, domain)
-        env.pop("NUMBA_CACHE_DIR")  # the dynamics' compiled cache is read where it was built
-        result = run(["prlimit", "--fsize=200", *commands(world, out, domain)[tool]], env=env)
+        command = ["prlimit", "--fsize=200", *commands(world, out, domain)[tool]]
+        result = run(command, env=tool_env(world, domain))
     one_line_error(result, "file size limit reached")

@@ -70,9 +70,6 @@ class _WholeWrites:
         os.lseek(self.fd, size, os.SEEK_SET)
         self.position = size
 
-    def fsync(self) -> None:
-        os.fsync(self.fd)
-
     def close(self) -> None:
         if self.fd >= 0:
             os.close(self.fd)
@@ -212,9 +209,8 @@ class ContractBagWriter:
         storage = self._storage
         if storage.chunk.msgs:
             good = storage.bio.tell()
-            try:
-                storage.close_chunk()
-                storage.bio.fsync()
+            try:  # no fsync: the kernel keeps a written chunk through a SIGKILL, and an fsync
+                storage.close_chunk()  # on a busy disk can stall the recorder for seconds
             except OSError as exc:
                 self._fail(good, exc)
         self._flushed_counts = dict(self.counts)
@@ -288,6 +284,7 @@ class ContractBagWriter:
                 self.path / "metadata.yaml",
                 bag_metadata_yaml(writer, self.path.name + ".mcap", counts),
                 overwrite=True,
+                sync=False,  # refreshed on every flush
             )
         except OutputError:
             if not best_effort:

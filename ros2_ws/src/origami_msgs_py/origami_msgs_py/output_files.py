@@ -151,13 +151,15 @@ def check_writable(
 
 
 @contextmanager
-def replacing(path: str | Path, overwrite: bool) -> Iterator[Path]:
+def replacing(path: str | Path, overwrite: bool, sync: bool = True) -> Iterator[Path]:
     """Yield a new, empty temporary file beside ``path`` to write; on success it is synced
     and renamed over ``path`` (checked with :func:`check_replaceable` first), on any error it
     is removed. ``OSError`` raised while writing becomes :class:`OutputError`.
 
     Use it for libraries that take a file name (``savefig``, ``pyarrow``, ``ezc3d``): the
     temporary name keeps the target's suffix, so a format chosen by suffix is the same.
+    ``sync=False`` skips the ``fsync`` (a file refreshed every second: still atomic for every
+    reader, but a power cut may leave the previous version).
     """
     path = Path(path)
     check_replaceable(path, overwrite)
@@ -172,7 +174,8 @@ def replacing(path: str | Path, overwrite: bool) -> Iterator[Path]:
     tmp = Path(name)
     try:
         yield tmp
-        _sync(tmp)
+        if sync:
+            _sync(tmp)
         check_replaceable(path, overwrite)  # the target may have appeared meanwhile
         os.replace(tmp, path)
     except OSError as exc:
@@ -183,16 +186,16 @@ def replacing(path: str | Path, overwrite: bool) -> Iterator[Path]:
         raise
 
 
-def write_bytes(path: str | Path, data: bytes, overwrite: bool = False) -> Path:
-    """Write ``data`` to ``path`` atomically under the policy; returns the path."""
-    with replacing(path, overwrite) as tmp, open(tmp, "wb") as stream:
+def write_bytes(path: str | Path, data: bytes, overwrite: bool = False, sync: bool = True) -> Path:
+    """Write ``data`` to ``path`` atomically under the policy (see :func:`replacing`)."""
+    with replacing(path, overwrite, sync) as tmp, open(tmp, "wb") as stream:
         stream.write(data)
     return Path(path)
 
 
-def write_text(path: str | Path, text: str, overwrite: bool = False) -> Path:
-    """Write UTF-8 ``text`` to ``path`` atomically under the policy; returns the path."""
-    return write_bytes(path, text.encode("utf-8"), overwrite)
+def write_text(path: str | Path, text: str, overwrite: bool = False, sync: bool = True) -> Path:
+    """Write UTF-8 ``text`` to ``path`` atomically under the policy (see :func:`replacing`)."""
+    return write_bytes(path, text.encode("utf-8"), overwrite, sync)
 
 
 def _sync(path: Path) -> None:

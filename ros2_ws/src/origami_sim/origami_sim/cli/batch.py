@@ -217,6 +217,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``origami_batch``."""
     args = build_parser().parse_args(argv)
     try:
+        check_writable(list(_outputs(args.out)), args.force)  # before the whole simulation
         overrides = {} if args.alpha_deg is None else {"alpha": float(np.radians(args.alpha_deg))}
         model = load_model(args.model, **overrides)
         opts = _options(args)
@@ -228,7 +229,6 @@ def main(argv: Sequence[str] | None = None) -> int:
             sim = Simulation.from_preset(
                 args.preset or "cup_down", args.hinge_set, args.variant, opts, model=model
             )
-        check_writable(list(_outputs(args.out)), args.force)  # before the whole simulation
     except (ValueError, OSError, OutputError) as exc:
         print(f"origami_batch: error: {exc}", file=sys.stderr)
         return 2

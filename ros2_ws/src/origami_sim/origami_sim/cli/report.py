@@ -229,7 +229,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         if args.json and args.json != "-":
             check_writable([Path(args.json)], args.force)  # before the runs
     except (ValueError, OutputError) as exc:
-        print(f"origami_report: {exc}", file=sys.stderr)
+        print(f"origami_report: error: {exc}", file=sys.stderr)
         return 2
     initial = [s.replace("-", "_") for s in args.initial] if args.initial else None
     runs = plan(selected_sets(args.sets), initial)

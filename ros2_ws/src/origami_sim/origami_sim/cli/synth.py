@@ -13,7 +13,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from origami_msgs_py.output_files import OutputError, output_error
+from origami_msgs_py.output_files import OutputError, check_writable, output_error
 
 from origami_sim.synthetic.campaign import DEFAULT_SEED, FULL_TRIALS, generate_campaign
 
@@ -47,6 +47,7 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     n = FULL_TRIALS if args.full else args.trials
     try:
+        check_writable([args.out / "README.md"], overwrite=True)  # --out takes files, first
         paths = generate_campaign(
             args.out,
             seed=args.seed,

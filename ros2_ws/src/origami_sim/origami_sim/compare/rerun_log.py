@@ -261,7 +261,7 @@ class RerunLog:
         columns.values.clear()
         columns.labels.clear()
 
-    def flush(self, timeout_s: float = 0.5) -> None:
+    def flush(self, timeout_s: float = 0.05) -> None:
         """Send every buffered row now (keeps a live viewer current) and push it to the file,
         waiting at most ``timeout_s``: a SIGKILL loses only what came after. A flush that
         fails (a slow viewer, a full disk) is kept in :attr:`flush_error`, not raised."""

@@ -163,16 +163,19 @@ def _json_safe(value: Any) -> Any:
     return value
 
 
-def write_json(path: str | Path, document: Mapping[str, Any], overwrite: bool = False) -> Path:
+def write_json(
+    path: str | Path, document: Mapping[str, Any], overwrite: bool = False, sync: bool = True
+) -> Path:
     """Write ``document`` (SI, NaN as null) to ``path`` atomically; returns the path.
 
     Through :mod:`origami_msgs_py.output_files`: a reader never sees a half-written file, an
-    existing ``path`` is replaced only with ``overwrite`` (never a symlink or a device node).
+    existing ``path`` is replaced only with ``overwrite`` (never a symlink or a device node);
+    ``sync=False`` for a copy refreshed on a period (no ``fsync``).
 
     Raises:
         OutputError: ``path`` exists, or cannot be written (disk full, permission).
     """
-    return write_text(path, json.dumps(_json_safe(document), indent=2) + "\n", overwrite)
+    return write_text(path, json.dumps(_json_safe(document), indent=2) + "\n", overwrite, sync)
 
 
 def comparison_document(

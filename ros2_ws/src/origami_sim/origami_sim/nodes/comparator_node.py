@@ -280,7 +280,8 @@ class ComparatorNode(Node):
             complete=complete,
             error=error,
         )
-        write_json(self.summary_path, document, overwrite=True)  # ours since check_outputs
+        # ours since check_outputs; the periodic copies are not synced (see write_json)
+        write_json(self.summary_path, document, overwrite=True, sync=complete)
 
     def finish(self, publish: bool, failure: OutputError | None = None) -> str:
         """Decide what is pending, close the bag and the .rrd, write the summary (idempotent).
