@@ -100,8 +100,8 @@ def read_rrd(path: str | Path) -> RrdContents:
 
 
 def _intact_length(path: Path) -> int | None:
-    """Bytes of ``path`` up to its last complete frame, None when nothing is lost that way
-    (not an .rrd, no complete frame, or a complete file that failed for another reason)."""
+    """Bytes of ``path`` up to its last complete data frame (before an end frame whose footer
+    may be cut), None when there is no such frame or the file is not an ``.rrd``."""
     try:
         with open(path, "rb") as stream:
             data = stream.read()
@@ -115,8 +115,7 @@ def _intact_length(path: Path) -> int | None:
         if kind == END_FRAME or at + FRAME_HEADER.size + length > len(data):
             break
         at += FRAME_HEADER.size + length
-    complete = at + FRAME_HEADER.size <= len(data) and FRAME_HEADER.unpack_from(data, at)[0] == 0
-    return None if complete or at == STREAM_HEADER_BYTES else at
+    return None if at == STREAM_HEADER_BYTES else at
 
 
 def _read(path: str | Path) -> RrdContents:
