@@ -83,7 +83,7 @@ def test_a_cut_chunk_is_reported_as_lost_and_the_rest_recovered(tmp_path: Path) 
     assert "lost" in report.line() and "bag.damaged" in report.line()
     assert len(list(read_samples(bag))) == 400
     with (bag.with_name("bag.damaged") / "bag.mcap").open("rb") as stream:
-        head = stream.read(size - 1000)  # now into the last chunk: it is lost, the rest kept
+        head = stream.read(size - 5000)  # now into the last chunk: it is lost, the rest kept
     cut = tmp_path / "cut"
     cut.mkdir()
     (cut / "cut.mcap").write_bytes(head)

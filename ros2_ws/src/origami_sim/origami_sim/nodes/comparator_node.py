@@ -139,7 +139,9 @@ class ComparatorNode(Node):
             )
             for spec in input_topics(self.subject)
         ]
-        self.create_timer(p("flush_period_s"), self.flush)
+        self._flush_period_s = p("flush_period_s")
+        self._next_flush = time.monotonic() + self._flush_period_s
+        self.create_timer(self._flush_period_s, self.flush)  # also when nothing arrives
         self.finished = False
         self.get_logger().info(
             f"comparing; writing {self.bag_path}, {self.rrd_path} and {self.summary_path}"
@@ -230,6 +232,8 @@ class ComparatorNode(Node):
         )
         if sample is not None:
             self._emit(self.session.on_sample(topic, sample), publish=True)
+        if time.monotonic() >= self._next_flush:  # a busy executor may starve the timer
+            self.flush()
 
     def _emit(self, outputs: list[Output], publish: bool) -> None:
         for topic, sample in outputs:
@@ -265,6 +269,7 @@ class ComparatorNode(Node):
         """Make what was received durable: a bag chunk, the .rrd, a refreshed summary
         (``OutputError`` when the disk is full: the caller stops the run)."""
         if not self.finished:
+            self._next_flush = time.monotonic() + self._flush_period_s
             self.bag.flush()
             self.log.flush()
             self._write_summary(self.session.values(), complete=False)
