@@ -195,7 +195,7 @@ TOOLS = sorted(FIRST_OUTPUT)
 def one_line_error(result: subprocess.CompletedProcess[str], *expected: str) -> str:
     assert result.returncode != 0, result.stdout + result.stderr
     assert "Traceback" not in result.stderr + result.stdout, result.stderr
-    lines = [line for line in result.stderr.splitlines() if "error" in line]
+    lines = [line for line in result.stderr.splitlines() if ": error: " in line]
     assert len(lines) == 1, result.stderr
     for text in expected:
         assert text in lines[0], lines[0]

@@ -15,12 +15,13 @@ it has and exits with status 130.
 from __future__ import annotations
 
 import argparse
+import errno
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
-from origami_msgs_py.output_files import OutputError, check_writable, replacing
+from origami_msgs_py.output_files import OutputError, check_writable, output_error, replacing
 from tqdm import tqdm
 
 from origami_sim.hinges.registry import default_hinge_set, hinge_sets
@@ -229,7 +230,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             sim = Simulation.from_preset(
                 args.preset or "cup_down", args.hinge_set, args.variant, opts, model=model
             )
-    except (ValueError, OSError, OutputError) as exc:
+    except OSError as exc:  # a model file that cannot be read, or a disk full already
+        full = exc.errno in (errno.ENOSPC, errno.EFBIG, errno.EDQUOT, errno.EROFS)
+        message = output_error(exc.filename or args.out, exc) if full else exc
+        print(f"origami_batch: error: {message}", file=sys.stderr)
+        return 2
+    except (ValueError, OutputError) as exc:
         print(f"origami_batch: error: {exc}", file=sys.stderr)
         return 2
     for note in sim.notes:
