@@ -57,7 +57,7 @@ def test_the_comparison_bag_carries_the_provenance(tmp_path: Path) -> None:
 
 def test_summary_json_carries_the_provenance(tmp_path: Path) -> None:
     provenance = Provenance.of_process(source="trial", data="measured")
-    path = write_json(tmp_path / "summary.json", {"metrics": {"x_s": 1.0}}, provenance)
+    path = write_json(tmp_path / "summary.json", {"metrics": {"x_s": 1.0}}, provenance=provenance)
     document = json.loads(path.read_text())
     assert document["provenance"] == provenance.as_dict()
     path = write_json(tmp_path / "default.json", {"metrics": {}})

@@ -56,6 +56,7 @@ PARAMETERS: tuple[ParameterSpec, ...] = (
       "root/CAP_SYS_NICE; 0 = off", minimum=0, maximum=99),
     P("summary_file", "string", "", "Also write the end-of-replay summary to this JSON file "
       "(counts per topic, release stamp)"),
+    P("overwrite", "bool", False, "Replace an existing `summary_file` (else refuse to start)"),
 )
 
 
@@ -81,6 +82,7 @@ class ReplayOptions:
     seek_to: float = 0.0
     realtime_priority: int = 0
     summary_file: str = ""
+    overwrite: bool = False
 
     @classmethod
     def from_parameters(cls, given: Mapping[str, Any]) -> ReplayOptions:

@@ -23,6 +23,7 @@ import numpy as np
 from origami_msgs_py import contract
 from origami_msgs_py.bagio import Bag, BagError, BagMessage, parse_remaps, select_topics
 from origami_msgs_py.convert import deserialize, from_message, rclpy_class, serialize
+from origami_msgs_py.output_files import check_writable, write_text
 from origami_msgs_py.samples import HingeStates, PanelPose, Pose
 from origami_sim.measured import deriver as hinge_states
 from origami_sim.measured.measurement import FrameAssembler, Measurement
@@ -62,11 +63,14 @@ class ReplaySession:
 
     Raises:
         BagError: The bag cannot be replayed (the text names it and why).
+        OutputError: ``summary_file`` exists (without ``overwrite``) or cannot be written.
     """
 
     def __init__(self, options: ReplayOptions, warn: Callable[[str], None]) -> None:
         self.options = options
         self.warn = warn
+        if options.summary_file:  # refused now, not after the whole replay
+            check_writable([Path(options.summary_file)], options.overwrite)
         self.bag = Bag(options.bag)
         self.bag.open()
         for finding in self.bag.consistency.findings:
@@ -304,8 +308,12 @@ class ReplaySession:
             f"{stats.total_skipped} skipped"
         )
 
-    def summary(self) -> str:
-        """The end-of-replay summary (also written to ``summary_file`` when set)."""
+    def summary(self, write: bool = True) -> str:
+        """The end-of-replay summary (also written to ``summary_file`` when set and ``write``).
+
+        Raises:
+            OutputError: ``summary_file`` cannot be written (one line with the reason).
+        """
         assert self.player is not None
         text = self.player.stats.format()
         short = self.short_reads()
@@ -313,7 +321,7 @@ class ReplaySession:
             f"\n  SHORT READ {topic}: {seen} of {stored} stored messages"
             for topic, (seen, stored) in short.items()
         )
-        if self.options.summary_file:
+        if self.options.summary_file and write:
             document = {
                 "bag": str(self.bag.path),
                 "consistency": self.bag.consistency.verdict(),
@@ -327,7 +335,11 @@ class ReplaySession:
                 ),
                 **self.player.stats.as_dict(),
             }
-            Path(self.options.summary_file).write_text(json.dumps(document, indent=2) + "\n")
+            write_text(
+                self.options.summary_file,
+                json.dumps(document, indent=2) + "\n",
+                overwrite=self.options.overwrite,
+            )
         return text
 
     def short_reads(self) -> dict[str, tuple[int, int]]:

@@ -15,11 +15,13 @@ it has and exits with status 130.
 from __future__ import annotations
 
 import argparse
+import errno
 import sys
 from collections.abc import Sequence
 from pathlib import Path
 
 import numpy as np
+from origami_msgs_py.output_files import OutputError, check_writable, output_error, replacing
 from origami_msgs_py.provenance import Provenance
 from tqdm import tqdm
 
@@ -190,6 +192,7 @@ def build_parser() -> argparse.ArgumentParser:
         help="output path stem: writes <out>.csv and <out>.npz",
     )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--force", action="store_true", help="replace existing <out>.csv and <out>.npz")
     return p
 
 
@@ -214,12 +217,20 @@ def _options(args: argparse.Namespace) -> SimOptions:
     )
 
 
-def _write(traj: Trajectory, out: Path, provenance: Provenance) -> tuple[Path, Path]:
-    out.parent.mkdir(parents=True, exist_ok=True)
-    return (
-        traj.to_csv(out.with_suffix(".csv"), provenance),
-        traj.to_npz(out.with_suffix(".npz"), provenance),
-    )
+def _outputs(out: Path) -> tuple[Path, Path]:
+    return out.with_suffix(".csv"), out.with_suffix(".npz")
+
+
+def _write(
+    traj: Trajectory, out: Path, force: bool, provenance: Provenance
+) -> tuple[Path, Path]:
+    """Both files through the output policy (atomic; replaced only with ``force``)."""
+    csv_path, npz_path = _outputs(out)
+    with replacing(csv_path, force) as tmp:
+        traj.to_csv(tmp, provenance)
+    with replacing(npz_path, force) as tmp:
+        traj.to_npz(tmp, provenance)
+    return csv_path, npz_path
 
 
 def _summary(traj: Trajectory) -> str:
@@ -239,6 +250,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``origami_batch``."""
     args = build_parser().parse_args(argv)
     try:
+        check_writable(list(_outputs(args.out)), args.force)  # before the whole simulation
         overrides = {} if args.alpha_deg is None else {"alpha": float(np.radians(args.alpha_deg))}
         model = load_model(args.model, **overrides)
         opts = _options(args)
@@ -250,7 +262,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             sim = Simulation.from_preset(
                 args.preset or "cup_down", args.hinge_set, args.variant, opts, model=model
             )
-    except (ValueError, OSError) as exc:
+    except OSError as exc:  # a model file that cannot be read, or a disk full already
+        full = exc.errno in (errno.ENOSPC, errno.EFBIG, errno.EDQUOT, errno.EROFS)
+        message = output_error(exc.filename or args.out, exc) if full else exc
+        print(f"origami_batch: error: {message}", file=sys.stderr)
+        return 2
+    except (ValueError, OutputError) as exc:
         print(f"origami_batch: error: {exc}", file=sys.stderr)
         return 2
     for note in sim.notes:
@@ -289,7 +306,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         model=str(model.source),
         hinge_set=args.hinge_set or f"{default_hinge_set()} (default)",
     )
-    csv_path, npz_path = _write(traj, args.out, provenance)
+    try:
+        csv_path, npz_path = _write(traj, args.out, args.force, provenance)
+    except OutputError as exc:
+        print(f"origami_batch: error: {exc}", file=sys.stderr)
+        return 2
     print(_summary(traj))
     print(f"wrote {csv_path} and {npz_path} ({len(traj)} samples at {opts.output_rate:g} Hz)")
     return status

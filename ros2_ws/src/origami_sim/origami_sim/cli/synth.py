@@ -16,6 +16,8 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
+from origami_msgs_py.output_files import OutputError, check_writable, output_error
+
 from origami_sim.synthetic.generator import DEFAULT_SEED, FULL_TRIALS, generate_campaign
 from origami_sim.synthetic.rigs import MESSAGES, SEGMENT_FRAMES, SUBJECTS, RigVariant
 from origami_sim.synthetic.trials import CampaignDesign
@@ -77,6 +79,7 @@ def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     n = FULL_TRIALS if args.full else args.trials
     try:
+        check_writable([args.out / "README.md"], overwrite=True)  # --out takes files, first
         variant = RigVariant(
             subjects=args.subjects,
             segment_frames=args.segment_frames,
@@ -99,8 +102,11 @@ def main(argv: list[str] | None = None) -> int:
             variant=None if variant.is_default else variant,
             design=design,
         )
-    except (FileExistsError, FileNotFoundError, ValueError) as err:
+    except (FileExistsError, FileNotFoundError, ValueError, OutputError) as err:
         print(f"origami_synth: error: {err}", file=sys.stderr)
+        return 2
+    except OSError as err:  # a full disk, an unwritable --out: one line
+        print(f"origami_synth: error: {output_error(args.out, err)}", file=sys.stderr)
         return 2
     size = sum(f.stat().st_size for p in paths for f in p.rglob("*") if f.is_file())
     print(f"origami_synth: wrote {len(paths)} SYNTHETIC trials ({size / 1e6:.2f} MB) to {args.out}")

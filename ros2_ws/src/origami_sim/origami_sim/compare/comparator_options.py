@@ -33,8 +33,8 @@ PARAMETERS: tuple[ParameterSpec, ...] = (
     P("rrd_path", "string", "", "Rerun file; empty = `<output_dir>/comparison.rrd`"),
     P("bag_path", "string", "", "Comparison bag directory; empty = `<output_dir>/comparison_bag`"),
     P("summary_path", "string", "", "Metrics JSON; empty = `<output_dir>/summary.json`"),
-    P("overwrite", "bool", False, "Replace an existing comparison bag (otherwise refused, "
-      "naming it)"),
+    P("overwrite", "bool", False, "Replace existing outputs (bag, .rrd, summary); "
+      "otherwise refuse to start"),
     P("viewer_url", "string", "", "Also stream to a running viewer, e.g. "
       "`rerun+http://127.0.0.1:9876/proxy`"),
     P("recording_name", "string", "", "Recording name shown in Rerun; empty = the bag's name"),
@@ -58,8 +58,9 @@ PARAMETERS: tuple[ParameterSpec, ...] = (
     P("metrics_period_s", "double", 1.0, "Publish metrics every this much bag time", unit="s",
       positive=True),
     P("rerun_chunk_rows", "integer", 100, "Rows per entity per columnar Rerun send", minimum=1),
-    P("flush_period_s", "double", 0.5, "Send buffered Rerun rows at least this often (wall "
-      "time)", unit="s", positive=True),
+    P("flush_period_s", "double", 0.5, "Close a bag chunk, flush the .rrd and refresh the "
+      "summary this often (wall time): a SIGKILL loses at most this much", unit="s",
+      positive=True),
 )
 
 

@@ -6,7 +6,10 @@ the comparison bag, and the contract converters decode them for the comparison. 
 pose errors and metrics are published on the comparison topics (and recorded). On SIGINT or
 SIGTERM, at any moment, the pending samples are decided, the bag is finished, the ``.rrd`` is
 flushed and finalized and the summary (console table + JSON) is written: everything received
-up to then is kept.
+up to then is kept. Every ``flush_period_s`` the bag closes a chunk, the ``.rrd`` is flushed and
+``summary.json`` is refreshed (``"complete": false``), so a SIGKILL loses at most that period
+(``vicon_bag_check --repair`` finishes the bag). Existing outputs are replaced only with
+``overwrite:=true``; a full disk or an unwritable output is one line on stderr and exit 1.
 
 Run: ``comparator --ros-args -p use_sim_time:=true -p output_dir:=out`` (follow the replay's
 ``/clock``), with ``-p viewer_url:=rerun+http://127.0.0.1:9876/proxy`` to stream to a viewer.
@@ -35,6 +38,7 @@ from origami_msgs_py.convert import (  # noqa: E402
     rclpy_class,
     serialize,
 )
+from origami_msgs_py.output_files import OutputError  # noqa: E402
 from origami_msgs_py.readiness import ReadinessReporter  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.node import Node  # noqa: E402
@@ -48,10 +52,15 @@ from origami_sim.compare.comparator_options import (  # noqa: E402
     settings_from,
 )
 from origami_sim.compare.geometry import scene_geometry  # noqa: E402
-from origami_sim.compare.record import ComparisonBag  # noqa: E402
+from origami_sim.compare.record import ComparisonBag, check_outputs  # noqa: E402
 from origami_sim.compare.rerun_log import RerunLog  # noqa: E402
 from origami_sim.compare.session import ComparisonSession, Output  # noqa: E402
-from origami_sim.compare.summary import format_markdown, format_table, write_json  # noqa: E402
+from origami_sim.compare.summary import (  # noqa: E402
+    comparison_document,
+    format_markdown,
+    format_table,
+    write_json,
+)
 
 EXIT_OK, EXIT_OUTPUT, EXIT_PARAMETER = 0, 1, 2
 
@@ -87,7 +96,13 @@ class ComparatorNode(Node):
         values = parameters.declare(self, PARAMETERS)
         self.rrd_path, self.bag_path, self.summary_path = output_paths(values)
         self.subject = values["subject"]
-        self.bag = ComparisonBag(self.bag_path, self.subject, overwrite=values["overwrite"])
+        check_outputs(self.bag_path, [self.rrd_path, self.summary_path], values["overwrite"])
+        self.bag = ComparisonBag(
+            self.bag_path,
+            self.subject,
+            overwrite=values["overwrite"],
+            flush_period_s=values["flush_period_s"],
+        )
         geometry = scene_geometry(values["model"] or None, values["variant"],
                                   warn=self.get_logger().warning)
         self.log = RerunLog(
@@ -106,7 +121,9 @@ class ComparatorNode(Node):
             for spec in contract.COMPARISON_TOPICS
         }
         self._create_subscriptions()
-        self.create_timer(values["flush_period_s"], self.log.flush)
+        self._flush_period_s = values["flush_period_s"]
+        self._next_flush = time.monotonic() + self._flush_period_s
+        self.create_timer(self._flush_period_s, self.flush)  # also when nothing arrives
         self.readiness = ReadinessReporter(self)
         self.finished = False
         self.get_logger().info(
@@ -147,6 +164,8 @@ class ComparatorNode(Node):
         )
         if sample is not None:
             self._emit(self.session.on_sample(topic, sample), publish=True)
+        if time.monotonic() >= self._next_flush:  # a busy executor may starve the timer
+            self.flush()
 
     def _emit(self, outputs: list[Output], publish: bool) -> None:
         for topic, sample in outputs:
@@ -178,31 +197,60 @@ class ComparatorNode(Node):
             total = now
         return total - start
 
-    def finish(self, publish: bool) -> str:
-        """Decide what is pending, close the bag and the .rrd, write the summary (idempotent)."""
+    def flush(self) -> None:
+        """Make what was received durable: a bag chunk, the .rrd, a refreshed summary
+        (``OutputError`` when the disk is full: the caller stops the run)."""
+        if not self.finished:
+            self._next_flush = time.monotonic() + self._flush_period_s
+            self.bag.flush()
+            self.log.flush()
+            self._write_summary(self.session.values(), complete=False)
+
+    def _write_summary(self, metrics: dict[str, float], complete: bool, error: str = "") -> None:
+        files = {"rrd": self.rrd_path, "bag": self.bag_path, "summary": self.summary_path}
+        document = comparison_document(
+            metrics,
+            {k: str(v) for k, v in files.items()},
+            self.session.received,
+            self.bag.counts,
+            self.undecodable,
+            complete=complete,
+            error=error,
+        )
+        # ours since check_outputs; the periodic copies are not synced (see write_json)
+        write_json(self.summary_path, document, overwrite=True, sync=complete)
+
+    def finish(self, publish: bool, failure: OutputError | None = None) -> str:
+        """Decide what is pending, close the bag and the .rrd, write the summary (idempotent).
+
+        Each output is closed even when another fails; ``failure`` (what stopped the run) or
+        else the first close that failed is raised after all were tried.
+        """
         if self.finished:
             return ""
         self.finished = True
-        self._emit(self.session.finish(), publish=publish)
+        outputs = self.session.finish()  # decides what is pending: the metrics count it
+        if failure is None:  # a failed bag takes no more messages
+            self._emit(outputs, publish=publish)
         metrics = self.session.values()
         title = f"Comparison summary: {self.bag_path.name}"
-        self.log.metrics_document(format_markdown(metrics, title))
-        self.bag.close()
-        self.log.close()
-        write_json(
-            self.summary_path,
-            {
-                "metrics": metrics,
-                "files": {
-                    "rrd": str(self.rrd_path),
-                    "bag": str(self.bag_path),
-                    "summary": str(self.summary_path),
-                },
-                "received": dict(self.session.received),
-                "recorded": self.bag.counts,
-                "undecodable": dict(self.undecodable),
-            },
-        )
+        errors = [failure] if failure else []
+        for close in (
+            lambda: self.log.metrics_document(format_markdown(metrics, title)),
+            self.bag.close,
+            self.log.close,
+            lambda: self._write_summary(
+                metrics, complete=not errors, error=str(errors[0]) if errors else ""
+            ),
+        ):
+            try:
+                close()
+            except OutputError as exc:
+                errors.append(exc)
+            except Exception as exc:  # the Rerun bindings raise their own types
+                errors.append(OutputError(self.rrd_path, f"cannot finish ({exc})"))
+        if errors:
+            raise errors[0]
         return format_table(metrics, title)
 
 
@@ -232,19 +280,27 @@ def main(args: list[str] | None = None) -> int:
     signals.running(stop.set)  # from here a signal never cuts the outputs short
     try:
         node = ComparatorNode()
-    except (OSError, ValueError) as exc:  # a ParameterError, an existing bag, a bad model
+    except (OSError, ValueError, OutputError) as exc:  # a ParameterError, an output, a model
         print(f"{NODE_NAME}: error: {exc}", file=sys.stderr)
         rclpy.try_shutdown()
         return EXIT_PARAMETER if isinstance(exc, parameters.ParameterError) else EXIT_OUTPUT
     executor = SingleThreadedExecutor()
     executor.add_node(node)
+    failure: OutputError | None = None
+    drained = 0
     try:
         while not stop.is_set() and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)
         drained = node.drain(executor)
+    except OutputError as exc:  # a full disk, raised in a callback: stop, keep what is written
+        failure = exc
     finally:
         started = time.monotonic()
-        table = node.finish(publish=rclpy.ok())
+        try:
+            table = node.finish(publish=rclpy.ok(), failure=failure)
+        except OutputError as exc:
+            failure = failure or exc
+            table = ""
         print(table, flush=True)
         print(
             f"\ncomparison bag: {node.bag_path}\nrerun file:     {node.rrd_path}\n"
@@ -254,6 +310,9 @@ def main(args: list[str] | None = None) -> int:
         executor.shutdown(timeout_sec=1.0)
         node.destroy_node()
         rclpy.try_shutdown()
+    if failure is not None:
+        print(f"{NODE_NAME}: error: {failure}", file=sys.stderr, flush=True)
+        return 1
     print(f"stopped; {drained} queued messages taken after the signal", flush=True)
     return EXIT_OK
 

@@ -29,6 +29,7 @@ import rclpy  # noqa: E402
 from origami_msgs_py import contract, parameters  # noqa: E402
 from origami_msgs_py.bagio import BagError  # noqa: E402
 from origami_msgs_py.convert import rclpy_class  # noqa: E402
+from origami_msgs_py.output_files import OutputError  # noqa: E402
 from origami_msgs_py.readiness import ReadinessReporter  # noqa: E402
 from origami_sim.measured.release import Release  # noqa: E402
 from rcl_interfaces.msg import SetParametersResult  # noqa: E402
@@ -211,7 +212,7 @@ def main(args: list[str] | None = None) -> int:
     sys.setswitchinterval(2e-4)
     try:
         node = ReplayNode()
-    except (BagError, parameters.ParameterError) as exc:
+    except (BagError, OutputError, parameters.ParameterError) as exc:
         print(f"{NODE_NAME}: error: {exc}", file=sys.stderr)
         rclpy.try_shutdown()
         return EXIT_PARAMETER if isinstance(exc, parameters.ParameterError) else EXIT_BAG
@@ -228,7 +229,11 @@ def main(args: list[str] | None = None) -> int:
         node.get_logger().error(f"replay stopped: {exc}")
         code = EXIT_BAG
     node.session.finish_measurements()
-    summary = node.session.summary()
+    try:
+        summary = node.session.summary()
+    except OutputError as exc:  # the summary file could not be written: say so, keep the text
+        print(f"{NODE_NAME}: error: {exc}", file=sys.stderr)
+        summary, code = node.session.summary(write=False), EXIT_BAG
     print(summary, flush=True)
     node.get_logger().info(summary)
     node.linger()
