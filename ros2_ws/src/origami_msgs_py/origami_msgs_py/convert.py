@@ -13,8 +13,11 @@ Never published: a NaN or non-unit pose (:class:`InvalidSampleError`), or an occ
 from __future__ import annotations
 
 import importlib
+import importlib.util
+import re
 from collections.abc import Callable
 from functools import cache
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -269,10 +272,74 @@ def to_rclpy(sample: Sample) -> Any:
     return deserialize_message(serialize(sample), rclpy_class(msgtype_of(sample)))
 
 
+INTERFACE_PACKAGES = frozenset(
+    {
+        "action_msgs",
+        "actionlib_msgs",
+        "builtin_interfaces",
+        "diagnostic_msgs",
+        "geometry_msgs",
+        "lifecycle_msgs",
+        "nav_msgs",
+        "rcl_interfaces",
+        "rosgraph_msgs",
+        "sensor_msgs",
+        "service_msgs",
+        "shape_msgs",
+        "std_msgs",
+        "std_srvs",
+        "stereo_msgs",
+        "test_msgs",
+        "trajectory_msgs",
+        "type_description_interfaces",
+        "unique_identifier_msgs",
+        "visualization_msgs",
+    }
+)
+"""Interface packages whose rclpy classes a type name (from a bag, a contract) may resolve to.
+
+A name read from a file is never imported as such: only these packages, and only when found
+installed (under a ``site-packages``/``dist-packages`` directory, not beside the working
+directory or a script), are imported."""
+
+_MSGTYPE = re.compile(r"(?P<package>[a-z][a-z0-9_]*)/(?P<kind>msg|srv)/(?P<name>[A-Z][A-Za-z0-9]*)")
+
+
+class MessageTypeError(ValueError):
+    """A type name that does not resolve to an installed, allow-listed interface class."""
+
+
 def rclpy_class(msgtype: str) -> Any:
-    """The rclpy message class of a ROS 2 type name such as ``sensor_msgs/msg/JointState``."""
-    package, kind, name = msgtype.split("/")
-    return getattr(importlib.import_module(f"{package}.{kind}"), name)
+    """The rclpy class of ``pkg/msg/Name`` or of a service event ``pkg/srv/Name_Event``.
+
+    Resolves only against :data:`INTERFACE_PACKAGES` installed in site-packages, so a bag (or
+    any input) cannot name a module to import.
+
+    Raises:
+        MessageTypeError: A malformed name, a package off the allow-list or not installed, or a
+            name the package does not define (the message says which).
+    """
+    match = _MSGTYPE.fullmatch(msgtype.removesuffix("_Event"))
+    if match is None:
+        raise MessageTypeError(f"{msgtype!r} is not a ROS 2 interface name (pkg/msg/Name)")
+    package, kind, name = match["package"], match["kind"], match["name"]
+    if package not in INTERFACE_PACKAGES:
+        raise MessageTypeError(
+            f"{msgtype}: package {package!r} is not an allowed interface package "
+            f"({', '.join(sorted(INTERFACE_PACKAGES))})"
+        )
+    spec = importlib.util.find_spec(package)
+    origin = Path(spec.origin) if spec is not None and spec.origin else None
+    if origin is None or not {"site-packages", "dist-packages"} & set(origin.parts):
+        raise MessageTypeError(f"{msgtype}: interface package {package!r} is not installed")
+    module = importlib.import_module(f"{package}.{kind}")
+    event = kind == "srv" and msgtype.endswith("_Event")
+    cls = getattr(module, name, None)
+    if event and cls is not None:
+        cls = getattr(cls, "Event", None)
+    if cls is None:
+        raise MessageTypeError(f"{msgtype}: {package}.{kind} defines no {name}")
+    return cls
 
 
 def from_message(msg: Any, msgtype: str, *, panel: str | None = None) -> Sample:

@@ -16,8 +16,7 @@ the storage files, and ``metadata.yaml`` is compared with them
 from __future__ import annotations
 
 import heapq
-import shutil
-import sys
+from collections import Counter
 from collections.abc import Collection, Generator
 from dataclasses import dataclass
 from pathlib import Path, PurePath
@@ -32,13 +31,9 @@ from origami_msgs_py.bagio.errors import (
     InconsistentBagError,
     UnsupportedSerializationError,
 )
+from origami_msgs_py.bagio.limits import decompress_file_bounded
 from origami_msgs_py.bagio.metadata import METADATA_FILE, BagMetadata, read_metadata
 from origami_msgs_py.bagio.storage import ROS1_FORMAT, StorageFile, StorageTopic, storage_id_of
-
-if sys.version_info >= (3, 14):  # pragma: no cover
-    from compression import zstd
-else:
-    from backports import zstd
 
 CDR = "cdr"
 
@@ -122,6 +117,12 @@ class Bag:
         """Locate and open the storage, cross-check the metadata (see the class docstring)."""
         try:
             self._open()
+        except BagError:
+            self.close()
+            raise
+        except Exception as exc:  # whatever a corrupt file provokes still names the bag
+            self.close()
+            raise BagFormatError(f"{self.path}: {type(exc).__name__}: {exc}") from exc
         except BaseException:
             self.close()
             raise
@@ -187,6 +188,7 @@ class Bag:
                 )
             files, missing = [], []
             for relative in self.metadata.relative_file_paths:
+                self._check_inside(metadata_path, relative)
                 candidates = (self.path / relative, self.path / PurePath(relative).name)
                 found = next((c for c in candidates if c.is_file()), None)
                 (files if found else missing).append(found or self.path / relative)
@@ -212,16 +214,26 @@ class Bag:
         self.storage_id = str(kinds.pop())
         return files, False
 
+    def _check_inside(self, metadata_path: Path, relative: str) -> None:
+        """Refuse a storage path that leaves the bag directory (absolute, ``..``, symlinked out)."""
+        pure = PurePath(relative)
+        if not relative or pure.is_absolute() or ".." in pure.parts:
+            raise BagFormatError(
+                f"{metadata_path}: storage path {relative!r} is not inside the bag "
+                "(absolute paths and '..' are refused)"
+            )
+        if not (self.path / pure).resolve().is_relative_to(self.path.resolve()):
+            raise BagFormatError(
+                f"{metadata_path}: storage path {relative!r} leads outside the bag (a symlink)"
+            )
+
     def _decompressed(self, path: Path) -> Path:
-        """A zstd FILE-compressed storage file, decompressed (streamed) into a temp directory."""
+        """A zstd FILE-compressed storage file, decompressed (streamed, bounded: see
+        :mod:`~origami_msgs_py.bagio.limits`) into a private temp directory."""
         if self._tmp is None:
             self._tmp = TemporaryDirectory(prefix="vicon_replay_")
         target = Path(self._tmp.name) / f"{len(self.files)}_{path.stem}"
-        try:
-            with path.open("rb") as raw, zstd.open(raw, "rb") as src, target.open("wb") as dst:
-                shutil.copyfileobj(src, dst)
-        except (OSError, zstd.ZstdError) as exc:
-            raise BagFormatError(f"{path}: cannot decompress (zstd): {exc}") from exc
+        decompress_file_bounded(path, target)
         return target
 
     def _stored_topics(self) -> dict[str, StorageTopic]:
@@ -250,7 +262,7 @@ class Bag:
         formats = {(t.name, t.serialization_format, "storage") for t in stored.values()}
         if self.metadata is not None:
             formats |= {(t.name, t.serialization_format, METADATA_FILE) for t in self.metadata.topics}
-        bad = sorted(f for f in formats if f[1] not in (CDR, ROS1_FORMAT))
+        bad = sorted((f for f in formats if f[1] not in (CDR, ROS1_FORMAT)), key=str)
         if bad:
             listed = ", ".join(f"{name} is {fmt!r} in {where}" for name, fmt, where in bad)
             raise UnsupportedSerializationError(
@@ -267,15 +279,40 @@ class Bag:
 
         ``start_ns`` is inclusive, ``stop_ns`` exclusive. Memory stays bounded by one storage
         chunk per file, whatever the bag's length.
+
+        Raises:
+            BagFormatError: A corrupt record; or, at the end of a pass over the whole time
+                range, a topic that yielded a different number of messages than the storage
+                index holds (a short read is never a silent end of the bag).
         """
         if not self.files and not self.topics:
             raise BagError(f"{self.path}: bag is not open")
         wanted = set(self.topics if topics is None else topics)
+        span = self.time_range
+        whole = span is not None and (start_ns is None or start_ns <= span[0]) and (
+            stop_ns is None or stop_ns > span[1]
+        )
         streams = [
             (BagMessage(*m) for m in storage.messages(wanted, start_ns, stop_ns))
             for storage in self.files
         ]
-        yield from heapq.merge(*streams, key=lambda m: m.stamp_ns)
+        read: Counter[str] = Counter()
+        try:
+            for message in heapq.merge(*streams, key=lambda m: m.stamp_ns):
+                read[message.topic] += 1
+                yield message
+        except BagError:
+            raise
+        except Exception as exc:  # a comparison or merge fault from a corrupt record
+            raise BagFormatError(f"{self.path}: {type(exc).__name__}: {exc}") from exc
+        if whole and (
+            short := [t for t in sorted(wanted) if t in self.topics and read[t] != self.topics[t].count]
+        ):
+            raise BagFormatError(
+                f"{self.path}: short read: "
+                + ", ".join(f"{t} yielded {read[t]} of {self.topics[t].count} indexed" for t in short)
+                + " (corrupt index or chunk)"
+            )
 
     @property
     def time_range(self) -> tuple[int, int] | None:

@@ -18,6 +18,7 @@ from rosbags.rosbag2.errors import ReaderError
 from rosbags.rosbag2.metadata import parse_qos
 
 from origami_msgs_py.bagio.errors import BagFormatError
+from origami_msgs_py.bagio.limits import MAX_METADATA_BYTES
 
 METADATA_FILE = "metadata.yaml"
 MAX_VERSION = 9
@@ -67,11 +68,16 @@ class BagMetadata:
 def read_metadata(path: Path) -> BagMetadata:
     """Parse ``path`` (a ``metadata.yaml``); :class:`BagFormatError` names the file and the fault."""
     try:
-        document = yaml.safe_load(path.read_text())
+        if (size := path.stat().st_size) > MAX_METADATA_BYTES:
+            raise BagFormatError(
+                f"{path}: {size} bytes of bag metadata; the limit is {MAX_METADATA_BYTES}"
+            )
+        document = yaml.safe_load(path.read_text(encoding="utf-8"))
     except (OSError, UnicodeDecodeError) as exc:
         raise BagFormatError(f"{path}: cannot read bag metadata: {exc}") from exc
-    except yaml.YAMLError as exc:
-        raise BagFormatError(f"{path}: not valid YAML: {exc}") from exc
+    except (yaml.YAMLError, RecursionError) as exc:
+        reason = " ".join(str(exc).split()) or type(exc).__name__
+        raise BagFormatError(f"{path}: not valid YAML: {reason}") from exc
     try:
         info: dict[str, Any] = document["rosbag2_bagfile_information"]
         if "version" not in info:
@@ -108,8 +114,9 @@ def read_metadata(path: Path) -> BagMetadata:
         raise
     except KeyError as exc:
         raise BagFormatError(f"{path}: metadata key {exc} is missing") from exc
-    except (TypeError, ValueError, AttributeError, ReaderError) as exc:
-        raise BagFormatError(f"{path}: invalid bag metadata: {exc}") from exc
+    except (TypeError, ValueError, AttributeError, OverflowError, ReaderError) as exc:
+        reason = " ".join(str(exc).split()) or type(exc).__name__
+        raise BagFormatError(f"{path}: invalid bag metadata: {reason}") from exc
 
 
 def _topic(entry: dict[str, Any]) -> MetadataTopic:

@@ -9,8 +9,8 @@ payloads are decompressed.
 
 from __future__ import annotations
 
-import sys
 from collections.abc import Collection, Iterator
+from contextlib import suppress
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -26,11 +26,15 @@ from rosbags.rosbag2.storage_sqlite3 import Sqlite3Reader
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from origami_msgs_py.bagio.errors import BagFormatError
+from origami_msgs_py.bagio.limits import (
+    MAX_MESSAGE_BYTES,
+    check_layout,
+    decompress_bounded,
+    install,
+    zstd_limit,
+)
 
-if sys.version_info >= (3, 14):  # pragma: no cover
-    from compression import zstd
-else:
-    from backports import zstd
+install()
 
 STORAGE_IDS: dict[str, str] = {".db3": "sqlite3", ".mcap": "mcap", ".bag": "rosbag1"}
 """Storage plugin by file suffix."""
@@ -66,7 +70,9 @@ def storage_id_of(path: Path) -> str | None:
 
 
 def _wrap(path: Path, exc: Exception) -> BagFormatError:
-    return BagFormatError(f"{path}: {exc}")
+    """A reader's exception (rosbags, apsw, struct, OS) as a one-line error naming the file."""
+    reason = " ".join(str(exc).split()) or "no detail given"
+    return BagFormatError(f"{path}: {type(exc).__name__}: {reason}")
 
 
 class StorageFile:
@@ -88,37 +94,53 @@ class StorageFile:
         readers = {"sqlite3": Sqlite3Reader, "mcap": McapReader, "rosbag1": Rosbag1Reader}
         if storage_id not in readers:
             raise BagFormatError(f"{path}: storage plugin {storage_id!r} is not supported")
+        check_layout(readable, storage_id)
         self._reader: Any = readers[storage_id](readable)
         self._typestore: Any = None
         try:
             self._reader.open()
-        except Exception as exc:  # rosbags, apsw and OS errors alike: name the file
+            if storage_id == "rosbag1":
+                self._typestore = get_typestore(Stores.ROS2_JAZZY)
+                for connection in self._reader.connections:
+                    if connection.msgdef.format == MessageDefinitionFormat.MSG:
+                        self._typestore.register(
+                            get_types_from_msg(connection.msgdef.data, connection.msgtype)
+                        )
+        except Exception as exc:  # rosbags, apsw, struct and OS errors alike: name the file
+            with suppress(BagFormatError):
+                self.close()
             raise _wrap(path, exc) from exc
-        if storage_id == "rosbag1":
-            self._typestore = get_typestore(Stores.ROS2_JAZZY)
-            for connection in self._reader.connections:
-                if connection.msgdef.format == MessageDefinitionFormat.MSG:
-                    self._typestore.register(
-                        get_types_from_msg(connection.msgdef.data, connection.msgtype)
-                    )
 
     def close(self) -> None:
         """Close the file (idempotent)."""
         if self._reader is not None:
-            self._reader.close()
-            self._reader = None
+            reader, self._reader = self._reader, None
+            try:
+                reader.close()
+            except Exception as exc:  # closing a half-opened corrupt file
+                raise _wrap(self.path, exc) from exc
 
     @property
     def topics(self) -> list[StorageTopic]:
         """Topics of this file; several connections of one topic are summed."""
+        try:
+            return self._topics()
+        except BagFormatError:
+            raise
+        except Exception as exc:  # a corrupt connection record (None where text is due...)
+            raise _wrap(self.path, exc) from exc
+
+    def _topics(self) -> list[StorageTopic]:
         by_name: dict[str, StorageTopic] = {}
         for connection in self._reader.connections:
             if isinstance(connection.ext, ConnectionExtRosbag2):
-                fmt = connection.ext.serialization_format
-                qos = tuple(connection.ext.offered_qos_profiles)
+                fmt = str(connection.ext.serialization_format or "")
+                qos = tuple(connection.ext.offered_qos_profiles or ())
             else:
                 fmt, qos = ROS1_FORMAT, ()
-            topic = StorageTopic(connection.topic, connection.msgtype, fmt, qos, connection.msgcount)
+            topic = StorageTopic(
+                str(connection.topic), str(connection.msgtype), fmt, qos, int(connection.msgcount)
+            )
             if (seen := by_name.get(topic.name)) is not None:
                 if seen.msgtype != topic.msgtype:
                     raise BagFormatError(
@@ -139,12 +161,15 @@ class StorageFile:
     def time_range(self) -> tuple[int, int] | None:
         """Log times (ns) of the first and the last message, ``None`` when the file is empty."""
         reader = self._reader
-        if self.storage_id == "rosbag1":
-            count, start, end = reader.message_count, reader.start_time, reader.end_time
-        else:
-            meta = reader.metadata
-            count, start, end = meta.message_count, meta.start_time, meta.end_time
-        return (start, end - 1) if count else None
+        try:
+            if self.storage_id == "rosbag1":
+                count, start, end = reader.message_count, reader.start_time, reader.end_time
+            else:
+                meta = reader.metadata
+                count, start, end = meta.message_count, meta.start_time, meta.end_time
+            return (int(start), int(end) - 1) if count else None
+        except Exception as exc:  # a corrupt index or statistics record
+            raise _wrap(self.path, exc) from exc
 
     def messages(
         self, topics: Collection[str], start_ns: int | None = None, stop_ns: int | None = None
@@ -168,7 +193,8 @@ class StorageFile:
 
     def _cdr(self, data: bytes, msgtype: str) -> bytes:
         if self.message_compression:
-            data = zstd.decompress(data)
+            limit = zstd_limit(len(data), MAX_MESSAGE_BYTES)
+            data = decompress_bounded(data, limit, f"{self.path}: a {msgtype} message")
         if self._typestore is not None:
             data = bytes(self._typestore.ros1_to_cdr(data, msgtype))
         return data

@@ -217,8 +217,15 @@ def main(argv: Sequence[str] | None = None) -> int:
             sim = Simulation.from_preset(
                 args.preset or "cup_down", args.hinge_set, args.variant, opts, model=model
             )
-    except (ValueError, OSError) as exc:
+    except (ValueError, OSError) as exc:  # ModelFileError, HingeFileError, bad options
         print(f"origami_batch: error: {exc}", file=sys.stderr)
+        return 2
+    except (KeyError, TypeError, IndexError, AttributeError) as exc:
+        # A model file that load_model accepted but whose presets or variants do not fit the
+        # asked simulation: still the user's input, so a one-line error, not a traceback.
+        reason = " ".join(str(exc).split()) or "no detail"
+        print(f"origami_batch: error: {args.model or 'model'}: {type(exc).__name__}: {reason}",
+              file=sys.stderr)
         return 2
     for note in sim.notes:
         print(f"note: {note}")

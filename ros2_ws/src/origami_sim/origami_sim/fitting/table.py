@@ -20,6 +20,10 @@ from origami_sim.hinges.units import UnitError, si_factor
 _HEADER = re.compile(r"^\s*([A-Za-z0-9_]+)\s*\[\s*([^\]]+?)\s*\]\s*$")
 
 
+MAX_TABLE_BYTES = 64 * 2**20
+"""Largest hinge CSV read (bytes): about a million rows, far beyond any test campaign."""
+
+
 class HingeDataError(ValueError):
     """Unusable hinge data; the message names the file and the reason."""
 
@@ -59,10 +63,18 @@ def read_hinge_csv(path: str | Path) -> HingeTable:
     """Read a unit-declaring hinge CSV; refuse unknown columns/units, NaN and mixed units."""
     path = Path(path)
     try:
-        with path.open(newline="") as fh:
+        if (size := path.stat().st_size) > MAX_TABLE_BYTES:
+            raise HingeDataError(f"{path}: {size} bytes; the limit is {MAX_TABLE_BYTES}")
+        with path.open(newline="", encoding="utf-8") as fh:
             rows = list(csv.reader(fh))
     except OSError as err:
-        raise HingeDataError(f"{path}: cannot read: {err.strerror}") from err
+        raise HingeDataError(f"{path}: cannot read: {err.strerror or err}") from err
+    except UnicodeDecodeError as err:
+        raise HingeDataError(
+            f"{path}: not UTF-8 text (byte 0x{err.object[err.start]:02x} at offset {err.start})"
+        ) from err
+    except csv.Error as err:
+        raise HingeDataError(f"{path}: not a CSV file ({err})") from err
     comments = [",".join(r).lstrip("# ").strip() for r in rows
                 if r and r[0].lstrip().startswith("#")]
     rows = [r for r in rows if r and not r[0].lstrip().startswith("#")]
@@ -95,12 +107,15 @@ def read_hinge_csv(path: str | Path) -> HingeTable:
     names = [c[0] for c in columns]
     if len(set(names)) != len(names):
         raise HingeDataError(f"{path}: duplicate columns in {names}")
+    for number, row in enumerate(rows[1:], start=2):
+        if len(row) != len(columns):
+            raise HingeDataError(
+                f"{path}: data row {number} has {len(row)} values, the header {len(columns)}"
+            )
     try:
         data = np.array([[float(v) for v in r] for r in rows[1:]], dtype=float)
     except ValueError as err:
         raise HingeDataError(f"{path}: non-numeric value ({err})") from err
-    if data.shape[1] != len(columns):
-        raise HingeDataError(f"{path}: rows do not all have {len(columns)} values")
     bad = ~np.isfinite(data)
     if bad.any():
         row, col = np.argwhere(bad)[0]

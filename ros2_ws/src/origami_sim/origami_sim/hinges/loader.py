@@ -38,6 +38,10 @@ COEFFICIENT_DIR = Path(__file__).resolve().parent / "coefficients"
 """The packaged coefficient files (published tables, physical law, stops, hinge sets)."""
 
 _ANGLES = ("theta1", "theta2", "theta3")
+MAX_HINGE_FILE_BYTES = 4 * 2**20
+"""Largest hinge coefficient file parsed (bytes); the shipped ones are under 10 kB."""
+MAX_INCLUDE_DEPTH = 8
+"""Deepest chain of ``laws: [{file: ...}]`` includes followed."""
 
 
 class HingeFileError(ValueError):
@@ -215,32 +219,43 @@ LAW_BUILDERS: dict[str, Callable[[Mapping[str, Any], str], HingeLaw]] = {
 def law_from_spec(spec: Mapping[str, Any], where: str, reading: str | None = None) -> HingeLaw:
     """Build one law from a parsed mapping; ``where`` names the source in error messages."""
     kind = _need(spec, "law", where)
-    if kind not in LAW_BUILDERS:
+    if not isinstance(kind, str) or kind not in LAW_BUILDERS:
         raise HingeFileError(f"{where}: unknown law {kind!r} (known: {', '.join(LAW_BUILDERS)})")
     label = f"{where} [{reading}]" if reading else where
     try:
         return LAW_BUILDERS[kind](apply_reading(spec, reading, where), label)
     except HingeFileError:
         raise
-    except (ValueError, TypeError, KeyError) as err:
-        raise HingeFileError(f"{label}: {err}") from err
+    except (ValueError, TypeError, KeyError, AttributeError, IndexError, OverflowError) as err:
+        raise HingeFileError(f"{label}: {type(err).__name__}: {err}") from err
 
 
 def read_yaml(path: Path) -> dict[str, Any]:
-    """Parse a YAML mapping, with errors naming the file."""
+    """Parse a YAML mapping (at most :data:`MAX_HINGE_FILE_BYTES`), with errors naming the file."""
     try:
-        data = yaml.safe_load(path.read_text())
+        if (size := path.stat().st_size) > MAX_HINGE_FILE_BYTES:
+            raise HingeFileError(f"{path}: {size} bytes; the limit is {MAX_HINGE_FILE_BYTES}")
+        data = yaml.safe_load(path.read_text(encoding="utf-8"))
     except OSError as err:
-        raise HingeFileError(f"{path}: cannot read: {err.strerror}") from err
-    except yaml.YAMLError as err:
-        raise HingeFileError(f"{path}: not valid YAML: {err}") from err
+        raise HingeFileError(f"{path}: cannot read: {err.strerror or err}") from err
+    except UnicodeDecodeError as err:
+        raise HingeFileError(f"{path}: not UTF-8 text (offset {err.start})") from err
+    except (yaml.YAMLError, RecursionError) as err:
+        reason = " ".join(str(err).split()) or type(err).__name__
+        raise HingeFileError(f"{path}: not valid YAML: {reason}") from err
     if not isinstance(data, dict):
         raise HingeFileError(f"{path}: expected a mapping at the top level")
     return data
 
 
-def model_from_laws(items: Any, base_dir: Path, where: str, name: str) -> HingeModel:
-    """A :class:`HingeModel` from a ``laws:`` list (inline specs or file references)."""
+def model_from_laws(
+    items: Any, base_dir: Path, where: str, name: str, *, including: tuple[Path, ...] = ()
+) -> HingeModel:
+    """A :class:`HingeModel` from a ``laws:`` list (inline specs or file references).
+
+    ``including`` is the chain of files being loaded (resolved paths), so that a file that
+    includes itself, directly or through others, is refused instead of recursing.
+    """
     if not isinstance(items, list) or not items:
         raise HingeFileError(f"{where}: 'laws' must be a non-empty list")
     laws: list[HingeLaw] = []
@@ -248,21 +263,41 @@ def model_from_laws(items: Any, base_dir: Path, where: str, name: str) -> HingeM
         if not isinstance(item, dict):
             raise HingeFileError(f"{where}: laws[{i}] must be a mapping")
         if "file" in item:
-            laws.extend(load_hinge_file(base_dir / item["file"], item.get("reading")).laws)
+            if not isinstance(item["file"], str) or not item["file"]:
+                raise HingeFileError(f"{where}: laws[{i}].file must be a path (text)")
+            reading = item.get("reading")
+            if reading is not None and not isinstance(reading, str):
+                raise HingeFileError(f"{where}: laws[{i}].reading must be a name (text)")
+            laws.extend(load_hinge_file(base_dir / item["file"], reading, including=including).laws)
         else:
             laws.append(law_from_spec(item, f"{where}: laws[{i}]", item.get("reading")))
     return HingeModel(laws, name=name)
 
 
-def load_hinge_file(path: str | Path, reading: str | None = None) -> HingeModel:
-    """Load a coefficient file (one law, or a ``laws:`` sum) as a :class:`HingeModel` in SI."""
+def load_hinge_file(
+    path: str | Path, reading: str | None = None, *, including: tuple[Path, ...] = ()
+) -> HingeModel:
+    """Load a coefficient file (one law, or a ``laws:`` sum) as a :class:`HingeModel` in SI.
+
+    Raises:
+        HingeFileError: An unreadable or invalid file, a file that includes itself (directly or
+            through others), or includes nested deeper than :data:`MAX_INCLUDE_DEPTH`.
+    """
     path = Path(path)
+    resolved = path.resolve()
+    if resolved in including:
+        chain = " -> ".join(p.name for p in (*including, resolved))
+        raise HingeFileError(f"{path}: includes itself ({chain})")
+    if len(including) >= MAX_INCLUDE_DEPTH:
+        raise HingeFileError(f"{path}: includes nested deeper than {MAX_INCLUDE_DEPTH} files")
     data = read_yaml(path)
     name = str(data.get("name", path.stem))
     if "laws" in data:
         if reading is not None:
             raise HingeFileError(f"{path}: readings apply to single-law files, not to a 'laws' sum")
-        return model_from_laws(data["laws"], path.parent, str(path), name)
+        return model_from_laws(
+            data["laws"], path.parent, str(path), name, including=(*including, resolved)
+        )
     if "law" not in data:
         raise HingeFileError(f"{path}: neither a 'law' nor a 'laws' key")
     law = law_from_spec(data, str(path), reading)

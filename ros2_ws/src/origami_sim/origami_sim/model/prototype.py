@@ -32,6 +32,10 @@ HINGE_COMPONENTS = ("theta1", "theta2", "theta3", "delta1", "delta2", "delta3")
 """Names of the six hinge-state components (rad, rad, rad, m, m, m)."""
 
 
+MAX_MODEL_FILE_BYTES = 4 * 2**20
+"""Largest model file parsed (bytes); the shipped one is about 8 kB."""
+
+
 class ModelFileError(ValueError):
     """A model file is missing a key or holds an invalid value."""
 
@@ -210,18 +214,85 @@ def _get(d: Mapping[str, Any], key: str, where: str, source: Path) -> Any:
 
 
 def load_model(path: str | Path | None = None, **overrides: float) -> PrototypeModel:
-    """Load a model file (default: the shipped ``prototype.yaml``).
+    """Load and validate a model file (default: the shipped ``prototype.yaml``).
 
     Args:
-        path: YAML model file.
+        path: YAML model file (at most :data:`MAX_MODEL_FILE_BYTES`).
         overrides: geometry overrides in SI, e.g. ``alpha=np.radians(55)`` (rad),
             ``fold_length`` (m), ``thickness`` (m).
+
+    Raises:
+        ModelFileError: An unreadable file, a missing key, a value of the wrong kind, or a
+            physically impossible model (see :func:`validate_mass_properties`).
+        TypeError: An unknown override name (a programming error, not a file error).
     """
+    if unknown := set(overrides) - {"alpha", "fold_length", "thickness"}:
+        raise TypeError(f"unknown model overrides {sorted(unknown)}")
     source = Path(path) if path is not None else DEFAULT_MODEL
     try:
-        doc = yaml.safe_load(source.read_text())
-    except (OSError, yaml.YAMLError) as exc:
-        raise ModelFileError(f"{source}: cannot read model file: {exc}") from exc
+        if (size := source.stat().st_size) > MAX_MODEL_FILE_BYTES:
+            raise ModelFileError(f"{source}: {size} bytes; the limit is {MAX_MODEL_FILE_BYTES}")
+        doc = yaml.safe_load(source.read_text(encoding="utf-8"))
+    except (OSError, UnicodeDecodeError, yaml.YAMLError, RecursionError) as exc:
+        reason = " ".join(str(exc).split()) or type(exc).__name__
+        raise ModelFileError(f"{source}: cannot read model file: {reason}") from exc
+    try:
+        model = _parse_model(doc, source, dict(overrides))
+    except ModelFileError:
+        raise
+    except (KeyError, TypeError, ValueError, AttributeError, IndexError, OverflowError) as exc:
+        reason = " ".join(str(exc).split()) or "no detail"
+        raise ModelFileError(f"{source}: invalid model file: {type(exc).__name__}: {reason}") from exc
+    validate_mass_properties(model)
+    return model
+
+
+def validate_mass_properties(model: PrototypeModel) -> None:
+    """Refuse a physically impossible model: every length, angle and mass finite, panel masses
+    and lengths positive, point masses non-negative, every inertia symmetric positive definite.
+    """
+    source = model.source
+    numbers = {
+        "sector angle (rad)": model.alpha,
+        "fold length (m)": model.fold_length,
+        "thickness (m)": model.thickness,
+        "tape hinge position (m)": model.tape_along_fold,
+    }
+    for what, value in numbers.items():
+        if not np.isfinite(value):
+            raise ModelFileError(f"{source}: {what} is not finite ({value!r})")
+    parts = model.parts
+    for key in ("hinge_plate_mass_kg", "tape_mass_kg"):
+        value = float(parts[key])
+        if not (np.isfinite(value) and value >= 0):
+            raise ModelFileError(f"{source}: parts.{key} must be finite and >= 0, got {value!r}")
+    for key in ("tape_positions_along_fold_m", "plate_offset_from_fold_m"):
+        if not np.all(np.isfinite(np.asarray(parts[key], float))):
+            raise ModelFileError(f"{source}: parts.{key} must be finite numbers")
+    for panel, outline in model.outlines.items():
+        if not np.all(np.isfinite(outline)):
+            raise ModelFileError(f"{source}: outline of {panel} holds a non-finite coordinate")
+    for panel, props in model.masses.items():
+        if not (np.isfinite(props.mass) and props.mass > 0):
+            raise ModelFileError(
+                f"{source}: parts.panel_mass_kg.{panel} must be finite and > 0 kg, "
+                f"got {props.mass!r}"
+            )
+        inertia = props.inertia_com
+        if not (np.all(np.isfinite(inertia)) and np.all(np.isfinite(props.com))):
+            raise ModelFileError(f"{source}: {panel}: non-finite mass properties")
+        if not np.allclose(inertia, inertia.T, rtol=1e-9, atol=1e-15):
+            raise ModelFileError(f"{source}: {panel}: inertia is not symmetric")
+        smallest = float(np.linalg.eigvalsh(inertia)[0])
+        if not smallest > 0:
+            raise ModelFileError(
+                f"{source}: {panel}: inertia about the centre of mass is not positive definite "
+                f"(smallest principal moment {smallest:.3g} kg m^2)"
+            )
+
+
+def _parse_model(doc: Any, source: Path, overrides: dict[str, float]) -> PrototypeModel:
+    """The model of a parsed YAML document (raises plain exceptions on wrong value kinds)."""
     if not isinstance(doc, dict):
         raise ModelFileError(f"{source}: top level must be a mapping")
     geo = _get(doc, "geometry", "", source)
@@ -234,8 +305,6 @@ def load_model(path: str | Path | None = None, **overrides: float) -> PrototypeM
     thickness = float(
         overrides.pop("thickness", _get(geo, "panel_thickness_m", "geometry.", source))
     )
-    if overrides:
-        raise TypeError(f"unknown model overrides {sorted(overrides)}")
     if not 0 < alpha < np.pi / 2 + 1e-12 or fold_length <= 0 or thickness <= 0:
         raise ModelFileError(f"{source}: need 0 < alpha <= 90 deg, positive lengths")
     folds = _get(doc, "folds", "", source)

@@ -16,10 +16,22 @@ What is read, from the file's own parameters:
 
 Analog channels, force plates and ``ROTATION`` matrices are not imported (a file with rotations
 but no points is refused).
+
+ezc3d is C++ and trusts the file: a corrupt parameter section can make it abort, segfault or
+allocate gigabytes. So the header is checked here first (:func:`check_header`: signature, counts
+and the memory the declared points would take, at most :data:`MAX_C3D_ALLOCATION_BYTES`), and
+ezc3d then parses in a forked child process limited to that much more address space and
+:data:`C3D_PARSE_TIMEOUT_S`; a crash, a memory fault or a hang of the child is a
+:class:`MocapImportError`, never the end of the tool.
 """
 
 from __future__ import annotations
 
+import multiprocessing
+import os
+import resource
+import signal
+import struct
 from pathlib import Path
 from typing import Any
 
@@ -34,6 +46,103 @@ from vicon_replay.importers.marker_recording import (
 
 NON_POSITION_TYPES = ("ANGLES", "FORCES", "MOMENTS", "POWERS", "SCALARS", "REACTIONS")
 """``POINT`` parameters that list points which are not positions (deg, N, N.mm, W, ...)."""
+
+
+MAX_C3D_ALLOCATION_BYTES = 4 * 2**30
+"""Most memory (bytes) the declared 3-D points and analog samples of one C3D may take in ezc3d,
+and the extra address space its parsing child may map."""
+C3D_PARSE_TIMEOUT_S = 120.0
+"""Longest the ezc3d child may parse before it is killed (s)."""
+_BLOCK = 512
+_PROCESSORS = {84: "<", 85: "<", 86: ">"}
+"""Parameter-section processor byte: Intel, DEC (little-endian words), MIPS (big-endian)."""
+
+
+def check_header(path: Path) -> None:
+    """Refuse a file whose C3D header cannot be what ezc3d is then asked to trust.
+
+    Checks the signature (byte 2 = 0x50), the parameter block inside the file, a known processor
+    type, and that the declared points x frames (and analog samples) need at most
+    :data:`MAX_C3D_ALLOCATION_BYTES` in ezc3d (8-byte values, 4 per point, 1 per sample).
+    """
+    size = path.stat().st_size
+    with path.open("rb") as handle:
+        header = handle.read(_BLOCK)
+        if len(header) < _BLOCK or header[1] != 0x50:
+            raise MocapImportError(path, "not a C3D file (no 512-byte header with key 0x50)")
+        parameter_at = (header[0] - 1) * _BLOCK
+        if header[0] < 1 or parameter_at + 4 > size:
+            raise MocapImportError(
+                path, f"C3D parameter section at block {header[0]} is outside the file"
+            )
+        handle.seek(parameter_at)
+        processor = handle.read(4)[3]
+    if processor not in _PROCESSORS:
+        raise MocapImportError(path, f"unknown C3D processor type {processor} (84, 85 or 86)")
+    order = _PROCESSORS[processor]
+    points, analog_per_frame, first, last = struct.unpack(order + "HHHH", header[2:10])
+    frames = max(0, last - first + 1)
+    need = 8 * frames * (4 * points + analog_per_frame)
+    if need > MAX_C3D_ALLOCATION_BYTES:
+        raise MocapImportError(
+            path,
+            f"the header declares {points} points and {analog_per_frame} analog samples over "
+            f"{frames} frames: {need / 2**30:.1f} GiB in memory, above the limit of "
+            f"{MAX_C3D_ALLOCATION_BYTES / 2**30:.0f} GiB",
+        )
+
+
+def _parse(path: str, send: Any) -> None:
+    """Child: parse with ezc3d under an address-space limit and send back what is imported."""
+    with open("/proc/self/statm") as statm:
+        mapped = int(statm.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
+    limit = mapped + MAX_C3D_ALLOCATION_BYTES
+    resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
+    try:
+        c3d = ezc3d.c3d(path)
+        data = c3d["data"]
+        rotations = data.get("rotations")
+        send.send(
+            {
+                "parameters": c3d["parameters"],
+                "header": {"points": dict(c3d["header"]["points"])},
+                "points": data["points"],
+                "residuals": data["meta_points"]["residuals"],
+                "analog_channels": int(data["analogs"].shape[1]) if data["analogs"].size else 0,
+                "rotations": 0 if rotations is None else int(np.size(rotations) and rotations.shape[2]),
+            }
+        )
+    except BaseException as error:  # ezc3d's C++ exceptions come as RuntimeError, IOError...
+        send.send(f"{type(error).__name__}: {' '.join(str(error).split()) or 'no detail'}")
+
+
+def parse_isolated(path: Path) -> dict[str, Any]:
+    """What ezc3d reads of ``path``, parsed in a child process (see the module docstring)."""
+    context = multiprocessing.get_context("fork")
+    receive, send = context.Pipe(duplex=False)
+    child = context.Process(target=_parse, args=(str(path), send), daemon=True)
+    child.start()
+    send.close()
+    try:
+        if not receive.poll(C3D_PARSE_TIMEOUT_S):
+            raise MocapImportError(path, f"ezc3d did not finish within {C3D_PARSE_TIMEOUT_S:g} s")
+        result = receive.recv()
+    except EOFError:
+        child.join(5.0)
+        code = child.exitcode
+        how = (
+            f"signal {signal.Signals(-code).name}" if code is not None and code < 0
+            else f"exit status {code}"
+        )
+        raise MocapImportError(path, f"not a readable C3D file (ezc3d crashed: {how})") from None
+    finally:
+        receive.close()
+        if child.is_alive():
+            child.kill()
+        child.join(5.0)
+    if isinstance(result, str):
+        raise MocapImportError(path, f"not a readable C3D file ({result})")
+    return result
 
 
 def _value(group: dict[str, Any], name: str) -> Any:
@@ -78,18 +187,31 @@ def read_c3d(path: str | Path) -> MarkerRecording:
     if not path.is_file():
         raise MocapImportError(path, "no such file")
     try:
-        c3d = ezc3d.c3d(str(path))
-    except Exception as error:  # ezc3d raises bare RuntimeError/IOError with C++ messages
-        raise MocapImportError(path, f"not a readable C3D file ({error})") from error
+        check_header(path)
+    except (OSError, IndexError, struct.error) as error:
+        raise MocapImportError(path, f"cannot read the C3D header ({error})") from error
+    c3d = parse_isolated(path)
+    try:
+        return _recording(path, c3d)
+    except MocapImportError:
+        raise
+    except (TypeError, ValueError, IndexError, KeyError, AttributeError, OverflowError) as error:
+        reason = " ".join(str(error).split()) or "no detail"
+        raise MocapImportError(
+            path, f"invalid C3D parameters ({type(error).__name__}: {reason})"
+        ) from error
+
+
+def _recording(path: Path, c3d: dict[str, Any]) -> MarkerRecording:
+    """The recording of what :func:`parse_isolated` read."""
     parameters = c3d["parameters"]
     point = parameters.get("POINT", {})
-    data = c3d["data"]["points"]  # (4, M, F), units of POINT:UNITS
+    data = c3d["points"]  # (4, M, F), units of POINT:UNITS
     n_points, n_frames = data.shape[1], data.shape[2]
     if n_points == 0:
-        rotations = c3d["data"].get("rotations")
         what = ""
-        if rotations is not None and np.size(rotations):
-            what = f"; it holds {rotations.shape[2]} ROTATION matrices, which are not markers"
+        if c3d["rotations"]:
+            what = f"; it holds {c3d['rotations']} ROTATION matrices, which are not markers"
         raise MocapImportError(path, f"the file has no 3-D points (POINT:USED = 0){what}")
 
     labels = _labels(point, n_points)
@@ -122,7 +244,7 @@ def read_c3d(path: str | Path) -> MarkerRecording:
     scale = metres_per_unit(units[0], path)
 
     positions = np.transpose(data[:3, keep, :], (2, 1, 0)) * scale  # (F, M, 3) m
-    residuals = c3d["data"]["meta_points"]["residuals"][0][keep, :].T  # (F, M)
+    residuals = c3d["residuals"][0][keep, :].T  # (F, M)
     positions[residuals < 0] = np.nan
 
     seen: dict[str, int] = {}
@@ -146,15 +268,14 @@ def read_c3d(path: str | Path) -> MarkerRecording:
         up_axis = None
         axes = "lab axes as recorded (POINT:X_SCREEN/Y_SCREEN absent: vertical axis unknown)"
 
-    analogs = c3d["data"]["analogs"]
-    if analogs.size:
+    if c3d["analog_channels"]:
         analog_rate = _value(parameters.get("ANALOG", {}), "RATE")
         at = (
             f" at {float(np.asarray(analog_rate).reshape(-1)[0]):g} Hz"
             if np.size(analog_rate)
             else ""
         )
-        notes.append(f"{analogs.shape[1]} analog channels{at} not imported")
+        notes.append(f"{c3d['analog_channels']} analog channels{at} not imported")
     manufacturer = parameters.get("MANUFACTURER", {})
     writer = _strings(manufacturer, "SOFTWARE") or _strings(manufacturer, "COMPANY")
     if writer:

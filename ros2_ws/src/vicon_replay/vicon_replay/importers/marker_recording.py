@@ -47,6 +47,26 @@ LENGTH_UNITS_M: dict[str, float] = {
 
 AXES = ("+X", "-X", "+Y", "-Y", "+Z", "-Z")
 
+MAX_PLAUSIBLE_COORDINATE_M = 100.0
+"""Largest lab coordinate (m) read as a measurement: capture volumes are under 30 m across, so a
+coordinate beyond 100 m is a corrupt sample (or a wrong unit) and is read as missing, with a
+defect that says so."""
+
+
+def implausible_to_missing(points: FloatArray, what: str) -> str | None:
+    """Make samples (last axis: x, y, z in m) with a coordinate beyond
+    :data:`MAX_PLAUSIBLE_COORDINATE_M` missing, in place; the defect text, or ``None``."""
+    with np.errstate(invalid="ignore"):
+        far = np.any(np.abs(points) > MAX_PLAUSIBLE_COORDINATE_M, axis=-1)
+    if not np.any(far):
+        return None
+    largest = float(np.max(np.abs(points[far])))
+    points[far] = np.nan
+    return (
+        f"{int(np.count_nonzero(far))} {what} beyond {MAX_PLAUSIBLE_COORDINATE_M:g} m of the lab "
+        f"origin (largest {largest:.3g} m) read as missing: corrupt samples or a wrong unit"
+    )
+
 
 class MocapImportError(ValueError):
     """A motion-capture file that cannot be imported; the message names the file and the reason."""
@@ -217,6 +237,8 @@ class MarkerRecording(Capture):
             )
         # A sample is a point: one NaN coordinate makes the whole sample missing.
         self.positions[~np.all(np.isfinite(self.positions), axis=2)] = np.nan
+        if (defect := implausible_to_missing(self.positions, "marker samples")) is not None:
+            self.defects.append(defect)
         # Some exporters write gaps as an exact (0, 0, 0); no real marker sits there to 1e-12.
         zeros = np.all(self.positions == 0.0, axis=2)
         if np.any(zeros):

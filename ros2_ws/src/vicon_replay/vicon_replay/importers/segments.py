@@ -29,6 +29,7 @@ from vicon_replay.importers.marker_recording import (
     Capture,
     FloatArray,
     MocapImportError,
+    implausible_to_missing,
     metres_per_unit,
 )
 from vicon_replay.importers.nexus_csv import AXES_NOTE, read_sections
@@ -71,6 +72,9 @@ class SegmentRecording(Capture):
         )
         self.rotation_vectors_rad[absent] = np.nan
         self.translations_m[absent] = np.nan
+        if (defect := implausible_to_missing(self.translations_m, "segment poses")) is not None:
+            self.rotation_vectors_rad[np.isnan(self.translations_m[..., 0])] = np.nan
+            self.defects.append(defect)
 
     @property
     def visible(self) -> NDArray[np.bool_]:

@@ -13,7 +13,6 @@ Run: ``vicon_replay --ros-args -p bag:=bags/trial.mcap -p rate:=2.0`` or
 from __future__ import annotations
 
 import contextlib
-import importlib
 import json
 import os
 import queue
@@ -29,7 +28,7 @@ import numpy as np
 import rclpy
 from origami_msgs_py import contract
 from origami_msgs_py.bagio import Bag, BagError, BagMessage, parse_remaps, select_topics
-from origami_msgs_py.convert import deserialize, from_message, serialize
+from origami_msgs_py.convert import deserialize, from_message, rclpy_class, serialize
 from origami_msgs_py.samples import HingeStates, PanelPose, Pose
 from origami_sim.measured import deriver as hinge_states
 from origami_sim.measured.measurement import FrameAssembler, Measurement
@@ -60,13 +59,9 @@ def message_class(msgtype: str) -> Any:
     """The rclpy class of ``pkg/msg/Name`` or a service event ``pkg/srv/Name_Event``.
 
     Raises:
-        ImportError / AttributeError: The interface package is not installed.
+        MessageTypeError (a ValueError): Not an installed, allow-listed interface.
     """
-    package, kind, name = msgtype.split("/")
-    module = importlib.import_module(f"{package}.{kind}")
-    if kind == "srv" and name.endswith("_Event"):
-        return getattr(module, name.removesuffix("_Event")).Event
-    return getattr(module, name)
+    return rclpy_class(msgtype)
 
 
 @dataclass
