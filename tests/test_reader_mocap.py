@@ -63,7 +63,7 @@ def test_header_declaring_gigabytes_is_refused_before_ezc3d(small_c3d: Path) -> 
 
 @pytest.mark.parametrize(
     ("offset", "value", "reason"),
-    [(1, 0x51, "not a C3D"), (0, 200, "outside the file")],
+    [(1, 0x51, "no 512-byte header"), (0, 200, "outside the file")],
 )
 def test_corrupt_header_words_are_refused(small_c3d: Path, offset: int, value: int, reason: str) -> None:
     data = bytearray(small_c3d.read_bytes())

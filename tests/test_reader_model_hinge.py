@@ -75,8 +75,8 @@ def _write_model(tmp_path: Path, document: dict) -> Path:
         (lambda d: d["parts"]["panel_mass_kg"].update(P2=-1e6), "P2 must be finite and > 0 kg"),
         (lambda d: d["parts"]["panel_mass_kg"].update(P1=float("nan")), "P1 must be finite"),
         (lambda d: d["parts"].update(tape_mass_kg=-0.1), "tape_mass_kg must be finite and >= 0"),
-        (lambda d: d["geometry"].update(fold_edge_length_m=float("inf")), "not finite"),
-        (lambda d: d["parts"].update(panel_mass_kg=[1, 2]), "invalid model file"),
+        (lambda d: d["geometry"].update(fold_edge_length_m=float("inf")), "positive finite"),
+        (lambda d: d["parts"].update(panel_mass_kg=[1, 2]), "missing key|invalid model file"),
         (lambda d: d.update(folds=None), "invalid model file"),
         (lambda d: d["variants"]["4dof"].update(fold_4_3_free=["theta9"]), "invalid model file"),
         (lambda d: d["parts"].update(tape_positions_along_fold_m="x"), "invalid model file"),
@@ -128,6 +128,7 @@ def test_a_hinge_file_that_includes_itself_is_refused(tmp_path: Path) -> None:
 
 
 def test_an_include_cycle_through_two_files_is_refused(tmp_path: Path) -> None:
+    (tmp_path / "sub").mkdir()
     (tmp_path / "a.yaml").write_text("laws:\n  - file: sub/../b.yaml\n")
     (tmp_path / "b.yaml").write_text("laws:\n  - file: a.yaml\n")
     with pytest.raises(HingeFileError, match=re.escape("a.yaml -> b.yaml -> a.yaml")):

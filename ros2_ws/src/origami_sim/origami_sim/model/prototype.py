@@ -305,8 +305,8 @@ def _parse_model(doc: Any, source: Path, overrides: dict[str, float]) -> Prototy
     thickness = float(
         overrides.pop("thickness", _get(geo, "panel_thickness_m", "geometry.", source))
     )
-    if not 0 < alpha < np.pi / 2 + 1e-12 or fold_length <= 0 or thickness <= 0:
-        raise ModelFileError(f"{source}: need 0 < alpha <= 90 deg, positive lengths")
+    if not (0 < alpha < np.pi / 2 + 1e-12 and 0 < fold_length < np.inf and 0 < thickness < np.inf):
+        raise ModelFileError(f"{source}: need 0 < alpha <= 90 deg, positive finite lengths")
     folds = _get(doc, "folds", "", source)
     for f in HINGES:
         spec = _get(folds, f, "folds.", source)

@@ -27,6 +27,7 @@ ezc3d then parses in a forked child process limited to that much more address sp
 
 from __future__ import annotations
 
+import faulthandler
 import multiprocessing
 import os
 import resource
@@ -69,16 +70,20 @@ def check_header(path: Path) -> None:
     with path.open("rb") as handle:
         header = handle.read(_BLOCK)
         if len(header) < _BLOCK or header[1] != 0x50:
-            raise MocapImportError(path, "not a C3D file (no 512-byte header with key 0x50)")
+            raise MocapImportError(
+                path, "not a readable C3D file (no 512-byte header with key 0x50)"
+            )
         parameter_at = (header[0] - 1) * _BLOCK
         if header[0] < 1 or parameter_at + 4 > size:
             raise MocapImportError(
-                path, f"C3D parameter section at block {header[0]} is outside the file"
+                path, f"not a readable C3D file (parameter block {header[0]} outside the file)"
             )
         handle.seek(parameter_at)
         processor = handle.read(4)[3]
     if processor not in _PROCESSORS:
-        raise MocapImportError(path, f"unknown C3D processor type {processor} (84, 85 or 86)")
+        raise MocapImportError(
+            path, f"not a readable C3D file (processor type {processor}; expected 84, 85 or 86)"
+        )
     order = _PROCESSORS[processor]
     points, analog_per_frame, first, last = struct.unpack(order + "HHHH", header[2:10])
     frames = max(0, last - first + 1)
@@ -94,6 +99,7 @@ def check_header(path: Path) -> None:
 
 def _parse(path: str, send: Any) -> None:
     """Child: parse with ezc3d under an address-space limit and send back what is imported."""
+    faulthandler.disable()  # a crash here is reported by the parent, in one line
     with open("/proc/self/statm") as statm:
         mapped = int(statm.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
     limit = mapped + MAX_C3D_ALLOCATION_BYTES
@@ -104,8 +110,9 @@ def _parse(path: str, send: Any) -> None:
         rotations = data.get("rotations")
         send.send(
             {
-                "parameters": c3d["parameters"],
-                "header": {"points": dict(c3d["header"]["points"])},
+                "parameters": _plain_parameters(c3d["parameters"]),
+                "header": {"points": {k: v for k, v in c3d["header"]["points"].items()
+                                      if isinstance(v, (int, float))}},
                 "points": data["points"],
                 "residuals": data["meta_points"]["residuals"],
                 "analog_channels": int(data["analogs"].shape[1]) if data["analogs"].size else 0,
@@ -114,6 +121,19 @@ def _parse(path: str, send: Any) -> None:
         )
     except BaseException as error:  # ezc3d's C++ exceptions come as RuntimeError, IOError...
         send.send(f"{type(error).__name__}: {' '.join(str(error).split()) or 'no detail'}")
+
+
+def _plain_parameters(parameters: Any) -> dict[str, dict[str, dict[str, Any]]]:
+    """Group -> name -> {"value": ...} of ezc3d's parameters, without its C++ handles."""
+    return {
+        group: {
+            name: {"value": entry["value"]}
+            for name, entry in items.items()
+            if isinstance(entry, dict) and "value" in entry
+        }
+        for group, items in parameters.items()
+        if isinstance(items, dict)
+    }
 
 
 def parse_isolated(path: Path) -> dict[str, Any]:
