@@ -196,6 +196,29 @@ def external_bags(max_bytes: int = 3 * 2**20) -> list[Path]:
     return units
 
 
+def shipped_bag_head(workdir: Path, seconds: float = 0.5) -> Path:
+    """The first ``seconds`` of the shipped bag ``cup_down_01`` (SYNTHETIC, see bags/README.md),
+    rewritten with rosbags (mcap, metadata v9, same topics, types and QoS): a cheaper seed."""
+    from origami_msgs_py.bagio import Bag
+    from origami_msgs_py.convert import typestore
+    from rosbags.rosbag2 import StoragePlugin, Writer
+
+    target = workdir / "cup_down_01_head"
+    if target.exists():
+        return target
+    with Bag(SHIPPED_BAG) as bag, Writer(target, version=9, storage_plugin=StoragePlugin.MCAP) as out:
+        span = bag.time_range
+        assert span is not None
+        connections = {
+            name: out.add_connection(name, info.msgtype, typestore=typestore(),
+                                     offered_qos_profiles=list(info.offered_qos))
+            for name, info in bag.topics.items()
+        }
+        for message in bag.messages(stop_ns=span[0] + int(seconds * 1e9)):
+            out.write(connections[message.topic], message.stamp_ns, message.data)
+    return target
+
+
 def synthetic_c3d(workdir: Path) -> Path:
     """A SYNTHETIC C3D (ezc3d-written): 2 markers, 20 frames at 100 Hz, seed 16, mm."""
     import ezc3d
@@ -240,10 +263,12 @@ def _text_seed(workdir: Path, name: str, text: str) -> Path:
 
 
 def synthetic_hinge_csv(workdir: Path) -> Path:
-    """A SYNTHETIC hinge CSV: theta1 (deg) against M01 (N*mm), 40 rows, seed 404."""
+    """A SYNTHETIC hinge CSV: theta1 (deg) against M01 (N*mm), both fold senses, 60 rows, seed
+    404 (the law of ``tests/test_fit_tool.py``)."""
     rng = np.random.default_rng(404)
-    theta = np.linspace(5.0, 175.0, 40)
-    moment = -1e-2 * theta - 3.0 / theta + rng.normal(0.0, 0.05, theta.size)
+    theta = np.concatenate([np.linspace(1.0, 179.0, 45), np.linspace(-40.0, -0.5, 15)])
+    moment = np.where(theta >= 0, -1e-2 * theta - 1e-5 * theta**2 - 3.0 / (theta + 1e-3),
+                      -2.0 * theta + 0.01 * theta**2) + rng.normal(0.0, 0.3, theta.size)
     rows = "".join(f"{t:.4f},{m:.6f}\n" for t, m in zip(theta, moment, strict=True))
     return _text_seed(workdir, "hinge.csv", "# SYNTHETIC (seed 404)\ntheta1 [deg],M01 [N*mm]\n" + rows)
 
@@ -358,7 +383,7 @@ OPENSIM = "mocap/opensim-org__opensim-core/0435b08/OpenSim"
 TARGETS: dict[str, Target] = {
     t.name: t
     for t in (
-        Target("vicon_bag_check:shipped", lambda _: [SHIPPED_BAG], _mutated_bag,
+        Target("vicon_bag_check:shipped", lambda w: [shipped_bag_head(w)], _mutated_bag,
                lambda c: [str(c.input), "--deep"], _bag_check, bag_oracle),
         Target("vicon_bag_check:external", lambda _: external_bags(), _mutated_bag,
                lambda c: [str(c.input), "--deep"], _bag_check, bag_oracle),

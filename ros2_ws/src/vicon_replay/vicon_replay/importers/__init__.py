@@ -9,12 +9,15 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from pathlib import Path
+from typing import TypeVar
 
 from vicon_replay.importers.c3d import read_c3d
 from vicon_replay.importers.marker_recording import MarkerRecording, MocapImportError
 from vicon_replay.importers.nexus_csv import read_nexus_csv
 from vicon_replay.importers.segments import NoSegmentsError, SegmentRecording, read_nexus_segments
 from vicon_replay.importers.trc import read_trc
+
+T = TypeVar("T")
 
 READERS: dict[str, Callable[[Path], MarkerRecording]] = {
     "c3d": read_c3d,
@@ -66,7 +69,22 @@ def read_recording(path: str | Path, fmt: str = "auto") -> MarkerRecording:
     name = detect_format(path) if fmt == "auto" else fmt
     if name not in READERS:
         raise MocapImportError(path, f"unsupported format {fmt!r} (choose auto, c3d, csv or trc)")
-    return READERS[name](path)
+    return typed(path, READERS[name])
+
+
+def typed(path: Path, reader: Callable[[Path], T]) -> T:
+    """``reader(path)``, with any fault a corrupt file provokes in the Python readers (an
+    overflow, a missing index, a wrong type, an undecodable byte, an OS error) turned into a
+    :class:`MocapImportError` that names its kind: the readers raise only their own error."""
+    try:
+        return reader(path)
+    except MocapImportError:
+        raise
+    except OSError as exc:
+        raise MocapImportError(path, f"cannot read: {exc.strerror or exc}") from exc
+    except (ArithmeticError, LookupError, TypeError, ValueError, UnicodeError) as exc:
+        reason = " ".join(str(exc).split()) or "no detail"
+        raise MocapImportError(path, f"unreadable content ({type(exc).__name__}: {reason})") from exc
 
 
 def read_capture(
@@ -82,11 +100,11 @@ def read_capture(
     if name != "csv":
         return read_recording(path, name), None
     try:
-        segments: SegmentRecording | None = read_nexus_segments(path)
+        segments: SegmentRecording | None = typed(path, read_nexus_segments)
     except NoSegmentsError:
         segments = None
     try:
-        markers: MarkerRecording | None = read_nexus_csv(path)
+        markers: MarkerRecording | None = typed(path, read_nexus_csv)
     except MocapImportError:
         if segments is None:
             raise

@@ -120,7 +120,10 @@ class Capture(ABC):
     def __post_init__(self) -> None:
         self.source = Path(self.source)
         self.labels = tuple(self.labels)
-        self.frames = np.asarray(self.frames, dtype=np.int64).reshape(-1)
+        try:
+            self.frames = np.asarray(self.frames, dtype=np.int64).reshape(-1)
+        except (OverflowError, ValueError, TypeError) as exc:
+            raise MocapImportError(self.source, f"frame numbers are not 64-bit integers ({exc})") from exc
         if not (np.isfinite(self.rate_hz) and self.rate_hz > 0):
             raise MocapImportError(self.source, f"no usable frame rate ({self.rate_hz!r} Hz)")
         if self.frames.size == 0:
