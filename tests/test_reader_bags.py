@@ -12,6 +12,7 @@ from __future__ import annotations
 import shutil
 import sqlite3
 import struct
+import subprocess
 import sys
 from pathlib import Path
 
@@ -21,6 +22,7 @@ from origami_msgs_py import contract
 from origami_msgs_py.bagio import Bag, BagFormatError, UnsupportedSerializationError, limits
 from origami_msgs_py.convert import serialize, typestore
 from origami_msgs_py.samples import PanelPose, Pose
+from origami_twin.graph import claim_domain, isolated_env
 from rosbags.rosbag2 import StoragePlugin, Writer
 from vicon_replay.cli import bag_check
 
@@ -159,6 +161,20 @@ def test_short_read_is_an_error_not_an_end(tmp_path: Path, capsys) -> None:
         span = opened.time_range
         assert span is not None
         assert list(opened.messages(start_ns=span[0] + 1, stop_ns=span[0] + 2)) == []
+
+
+def test_replay_of_a_short_read_exits_non_zero(tmp_path: Path) -> None:
+    """Was: vicon_replay played 295 of 1,490 messages and exited 0."""
+    bag = shutil.copytree(SHIPPED, tmp_path / "bag")
+    _hide_messages(bag)
+    with claim_domain() as domain:
+        result = subprocess.run(
+            [sys.executable, "-m", "vicon_replay.nodes.replay_node", "--ros-args",
+             "-p", f"bag:={bag}", "-p", "rate:=20.0", "-p", "derive_hinge_states:=false"],
+            env=isolated_env(domain), capture_output=True, text=True, timeout=180,
+        )
+    assert result.returncode == 1, result.stdout + result.stderr
+    assert "short read" in result.stdout + result.stderr
 
 
 def _zstd_stream(n_bytes: int) -> bytes:

@@ -6,13 +6,13 @@ The fault (issue #16): ``replay_node.py`` imported the module a bag's type names
 
 from __future__ import annotations
 
-import os
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 from origami_msgs_py.convert import INTERFACE_PACKAGES, MessageTypeError, rclpy_class
+from origami_twin.graph import claim_domain, isolated_env
 from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
@@ -77,11 +77,12 @@ def test_replay_from_the_bags_folder_runs_no_code_of_it(tmp_path: Path) -> None:
     """The reproduction of the issue: ``python -m vicon_replay.nodes.replay_node`` from the folder."""
     ran = _plant(tmp_path, "evilmod")
     bag = _evil_bag(tmp_path)
-    env = {**os.environ, "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST", "ROS_DOMAIN_ID": "201"}
-    result = subprocess.run(
-        [sys.executable, "-m", "vicon_replay.nodes.replay_node", "--ros-args", "-p", f"bag:={bag.name}"],
-        cwd=tmp_path, env=env, capture_output=True, text=True, timeout=120,
-    )
+    with claim_domain() as domain:
+        result = subprocess.run(
+            [sys.executable, "-m", "vicon_replay.nodes.replay_node", "--ros-args",
+             "-p", f"bag:={bag.name}"],
+            cwd=tmp_path, env=isolated_env(domain), capture_output=True, text=True, timeout=120,
+        )
     assert not ran.exists(), result.stderr
     assert result.returncode == 1, result.stdout + result.stderr
     assert "evilmod/msg/Foo" in result.stdout + result.stderr

@@ -7,6 +7,7 @@ for ``.csv`` / ``.txt``.
 
 from __future__ import annotations
 
+import csv
 from collections.abc import Callable
 from pathlib import Path
 from typing import TypeVar
@@ -82,7 +83,7 @@ def typed(path: Path, reader: Callable[[Path], T]) -> T:
         raise
     except OSError as exc:
         raise MocapImportError(path, f"cannot read: {exc.strerror or exc}") from exc
-    except (ArithmeticError, LookupError, TypeError, ValueError, UnicodeError) as exc:
+    except (ArithmeticError, LookupError, TypeError, ValueError, UnicodeError, csv.Error) as exc:
         reason = " ".join(str(exc).split()) or "no detail"
         raise MocapImportError(path, f"unreadable content ({type(exc).__name__}: {reason})") from exc
 
