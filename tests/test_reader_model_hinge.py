@@ -153,3 +153,17 @@ def test_malformed_hinge_files_are_refused(tmp_path: Path, text: str) -> None:
     with pytest.raises(HingeFileError) as caught:
         load_hinge_file(path)
     assert str(caught.value).strip()
+
+
+def test_a_fit_that_fails_numerically_is_a_one_line_error(tmp_path: Path, capsys, monkeypatch) -> None:
+    """Was a LinAlgError traceback (SVD did not converge) of ``hinge_fit`` on fuzzed data."""
+    import origami_sim.cli.fit as fit_cli
+
+    def diverge(*_args, **_kwargs):
+        raise np.linalg.LinAlgError("SVD did not converge")
+
+    path = tmp_path / "ok.csv"
+    path.write_text(CSV)
+    monkeypatch.setattr(fit_cli, "run_fit", diverge)
+    assert fit.main([str(path), "--out", str(tmp_path / "out"), "--no-plots"]) == 2
+    assert "SVD did not converge" in _one_line(capsys.readouterr().err)

@@ -75,6 +75,11 @@ def main(argv: list[str] | None = None) -> int:
     except (argparse.ArgumentTypeError, HingeDataError, FitError) as err:
         print(f"hinge_fit: error: {err}", file=sys.stderr)
         return 2
+    except ValueError as err:  # numpy's LinAlgError, scipy's refusals: the data defeat the fit
+        reason = " ".join(str(err).split()) or "no detail"
+        print(f"hinge_fit: error: {args.csv}: the fit failed on these data "
+              f"({type(err).__name__}: {reason})", file=sys.stderr)
+        return 2
     print(f"{'load':5} {'law':15} {'points':>7} {'coefs':>6} {'R^2':>10} {'RMSE':>12}")
     for load, law, n, p, r2, rmse in report.rows():
         print(f"{load:5} {law:15} {n:7d} {p:6d} {r2:10.6f} {rmse:12.5g}")
