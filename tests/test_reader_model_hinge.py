@@ -155,15 +155,15 @@ def test_malformed_hinge_files_are_refused(tmp_path: Path, text: str) -> None:
     assert str(caught.value).strip()
 
 
-def test_a_fit_that_fails_numerically_is_a_one_line_error(tmp_path: Path, capsys, monkeypatch) -> None:
-    """Was a LinAlgError traceback (SVD did not converge) of ``hinge_fit`` on fuzzed data."""
-    import origami_sim.cli.fit as fit_cli
+def test_a_fit_that_fails_numerically_is_a_one_line_error(tmp_path: Path, capsys) -> None:
+    """Was a LinAlgError traceback (SVD did not converge): fuzz case 16000099 of
+    ``benchmarks/fuzz.py``, one theta1 of the SYNTHETIC seed CSV replaced by -1e308 deg."""
+    from helpers.fuzz_targets import synthetic_hinge_csv
 
-    def diverge(*_args, **_kwargs):
-        raise np.linalg.LinAlgError("SVD did not converge")
-
-    path = tmp_path / "ok.csv"
-    path.write_text(CSV)
-    monkeypatch.setattr(fit_cli, "run_fit", diverge)
-    assert fit.main([str(path), "--out", str(tmp_path / "out"), "--no-plots"]) == 2
-    assert "SVD did not converge" in _one_line(capsys.readouterr().err)
+    lines = synthetic_hinge_csv(tmp_path).read_text().splitlines()
+    lines[28] = "-1e308," + lines[28].split(",")[1]
+    path = tmp_path / "overflow.csv"
+    path.write_text("\n".join(lines) + "\n")
+    with np.errstate(all="ignore"):
+        assert fit.main([str(path), "--out", str(tmp_path / "out"), "--no-plots"]) == 2
+    assert "the fit failed on these data" in _one_line(capsys.readouterr().err)
