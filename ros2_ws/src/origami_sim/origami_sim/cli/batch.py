@@ -267,8 +267,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         message = output_error(exc.filename or args.out, exc) if full else exc
         print(f"origami_batch: error: {message}", file=sys.stderr)
         return 2
-    except (ValueError, OutputError) as exc:
+    except (ValueError, OutputError) as exc:  # ModelFileError, HingeFileError, bad options
         print(f"origami_batch: error: {exc}", file=sys.stderr)
+        return 2
+    except (KeyError, TypeError, IndexError, AttributeError) as exc:
+        # A model file that load_model accepted but whose presets or variants do not fit the
+        # asked simulation: still the user's input, so a one-line error, not a traceback.
+        reason = " ".join(str(exc).split()) or "no detail"
+        print(f"origami_batch: error: {args.model or 'model'}: {type(exc).__name__}: {reason}",
+              file=sys.stderr)
         return 2
     for note in sim.notes:
         print(f"note: {note}")

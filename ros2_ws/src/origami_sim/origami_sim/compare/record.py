@@ -23,13 +23,13 @@ from pathlib import Path
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
 from origami_msgs_py.convert import Sample
-from origami_msgs_py.provenance import Provenance
 from origami_msgs_py.output_files import (
     OutputError,
     check_replaceable,
     check_writable,
     remove_bag,
 )
+from origami_msgs_py.provenance import Provenance
 
 FLUSH_PERIOD_S = 0.5
 """Wall time between chunk closes (s): a SIGKILL loses at most this much of the recording."""
