@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 import yaml
 from origami_sim.cli import batch, fit
-from origami_sim.fitting.table import HingeDataError, read_hinge_csv
+from origami_sim.fitting.hinge_csv import HingeDataError, read_hinge_csv
 from origami_sim.hinges.loader import MAX_INCLUDE_DEPTH, HingeFileError, load_hinge_file
 from origami_sim.model.prototype import (
     DEFAULT_MODEL,
