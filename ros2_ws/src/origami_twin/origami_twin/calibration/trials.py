@@ -153,7 +153,8 @@ def load_trial(bag: str | Path, model: PrototypeModel | None = None) -> Calibrat
     for s in states:
         k = int(np.rint((s.stamp_ns - grid[0]) / period))
         values[k] = np.asarray(s.position, float)
-    t = (grid - measured.release_ns) * 1e-9
+    release_ns = measured.start.stamp_ns
+    t = (grid - release_ns) * 1e-9
     quiet = (t < -0.02) & np.all(np.isfinite(values), axis=1)
     if quiet.sum() < 5:
         raise TrialRefusedError(f"refused: {bag}: fewer than 5 clamped frames before the release "
@@ -169,12 +170,13 @@ def load_trial(bag: str | Path, model: PrototypeModel | None = None) -> Calibrat
             f"{np.degrees(DEPLOY_THRESHOLD_RAD):g} deg of deployed after the release), so its "
             "deployment cannot calibrate the hinge")
     gravity, line, truth = _rig(bag)
-    pose = measured.root_pose
-    release_state = dict(zip(contract.HINGE_STATES, measured.release_state.position.tolist(),
-                             strict=True))
+    pose = measured.start.root_pose
+    if pose is None:
+        raise TrialRefusedError(f"refused: {bag}: no pose of the root panel P4 at the release")
+    release_state = {name: float(measured.start.states[name]) for name in contract.HINGE_STATES}
     return CalibrationTrial(
         name=bag.name, orientation=orientation_of(bag), bag=bag, sha256=bag_checksum(bag),
-        t=t, measured=values, sigma=sigma, release_s=float((measured.release_ns - grid[0]) * 1e-9),
+        t=t, measured=values, sigma=sigma, release_s=float((release_ns - grid[0]) * 1e-9),
         release_state=release_state,
         root_pose=(Rotation.from_quat(pose.quaternion).as_matrix(), np.asarray(pose.translation)),
         gravity_m_per_s2=gravity, offload_line_length_m=line, truth=truth,
