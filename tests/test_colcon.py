@@ -17,7 +17,7 @@ from origami_msgs_py.samples import PanelPose, Pose
 
 REPO = Path(__file__).resolve().parents[1]
 COLCON = Path(sys.executable).parent / "colcon"
-PACKAGES = ("origami_msgs_py", "origami_sim", "vicon_replay")
+PACKAGES = ("origami_msgs_py", "origami_sim", "vicon_replay", "origami_twin")
 
 
 @pytest.fixture(scope="module")
@@ -54,9 +54,16 @@ def test_every_package_and_executable_is_installed(colcon_install: Path) -> None
             "comparator",
             "origami_batch",
             "origami_report",
-            "origami_campaign",
             "hinge_fit",
             "origami_synth",
+            "panel_markers",
+        ],
+        "origami_twin": [
+            "origami_campaign",
+            "origami_demo",
+            "origami_resume",
+            "origami_sweep",
+            "origami_calibrate",
         ],
     }
     for package, executables in entry_points.items():
