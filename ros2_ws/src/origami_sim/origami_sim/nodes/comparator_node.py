@@ -201,10 +201,12 @@ class ComparatorNode(Node):
         """Make what was received durable: a bag chunk, the .rrd, a refreshed summary
         (``OutputError`` when the disk is full: the caller stops the run)."""
         if not self.finished:
-            self._next_flush = time.monotonic() + self._flush_period_s
             self.bag.flush()
             self.log.flush()
             self._write_summary(self.session.values(), complete=False)
+            # Counted from the end: a flush slower than the period (a loaded machine) must not
+            # make every received message flush again.
+            self._next_flush = time.monotonic() + self._flush_period_s
 
     def _write_summary(self, metrics: dict[str, float], complete: bool, error: str = "") -> None:
         files = {"rrd": self.rrd_path, "bag": self.bag_path, "summary": self.summary_path}
