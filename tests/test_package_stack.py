@@ -33,6 +33,7 @@ KEY_OF_MODULE = {
     # backport is a dependency of rosbags, so the rosbags key brings it.
     "compression": "python3-rosbags-pip",
     "backports": "python3-rosbags-pip",
+    "ruamel": "python3-rosbags-pip",  # ruamel.yaml: rosbags' own YAML library, installed with it
 }
 """Third-party import name -> the package.xml key that installs it (ROS packages: their name)."""
 PIP_ONLY = {
