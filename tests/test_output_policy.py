@@ -73,7 +73,8 @@ def test_a_planted_fixed_temporary_name_is_not_followed(tmp_path: Path) -> None:
     (tmp_path / "summary.json.tmp").symlink_to(victim)
     write_json(tmp_path / "summary.json", {"metrics": {}})
     assert victim.read_text() == "keep"
-    assert json.loads((tmp_path / "summary.json").read_text()) == {"metrics": {}}
+    written = json.loads((tmp_path / "summary.json").read_text())
+    assert written["metrics"] == {} and "provenance" in written
     names = set()
     for _ in range(3):
         with replacing(tmp_path / "x.json", overwrite=True) as tmp:

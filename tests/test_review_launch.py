@@ -5,6 +5,7 @@ executable, parameter, launch argument and file it names must exist."""
 from __future__ import annotations
 
 import ast
+import importlib
 import json
 import re
 from pathlib import Path
@@ -41,7 +42,11 @@ def launch_nodes() -> list[dict[str, object]]:
 
 
 def declared_parameters(module: str) -> set[str]:
-    """Quoted names in a node module: every declared parameter is among them."""
+    """What a node module declares: its parameter table (``PARAMETERS``), else the quoted names
+    in the module (every declared parameter is among them)."""
+    table = getattr(importlib.import_module(module), "PARAMETERS", None)
+    if table is not None:  # ParameterSpec rows, or (name, default, text) triples
+        return {getattr(spec, "name", None) or spec[0] for spec in table}
     path = SRC / module.split(".")[0] / Path(*module.split(".")).with_suffix(".py")
     return set(re.findall(r'"(\w+)"', path.read_text()))
 
