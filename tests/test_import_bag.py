@@ -122,7 +122,7 @@ def test_command_refusals(
         capsys.readouterr().out
     )
     assert import_main([str(truncated), "-o", str(tmp_path / "t")]) == 1  # exists
-    assert "already exists" in capsys.readouterr().err
+    assert "exists; pass --force" in capsys.readouterr().err  # the one output policy
 
 
 def test_ctrl_c_keeps_the_frames_written(
