@@ -312,7 +312,9 @@ class Demo:
         when an output exists without ``force`` or the folder is not writable)."""
         out = self.out
         check_outputs(
-            out / "comparison_bag", [out / "comparison.rrd", out / "summary.json"], self.force
+            out / "comparison_bag",
+            [out / "comparison.rrd", out / "summary.json", out / REPLAY_SUMMARY],
+            self.force,
         )
         print(f"origami twin demo: {self.bag} at {self.rate}x, ROS_DOMAIN_ID={self.domain}")
         comparator = self.start(
@@ -340,6 +342,7 @@ class Demo:
                 "rate": self.rate,
                 "start_paused": True,
                 "summary_file": self.out / REPLAY_SUMMARY,
+                "overwrite": self.force,
             },
         )
         with Probe(self.domain) as probe:
