@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 from collections.abc import Iterator
 from pathlib import Path
+from typing import Any
 
 import pytest
 from origami_twin.graph import RosGraph, claim_domain
@@ -51,3 +52,16 @@ def no_process_left_behind() -> Iterator[None]:
         for process in leftovers:
             process.kill()
         pytest.fail(f"tests left processes behind: {[p.cmdline() for p in leftovers]}")
+
+
+@pytest.fixture
+def procs(tmp_path: Path) -> Iterator[Any]:
+    """Real Dask processes of one test (:class:`helpers.dask_procs.DaskProcesses`), all killed
+    at the end."""
+    from helpers.dask_procs import DaskProcesses
+
+    p = DaskProcesses(tmp_path)
+    try:
+        yield p
+    finally:
+        p.close()

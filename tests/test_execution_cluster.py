@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 import sys
-from collections.abc import Iterator
 from pathlib import Path
 
 import pyarrow.parquet as pq
@@ -18,16 +17,6 @@ import pytest
 from helpers.dask_procs import DaskProcesses, wait_for
 from helpers.sweep_cases import reference_rows, same_rows, write_monte_carlo
 from origami_twin.execution import ClusterSettings, DaskPool, open_client, run_campaign_jobs
-
-
-@pytest.fixture
-def procs(tmp_path: Path) -> Iterator[DaskProcesses]:
-    """Real processes of one test, all killed at the end."""
-    p = DaskProcesses(tmp_path)
-    try:
-        yield p
-    finally:
-        p.close()
 
 
 @pytest.mark.slow

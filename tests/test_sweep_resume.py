@@ -11,7 +11,6 @@ from __future__ import annotations
 import re
 import signal
 import sys
-from collections.abc import Iterator
 from pathlib import Path
 
 import pyarrow.parquet as pq
@@ -20,16 +19,6 @@ from helpers.dask_procs import DaskProcesses, wait_for
 from helpers.sweep_cases import reference_rows, same_rows, write_monte_carlo
 
 ROWS = 8
-
-
-@pytest.fixture
-def procs(tmp_path: Path) -> Iterator[DaskProcesses]:
-    """Real processes of one test, all killed at the end."""
-    p = DaskProcesses(tmp_path)
-    try:
-        yield p
-    finally:
-        p.close()
 
 
 @pytest.mark.slow
