@@ -1,7 +1,7 @@
 """The main job end to end: ``python -m origami_twin.demo`` on the shipped default bag at 5x
 starts vicon_replay, origami_sim and the comparator as three processes and leaves the
 comparison bag (counts equal to what was replayed), a verified .rrd holding every stream with
-the bag's values, and the summary in one folder."""
+the bag's values, and the summary in one folder, each naming the trial it was made from."""
 
 from __future__ import annotations
 
@@ -11,6 +11,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from origami_msgs_py.provenance import SYNTHETIC, Provenance, custom_data, sha256_of
 from origami_twin.demo import REPLAY_SUMMARY, DemoError, default_bag, replayed_counts
 from test_comparator_replay import check_outputs
 
@@ -57,3 +58,9 @@ def test_demo_replays_the_default_bag_through_three_processes(ros_graph, tmp_pat
     summary = json.loads((out / "summary.json").read_text())
     assert summary["recorded"] == recorded
     assert recorded.get("/predicted/hinge_states", 0) > 0, "the simulator published nothing"
+    # Provenance: the summary and the comparison bag name the replayed trial and its checksum.
+    trial = default_bag(BAGS)
+    stated = Provenance(**summary["provenance"])
+    assert (stated.source, stated.data) == (str(trial), SYNTHETIC)
+    assert stated.source_sha256 == sha256_of(trial)
+    assert Provenance.from_metadata(custom_data(out / "comparison_bag")) == stated

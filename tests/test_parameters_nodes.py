@@ -1,6 +1,6 @@
-"""The three nodes behave like ROS tools: ``--help`` prints their parameters and exits 0 without
-starting anything; a wrongly typed parameter is one line and a non-zero exit; SIGINT at any
-moment after start (also during start-up, also with a paused replay) stops them within 2 s."""
+"""The suite's four nodes behave like ROS tools: ``--help`` prints their parameters and exits 0
+without starting anything; a wrongly typed parameter is one line and a non-zero exit; SIGINT at
+any moment after start (also during start-up, also with a paused replay) stops them within 2 s."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from origami_sim import prediction_stream
+from origami_sim import panel_markers, prediction_stream
 from origami_sim.compare import comparator_options
 from vicon_replay import replay_options
 
@@ -23,6 +23,7 @@ NODES = {
     "vicon_replay": ("vicon_replay.nodes.replay_node", replay_options.PARAMETERS),
     "origami_sim": ("origami_sim.nodes.sim_node", prediction_stream.PARAMETERS),
     "comparator": ("origami_sim.nodes.comparator_node", comparator_options.PARAMETERS),
+    "panel_markers": ("origami_sim.nodes.panel_markers_node", panel_markers.PARAMETERS),
 }
 
 
@@ -56,9 +57,10 @@ def test_help_prints_the_parameters_and_starts_nothing(node: str, flag: str, tmp
         ("origami_sim", ["integrator:=euler"], ["integrator:=euler", "'rk4'"]),
         ("comparator", ["max_wait_s:=5"], ["max_wait_s:=5", "a double", "(> 0 s)"]),
         ("comparator", ["rerun_chunk_rows:=0"], ["rerun_chunk_rows:=0", "out of range"]),
+        ("panel_markers", ["prediction:=best"], ["prediction:=best", "'calibrated'"]),
     ],
     ids=["replay-int", "replay-array", "replay-range", "sim-int", "sim-choice", "cmp-int",
-         "cmp-range"],
+         "cmp-range", "markers-choice"],
 )
 def test_a_wrong_parameter_is_one_line_and_a_non_zero_exit(
     ros_graph: Any, tmp_path: Path, node: str, params: list[str], words: list[str]
@@ -77,6 +79,7 @@ STARTS = {
     "vicon_replay": lambda tmp: command("vicon_replay", f"bag:={BAG}", "start_paused:=true"),
     "origami_sim": lambda tmp: command("origami_sim", "initial_state:=measured"),
     "comparator": lambda tmp: command("comparator", f"output_dir:={tmp / 'out'}"),
+    "panel_markers": lambda tmp: command("panel_markers"),
 }
 
 

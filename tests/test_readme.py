@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 from origami_msgs_py import parameters
 from origami_msgs_py.table import markdown_table
-from origami_sim import prediction_stream
+from origami_sim import panel_markers, prediction_stream
 from origami_sim.compare import comparator_options
 from vicon_replay import replay_options
 
@@ -26,6 +26,7 @@ def test_topic_table_matches_the_contract() -> None:
         ("vicon_replay", replay_options.PARAMETERS, "vicon_replay.replay_options"),
         ("origami_sim", prediction_stream.PARAMETERS, "origami_sim.prediction_stream"),
         ("comparator", comparator_options.PARAMETERS, "origami_sim.compare.comparator_options"),
+        ("panel_markers", panel_markers.PARAMETERS, "origami_sim.panel_markers"),
     ],
 )
 def test_parameter_tables_match_the_nodes_tables(node, table, module) -> None:

@@ -18,17 +18,16 @@ from __future__ import annotations
 import os
 import time
 from collections.abc import Iterable, Iterator
-from io import StringIO
 from pathlib import Path
 from types import TracebackType
 from typing import Any
 
+import yaml
 from rosbags.interfaces import Connection, ConnectionExtRosbag2
 from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.rosbag2.enums import CompressionMode
 from rosbags.rosbag2.metadata import dump_qos_v9
 from rosbags.rosbag2.storage_mcap import McapWriter
-from ruamel.yaml import YAML
 
 from origami_msgs_py import contract
 from origami_msgs_py.bagio import Bag
@@ -207,7 +206,6 @@ class ContractBagWriter:
             OutputError: the chunk could not be written (the file is cut back to the last
                 complete chunk and the bag takes no more messages).
         """
-        self._last_flush = time.monotonic()
         if self._writer is None or self.failure is not None:
             return
         storage = self._storage
@@ -219,6 +217,9 @@ class ContractBagWriter:
                 self._fail(good, exc)
         self._flushed_counts = dict(self.counts)
         self._write_metadata()
+        # Counted from the end: a flush slower than the period (a loaded machine) must not make
+        # every following message flush again.
+        self._last_flush = time.monotonic()
 
     def _fail(self, good: int, exc: OSError) -> None:
         self._storage.bio.truncate(good)
@@ -335,11 +336,9 @@ def bag_metadata_yaml(writer: Writer, storage_file: str, counts: dict[str, int])
             "ros_distro": "rosbags",
         }
     }
-    yaml = YAML(typ="safe")
-    yaml.default_flow_style = False
-    text = StringIO()
-    yaml.dump(document, text)
-    return text.getvalue()
+    # libyaml's emitter: refreshed on every flush, and ruamel's pure-Python one takes 20x as long
+    # (0.3 s for a comparison bag's 20 topics on a loaded machine, longer than a flush period)
+    return yaml.dump(document, Dumper=yaml.CSafeDumper, default_flow_style=False, sort_keys=True)
 
 
 def default_topic(sample: Sample, subject: str = contract.SUBJECT) -> str:

@@ -7,11 +7,14 @@ stamp, or, when a panel is missing (occluded, invalid), as soon as a newer stamp
 the panels it has. Each emitted :class:`~origami_msgs_py.samples.PanelMeshes` carries the model
 file's outlines (:func:`~origami_sim.compare.geometry.panel_triangles`) and the suite palette's
 colour of its source (measured blue; prediction orange a-priori, green calibrated).
+:data:`PARAMETERS` is the node's parameter table (``python -m origami_sim.panel_markers``
+prints it as the README's table).
 """
 
 from __future__ import annotations
 
 from origami_msgs_py import contract, palette
+from origami_msgs_py.parameters import ParameterSpec, markdown_table
 from origami_msgs_py.samples import PanelMeshes, PanelPose, Pose
 
 from origami_sim.compare.geometry import panel_triangles
@@ -20,6 +23,17 @@ from origami_sim.model.prototype import PrototypeModel
 MESH_ALPHA = 200
 """Opacity (0..255) of the panel meshes: the other source stays visible through them."""
 PREDICTION_COLORS = {"a_priori": palette.A_PRIORI, "calibrated": palette.CALIBRATED}
+
+NODE_NAME = "panel_markers"
+SUMMARY = ("Publishes the measured and predicted panels as MarkerArray meshes for RViz and "
+           "Foxglove.")
+PARAMETERS: tuple[ParameterSpec, ...] = (
+    ParameterSpec("subject", "string", contract.SUBJECT, "Vicon subject of the panel-pose topics"),
+    ParameterSpec("model", "string", "", "Model file whose panel outlines are drawn; empty = the "
+                  "shipped prototype"),
+    ParameterSpec("prediction", "string", "a_priori", "Colour of the predicted meshes",
+                  choices=tuple(PREDICTION_COLORS)),
+)
 
 
 def source_color(source: str, prediction: str = "a_priori") -> tuple[int, int, int, int]:
@@ -90,3 +104,7 @@ class PanelMeshFrames:
         self._poses.clear()
         self._stamp = None
         return [frame]
+
+
+if __name__ == "__main__":
+    print(markdown_table(PARAMETERS), end="")

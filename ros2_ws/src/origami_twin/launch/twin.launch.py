@@ -6,7 +6,7 @@
 
 The replay starts paused (``start_paused: true`` in ``config/twin.yaml``) so that nothing is
 published before the simulator and the comparator listen; resume it once they are up (the
-comparator logs "comparing; writing ..."). Parameters come from ``config/twin.yaml`` of this
+comparator logs "comparing ...; writing ..."). Parameters come from ``config/twin.yaml`` of this
 package; RViz opens ``config/twin.rviz`` (the measured and predicted panel meshes and the
 markers in the palette: measured blue, prediction orange). The launch system is not
 installable in the pip venv this suite is tested in: tests/test_review_launch.py checks

@@ -324,6 +324,7 @@ class Demo:
                 "output_dir": self.out,
                 "overwrite": self.force,
                 "recording_name": self.bag.name,
+                "source": self.bag,  # every output names the trial and its checksum
                 "viewer_url": self.viewer_url,
             },
         )

@@ -3,7 +3,8 @@
 :data:`PARAMETERS` is the one description of ``comparator``'s parameters: the node declares them
 from it, ``--help`` prints it, and the README's table is generated from it
 (``python -m origami_sim.compare.comparator_options``). :func:`settings_from` turns the values
-(s, deg) into the session's settings (ns, rad); :func:`output_paths` places the outputs.
+(s, deg) into the session's settings (ns, rad); :func:`output_paths` places the outputs;
+:func:`provenance_from` says what they are made from; :func:`input_topics` lists what is compared.
 """
 
 from __future__ import annotations
@@ -15,6 +16,7 @@ from typing import Any
 
 from origami_msgs_py import contract
 from origami_msgs_py.parameters import ParameterSpec, markdown_table
+from origami_msgs_py.provenance import Provenance
 
 from origami_sim.compare.align import AlignTolerances
 from origami_sim.compare.metrics import MetricSettings
@@ -37,7 +39,14 @@ PARAMETERS: tuple[ParameterSpec, ...] = (
       "otherwise refuse to start"),
     P("viewer_url", "string", "", "Also stream to a running viewer, e.g. "
       "`rerun+http://127.0.0.1:9876/proxy`"),
-    P("recording_name", "string", "", "Recording name shown in Rerun; empty = the bag's name"),
+    P("recording_name", "string", "", "Recording name shown in Rerun; empty = the source's "
+      "name (else the bag's)"),
+    P("source", "string", "", "The trial the inputs come from (bag or motion-capture file), "
+      "named with its checksum in every output's provenance; empty = `live ROS graph`"),
+    P("hinge_set", "string", "", "Hinge set or calibration file of the prediction, for the "
+      "provenance"),
+    P("prediction", "string", "a_priori", "Which twin the prediction is: its colour in Rerun",
+      choices=("a_priori", "calibrated")),
     P("model", "string", "", "Model file for panel meshes and hinge frames; empty = the "
       "packaged `prototype.yaml`"),
     P("variant", "string", "4dof", "Model variant whose hinge frames are drawn",
@@ -80,6 +89,37 @@ def settings_from(values: Mapping[str, Any]) -> SessionSettings:
         subject=values["subject"],
         metrics_period_ns=round(values["metrics_period_s"] * NS_PER_S),
     )
+
+
+def input_topics(subject: str) -> tuple[contract.TopicSpec, ...]:
+    """The measured and predicted topics the comparator subscribes to (and records)."""
+    return (
+        *contract.measured_topics(subject),
+        contract.MEASURED_HINGE_STATES,
+        contract.RELEASE,
+        *contract.predicted_panel_topics(subject),
+        *contract.PREDICTED_TOPICS,
+    )
+
+
+LIVE_SOURCE = "live ROS graph"
+"""The provenance source of a comparison whose ``source`` parameter is empty."""
+
+
+def provenance_from(values: Mapping[str, Any]) -> Provenance:
+    """What the outputs are made from: the ``source`` trial (its checksum and whether it is
+    synthetic), the model file and the hinge set, this process's version and command line."""
+    if values["source"]:
+        return Provenance.of_trial(values["source"], values["model"], values["hinge_set"])
+    return Provenance.of_process(
+        source=LIVE_SOURCE, model=values["model"], hinge_set=values["hinge_set"]
+    )
+
+
+def recording_name(values: Mapping[str, Any], bag_path: Path) -> str:
+    """The name of the comparison in Rerun and in its summary titles."""
+    source = Path(values["source"]).name if values["source"] else ""
+    return values["recording_name"] or source or bag_path.name
 
 
 def output_paths(values: Mapping[str, Any]) -> tuple[Path, Path, Path]:

@@ -1,4 +1,9 @@
-"""The comparison bag: measured, predicted, residual and metric topics in one rosbag2 bag.
+"""The comparison's record: the comparison bag, and the three outputs kept together.
+
+:class:`ComparisonBag` holds the measured, predicted, residual and metric topics in one rosbag2
+bag; :class:`ComparisonRecord` keeps the bag, the ``.rrd`` and ``summary.json`` of a live
+comparison durable together (flushed on a period, finished once, each closed even when another
+fails).
 
 mcap storage, metadata version 9, written with :class:`origami_msgs_py.bag.ContractBagWriter`
 (the contract's QoS recorded as each topic's offered profile), so that plain rosbags reads it
@@ -18,6 +23,7 @@ on :meth:`ComparisonBag.flush`, so a SIGKILL loses at most that period, and
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
 from pathlib import Path
 
 from origami_msgs_py import contract
@@ -30,6 +36,15 @@ from origami_msgs_py.output_files import (
     remove_bag,
 )
 from origami_msgs_py.provenance import Provenance
+
+from origami_sim.compare.rerun_log import RerunLog
+from origami_sim.compare.session import ComparisonSession, Output
+from origami_sim.compare.summary import (
+    comparison_document,
+    format_markdown,
+    format_table,
+    write_json,
+)
 
 FLUSH_PERIOD_S = 0.5
 """Wall time between chunk closes (s): a SIGKILL loses at most this much of the recording."""
@@ -130,3 +145,102 @@ class ComparisonBag:
         if not self.closed:
             self.closed = True
             self._writer.close()
+
+
+class ComparisonRecord:
+    """The outputs of one live comparison: its bag, its ``.rrd`` and its ``summary.json``.
+
+    :meth:`flush` (every ``flush_period_s``) makes what was received durable in all three, so a
+    SIGKILL loses at most that period; :meth:`finish` (once, on any exit) decides what is
+    pending, closes the bag and the ``.rrd`` and writes the final summary (``"complete": true``).
+
+    Args:
+        session: The comparison whose outputs these are (its log is ``log``).
+        bag: The open comparison bag.
+        log: The open Rerun log.
+        summary_path: Where ``summary.json`` goes (checked by :func:`check_outputs`: ours).
+        title: Heads the console table and the Rerun metrics text (the trial's name).
+    """
+
+    def __init__(
+        self,
+        session: ComparisonSession,
+        bag: ComparisonBag,
+        log: RerunLog,
+        summary_path: Path,
+        title: str,
+    ) -> None:
+        self.session = session
+        self.bag = bag
+        self.log = log
+        self.summary_path = summary_path
+        self.title = f"Comparison summary: {title}"
+        self.undecodable: dict[str, int] = {}
+        self.finished = False
+
+    def write_raw(self, topic: str, msgtype: str, data: bytes, clock_ns: int,
+                  header_ns: int | None) -> None:
+        """Record received (or produced) bytes at the clock's time of receipt (ns)."""
+        self.bag.write_raw(topic, msgtype, data, self.bag.log_time(clock_ns, header_ns))
+
+    def flush(self) -> None:
+        """A bag chunk, the ``.rrd`` and a refreshed summary (``OutputError``: a full disk)."""
+        if not self.finished:
+            self.bag.flush()
+            self.log.flush()
+            self._write_summary(self.session.values(), complete=False)
+
+    def finish(
+        self, emit: Callable[[list[Output]], None], failure: OutputError | None = None
+    ) -> str:
+        """Decide what is pending (its outputs go to ``emit`` unless the bag failed), close the
+        bag and the ``.rrd`` and write the summary; returns the console table (idempotent).
+
+        Each output is closed even when another fails; ``failure`` (what stopped the run) or
+        else the first close that failed is raised after all were tried.
+        """
+        if self.finished:
+            return ""
+        self.finished = True
+        outputs = self.session.finish()  # decides what is pending: the metrics count it
+        if failure is None:  # a failed bag takes no more messages
+            emit(outputs)
+        metrics = self.session.values()
+        errors = [failure] if failure else []
+        for close in (
+            lambda: self.log.metrics_document(format_markdown(metrics, self.title)),
+            self.bag.close,
+            self.log.close,
+            lambda: self._write_summary(
+                metrics, complete=not errors, error=str(errors[0]) if errors else ""
+            ),
+        ):
+            try:
+                close()
+            except OutputError as exc:
+                errors.append(exc)
+            except Exception as exc:  # the Rerun bindings raise their own types
+                errors.append(OutputError(self.log.rrd_path, f"cannot finish ({exc})"))
+        if errors:
+            raise errors[0]
+        return format_table(metrics, self.title)
+
+    def paths(self) -> str:
+        """The three outputs, one per line (for the console)."""
+        return (f"comparison bag: {self.bag.path}\nrerun file:     {self.log.rrd_path}\n"
+                f"summary:        {self.summary_path}")
+
+    def _write_summary(self, metrics: Mapping[str, float], complete: bool, error: str = "") -> None:
+        files = {"rrd": self.log.rrd_path, "bag": self.bag.path, "summary": self.summary_path}
+        document = comparison_document(
+            metrics,
+            {k: str(v) for k, v in files.items()},
+            self.session.received,
+            self.bag.counts,
+            self.undecodable,
+            complete=complete,
+            error=error,
+        )
+        # ours since check_outputs; the periodic copies are not synced (see write_json)
+        write_json(self.summary_path, document, overwrite=True, sync=complete,
+                   provenance=self.bag.provenance)

@@ -1,6 +1,7 @@
 """``comparator``: measured vs predicted, live; residuals, metrics, a comparison bag and an .rrd.
 
-Thin rclpy shell around :class:`origami_sim.compare.session.ComparisonSession`. Every contract
+Thin rclpy shell around :class:`origami_sim.compare.session.ComparisonSession` (the comparison)
+and :class:`origami_sim.compare.record.ComparisonRecord` (its outputs). Every contract
 topic of the measured and predicted streams is subscribed raw: the bytes as received go into
 the comparison bag, and the contract converters decode them for the comparison. Residuals,
 pose errors and metrics are published on the comparison topics (and recorded). On SIGINT or
@@ -10,6 +11,10 @@ up to then is kept. Every ``flush_period_s`` the bag closes a chunk, the ``.rrd`
 ``summary.json`` is refreshed (``"complete": false``), so a SIGKILL loses at most that period
 (``vicon_bag_check --repair`` finishes the bag). Existing outputs are replaced only with
 ``overwrite:=true``; a full disk or an unwritable output is one line on stderr and exit 1.
+
+Every output carries the provenance (:mod:`origami_msgs_py.provenance`): ``-p source:=<bag>``
+names the replayed trial (with its checksum, synthetic or measured), ``model`` and ``hinge_set``
+what predicted it.
 
 Run: ``comparator --ros-args -p use_sim_time:=true -p output_dir:=out`` (follow the replay's
 ``/clock``), with ``-p viewer_url:=rerun+http://127.0.0.1:9876/proxy`` to stream to a viewer.
@@ -38,43 +43,29 @@ from origami_msgs_py.convert import (  # noqa: E402
     rclpy_class,
     serialize,
 )
+from origami_msgs_py.node_program import NodeProgram  # noqa: E402
 from origami_msgs_py.output_files import OutputError  # noqa: E402
 from origami_msgs_py.readiness import ReadinessReporter  # noqa: E402
 from rclpy.executors import SingleThreadedExecutor  # noqa: E402
 from rclpy.node import Node  # noqa: E402
-from rclpy.signals import SignalHandlerOptions  # noqa: E402
 
 from origami_sim.compare.comparator_options import (  # noqa: E402
     NODE_NAME,
     PARAMETERS,
     SUMMARY,
+    input_topics,
     output_paths,
+    provenance_from,
+    recording_name,
     settings_from,
 )
 from origami_sim.compare.geometry import scene_geometry  # noqa: E402
-from origami_sim.compare.record import ComparisonBag, check_outputs  # noqa: E402
+from origami_sim.compare.record import ComparisonBag, ComparisonRecord, check_outputs  # noqa: E402
 from origami_sim.compare.rerun_log import RerunLog  # noqa: E402
 from origami_sim.compare.session import ComparisonSession, Output  # noqa: E402
-from origami_sim.compare.summary import (  # noqa: E402
-    comparison_document,
-    format_markdown,
-    format_table,
-    write_json,
-)
 
-EXIT_OK, EXIT_OUTPUT, EXIT_PARAMETER = 0, 1, 2
-
-
-def input_topics(subject: str) -> tuple[contract.TopicSpec, ...]:
-    """The measured and predicted topics the comparator subscribes to (and records)."""
-    return (
-        *contract.measured_topics(subject),
-        contract.MEASURED_HINGE_STATES,
-        contract.RELEASE,
-        *contract.predicted_panel_topics(subject),
-        *contract.PREDICTED_TOPICS,
-    )
-
+PROGRAM = NodeProgram(NODE_NAME, SUMMARY, PARAMETERS, refusals=(OSError, ValueError, OutputError),
+                      second="ignore")
 
 READER_DEPTH = 5000
 """Reader history per input topic: a burst (fast replay, a busy CPU) waits here instead of
@@ -94,54 +85,43 @@ class ComparatorNode(Node):
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(NODE_NAME, **kwargs)
         values = parameters.declare(self, PARAMETERS)
-        self.rrd_path, self.bag_path, self.summary_path = output_paths(values)
+        rrd_path, bag_path, summary_path = output_paths(values)
         self.subject = values["subject"]
-        check_outputs(self.bag_path, [self.rrd_path, self.summary_path], values["overwrite"])
-        self.bag = ComparisonBag(
-            self.bag_path,
-            self.subject,
-            overwrite=values["overwrite"],
-            flush_period_s=values["flush_period_s"],
-        )
-        geometry = scene_geometry(values["model"] or None, values["variant"],
-                                  warn=self.get_logger().warning)
-        self.log = RerunLog(
-            self.rrd_path,
+        check_outputs(bag_path, [rrd_path, summary_path], values["overwrite"])
+        provenance = provenance_from(values)
+        name = recording_name(values, bag_path)
+        bag = ComparisonBag(bag_path, self.subject, overwrite=values["overwrite"],
+                            provenance=provenance, flush_period_s=values["flush_period_s"])
+        log = RerunLog(
+            rrd_path,
             viewer_url=values["viewer_url"] or None,
-            geometry=geometry,
-            recording_name=values["recording_name"] or self.bag_path.name,
+            geometry=scene_geometry(values["model"] or None, values["variant"],
+                                    warn=self.get_logger().warning),
+            recording_name=name,
             chunk_rows=values["rerun_chunk_rows"],
+            provenance=provenance,
+            prediction=values["prediction"],
         )
-        self.session = ComparisonSession(settings_from(values), self.log)
-        self.undecodable: dict[str, int] = {}
+        self.session = ComparisonSession(settings_from(values), log)
+        self.record = ComparisonRecord(self.session, bag, log, summary_path, name)
         self._outputs = {
             spec.name: self.create_publisher(
                 rclpy_class(spec.msgtype), spec.name, spec.qos.to_rclpy()
             )
             for spec in contract.COMPARISON_TOPICS
         }
-        self._create_subscriptions()
+        self._inputs = [  # every input raw: the bytes go into the bag
+            self.create_subscription(rclpy_class(spec.msgtype), spec.name,
+                                     self._receiver(spec.name, spec.msgtype),
+                                     reader_qos(spec.qos), raw=True)
+            for spec in input_topics(self.subject)
+        ]
         self._flush_period_s = values["flush_period_s"]
         self._next_flush = time.monotonic() + self._flush_period_s
         self.create_timer(self._flush_period_s, self.flush)  # also when nothing arrives
         self.readiness = ReadinessReporter(self)
-        self.finished = False
-        self.get_logger().info(
-            f"comparing; writing {self.bag_path}, {self.rrd_path} and {self.summary_path}"
-        )
-
-    def _create_subscriptions(self) -> None:
-        """Every measured and predicted contract topic, raw (the bytes go into the bag)."""
-        self._inputs = [
-            self.create_subscription(
-                rclpy_class(spec.msgtype),
-                spec.name,
-                self._receiver(spec.name, spec.msgtype),
-                reader_qos(spec.qos),
-                raw=True,
-            )
-            for spec in input_topics(self.subject)
-        ]
+        self.get_logger().info(f"comparing {provenance.source}; writing {bag_path}, {rrd_path} "
+                               f"and {summary_path}")
 
     def _receiver(self, topic: str, msgtype: str) -> Callable[[bytes], None]:
         def receive(data: bytes) -> None:
@@ -150,32 +130,36 @@ class ComparatorNode(Node):
         return receive
 
     def _on_raw(self, topic: str, msgtype: str, data: bytes) -> None:
-        if self.finished:
+        if self.record.finished:
             return
         try:
             sample = from_message(deserialize(data, msgtype), msgtype, panel=_panel(topic, msgtype))
         except (InvalidSampleError, ValueError, TypeError, KeyError, IndexError) as exc:
-            self.undecodable[topic] = self.undecodable.get(topic, 0) + 1
+            undecodable = self.record.undecodable
+            undecodable[topic] = undecodable.get(topic, 0) + 1
             self.get_logger().warning(f"{topic}: message not compared ({exc})", once=True)
             sample = None
-        clock_ns = self.get_clock().now().nanoseconds
-        self.bag.write_raw(
-            topic, msgtype, data, self.bag.log_time(clock_ns, getattr(sample, "stamp_ns", None))
-        )
+        self.record.write_raw(topic, msgtype, data, self._clock_ns(),
+                              getattr(sample, "stamp_ns", None))
         if sample is not None:
             self._emit(self.session.on_sample(topic, sample), publish=True)
         if time.monotonic() >= self._next_flush:  # a busy executor may starve the timer
             self.flush()
+
+    def _clock_ns(self) -> int:
+        return self.get_clock().now().nanoseconds
 
     def _emit(self, outputs: list[Output], publish: bool) -> None:
         for topic, sample in outputs:
             data = serialize(sample)
             if publish:
                 self._outputs[topic].publish(data)
-            log_time = self.bag.log_time(self.get_clock().now().nanoseconds, sample.stamp_ns)
-            self.bag.write_raw(
-                topic, contract.topic_by_name(topic, self.subject).msgtype, data, log_time
-            )
+            msgtype = contract.topic_by_name(topic, self.subject).msgtype
+            self.record.write_raw(topic, msgtype, data, self._clock_ns(), sample.stamp_ns)
+
+    def taken(self) -> int:
+        """Messages taken so far (compared or not decodable)."""
+        return sum(self.session.received.values()) + sum(self.record.undecodable.values())
 
     def drain(
         self, executor: SingleThreadedExecutor, idle_spins: int = 15, limit_s: float = 20.0
@@ -183,77 +167,28 @@ class ComparatorNode(Node):
         """Take the messages already delivered to this process: spin until ``idle_spins``
         consecutive waits of 20 ms brought nothing (counted in spins, not wall time, so a
         starved CPU does not cut the drain short), at most ``limit_s``; returns how many."""
-
-        def taken() -> int:
-            return sum(self.session.received.values()) + sum(self.undecodable.values())
-
-        start = total = taken()
+        start = total = self.taken()
         deadline = time.monotonic() + limit_s
         idle = 0
         while idle < idle_spins and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.02)
-            now = taken()
+            now = self.taken()
             idle = 0 if now != total else idle + 1
             total = now
         return total - start
 
     def flush(self) -> None:
-        """Make what was received durable: a bag chunk, the .rrd, a refreshed summary
-        (``OutputError`` when the disk is full: the caller stops the run)."""
-        if not self.finished:
-            self.bag.flush()
-            self.log.flush()
-            self._write_summary(self.session.values(), complete=False)
-            # Counted from the end: a flush slower than the period (a loaded machine) must not
-            # make every received message flush again.
-            self._next_flush = time.monotonic() + self._flush_period_s
-
-    def _write_summary(self, metrics: dict[str, float], complete: bool, error: str = "") -> None:
-        files = {"rrd": self.rrd_path, "bag": self.bag_path, "summary": self.summary_path}
-        document = comparison_document(
-            metrics,
-            {k: str(v) for k, v in files.items()},
-            self.session.received,
-            self.bag.counts,
-            self.undecodable,
-            complete=complete,
-            error=error,
-        )
-        # ours since check_outputs; the periodic copies are not synced (see write_json)
-        write_json(self.summary_path, document, overwrite=True, sync=complete)
+        """Make what was received durable (``OutputError`` when the disk is full: the caller
+        stops the run)."""
+        self.record.flush()
+        # Counted from the end: a flush slower than the period (a loaded machine) must not
+        # make every received message flush again.
+        self._next_flush = time.monotonic() + self._flush_period_s
 
     def finish(self, publish: bool, failure: OutputError | None = None) -> str:
-        """Decide what is pending, close the bag and the .rrd, write the summary (idempotent).
-
-        Each output is closed even when another fails; ``failure`` (what stopped the run) or
-        else the first close that failed is raised after all were tried.
-        """
-        if self.finished:
-            return ""
-        self.finished = True
-        outputs = self.session.finish()  # decides what is pending: the metrics count it
-        if failure is None:  # a failed bag takes no more messages
-            self._emit(outputs, publish=publish)
-        metrics = self.session.values()
-        title = f"Comparison summary: {self.bag_path.name}"
-        errors = [failure] if failure else []
-        for close in (
-            lambda: self.log.metrics_document(format_markdown(metrics, title)),
-            self.bag.close,
-            self.log.close,
-            lambda: self._write_summary(
-                metrics, complete=not errors, error=str(errors[0]) if errors else ""
-            ),
-        ):
-            try:
-                close()
-            except OutputError as exc:
-                errors.append(exc)
-            except Exception as exc:  # the Rerun bindings raise their own types
-                errors.append(OutputError(self.rrd_path, f"cannot finish ({exc})"))
-        if errors:
-            raise errors[0]
-        return format_table(metrics, title)
+        """Decide what is pending, close the outputs; returns the console table (see
+        :meth:`ComparisonRecord.finish`)."""
+        return self.record.finish(lambda outputs: self._emit(outputs, publish), failure)
 
 
 def _panel(topic: str, msgtype: str) -> str | None:
@@ -264,28 +199,17 @@ def main(args: list[str] | None = None) -> int:
     """Console entry: ``comparator --ros-args -p name:=value ...``.
 
     SIGINT / SIGTERM before the node is made exit at once (nothing created yet); afterwards
-    they only raise a flag: the loop then takes every message already delivered (so nothing that reached
-    the process is dropped), finishes the bag, the .rrd and the summary, and exits 0. A second
-    signal is ignored while the outputs are being closed.
+    they only raise a flag: the loop then takes every message already delivered (so nothing
+    that reached the process is dropped), finishes the bag, the .rrd and the summary, and
+    exits 0. A second signal is ignored while the outputs are being closed.
     """
-    argv = sys.argv[1:] if args is None else args
-    if parameters.wants_help(argv):
-        print(parameters.help_text(NODE_NAME, SUMMARY, PARAMETERS), end="")
-        return EXIT_OK
-    signals = EARLY_STOP or StopSignals(NODE_NAME, second="ignore").install()
-    try:
-        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    except Exception as exc:  # rcl's parse errors of --ros-args come as a private RCLError
-        print(f"{NODE_NAME}: error: {exc}", file=sys.stderr)
-        return EXIT_PARAMETER
+    return PROGRAM.main(args, EARLY_STOP, _compare)
+
+
+def _compare(signals: StopSignals) -> int:
     stop = threading.Event()
     signals.running(stop.set)  # from here a signal never cuts the outputs short
-    try:
-        node = ComparatorNode()
-    except (OSError, ValueError, OutputError) as exc:  # a ParameterError, an output, a model
-        print(f"{NODE_NAME}: error: {exc}", file=sys.stderr)
-        rclpy.try_shutdown()
-        return EXIT_PARAMETER if isinstance(exc, parameters.ParameterError) else EXIT_OUTPUT
+    node = ComparatorNode()
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     failure: OutputError | None = None
@@ -303,20 +227,14 @@ def main(args: list[str] | None = None) -> int:
         except OutputError as exc:
             failure = failure or exc
             table = ""
-        print(table, flush=True)
-        print(
-            f"\ncomparison bag: {node.bag_path}\nrerun file:     {node.rrd_path}\n"
-            f"summary:        {node.summary_path}  (closed in {time.monotonic() - started:.2f} s)",
-            flush=True,
-        )
+        print(f"{table}\n\n{node.record.paths()}  (closed in "
+              f"{time.monotonic() - started:.2f} s)", flush=True)
         executor.shutdown(timeout_sec=1.0)
         node.destroy_node()
-        rclpy.try_shutdown()
     if failure is not None:
-        print(f"{NODE_NAME}: error: {failure}", file=sys.stderr, flush=True)
-        return 1
+        return PROGRAM.error(failure)
     print(f"stopped; {drained} queued messages taken after the signal", flush=True)
-    return EXIT_OK
+    return 0
 
 
 if __name__ == "__main__":

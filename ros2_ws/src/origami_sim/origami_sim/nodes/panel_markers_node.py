@@ -9,42 +9,44 @@ the suite palette, lifetime 20 ms). Nothing is drawn for the prediction before i
 
 Run: ``panel_markers --ros-args -p use_sim_time:=true`` beside the replay and the simulator;
 in RViz add two MarkerArray displays on those topics (or open the shipped
-``origami_twin/config/twin.rviz``). Parameters: ``subject``, ``model`` (model file, empty = the
-shipped prototype), ``prediction`` (``a_priori`` or ``calibrated``: colour of the predicted
-meshes). SIGINT / SIGTERM stop it at any moment.
+``origami_twin/config/twin.rviz``). Parameters: :data:`origami_sim.panel_markers.PARAMETERS`
+(``--help`` lists them). SIGINT / SIGTERM stop it at any moment.
 """
 
 from __future__ import annotations
 
-import signal
-import sys
-from typing import Any
+from origami_msgs_py.stop_signals import StopSignals, install_for
 
-import rclpy
-from origami_msgs_py import contract
-from origami_msgs_py.convert import (
+EARLY_STOP = install_for("panel_markers", "origami_sim.nodes.panel_markers_node")
+"""Signals taken over before the heavy imports when this process runs the node."""
+
+import sys  # noqa: E402 (after the signals are taken over)
+import threading  # noqa: E402
+from typing import Any  # noqa: E402
+
+import rclpy  # noqa: E402
+from origami_msgs_py import contract, parameters  # noqa: E402
+from origami_msgs_py.convert import (  # noqa: E402
     InvalidSampleError,
     deserialize,
     from_message,
     rclpy_class,
     serialize,
 )
-from origami_msgs_py.samples import PanelMeshes, PanelPose
-from rcl_interfaces.msg import ParameterDescriptor, ParameterType
-from rclpy.executors import SingleThreadedExecutor
-from rclpy.node import Node
-from rclpy.signals import SignalHandlerOptions
+from origami_msgs_py.node_program import NodeProgram  # noqa: E402
+from origami_msgs_py.samples import PanelMeshes, PanelPose  # noqa: E402
+from rclpy.executors import SingleThreadedExecutor  # noqa: E402
+from rclpy.node import Node  # noqa: E402
 
-from origami_sim.model.prototype import load_model
-from origami_sim.panel_markers import PanelMeshFrames
-
-NODE_NAME = "panel_markers"
-PARAMETERS: tuple[tuple[str, str, str], ...] = (
-    ("subject", contract.SUBJECT, "Vicon subject of the panel-pose topics"),
-    ("model", "", "Model file whose panel outlines are drawn; empty = the shipped prototype"),
-    ("prediction", "a_priori", "Colour of the predicted meshes: a_priori or calibrated"),
+from origami_sim.model.prototype import load_model  # noqa: E402
+from origami_sim.panel_markers import (  # noqa: E402
+    NODE_NAME,
+    PARAMETERS,
+    SUMMARY,
+    PanelMeshFrames,
 )
-"""Every parameter: name, default, description (all strings)."""
+
+PROGRAM = NodeProgram(NODE_NAME, SUMMARY, PARAMETERS, refusals=(OSError, ValueError))
 
 
 class PanelMarkersNode(Node):
@@ -52,20 +54,9 @@ class PanelMarkersNode(Node):
 
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(NODE_NAME, **kwargs)
-        for name, default, description in PARAMETERS:
-            self.declare_parameter(
-                name,
-                default,
-                ParameterDescriptor(
-                    description=description,
-                    type=ParameterType.PARAMETER_STRING,
-                    read_only=True,
-                ),
-            )
-        subject = self.get_parameter("subject").value
-        model_path = self.get_parameter("model").value or None
-        prediction = self.get_parameter("prediction").value
-        model = load_model(model_path)
+        values = parameters.declare(self, PARAMETERS)
+        subject, prediction = values["subject"], values["prediction"]
+        model = load_model(values["model"] or None)
         self.frames = {
             source: PanelMeshFrames(model, source, subject, prediction)
             for source in (contract.MEASURED_SOURCE, contract.PREDICTED_SOURCE)
@@ -122,30 +113,22 @@ class PanelMarkersNode(Node):
 
 def main(args: list[str] | None = None) -> int:
     """Console entry: ``panel_markers --ros-args -p name:=value ...``."""
-    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    stop: list[int] = []
+    return PROGRAM.main(args, EARLY_STOP, _draw)
 
-    def on_signal(signum: int, _frame: object) -> None:
-        stop.append(signum)
 
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        signal.signal(sig, on_signal)
-    try:
-        node = PanelMarkersNode()
-    except (OSError, ValueError) as exc:  # ModelFileError is a ValueError
-        print(f"panel_markers: error: {exc}", file=sys.stderr)
-        rclpy.try_shutdown()
-        return 1
+def _draw(signals: StopSignals) -> int:
+    stop = threading.Event()
+    node = PanelMarkersNode()
+    signals.running(stop.set)
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     try:
-        while not stop and rclpy.ok():
+        while not stop.is_set() and rclpy.ok():
             executor.spin_once(timeout_sec=0.1)
         node.finish()
     finally:
         executor.shutdown(timeout_sec=1.0)
         node.destroy_node()
-        rclpy.try_shutdown()
     return 0
 
 

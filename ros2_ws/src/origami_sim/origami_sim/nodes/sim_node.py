@@ -37,12 +37,12 @@ import numpy as np  # noqa: E402
 import rclpy  # noqa: E402
 from origami_msgs_py import contract, parameters  # noqa: E402
 from origami_msgs_py.convert import from_message, rclpy_class  # noqa: E402
+from origami_msgs_py.node_program import NodeProgram  # noqa: E402
 from origami_msgs_py.readiness import ReadinessReporter  # noqa: E402
 from origami_msgs_py.samples import HingeStates, PanelPose  # noqa: E402
 from rclpy.clock import Clock, ClockType  # noqa: E402
 from rclpy.duration import Duration  # noqa: E402
 from rclpy.node import Node  # noqa: E402
-from rclpy.signals import SignalHandlerOptions  # noqa: E402
 
 from origami_sim.measured.measurement import measured_start  # noqa: E402
 from origami_sim.predicted_streams import NonFinitePredictionError  # noqa: E402
@@ -63,6 +63,8 @@ ROOT_WAIT_S = 1.0
 WAIT_LOG_S = 5.0
 """Period (wall s) of the 'still waiting' messages."""
 EXIT_OK, EXIT_DIVERGED, EXIT_BAD_CONFIG = 0, 1, 2
+PROGRAM = NodeProgram(NODE_NAME, SUMMARY, PARAMETERS, refusals=(ValueError,),
+                      refusal_code=EXIT_BAD_CONFIG)
 
 
 class SimNode(Node):
@@ -221,40 +223,27 @@ def main(args: list[str] | None = None) -> int:
 
     SIGINT / SIGTERM during start-up (the model's assembly, the kernels' compile) exit at once;
     afterwards they only set a flag (a Python exception raised inside a compiled integration
-    call would corrupt it), and the loop ends after the current tick.
+    call would corrupt it), and the loop ends after the current tick. A model file or hinge
+    set the model refuses is one line and exit 2.
     """
-    argv = sys.argv[1:] if args is None else args
-    if parameters.wants_help(argv):
-        print(parameters.help_text(NODE_NAME, SUMMARY, PARAMETERS), end="")
-        return EXIT_OK
-    signals = EARLY_STOP or StopSignals(NODE_NAME).install()
-    try:
-        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    except Exception as exc:  # rcl's parse errors of --ros-args come as a private RCLError
-        print(f"{NODE_NAME}: error: {exc}", file=sys.stderr)
-        return EXIT_BAD_CONFIG
+    return PROGRAM.main(args, EARLY_STOP, _predict)
+
+
+def _predict(signals: StopSignals) -> int:
     stop = threading.Event()
-    code = EXIT_OK
-    node: SimNode | None = None
+    node = SimNode()
     try:
-        node = SimNode()
         signals.running(stop.set)
         while not stop.is_set() and node.exit_code is None:
             rclpy.spin_once(node, timeout_sec=0.1)
         if node.exit_code is not None:
-            code = node.exit_code
             node.linger()
-        else:
-            samples = 0 if node.stream is None else node.stream.next_index
-            node.get_logger().info(f"stopped by {signals.name} after {samples} samples")
-    except ValueError as exc:  # a ParameterError, or the model's assembly refusing an input
-        print(f"{NODE_NAME}: error: {exc}", file=sys.stderr)
-        code = EXIT_BAD_CONFIG
+            return node.exit_code
+        samples = 0 if node.stream is None else node.stream.next_index
+        node.get_logger().info(f"stopped by {signals.name} after {samples} samples")
+        return EXIT_OK
     finally:
-        if node is not None:
-            node.destroy_node()
-        rclpy.try_shutdown()
-    return code
+        node.destroy_node()
 
 
 if __name__ == "__main__":
