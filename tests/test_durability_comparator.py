@@ -98,10 +98,6 @@ def test_sigkill_leaves_a_repairable_bag_and_a_readable_rrd(
     assert 0 < len(times) <= len(recorded) and set(times.tolist()) <= set(recorded)
 
 
-@pytest.mark.skip(
-    reason="known defect: once the .rrd passes the file-size limit first, the comparator prints "
-    "its one-line error but does not exit within 90 s (Rerun's failed file sink, rerun-sdk 0.41)"
-)
 def test_a_full_disk_mid_run_is_one_line_exit_1_and_readable_outputs(
     ros_graph, tmp_path: Path
 ) -> None:
