@@ -1,13 +1,17 @@
 """The execution layer on a real cluster: ``dask scheduler`` + ``dask worker`` processes.
 
-A sweep through ``--scheduler`` survives a worker killed mid-sweep (every row exactly once,
-equal to the single-process rows); campaign-style per-trial callables run through the layer,
-a failing trial is an outcome; a worker that cannot import the engine is named and retired.
-Everything listens on 127.0.0.1 only and is killed at the end, even on failure.
+A sweep and a campaign through ``--scheduler``: one worker is killed while it holds a sweep
+task (the worker's sweep tasks wait at a gate the test opens, so the kill lands mid-task
+whatever the engine's speed) and a new worker joins; every sweep row is present exactly once
+and equal to the single-process rows, and every campaign trial once, equal to the trial
+compared in this process. Campaign-style per-trial callables run through the layer, a failing
+trial is an outcome; a worker that cannot import the engine is named and retired. Everything
+listens on 127.0.0.1 only and is killed at the end, even on failure.
 """
 
 from __future__ import annotations
 
+import json
 import math
 import sys
 from pathlib import Path
@@ -15,36 +19,75 @@ from pathlib import Path
 import pyarrow.parquet as pq
 import pytest
 from helpers.dask_procs import DaskProcesses, wait_for
-from helpers.sweep_cases import reference_rows, same_rows, write_monte_carlo
+from helpers.sweep_cases import RowGate, reference_rows, same_rows, write_monte_carlo
+from origami_sim.compare.metrics import MetricSettings
+from origami_sim.compare.session import SessionSettings
+from origami_sim.simulate import SimOptions
 from origami_twin.execution import ClusterSettings, DaskPool, open_client, run_campaign_jobs
+from origami_twin.trial import compare_trial
+
+REPO = Path(__file__).resolve().parents[1]
+ROWS = 8
+TRIALS = ("cup_down_01", "cup_up_01")  # shipped SYNTHETIC bags (see bags/README.md)
+
+
+def _same_metric(documented: float | None, value: float) -> bool:
+    """A metric of the campaign's JSON (NaN written as null) equals this process's value."""
+    return math.isnan(value) if documented is None else documented == value
 
 
 @pytest.mark.slow
 @pytest.mark.timeout(900)  # real processes on a shared 2-core machine
-def test_sweep_through_scheduler_survives_a_killed_worker(procs: DaskProcesses,
-                                                          tmp_path: Path) -> None:
-    sweep = write_monte_carlo(tmp_path, runs=10, duration_s=0.4)
-    reference = reference_rows(sweep)
+def test_a_sweep_and_a_campaign_through_scheduler_survive_a_killed_worker(
+        procs: DaskProcesses, tmp_path: Path) -> None:
+    sweep = write_monte_carlo(tmp_path, runs=ROWS, duration_s=0.2)
+    gate = RowGate(tmp_path, limit=2)
     address = procs.start_scheduler()
-    procs.start_worker("w1")
-    procs.start_worker("w2")
+    procs.start_worker("w1", preload=gate.preload)
+    procs.start_worker("w2", preload=gate.preload)
     procs.wait_workers(2)
-    out = tmp_path / "out"
+    out = tmp_path / "sweep"
     parts = out / "parts"
-    cli = procs.start("cli", [sys.executable, "-m", "origami_twin.cli.sweep", sweep, "--out", out,
-                              "--scheduler", address, "--chunk", "1", "--no-plots",
-                              "--no-progress"])
-    wait_for(lambda: len(list(parts.glob("part-*.parquet"))) >= 2, 180,
-             "the first rows of the sweep", procs.logs)
-    procs.kill("w2")  # mid-sweep: w2 holds a running task (one row per task, both busy)
+    cli = procs.start("sweep", [sys.executable, "-m", "origami_twin.cli.sweep", sweep, "--out",
+                                out, "--scheduler", address, "--chunk", "1", "--no-plots",
+                                "--no-progress"])
+    wait_for(lambda: gate.waiting() == {"w1", "w2"}, 240, "a sweep task of each worker",
+             procs.logs)
+    procs.kill("w2")  # mid-task: its row is not recorded and must run again elsewhere
+    procs.start_worker("w3", preload=gate.preload)  # joins mid-sweep: warmed before it works
+    gate.open_to(ROWS)
     assert cli.wait(timeout=600) == 0, procs.logs()
     table = pq.read_table(out / "runs.parquet")
     ids = table.column("run_id").to_pylist()
+    reference = reference_rows(sweep)
     assert sorted(ids) == sorted(reference.column("run_id").to_pylist())
-    assert len(set(ids)) == len(ids) == 10
-    assert len(list(parts.glob("part-*.parquet"))) == 10  # no task's rows recorded twice
+    assert len(set(ids)) == len(ids) == ROWS
+    assert len(list(parts.glob("part-*.parquet"))) == ROWS  # no task's rows recorded twice
     assert same_rows(table, reference)
-    assert "dask cluster: scheduler tcp://127.0.0.1" in procs.log("cli")
+    assert "dask cluster: scheduler tcp://127.0.0.1" in procs.log("sweep")
+
+    bags = tmp_path / "bags"
+    bags.mkdir()
+    for name in TRIALS:
+        (bags / name).symlink_to(REPO / "bags" / name)
+    document = tmp_path / "campaign.json"
+    campaign = procs.start("campaign", [sys.executable, "-m", "origami_twin.campaign", bags,
+                                        "--scheduler", address, "--json", document,
+                                        "--no-progress"])
+    assert campaign.wait(timeout=600) == 0, procs.logs()
+    assert "dask cluster: scheduler tcp://127.0.0.1" in procs.log("campaign")
+    trials = json.loads(document.read_text())["trials"]
+    assert [t["name"] for t in trials] == sorted(TRIALS)  # each trial once, in bag order
+    settings = SessionSettings(metrics=MetricSettings(deployment_threshold_rad=math.radians(5)))
+    for trial in trials:
+        mine = compare_trial(bags / trial["name"], settings=settings,
+                             options=SimOptions(integrator="adaptive", step=1e-4))
+        for field in ("metrics", "release_state"):
+            theirs, ours = trial[field], getattr(mine, field)
+            assert theirs.keys() == ours.keys()
+            different = [k for k, v in ours.items() if not _same_metric(theirs[k], v)]
+            assert not different, (trial["name"], field, different)
+        assert trial["error"] == mine.error
 
 
 @pytest.mark.timeout(600)

@@ -1,9 +1,12 @@
 """An interrupted sweep resumes to exactly the rows of an uninterrupted one.
 
-The CLI runs on its default embedded local cluster; it is interrupted with SIGINT (it records
-what it has and exits 130), resumed and killed with SIGKILL (process group: the CLI and its
-workers), then resumed to the end. The final table equals the single-process rows bit for bit
-and no row was recorded twice.
+One cluster for the whole test (a ``dask scheduler`` and one ``dask worker`` on 127.0.0.1);
+the CLI sessions connect with ``--scheduler``. The worker's sweep tasks wait at a gate the test
+opens row by row, so every interruption lands mid-sweep whatever the engine's speed. The first
+session is interrupted with SIGINT (it records what it has and exits 130); reusing the folder
+without ``--resume`` is refused; the second session resumes and is killed with SIGKILL while a
+task is in flight; the third resumes to the end. The final table equals the single-process
+rows bit for bit, and no row was recorded twice.
 """
 
 from __future__ import annotations
@@ -16,47 +19,52 @@ from pathlib import Path
 import pyarrow.parquet as pq
 import pytest
 from helpers.dask_procs import DaskProcesses, wait_for
-from helpers.sweep_cases import reference_rows, same_rows, write_monte_carlo
+from helpers.sweep_cases import RowGate, reference_rows, same_rows, write_monte_carlo
+from origami_twin.cli.sweep import main as sweep_main
 
-ROWS = 8
+ROWS = 6
 
 
 @pytest.mark.slow
-@pytest.mark.timeout(900)  # three local-cluster starts: tens of seconds each on a loaded machine
-def test_interrupted_sweep_resumes_to_the_uninterrupted_rows(procs: DaskProcesses,
-                                                             tmp_path: Path) -> None:
-    sweep = write_monte_carlo(tmp_path, runs=ROWS, duration_s=0.2)
+@pytest.mark.timeout(600)  # real processes on a shared 2-core machine
+def test_interrupted_sweep_resumes_to_the_uninterrupted_rows(
+        procs: DaskProcesses, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    sweep = write_monte_carlo(tmp_path, runs=ROWS, duration_s=0.1)
+    gate = RowGate(tmp_path, limit=2)
+    address = procs.start_scheduler()
+    procs.start_worker("w1", preload=gate.preload)
     out = tmp_path / "out"
     parts = out / "parts"
-    argv = [sys.executable, "-m", "origami_twin.cli.sweep", sweep, "--out", out, "--workers", "1",
-            "--chunk", "1", "--no-progress", "--no-plots"]
+    argv = [sys.executable, "-m", "origami_twin.cli.sweep", sweep, "--out", out, "--scheduler",
+            address, "--chunk", "1", "--no-progress", "--no-plots"]
 
     def recorded() -> int:
         return len(list(parts.glob("part-*.parquet")))
 
     first = procs.start("first", argv)
-    wait_for(lambda: recorded() >= 2, 180, "two recorded rows", procs.logs)
+    wait_for(lambda: recorded() >= 2 and gate.waiting(), 240, "rows 0-1 and row 2 at the gate",
+             procs.logs)
     first.send_signal(signal.SIGINT)
     assert first.wait(timeout=120) == 130, procs.logs()
     partial = pq.read_table(out / "runs.parquet")
-    assert 2 <= partial.num_rows < ROWS
+    assert partial.column("index").to_pylist() == [0, 1]
     assert "rerun with --resume" in procs.log("first")
 
-    refused = procs.start("refused", argv)  # the folder holds a sweep: no silent overwrite
-    assert refused.wait(timeout=120) == 1
-    assert "--resume" in procs.log("refused")
+    # The folder holds a sweep: no silent overwrite (refused before any cluster is reached).
+    assert sweep_main([str(a) for a in argv[3:]]) == 1
+    assert "--resume" in capsys.readouterr().err
 
+    gate.open_to(4)
     procs.start("second", [*argv, "--resume"])
-    done = partial.num_rows
-    wait_for(lambda: recorded() >= done + 1, 180, "a row of the resumed session", procs.logs)
-    procs.kill("second")  # SIGKILL of the CLI and its local workers
-    killed_at = recorded()
-    assert killed_at < ROWS, "the second session finished before it could be killed"
+    wait_for(lambda: recorded() >= 4, 240, "rows 2-3 of the resumed session", procs.logs)
+    procs.kill("second")  # SIGKILL mid-sweep: row 4's task is in flight at the gate
+    assert recorded() == 4
 
+    gate.open_to(ROWS)
     third = procs.start("third", [*argv, "--resume"])
-    assert third.wait(timeout=600) == 0, procs.logs()
+    assert third.wait(timeout=300) == 0, procs.logs()
     todo = re.search(r"(\d+) already recorded, (\d+) to run", procs.log("third"))
-    assert todo and int(todo.group(1)) == killed_at and int(todo.group(2)) == ROWS - killed_at
+    assert todo and todo.groups() == ("4", str(ROWS - 4)), procs.log("third")
     assert recorded() == ROWS  # every row recorded once over the three sessions
     table = pq.read_table(out / "runs.parquet")
     assert same_rows(table, reference_rows(sweep))

@@ -65,3 +65,32 @@ def test_the_tape_count_reaches_the_law_and_more_tapes_deploy_faster() -> None:
     law_1 = build_hinge("physical", (("tape_spring_prototype.n_tapes", 1),), (None,)).laws[0]
     law_2 = build_hinge("physical", (("tape_spring_prototype.n_tapes", 2),), (None,)).laws[0]
     assert law_2.stiffness == pytest.approx(2 * law_1.stiffness)
+
+
+def test_rows_sharing_a_model_are_the_same_batched_or_alone() -> None:
+    """A task's rows run as one ensemble where they share a model; every row is bit for bit
+    the row run alone (so chunking and worker count never change a sweep's results), and a
+    row the ensemble did not finish still gets the engine's reason."""
+    spec = parse_sweep({
+        "base": {"preset": "cup_down", "options": {"duration": 0.3, "integrator": "rk4",
+                                                   "step": 1e-3}},
+        "design": {"method": "grid"},
+        "parameters": {
+            "hinge.tape_spring_prototype.thickness": {"unit": "mm", "values": [0.14, 0.16]},
+            "initial.fold_4_3/theta1": {"unit": "deg", "values": [-179.0, -175.0]},
+            "options.energy_guard": {"values": [1e-15, 0.01]},
+        },
+    })
+    runs = design_runs(spec)
+    batched = run_rows(spec, runs)
+    alone = [run_rows(spec, [run])[0] for run in runs]
+    for a, b in zip(batched, alone, strict=True):
+        a.pop("run_wall_s"), b.pop("run_wall_s")
+        assert a.keys() == b.keys()
+        for key, value in a.items():
+            assert value == b[key] or (math.isnan(value) and math.isnan(b[key])), (a, key)
+    statuses = {r["options.energy_guard"]: {x["status"] for x in batched
+                                            if x["options.energy_guard"] == r["options.energy_guard"]}
+                for r in batched}
+    assert statuses == {1e-15: {"diverged"}, 0.01: {"ok"}}
+    assert all("work-energy balance" in r["reason"] for r in batched if r["status"] == "diverged")

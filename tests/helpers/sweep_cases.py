@@ -55,3 +55,59 @@ def same_rows(a: pa.Table, b: pa.Table) -> bool:
                                         strict=True))
         for c in cols
     )
+
+
+GATE_PRELOAD = '''\
+"""Dask worker preload of the sweep tests: a sweep task waits while its first row's index is
+not below the number in {gate} (the test opens the gate, so where a sweep stands never depends
+on the engine's speed); a waiting task first writes waiting-<worker>-<row> beside the gate."""
+import time
+from pathlib import Path
+
+import origami_twin.sweep.runner as runner
+
+GATE = Path({gate!r})
+_run_rows = runner.run_rows
+
+
+def dask_setup(worker):
+    global NAME
+    NAME = worker.name
+
+
+def gated_run_rows(spec, runs):
+    first = min(r.index for r in runs)
+    if first >= int(GATE.read_text()):
+        (GATE.parent / f"waiting-{{NAME}}-{{first}}").touch()
+    deadline = time.monotonic() + 600.0
+    while first >= int(GATE.read_text()):
+        if time.monotonic() > deadline:
+            raise TimeoutError(f"the test never opened {{GATE}} to row {{first}}")
+        time.sleep(0.02)
+    return _run_rows(spec, runs)
+
+
+runner.run_rows = gated_run_rows
+'''
+
+
+class RowGate:
+    """The test's side of :data:`GATE_PRELOAD`: tasks run only for rows below :attr:`limit`."""
+
+    def __init__(self, folder: Path, limit: int) -> None:
+        self.folder = folder / "gate"
+        self.folder.mkdir()
+        self.path = self.folder / "limit"
+        self.open_to(limit)
+        self.preload = self.folder / "row_gate.py"
+        self.preload.write_text(GATE_PRELOAD.format(gate=str(self.path)))
+
+    def open_to(self, limit: int) -> None:
+        """Let the rows below ``limit`` run (atomic rewrite: a reader never sees it empty)."""
+        tmp = self.path.with_suffix(".tmp")
+        tmp.write_text(str(limit))
+        tmp.replace(self.path)
+
+    def waiting(self) -> set[str]:
+        """Names of the workers that have had a task waiting at the gate."""
+        return {p.name.split("-")[1] for p in self.folder.glob("waiting-*")}

@@ -8,17 +8,29 @@ the fold 4-3 theta1 RMSE. ``--json`` also writes every trial's full metrics (SI)
 provenance; ``--rrd-dir`` writes each trial's ``.rrd`` and ``campaign.rrd``, one recording
 comparing the trials.
 
-Usage: ``origami_campaign bags/ [--json out/campaign.json] [--rrd-dir out/campaign]``.
+The trials run through the execution layer (:mod:`origami_twin.execution`): an embedded local
+Dask cluster by default (one worker per core), or an existing cluster with ``--scheduler
+tcp://host:8786`` (or ``$DASK_SCHEDULER_ADDRESS``); the scheduler's and dashboard's addresses
+and a progress bar go to stderr. On a cluster the workers must see the bags (and ``--rrd-dir``)
+at the same absolute paths, e.g. on a shared file system. A trial that cannot be compared is
+named and skipped; a trial lost to anything else (its worker lost after retries, an unexpected
+error) is named too, and the exit status is 2.
+
+Usage: ``origami_campaign bags/ [--json out/campaign.json] [--rrd-dir out/campaign]
+[--scheduler tcp://host:8786 | --workers N]``.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import functools
 import math
 import sys
 from collections.abc import Sequence
 from dataclasses import asdict
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import rerun as rr
@@ -31,8 +43,13 @@ from origami_sim.compare.session import SessionSettings
 from origami_sim.compare.summary import write_json
 from origami_sim.model.prototype import load_model
 from origami_sim.simulate import SimOptions
-from tqdm import tqdm
 
+from origami_twin.execution import (
+    SCHEDULER_ENV,
+    ClusterSettings,
+    ExecutionError,
+    run_campaign_jobs,
+)
 from origami_twin.trial import TrialError, TrialResult, compare_trial
 
 DEG = 180.0 / math.pi
@@ -197,6 +214,53 @@ def write_campaign_rrd(results: list[TrialResult], path: Path) -> Path:
     return path
 
 
+def compare_trial_job(trial_settings: dict[str, Any], job: tuple[Path, Path | None]) -> TrialResult:
+    """One trial on a worker: :func:`compare_trial` of ``job = (bag, rrd or None)`` with the
+    campaign's keyword arguments (the options copied: the prediction sets their duration)."""
+    bag, rrd = job
+    kwargs = dict(trial_settings, options=dataclasses.replace(trial_settings["options"]))
+    return compare_trial(bag, rrd=rrd, **kwargs)
+
+
+def run_trials(
+    bags: Sequence[Path],
+    trial_settings: dict[str, Any],
+    rrd_dir: Path | None = None,
+    cluster: ClusterSettings | None = None,
+) -> tuple[list[TrialResult], dict[str, str], list[str]]:
+    """Compare every bag through the execution layer (see the module docstring).
+
+    ``trial_settings`` are :func:`compare_trial`'s keyword arguments but ``rrd`` (with
+    ``rrd_dir``, each trial writes ``<rrd_dir>/<bag name>.rrd``). Returns the results in bag
+    order, ``{bag name: reason}`` of every trial not compared, and the names of those lost to
+    something other than a :class:`TrialError`. Raises :class:`ExecutionError` when no cluster
+    can run them.
+    """
+    cluster = cluster or ClusterSettings()
+    jobs = [
+        (bag.resolve(), (rrd_dir / f"{bag.name}.rrd").resolve() if rrd_dir else None)
+        for bag in bags
+    ]
+    outcomes = run_campaign_jobs(jobs, functools.partial(compare_trial_job, trial_settings),
+                                 cluster)
+    results: list[TrialResult] = []
+    failed: dict[str, str] = {}
+    lost: list[str] = []
+    for bag, outcome in zip(bags, outcomes, strict=True):
+        if outcome.ok:
+            results.append(outcome.value)
+            if outcome.value.error:
+                cluster.say(f"{bag.name}: prediction diverged: {outcome.value.error}")
+        elif isinstance(outcome.error, TrialError):
+            failed[bag.name] = str(outcome.error)
+            cluster.say(f"{bag.name}: skipped: {outcome.error}")
+        else:
+            failed[bag.name] = f"{type(outcome.error).__name__}: {outcome.error}"
+            lost.append(bag.name)
+            cluster.say(f"{bag.name}: lost: {failed[bag.name]}")
+    return results, failed, lost
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Command line (see the module docstring)."""
     parser = argparse.ArgumentParser(description="Compare every trial of a folder with the model.")
@@ -212,6 +276,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--json", type=Path, help="write every trial's metrics here")
     parser.add_argument("--rrd-dir", type=Path, help="also write <trial>.rrd files here")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.add_argument("--scheduler", help=f"existing Dask scheduler, e.g. tcp://host:8786 "
+                        f"(default: ${SCHEDULER_ENV}, else a local cluster)")
+    parser.add_argument("--workers", type=int, default=None,
+                        help="local cluster: worker processes (default: one per core)")
     parser.add_argument("--force", action="store_true", help="replace existing --json / .rrd files")
     args = parser.parse_args(argv)
     try:
@@ -228,31 +296,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     settings = SessionSettings(
         metrics=MetricSettings(deployment_threshold_rad=math.radians(args.deployment_threshold_deg))
     )
-    results: list[TrialResult] = []
-    failed: dict[str, str] = {}
-    progress = tqdm(bags, unit="trial", file=sys.stderr, disable=args.no_progress)
-    for bag in progress:
-        progress.set_description(bag.name)
-        options = SimOptions(integrator=args.integrator, step=args.step)
-        rrd = args.rrd_dir / f"{bag.name}.rrd" if args.rrd_dir else None
-        try:
-            result = compare_trial(
-                bag,
-                model=model,
-                variant=args.variant,
-                hinge_set=args.hinge_set,
-                options=options,
-                settings=settings,
-                rrd=rrd,
-            )
-        except TrialError as exc:
-            failed[bag.name] = str(exc)
-            progress.write(f"{bag.name}: skipped: {exc}")
-            continue
-        results.append(result)
-        if result.error:
-            progress.write(f"{bag.name}: prediction diverged: {result.error}")
-    progress.close()
+    trial_settings = {
+        "model": model,
+        "variant": args.variant,
+        "hinge_set": args.hinge_set,
+        "options": SimOptions(integrator=args.integrator, step=args.step),
+        "settings": settings,
+    }
+    cluster = ClusterSettings(scheduler=args.scheduler, n_workers=args.workers,
+                              progress=not args.no_progress)
+    try:
+        results, failed, lost = run_trials(bags, trial_settings, args.rrd_dir, cluster)
+    except ExecutionError as exc:
+        print(f"origami_campaign: error: {exc}", file=sys.stderr)
+        return 1
     if results:
         print("\n" + campaign_table(results))
     for name, reason in failed.items():
@@ -267,6 +324,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(f"origami_campaign: error: {exc}", file=sys.stderr)
             return 1
         print(f"\nmetrics of every trial: {args.json}")
+    if lost:
+        print(f"origami_campaign: {len(lost)} trials lost: {', '.join(lost)}", file=sys.stderr)
+        return 2
     return 0 if results else 1
 
 

@@ -119,17 +119,26 @@ def probe_engine() -> str:
     return f"origami_sim {os.path.dirname(origami_sim.simulate.__file__)}; twin {origami_twin.__file__}"
 
 
+_WARM = False
+"""Whether this process has run the engine's warm-up (its kernels stay loaded)."""
+
+
 class EngineWarmup(WorkerPlugin):
     """Worker plugin: compile (or load from numba's disk cache) every engine kernel at setup."""
 
     name = "origami-engine-warmup"
 
     def setup(self, worker: Any) -> None:
-        """Run :mod:`origami_sim.dynamics`' warm-up (short runs of each variant and integrator)."""
+        """Run :mod:`origami_sim.dynamics`' warm-up (short runs of each variant and integrator)
+        once per worker process: a later client registering the plugin again costs nothing."""
+        global _WARM
+        if _WARM:
+            return
         from origami_sim.dynamics.__main__ import main as warm
 
         with contextlib.redirect_stdout(io.StringIO()):
             warm()
+        _WARM = True
 
 
 def _worker_names(client: Client) -> dict[str, str]:

@@ -1,11 +1,21 @@
-"""The per-run function of a sweep: one row's parameters -> one result row (runs on a worker).
+"""The per-task function of a sweep: rows' parameters -> result rows (runs on a worker).
 
-:func:`run_row` never raises for a bad point of the design: a diverging simulation is a row
+:func:`run_rows` never raises for a bad point of the design: a diverging simulation is a row
 with ``status = "diverged"`` and the engine's reason (time and state), a point the model
 cannot build (a loop that cannot assemble, a non-physical tape) is ``"invalid"``, anything else
 unexpected is ``"error"`` with its type; the metrics of such a row are NaN. ``status = "ok"``
-rows carry every metric. ``run_wall_s`` is the run's wall time on its worker (s): a
-diagnostic, the one column that differs between repeated sweeps.
+rows carry every metric. ``run_wall_s`` is the row's wall time on its worker (s): its own
+set-up plus its share of the batch it ran in; a diagnostic, the one column that differs
+between repeated sweeps.
+
+Throughput: the rows of a task whose simulations share a model (the same packed system but
+for the hinge-law parameters, the same options; e.g. a design varying the tapes and the
+initial state) run as one :class:`origami_sim.ensemble.Ensemble`, one compiled call without
+Python between the runs. A run the ensemble did not finish as asked runs again alone as a
+:class:`~origami_sim.simulate.Simulation`, whose :class:`DivergenceError` gives the row its
+reason. Every run is computed on its own (the kernel resets the state and law parameters per
+run), so a row's values never depend on which rows share its task: the same sweep gives the
+same rows, bit for bit, whatever the chunking and the number of workers.
 
 Models and hinge models are cached per distinct override set in each worker process, so a
 design that varies only the initial state builds them once.
@@ -13,11 +23,13 @@ design that varies only the initial state builds them once.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import hashlib
 import tempfile
 import time
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -27,7 +39,8 @@ from origami_sim.hinges.base import HingeModel
 from origami_sim.hinges.loader import HingeFileError, law_from_spec
 from origami_sim.model.assembly import preset_request
 from origami_sim.model.prototype import DEFAULT_MODEL, ModelFileError, PrototypeModel, load_model
-from origami_sim.simulate import DivergenceError, SimOptions, Simulation
+from origami_sim.ensemble import Ensemble
+from origami_sim.simulate import DivergenceError, SimOptions, Simulation, Trajectory
 
 from origami_twin.sweep.design import Run
 from origami_twin.sweep.metrics import deployment_metrics, nan_metrics
@@ -97,43 +110,122 @@ def _options(base: Base, values: Mapping[str, Value]) -> SimOptions:
                       offload_line_length=line if line else None)
 
 
-def run_row(spec: SweepSpec, run: Run) -> dict[str, Any]:
-    """Simulate one row and return it: run id, index, parameters, metrics, status, reason."""
-    t0 = time.perf_counter()
+INVALID = (ValueError, TypeError, HingeFileError, ModelFileError, np.linalg.LinAlgError)
+"""Exceptions of a design point the model cannot take (status ``invalid``)."""
+
+
+@dataclass
+class _Pending:
+    """A row whose simulation is built, waiting for its run."""
+
+    run: Run
+    sim: Simulation
+    setup_s: float
+    """Wall time of building the row's simulation (s)."""
+
+
+def simulation_of(spec: SweepSpec, run: Run) -> Simulation:
+    """The row's simulation, ready to run (raises one of :data:`INVALID` for a bad point)."""
     units = {p.name: p.unit for p in spec.parameters}
-    row: dict[str, Any] = {"run_id": run.run_id, "index": run.index}
-    row.update({p.column: run.values[p.name] for p in spec.parameters})
-    metrics = nan_metrics()
-    status, reason = "ok", ""
     by_root: dict[str, list[tuple[str, Value]]] = {r: [] for r in ("model", "hinge", "initial")}
     for name, value in run.values.items():
         root, _, path = name.partition(".")
         if root in by_root:
             by_root[root].append((path, value))
-    try:
-        model = build_model(spec.base.model, tuple(by_root["model"]))
-        hinge_units = tuple(units[f"hinge.{k}"] for k, _ in by_root["hinge"])
-        hinge = build_hinge(spec.base.hinge_set, tuple(by_root["hinge"]), hinge_units)
-        opts = _options(spec.base, run.values)
-        variant, request, notes = preset_request(model, spec.base.preset)
-        for path, value in by_root["initial"]:
-            request[path] = float(value) * INITIAL_UNITS[units[f"initial.{path}"] or "rad"]
-        sim = Simulation.from_hinge_states(
-            request, spec.base.variant or variant, hinge, opts, model=model, notes=notes
-        )
-        traj = sim.run()
-        metrics = deployment_metrics(traj, opts.deploy_threshold)
-    except DivergenceError as exc:
-        status, reason = "diverged", str(exc)
-    except (ValueError, TypeError, HingeFileError, ModelFileError, np.linalg.LinAlgError) as exc:
-        status, reason = "invalid", f"{type(exc).__name__}: {exc}"
-    except Exception as exc:  # a row, never a crash of the sweep: the reason names the type
-        status, reason = "error", f"{type(exc).__name__}: {exc}"
+    model = build_model(spec.base.model, tuple(by_root["model"]))
+    hinge_units = tuple(units[f"hinge.{k}"] for k, _ in by_root["hinge"])
+    hinge = build_hinge(spec.base.hinge_set, tuple(by_root["hinge"]), hinge_units)
+    opts = _options(spec.base, run.values)
+    variant, request, notes = preset_request(model, spec.base.preset)
+    for path, value in by_root["initial"]:
+        request[path] = float(value) * INITIAL_UNITS[units[f"initial.{path}"] or "rad"]
+    return Simulation.from_hinge_states(
+        request, spec.base.variant or variant, hinge, opts, model=model, notes=notes
+    )
+
+
+def _shared_model(sim: Simulation) -> tuple[Any, ...]:
+    """What simulations must share to run as one ensemble: every array of the packed system
+    but the hinge-law parameters, the options and the watched coordinate."""
+    arrays = tuple(
+        (name, np.asarray(value).dtype.str, np.shape(value), np.asarray(value).tobytes())
+        for name, value in sim.system._asdict().items() if name != "law_params"
+    )
+    return arrays, repr(dataclasses.asdict(sim.options)), sim.variant, sim.event_index
+
+
+def _row(spec: SweepSpec, run: Run, metrics: Mapping[str, float], status: str, reason: str,
+         wall_s: float) -> dict[str, Any]:
+    row: dict[str, Any] = {"run_id": run.run_id, "index": run.index}
+    row.update({p.column: run.values[p.name] for p in spec.parameters})
     row.update({k: metrics[k] for k in spec.metrics})
-    row.update(status=status, reason=reason, run_wall_s=time.perf_counter() - t0)
+    row.update(status=status, reason=reason, run_wall_s=wall_s)
     return row
 
 
+def _run_alone(sim: Simulation) -> tuple[dict[str, float], str, str]:
+    """``(metrics, status, reason)`` of one simulation run on its own."""
+    try:
+        return _metrics(sim.run(), sim), "ok", ""
+    except DivergenceError as exc:
+        return nan_metrics(), "diverged", str(exc)
+    except INVALID as exc:
+        return nan_metrics(), "invalid", f"{type(exc).__name__}: {exc}"
+    except Exception as exc:  # a row, never a crash of the sweep: the reason names the type
+        return nan_metrics(), "error", f"{type(exc).__name__}: {exc}"
+
+
+def _metrics(traj: Trajectory, sim: Simulation) -> dict[str, float]:
+    return deployment_metrics(traj, sim.options.deploy_threshold)
+
+
+def _run_batch(batch: list[_Pending]) -> list[tuple[dict[str, float], str, str, float]]:
+    """``(metrics, status, reason, wall s)`` of rows sharing a model, as one ensemble."""
+    t0 = time.perf_counter()
+    template = batch[0].sim
+    if template.options.backend != "compiled":  # the ensemble is compiled only
+        return [(*_run_alone(p.sim), time.perf_counter() - t0) for p in batch]
+    result = Ensemble(template).run(
+        law_params=np.array([p.sim.system.law_params for p in batch]),
+        initial_states=np.array([p.sim.y for p in batch]),
+        keep_trajectories=True,
+    )
+    share = (time.perf_counter() - t0) / len(batch)
+    out = []
+    for i, pending in enumerate(batch):
+        if result.ok[i]:
+            # The run's own simulation as the template: its law parameters decide the hinge
+            # energy and loads of the trajectory's samples.
+            traj = dataclasses.replace(result, template=pending.sim).trajectory(i)
+            out.append((_metrics(traj, pending.sim), "ok", "", share))
+        else:  # alone, for the engine's reason (time and state)
+            t1 = time.perf_counter()
+            out.append((*_run_alone(pending.sim), share + time.perf_counter() - t1))
+    return out
+
+
 def run_rows(spec: SweepSpec, runs: Sequence[Run]) -> list[dict[str, Any]]:
-    """One task of the execution layer: a chunk of rows, simulated in order."""
-    return [run_row(spec, run) for run in runs]
+    """One task of the execution layer: a chunk of rows, in order (see the module docstring)."""
+    rows: dict[int, dict[str, Any]] = {}
+    batches: dict[tuple[Any, ...], list[_Pending]] = {}
+    for run in runs:
+        t0 = time.perf_counter()
+        try:
+            sim = simulation_of(spec, run)
+        except DivergenceError as exc:  # a non-finite initial state
+            status, reason = "diverged", str(exc)
+        except INVALID as exc:
+            status, reason = "invalid", f"{type(exc).__name__}: {exc}"
+        except Exception as exc:  # a row, never a crash of the sweep: the reason names the type
+            status, reason = "error", f"{type(exc).__name__}: {exc}"
+        else:
+            batches.setdefault(_shared_model(sim), []).append(
+                _Pending(run, sim, time.perf_counter() - t0))
+            continue
+        rows[run.index] = _row(spec, run, nan_metrics(), status, reason, time.perf_counter() - t0)
+    for batch in batches.values():
+        for pending, (metrics, status, reason, wall_s) in zip(batch, _run_batch(batch),
+                                                             strict=True):
+            rows[pending.run.index] = _row(spec, pending.run, metrics, status, reason,
+                                           pending.setup_s + wall_s)
+    return [rows[run.index] for run in runs]
