@@ -65,26 +65,24 @@ import time
 from pathlib import Path
 
 import origami_twin.sweep.runner as runner
+from distributed import get_worker
 
 GATE = Path({gate!r})
-_run_rows = runner.run_rows
-
-
-def dask_setup(worker):
-    global NAME
-    NAME = worker.name
+# dask may import a preload twice (from its scratch copy too): wrap the original only once
+ORIGINAL = getattr(runner, "ungated_run_rows", runner.run_rows)
+runner.ungated_run_rows = ORIGINAL
 
 
 def gated_run_rows(spec, runs):
     first = min(r.index for r in runs)
     if first >= int(GATE.read_text()):
-        (GATE.parent / f"waiting-{{NAME}}-{{first}}").touch()
+        (GATE.parent / f"waiting-{{get_worker().name}}-{{first}}").touch()
     deadline = time.monotonic() + 600.0
     while first >= int(GATE.read_text()):
         if time.monotonic() > deadline:
             raise TimeoutError(f"the test never opened {{GATE}} to row {{first}}")
         time.sleep(0.02)
-    return _run_rows(spec, runs)
+    return ORIGINAL(spec, runs)
 
 
 runner.run_rows = gated_run_rows
@@ -92,7 +90,7 @@ runner.run_rows = gated_run_rows
 
 
 class RowGate:
-    """The test's side of :data:`GATE_PRELOAD`: tasks run only for rows below :attr:`limit`."""
+    """The test's side of :data:`GATE_PRELOAD`: sweep tasks run only for the rows below a limit."""
 
     def __init__(self, folder: Path, limit: int) -> None:
         self.folder = folder / "gate"

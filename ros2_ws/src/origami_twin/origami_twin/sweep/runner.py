@@ -35,11 +35,11 @@ from typing import Any
 
 import numpy as np
 import yaml
+from origami_sim.ensemble import Ensemble
 from origami_sim.hinges.base import HingeModel
 from origami_sim.hinges.loader import HingeFileError, law_from_spec
 from origami_sim.model.assembly import preset_request
 from origami_sim.model.prototype import DEFAULT_MODEL, ModelFileError, PrototypeModel, load_model
-from origami_sim.ensemble import Ensemble
 from origami_sim.simulate import DivergenceError, SimOptions, Simulation, Trajectory
 
 from origami_twin.sweep.design import Run
