@@ -5,8 +5,8 @@ the CLI sessions connect with ``--scheduler``. The worker's sweep tasks wait at 
 opens row by row, so every interruption lands mid-sweep whatever the engine's speed. The first
 session is interrupted with SIGINT (it records what it has and exits 130); reusing the folder
 without ``--resume`` is refused; the second session resumes and is killed with SIGKILL while a
-task is in flight; the third resumes to the end. The final table equals the single-process
-rows bit for bit, and no row was recorded twice.
+task is in flight; the third (in this process) resumes to the end. The final table equals the
+single-process rows bit for bit, and no row was recorded twice.
 """
 
 from __future__ import annotations
@@ -61,10 +61,10 @@ def test_interrupted_sweep_resumes_to_the_uninterrupted_rows(
     assert recorded() == 4
 
     gate.open_to(ROWS)
-    third = procs.start("third", [*argv, "--resume"])
-    assert third.wait(timeout=300) == 0, procs.logs()
-    todo = re.search(r"(\d+) already recorded, (\d+) to run", procs.log("third"))
-    assert todo and todo.groups() == ("4", str(ROWS - 4)), procs.log("third")
+    assert sweep_main([*(str(a) for a in argv[3:]), "--resume"]) == 0  # the third, here
+    log = capsys.readouterr().err
+    todo = re.search(r"(\d+) already recorded, (\d+) to run", log)
+    assert todo and todo.groups() == ("4", str(ROWS - 4)), log
     assert recorded() == ROWS  # every row recorded once over the three sessions
     table = pq.read_table(out / "runs.parquet")
     assert same_rows(table, reference_rows(sweep))

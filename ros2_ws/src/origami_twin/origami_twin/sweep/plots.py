@@ -16,10 +16,6 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import numpy as np
 import pyarrow as pa
 
@@ -52,6 +48,11 @@ def _numeric(values: list[Any]) -> tuple[np.ndarray, list[str] | None]:
 def plot_sweep(spec: SweepSpec, table: pa.Table, folder: Path,
                sobol: Mapping[str, Any] | None = None) -> list[Path]:
     """Write the sweep's PNGs into ``folder``; return their paths."""
+    import matplotlib  # here, not at import: the CLI starts seconds faster without it
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
     folder.mkdir(parents=True, exist_ok=True)
     ok = np.array([s == "ok" for s in table.column("status").to_pylist()], bool)
     metrics = list(spec.metrics)
