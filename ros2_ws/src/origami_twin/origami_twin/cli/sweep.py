@@ -48,7 +48,8 @@ def build_parser() -> argparse.ArgumentParser:
         epilog="THE SWEEP FILE\n" + (spec_doc.__doc__ or "").split("\n", 1)[1]
         + "\nMETRICS\n" + (metrics_doc.__doc__ or "").split("\n", 1)[1]
         + "\nOUTPUT: <out>/runs.parquet (one row per run), <out>/parts/ (incremental), "
-        "<out>/manifest.json, <out>/plots/*.png, <out>/sobol.json (sobol designs).",
+        "<out>/manifest.json, <out>/plots/*.png, <out>/sobol.json (sobol designs).\n"
+        + "\nUSE\n" + (__doc__ or "").split("\n", 1)[1],
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("sweep", nargs="?", type=Path, help="sweep file (YAML)")
