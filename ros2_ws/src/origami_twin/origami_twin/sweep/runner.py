@@ -110,6 +110,11 @@ def _options(base: Base, values: Mapping[str, Value]) -> SimOptions:
                       offload_line_length=line if line else None)
 
 
+ENSEMBLE_RUNS = 16
+"""Most runs per compiled ensemble call. The call holds the GIL, so the worker's event loop
+(heartbeats to the scheduler, which drops a worker silent for ``worker-ttl``, 5 min by
+default) waits for it: a bounded call keeps a loaded worker alive. Splitting a batch changes
+no row (every run is computed on its own)."""
 INVALID = (ValueError, TypeError, HingeFileError, ModelFileError, np.linalg.LinAlgError)
 """Exceptions of a design point the model cannot take (status ``invalid``)."""
 
@@ -223,9 +228,11 @@ def run_rows(spec: SweepSpec, runs: Sequence[Run]) -> list[dict[str, Any]]:
                 _Pending(run, sim, time.perf_counter() - t0))
             continue
         rows[run.index] = _row(spec, run, nan_metrics(), status, reason, time.perf_counter() - t0)
-    for batch in batches.values():
-        for pending, (metrics, status, reason, wall_s) in zip(batch, _run_batch(batch),
-                                                             strict=True):
-            rows[pending.run.index] = _row(spec, pending.run, metrics, status, reason,
-                                           pending.setup_s + wall_s)
+    for shared in batches.values():
+        for first in range(0, len(shared), ENSEMBLE_RUNS):
+            batch = shared[first : first + ENSEMBLE_RUNS]
+            for pending, (metrics, status, reason, wall_s) in zip(batch, _run_batch(batch),
+                                                                 strict=True):
+                rows[pending.run.index] = _row(spec, pending.run, metrics, status, reason,
+                                               pending.setup_s + wall_s)
     return [rows[run.index] for run in runs]
