@@ -238,7 +238,7 @@ def run_trials(
     """
     cluster = cluster or ClusterSettings()
     jobs = [
-        (bag.resolve(), (rrd_dir / f"{bag.name}.rrd").resolve() if rrd_dir else None)
+        (bag.absolute(), (rrd_dir / f"{bag.name}.rrd").absolute() if rrd_dir else None)
         for bag in bags
     ]
     outcomes = run_campaign_jobs(jobs, functools.partial(compare_trial_job, trial_settings),
