@@ -70,7 +70,8 @@ def test_campaign_prints_one_table_grouped_by_orientation(
     trials: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     out = tmp_path / "campaign.json"
-    assert campaign.main([str(trials), "--json", str(out)]) == 0
+    # --workers 0: the execution layer in this process (no worker process to start in a test)
+    assert campaign.main([str(trials), "--json", str(out), "--workers", "0"]) == 0
     text = capsys.readouterr().out
     assert "Campaign: measured vs predicted deployment" in text
     assert "synthetic_selfsim_cup_up" in text and "synthetic_selfsim_cup_down" in text

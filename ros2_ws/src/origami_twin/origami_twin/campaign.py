@@ -279,7 +279,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--scheduler", help=f"existing Dask scheduler, e.g. tcp://host:8786 "
                         f"(default: ${SCHEDULER_ENV}, else a local cluster)")
     parser.add_argument("--workers", type=int, default=None,
-                        help="local cluster: worker processes (default: one per core)")
+                        help="local cluster: worker processes (default: one per core; 0: "
+                        "one thread worker in this process)")
     parser.add_argument("--force", action="store_true", help="replace existing --json / .rrd files")
     args = parser.parse_args(argv)
     try:

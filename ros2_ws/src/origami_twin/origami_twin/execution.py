@@ -4,6 +4,9 @@ Everything that runs many independent simulations goes through ``dask.distribute
 
 - **Default**: an embedded :class:`distributed.LocalCluster` of process workers on 127.0.0.1,
   one per core, one thread each (the engine is single-threaded numba); nothing to start by hand.
+  ``n_workers=0`` (the CLIs' ``--workers 0``): one thread worker inside this process, no
+  process to start (a debugger, a test, a handful of jobs; no parallelism: the engine holds
+  the GIL).
 - **A cluster by address**: ``scheduler="tcp://host:8786"`` (the CLIs' ``--scheduler``) or the
   ``DASK_SCHEDULER_ADDRESS`` environment variable runs the same jobs on an existing cluster
   (``dask scheduler`` / ``dask worker`` by hand, ``dask-jobqueue`` on Slurm/PBS, a cloud).
@@ -73,7 +76,8 @@ class ClusterSettings:
     Attributes:
         scheduler: address of an existing scheduler (``tcp://host:8786``); None: the
             ``DASK_SCHEDULER_ADDRESS`` environment variable, else an embedded local cluster.
-        n_workers: local cluster only: worker processes (default: one per core).
+        n_workers: local cluster only: worker processes (default: one per core); 0: one
+            thread worker in this process.
         progress: show a progress bar on stderr.
         warm_engine: load the engine's compiled kernels on every worker before jobs run.
         log: where status lines go (default: stderr).
@@ -203,13 +207,15 @@ def open_client(settings: ClusterSettings | None = None) -> Iterator[Client]:
                     f"no worker joined the scheduler {address} within {WORKER_WAIT_S:.0f} s"
                 ) from exc
         else:
-            n = settings.n_workers or os.cpu_count() or 1
+            n = (os.cpu_count() or 1) if settings.n_workers is None else settings.n_workers
+            if n < 0:
+                raise ExecutionError(f"workers must be >= 0 (0: in this process), got {n}")
+            where = {"host": "127.0.0.1", "scheduler_port": 0} if n else {"protocol": "inproc"}
             cluster = LocalCluster(
-                n_workers=n,
+                n_workers=max(n, 1),
                 threads_per_worker=1,
-                processes=True,
-                host="127.0.0.1",
-                scheduler_port=0,
+                processes=n > 0,
+                **where,
                 dashboard_address="127.0.0.1:0",
                 silence_logs=logging.CRITICAL,  # a job's error is its outcome, not a log line
             )

@@ -60,7 +60,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scheduler", help=f"existing Dask scheduler, e.g. tcp://host:8786 (default: "
                    f"${SCHEDULER_ENV}, else a local cluster)")
     p.add_argument("--workers", type=int, default=None,
-                   help="local cluster: worker processes (default: one per core)")
+                   help="local cluster: worker processes (default: one per core; 0: "
+                   "one thread worker in this process)")
     p.add_argument("--chunk", type=int, default=None, help="rows per task (default: automatic)")
     p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
