@@ -168,16 +168,18 @@ def _row(spec: SweepSpec, run: Run, metrics: Mapping[str, float], status: str, r
     return row
 
 
-def _run_alone(sim: Simulation) -> tuple[dict[str, float], str, str]:
-    """``(metrics, status, reason)`` of one simulation run on its own."""
+def _run_alone(sim: Simulation) -> tuple[dict[str, float], str, str, float]:
+    """``(metrics, status, reason, wall s)`` of one simulation run on its own."""
+    t0 = time.perf_counter()
     try:
-        return _metrics(sim.run(), sim), "ok", ""
+        metrics, status, reason = _metrics(sim.run(), sim), "ok", ""
     except DivergenceError as exc:
-        return nan_metrics(), "diverged", str(exc)
+        metrics, status, reason = nan_metrics(), "diverged", str(exc)
     except INVALID as exc:
-        return nan_metrics(), "invalid", f"{type(exc).__name__}: {exc}"
+        metrics, status, reason = nan_metrics(), "invalid", f"{type(exc).__name__}: {exc}"
     except Exception as exc:  # a row, never a crash of the sweep: the reason names the type
-        return nan_metrics(), "error", f"{type(exc).__name__}: {exc}"
+        metrics, status, reason = nan_metrics(), "error", f"{type(exc).__name__}: {exc}"
+    return metrics, status, reason, time.perf_counter() - t0
 
 
 def _metrics(traj: Trajectory, sim: Simulation) -> dict[str, float]:
@@ -186,10 +188,10 @@ def _metrics(traj: Trajectory, sim: Simulation) -> dict[str, float]:
 
 def _run_batch(batch: list[_Pending]) -> list[tuple[dict[str, float], str, str, float]]:
     """``(metrics, status, reason, wall s)`` of rows sharing a model, as one ensemble."""
-    t0 = time.perf_counter()
     template = batch[0].sim
     if template.options.backend != "compiled":  # the ensemble is compiled only
-        return [(*_run_alone(p.sim), time.perf_counter() - t0) for p in batch]
+        return [_run_alone(p.sim) for p in batch]
+    t0 = time.perf_counter()
     result = Ensemble(template).run(
         law_params=np.array([p.sim.system.law_params for p in batch]),
         initial_states=np.array([p.sim.y for p in batch]),
@@ -204,8 +206,8 @@ def _run_batch(batch: list[_Pending]) -> list[tuple[dict[str, float], str, str, 
             traj = dataclasses.replace(result, template=pending.sim).trajectory(i)
             out.append((_metrics(traj, pending.sim), "ok", "", share))
         else:  # alone, for the engine's reason (time and state)
-            t1 = time.perf_counter()
-            out.append((*_run_alone(pending.sim), share + time.perf_counter() - t1))
+            metrics, status, reason, wall_s = _run_alone(pending.sim)
+            out.append((metrics, status, reason, share + wall_s))
     return out
 
 
