@@ -23,6 +23,7 @@ from helpers.sweep_cases import RowGate, reference_rows, same_rows, write_monte_
 from origami_sim.compare.metrics import MetricSettings
 from origami_sim.compare.session import SessionSettings
 from origami_sim.simulate import SimOptions
+from origami_twin import campaign
 from origami_twin.execution import ClusterSettings, DaskPool, open_client, run_campaign_jobs
 from origami_twin.trial import compare_trial
 
@@ -39,7 +40,7 @@ def _same_metric(documented: float | None, value: float) -> bool:
 @pytest.mark.slow
 @pytest.mark.timeout(900)  # real processes on a shared 2-core machine
 def test_a_sweep_and_a_campaign_through_scheduler_survive_a_killed_worker(
-        procs: DaskProcesses, tmp_path: Path) -> None:
+        procs: DaskProcesses, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     sweep = write_monte_carlo(tmp_path, runs=ROWS, duration_s=0.2)
     gate = RowGate(tmp_path, limit=2)
     address = procs.start_scheduler()
@@ -71,11 +72,10 @@ def test_a_sweep_and_a_campaign_through_scheduler_survive_a_killed_worker(
     for name in TRIALS:
         (bags / name).symlink_to(REPO / "bags" / name)
     document = tmp_path / "campaign.json"
-    campaign = procs.start("campaign", [sys.executable, "-m", "origami_twin.campaign", bags,
-                                        "--scheduler", address, "--json", document,
-                                        "--no-progress"])
-    assert campaign.wait(timeout=600) == 0, procs.logs()
-    assert "dask cluster: scheduler tcp://127.0.0.1" in procs.log("campaign")
+    capsys.readouterr()
+    assert campaign.main([str(bags), "--scheduler", address, "--json", str(document),
+                          "--no-progress"]) == 0, procs.logs()  # the CLI, in this process
+    assert "dask cluster: scheduler tcp://127.0.0.1" in capsys.readouterr().err
     trials = json.loads(document.read_text())["trials"]
     assert [t["name"] for t in trials] == sorted(TRIALS)  # each trial once, in bag order
     settings = SessionSettings(metrics=MetricSettings(deployment_threshold_rad=math.radians(5)))
