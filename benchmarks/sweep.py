@@ -87,6 +87,8 @@ def main() -> int:
         print(f"efficiency 1 -> 2 workers: {100 * efficiency:.1f} % (target >= 85 %)")
         print(f"per-task overhead (empty tasks, 2 workers): {per_task_ms:.2f} ms")
     print(f"load average at end: {os.getloadavg()}")
+    if runs != 1000:
+        print(f"note: {runs} runs, not the 1,000 of the target (--runs)")
     print(f"sweep: runs={runs} wall_s={wall:.2f} runs_per_s={runs / wall:.1f} "
           f"efficiency_2w={efficiency:.3f} overhead_ms_per_task={per_task_ms:.2f}")
     return 0
