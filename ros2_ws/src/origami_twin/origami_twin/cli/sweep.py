@@ -48,7 +48,8 @@ def build_parser() -> argparse.ArgumentParser:
         epilog="THE SWEEP FILE\n" + (spec_doc.__doc__ or "").split("\n", 1)[1]
         + "\nMETRICS\n" + (metrics_doc.__doc__ or "").split("\n", 1)[1]
         + "\nOUTPUT: <out>/runs.parquet (one row per run), <out>/parts/ (incremental), "
-        "<out>/manifest.json, <out>/plots/*.png, <out>/sobol.json (sobol designs).",
+        "<out>/manifest.json, <out>/plots/*.png, <out>/sobol.json (sobol designs).\n"
+        + "\nUSE\n" + (__doc__ or "").split("\n", 1)[1],
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("sweep", nargs="?", type=Path, help="sweep file (YAML)")
@@ -59,7 +60,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--scheduler", help=f"existing Dask scheduler, e.g. tcp://host:8786 (default: "
                    f"${SCHEDULER_ENV}, else a local cluster)")
     p.add_argument("--workers", type=int, default=None,
-                   help="local cluster: worker processes (default: one per core)")
+                   help="local cluster: worker processes (default: one per core; 0: "
+                   "one thread worker in this process)")
     p.add_argument("--chunk", type=int, default=None, help="rows per task (default: automatic)")
     p.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
