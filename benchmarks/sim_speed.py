@@ -51,6 +51,7 @@ from origami_sim.ensemble import Ensemble
 from origami_sim.hinges.kinds import TAPE_SPRING
 from origami_sim.hinges.registry import default_hinge_set
 from origami_sim.model.prototype import HINGES
+from origami_sim.numba_cache import KERNEL_OPTIONS
 from origami_sim.simulate import SimOptions, Simulation
 
 DT_OUT = 0.01
@@ -139,7 +140,7 @@ def rk4_accuracy(case: Case, span: float) -> list[str]:
 
 
 # ---------------------------------------------------------------- one evaluation (compiled loops)
-@njit(cache=False)  # not cached: it inlines engine kernels of any version
+@njit(cache=False, **KERNEL_OPTIONS)  # not cached (inlines kernels of any version); no NRT
 def _p_derivative(sys: Any, ws: Any, y: np.ndarray, dy: np.ndarray, n: int) -> float:
     acc = 0.0
     for _ in range(n):
@@ -148,11 +149,12 @@ def _p_derivative(sys: Any, ws: Any, y: np.ndarray, dy: np.ndarray, n: int) -> f
     return acc
 
 
-@njit(cache=False)  # not cached: it inlines engine kernels of any version
+@njit(cache=False, **KERNEL_OPTIONS)  # not cached (inlines kernels of any version); no NRT
 def _p_project(sys: Any, ws: Any, y: np.ndarray, work: np.ndarray, n: int) -> float:
     acc = 0.0
     for _ in range(n):
-        work[:] = y
+        for i in range(y.shape[0]):
+            work[i] = y[i]
         project_into(sys, ws, work, PROJECTION_TOL, 20)
         acc += work[0]
     return acc
@@ -273,6 +275,29 @@ def mujoco_check(duration: float) -> tuple[list[str], float]:
     ], ratio
 
 
+def cold_compile() -> tuple[list[str], float]:
+    """CPU seconds of a cold compile: ``python -m origami_sim.dynamics`` on an empty cache.
+
+    A child process with ``NUMBA_CACHE_DIR`` set to a fresh temporary folder (the cache module
+    honours it), on this process's core; its CPU time from ``RUSAGE_CHILDREN``.
+    """
+    import resource
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="origami_cold_") as tmp:
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        t = time.perf_counter()
+        out = subprocess.run([sys.executable, "-m", "origami_sim.dynamics"], capture_output=True,
+                             text=True, check=False, env={**os.environ, "NUMBA_CACHE_DIR": tmp})
+        wall = time.perf_counter() - t
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if out.returncode != 0:
+        return [f"  cold compile failed: {out.stderr.strip().splitlines()[-1:]}"], np.nan
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return [f"  python -m origami_sim.dynamics on an empty cache: {cpu:.1f} s cpu "
+            f"({wall:.1f} s wall), target 30 s cpu: {'meets' if cpu <= 30 else 'misses'}"], cpu
+
+
 def main() -> None:
     """Measure and print; ends with the headline line."""
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -281,6 +306,8 @@ def main() -> None:
                         help="span (s) of the interpreted (numpy) comparison runs")
     parser.add_argument("--repeats", type=int, default=3, help="timed repeats (best is kept)")
     parser.add_argument("--runs", type=int, default=1000, help="runs of the ensemble figure")
+    parser.add_argument("--no-cold-compile", action="store_true",
+                        help="skip the cold-compile figure (a child compiles the engine afresh)")
     args = parser.parse_args()
     try:
         os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})  # one core, as the target says
@@ -358,6 +385,11 @@ def main() -> None:
     muj_lines, ratio_mujoco = mujoco_check(args.duration)
     print("\n".join(muj_lines))
 
+    print("\ncold compile (empty numba cache):")
+    cold_lines, cold_cpu = (["  skipped (--no-cold-compile)"], np.nan) if args.no_cold_compile \
+        else cold_compile()
+    print("\n".join(cold_lines))
+
     print("\n4-DOF targets with projection:")
     for key, target in TARGETS.items():
         per_s, _, cpu_per_s = results[("4dof", key, "projection")]
@@ -365,10 +397,15 @@ def main() -> None:
         print(f"  {key}: {per_s * 1e3:.2f} ms wall ({cpu_per_s * 1e3:.2f} ms cpu) per simulated s, "
               f"target {target * 1e3:g} ms: {verdict}")
     per_s, ratio, _ = results[("4dof", "rk4", "projection")]
+    adaptive_s = results[("4dof", "adaptive", "projection")][0]
+    one_dof_s = results[("1dof", "rk4", "projection")][0]
+    one_dof_adaptive_s = results[("1dof", "adaptive", "projection")][0]
     print(f"sim_speed: 4dof_wall_per_sim_s={per_s:.4g} ratio_vs_numpy={ratio:.4g} "
           f"ratio_vs_mujoco={ratio_mujoco:.4g} derivative_us={derivative_us:.4g} "
           f"projection_us={projection_us:.4g} allocations_per_step={alloc_per_step:.4g} "
-          f"runs_per_s={runs_per_s:.4g}")
+          f"runs_per_s={runs_per_s:.4g} 4dof_adaptive_wall_per_sim_s={adaptive_s:.4g} "
+          f"1dof_wall_per_sim_s={one_dof_s:.4g} 1dof_adaptive_wall_per_sim_s={one_dof_adaptive_s:.4g} "
+          f"cold_compile_cpu_s={cold_cpu:.4g} load_average={os.getloadavg()[0]:.2f}")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,45 @@
-"""Robust defaults: a hinge set asked for on a variant it is not meant for is a typed error."""
+"""Robust defaults: every shipped preset and hinge set runs through the deployment and past it
+with the simulator's default options (RK4 and adaptive), the projection converging or the step
+retried smaller; a hinge set asked for on a variant it is not meant for is a typed error."""
 
+import numpy as np
 import pytest
+from origami_sim.hinges.energy_budget import energy_budget
+from origami_sim.hinges.registry import hinge_sets, load_hinge_model
+from origami_sim.model.assembly import preset_request
+from origami_sim.model.prototype import load_model
 from origami_sim.simulate import HingeSetMismatchError, SimOptions, Simulation
+
+DURATION_S = 1.5
+"""Long enough for every deploying set to reach flat and swing past it (s)."""
+
+
+def _cases() -> list[tuple[str, str, str]]:
+    model = load_model()
+    cases = []
+    for preset in model.presets:
+        variant = preset_request(model, preset)[0]
+        for name, info in hinge_sets().items():
+            if info.variant in ("any", variant):
+                for integrator in ("rk4", "adaptive"):
+                    cases.append((preset, name, integrator))
+    return cases
+
+
+@pytest.mark.parametrize(("preset", "hinge_set", "integrator"), _cases())
+def test_every_preset_and_hinge_set_runs_through_the_deployment(
+    preset: str, hinge_set: str, integrator: str
+) -> None:
+    opts = SimOptions(duration=DURATION_S, integrator=integrator)
+    traj = Simulation.from_preset(preset, hinge_set, options=opts).run()  # DivergenceError fails
+    assert traj.t[-1] == pytest.approx(DURATION_S), "the run stopped before its duration"
+    theta = np.degrees(np.abs(traj.hinge_states()["fold_4_3/theta1"]))
+    budget = energy_budget(load_hinge_model(hinge_set))
+    print(f"\n{preset} / {hinge_set} / {integrator}: min |theta1| {theta.min():.2f} deg, "
+          f"rest {budget.rest_deg:.1f} deg, deployment {traj.deployment_time} s")
+    if budget.rest_deg < 90.0:  # a set that deploys: the fold reaches its rest (or flat) and past
+        assert theta.min() <= budget.rest_deg + 5.0
+        assert np.max(traj.samples.closure_gap) <= 1e-9
 
 
 def test_hinge_set_meant_for_another_variant_is_a_typed_error() -> None:

@@ -1,24 +1,16 @@
-"""numba's on-disk cache for the engine, keyed on source content, and compile notices.
+"""The engine's compile policy: the kernel decorators, numba's on-disk cache keyed on source
+content, and compile notices.
 
-numba's own locators file a cached function under a folder named after the *path* of its
-source file, so every install location (editable venv, ``colcon build``, ``--symlink-install``,
-a wheel in site-packages) compiles the engine again, minutes of CPU. And a cached caller keeps
-stale code of the functions it inlines from other files. :class:`ContentKeyedLocator` files
-every compiled function of ``origami_sim.dynamics`` and ``origami_sim.hinges`` under
-
-    <cache root>/<digest>/<subpackage>/
-
-where ``digest`` hashes the content of every ``.py`` file of those two subpackages and the
-numba, llvmlite and Python versions, and ``<cache root>`` is ``$NUMBA_CACHE_DIR`` when set,
-else ``~/.cache/origami_sim/numba``. Any install of the same sources finds the same entries;
-an edit of any kernel file invalidates all of them (no stale inlined code). numba's index key
-adds the signature and the CPU (target triple, features).
-
-:func:`install` registers the locator (before any kernel module is imported: it is called by
-``origami_sim/dynamics/__init__.py`` and ``origami_sim/hinges/__init__.py``) and a compile
-listener: the first compile of an engine function in a process prints one line on stderr
-with an estimate, and while it compiles Ctrl-C raises KeyboardInterrupt at once even when a
-host (rclpy) has replaced Python's SIGINT handler.
+:func:`kernel` is how every compiled function of ``origami_sim.dynamics`` and
+``origami_sim.hinges`` is declared: ``njit(cache=True, _nrt=False)``. ``_nrt=False`` turns off
+numba's reference counting: kernels never allocate (the workspace and the outputs are allocated
+in Python), so the atomic incref/decref numba emits for every NamedTuple field and array view
+read (thousands per evaluation, more than half of its time) are pure cost.
+:func:`inline_kernel` (``inline="always"`` besides) declares the thin kernels of the step loop
+(stage sums, the step, its finish): inlined into their caller at numba-IR level, they are not
+compiled as units of their own, each of which would relink and re-optimise its whole call tree.
+Only kernels whose callees are ordinary kernels are inlined (nested IR inlining of the whole
+engine makes numba's untyped passes explode).
 """
 
 from __future__ import annotations
@@ -28,8 +20,11 @@ import os
 import signal
 import sys
 import threading
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
+
+from numba import njit
 
 PACKAGE_ROOT = Path(__file__).resolve().parent
 """The ``origami_sim`` package directory of this install."""
@@ -40,6 +35,22 @@ COLD_COMPILE_ESTIMATE_S = 300
 
 _installed = False
 _notified = False
+
+KERNEL_OPTIONS: dict[str, Any] = {"_nrt": False}
+"""numba options of every engine kernel besides ``cache`` (see the module docstring)."""
+
+
+def kernel(fn: Callable[..., Any]) -> Any:
+    """Declare an engine kernel: ``njit(cache=True, _nrt=False)``.
+
+    A kernel must not allocate (no NRT): it writes into arrays its caller passes.
+    """
+    return njit(cache=True, **KERNEL_OPTIONS)(fn)
+
+
+def inline_kernel(fn: Callable[..., Any]) -> Any:
+    """A thin kernel inlined into its callers: ``njit(cache=True, inline="always", _nrt=False)``."""
+    return njit(cache=True, inline="always", **KERNEL_OPTIONS)(fn)
 
 
 def source_digest() -> str:

@@ -6,7 +6,7 @@ motion subspace ``S``). Pinocchio's split: the *model* :class:`~.system.System` 
 constants (topology, frames, inertias, hinge-law parameters); the *workspace*
 :class:`~.workspace.Workspace` holds every array an evaluation writes, allocated once, so
 the compiled step loop allocates nothing. Every kernel is written once, in place, as
-numba-compatible Python (``@njit(cache=True)``, cache keyed on source content:
+numba-compatible Python (``@kernel``: njit, inlined, no refcounting; cache keyed on content:
 :mod:`origami_sim.numba_cache`); :func:`origami_sim.dynamics.backend.interpreted` runs the
 very same kernels on numpy (the reference path the speed benchmark compares against).
 

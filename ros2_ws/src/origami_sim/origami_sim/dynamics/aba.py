@@ -13,15 +13,14 @@ Equation solved: ``M(q) v_dot + C(q, v) = tau + J^T f_ext``, with the root's gen
 the spatial force on the root (root coordinates). Names follow FDfb.m; ``lambda(i)`` = parent.
 """
 
-from numba import njit
-
 from origami_sim.dynamics.linalg import cholesky_solve_to, cholesky_to, spd_inverse_to
 from origami_sim.dynamics.spatial import crf_mv_into
 from origami_sim.dynamics.system import System
 from origami_sim.dynamics.workspace import Workspace
+from origami_sim.numba_cache import kernel
 
 
-@njit(cache=True)
+@kernel
 def bias_forces_into(sys: System, ws: Workspace) -> None:
     """Column 0 of ``ws.pA``: ``pA_i = v_i ×* I_i v_i - f_ext_i`` (N·m, N; body coordinates)."""
     nb = sys.parent.shape[0]
@@ -40,7 +39,7 @@ def bias_forces_into(sys: System, ws: Workspace) -> None:
             ws.pA[i, a, 0] = f[a] - ws.f_ext[i, a]
 
 
-@njit(cache=True)
+@kernel
 def articulated_inertias_into(sys: System, ws: Workspace) -> None:
     """Pass 2, inertia part, tips to root: ``IA``, ``U``, ``Dinv``, ``Ia``; ``L0 = chol(IA_0)``.
 
@@ -105,7 +104,7 @@ def articulated_inertias_into(sys: System, ws: Workspace) -> None:
     cholesky_to(ws.IA[0], 6, ws.L0)
 
 
-@njit(cache=True)
+@kernel
 def aba_sweep_into(sys: System, ws: Workspace, first_col: int, last_col: int) -> None:
     """Passes 2 (force part) and 3 for columns ``first_col <= col < last_col`` of ``ws.rhs``.
 

@@ -19,14 +19,14 @@ the bottom are plain-Python conveniences (model assembly, analysis, tests).
 """
 
 import numpy as np
-from numba import njit
 
 from origami_sim.dynamics.spatial import crm_mv_into, rot_axis_into, rotation_vector_into
 from origami_sim.dynamics.system import System
 from origami_sim.dynamics.workspace import NC, Workspace, make_workspace
+from origami_sim.numba_cache import kernel
 
 
-@njit(cache=True)
+@kernel
 def cut_pose_into(sys: System, ws: Workspace) -> None:
     """World poses of F_a, F_b (``ws.cut_R``, ``ws.cut_p``), ``FaX_a``, ``FaX_b`` (``ws.Xcut``),
     the pose of F_b in F_a (``ws.R_rel``, ``ws.p_rel``) and ``phi`` (``ws.phi``).
@@ -87,7 +87,7 @@ def cut_pose_into(sys: System, ws: Workspace) -> None:
         ws.phi[2 + a] = ws.p_rel[a] / L
 
 
-@njit(cache=True)
+@kernel
 def cut_velocity_into(sys: System, ws: Workspace) -> None:
     """``ws.v_rel = FaX_b v_b - FaX_a v_a``: F_b's velocity relative to F_a, F_a coordinates.
 
@@ -102,7 +102,7 @@ def cut_velocity_into(sys: System, ws: Workspace) -> None:
         ws.v_rel[r] = acc
 
 
-@njit(cache=True)
+@kernel
 def closure_jacobian_into(sys: System, ws: Workspace) -> None:
     """``ws.G`` (NC x nv): ``G v = [omega_y, omega_z, v / L]`` of ``FaX_b v_b - FaX_a v_a``.
 
@@ -153,7 +153,7 @@ def closure_jacobian_into(sys: System, ws: Workspace) -> None:
             ws.G[r, k] = Gf[r + 1, k] * f
 
 
-@njit(cache=True)
+@kernel
 def closure_bias_into(sys: System, ws: Workspace, out: np.ndarray) -> None:
     """``out[:] = G_dot v`` (NC, scaled): the closure-row acceleration when ``v_dot = 0``.
 
@@ -180,7 +180,7 @@ def closure_bias_into(sys: System, ws: Workspace, out: np.ndarray) -> None:
         out[r] = (full[r + 1] - t[r + 1]) * (1.0 if r < 2 else inv_L)
 
 
-@njit(cache=True)
+@kernel
 def closure_error_into(sys: System, ws: Workspace, pos: np.ndarray, vel: np.ndarray) -> tuple[float, float]:
     """World-frame closure errors into ``pos[6]`` (m | rad), ``vel[6]`` (m/s | rad/s); returns
     ``(gap m, gap rate m/s)``. Needs :func:`cut_pose_into` and :func:`cut_velocity_into`."""

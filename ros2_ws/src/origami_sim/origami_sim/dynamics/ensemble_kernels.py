@@ -8,13 +8,13 @@ and optionally the states on the output grid. The Python API is :mod:`origami_si
 """
 
 import numpy as np
-from numba import njit
 
 from origami_sim.dynamics.closure import closure_error_into
 from origami_sim.dynamics.integrators import STATUS_DONE, STATUS_ENERGY, LoopOptions, run_into
 from origami_sim.dynamics.outputs import evaluate_into
 from origami_sim.dynamics.system import System
-from origami_sim.dynamics.workspace import make_workspace
+from origami_sim.dynamics.workspace import Workspace, make_workspace
+from origami_sim.numba_cache import kernel
 
 METRICS = (
     "deployment_time_s",
@@ -32,7 +32,6 @@ N_METRICS = 9
 """``len(METRICS)`` (a compile-time constant of the kernel)."""
 
 
-@njit(cache=True)
 def run_ensemble_kernel(
     sys: System,
     y0s: np.ndarray,
@@ -52,19 +51,46 @@ def run_ensemble_kernel(
     ``max(-sign(theta0) theta1)``, 0 if it never passes), the peak rate is ``max |theta1_dot|``.
     The energy balance is ``max |KE + V_field - W_hinge - (initial)|`` over the output grid; a
     run whose balance exceeds ``energy_guard`` times its energy scale gets ``STATUS_ENERGY``.
-    ``states`` is ``[n, n_out + 1, ny]`` with ``keep_states``, else empty.
+    ``states`` is ``[n, n_out + 1, ny]`` with ``keep_states``, else empty. Allocates the
+    outputs and one workspace, then runs :func:`ensemble_into` (compiled).
     """
+    n_runs, ny = y0s.shape
+    metrics = np.full((n_runs, N_METRICS), np.nan)
+    status = np.zeros(n_runs, np.int64)
+    states = np.zeros((n_runs if keep_states else 0, n_out + 1, ny))
+    ensemble_into(sys, make_workspace(sys), np.ascontiguousarray(y0s, float),
+                  np.ascontiguousarray(params, float), int(n_out), float(dt_out), opts,
+                  int(theta_index), bool(keep_states), float(energy_guard),
+                  np.zeros((n_out + 1, ny)), np.zeros(ny), np.zeros(6), np.zeros(6),
+                  metrics, status, states)
+    return metrics, status, states
+
+
+@kernel
+def ensemble_into(
+    sys: System,
+    ws: Workspace,
+    y0s: np.ndarray,
+    params: np.ndarray,
+    n_out: int,
+    dt_out: float,
+    opts: LoopOptions,
+    theta_index: int,
+    keep_states: bool,
+    energy_guard: float,
+    ys: np.ndarray,
+    y: np.ndarray,
+    pos: np.ndarray,
+    vel: np.ndarray,
+    metrics: np.ndarray,
+    status: np.ndarray,
+    states: np.ndarray,
+) -> None:
+    """The loop of :func:`run_ensemble_kernel` in preallocated arrays: ``ys[n_out + 1, ny]``,
+    ``y[ny]``, ``pos[6]``, ``vel[6]`` scratch; ``metrics``, ``status``, ``states`` written."""
     n_runs = y0s.shape[0]
     ny = y0s.shape[1]
     nv = (ny - 1) // 2
-    ws = make_workspace(sys)
-    metrics = np.full((n_runs, N_METRICS), np.nan)
-    status = np.zeros(n_runs, np.int64)
-    ys = np.zeros((n_out + 1, ny))
-    states = np.zeros((n_runs if keep_states else 0, n_out + 1, ny))
-    y = np.zeros(ny)
-    pos = np.zeros(6)
-    vel = np.zeros(6)
     closed = sys.cut_bodies[0] >= 0
     for r in range(n_runs):
         for k in range(params.shape[1]):
@@ -117,4 +143,3 @@ def run_ensemble_kernel(
             for k in range(n_done + 1, n_out + 1):
                 for j in range(ny):
                     states[r, k, j] = np.nan
-    return metrics, status, states

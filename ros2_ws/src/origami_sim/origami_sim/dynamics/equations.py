@@ -24,7 +24,6 @@ nothing; :func:`state_derivative` and :func:`project` are plain-Python convenien
 """
 
 import numpy as np
-from numba import njit
 
 from origami_sim.dynamics.aba import aba_sweep_into, articulated_inertias_into, bias_forces_into
 from origami_sim.dynamics.closure import (
@@ -42,12 +41,13 @@ from origami_sim.dynamics.kinematics import (
 from origami_sim.dynamics.spatial import mrp_to_rot_into, rot_about_into, rot_to_mrp_into
 from origami_sim.dynamics.system import System
 from origami_sim.dynamics.workspace import NC, NCOL, Workspace, make_workspace
+from origami_sim.numba_cache import inline_kernel, kernel
 
 RANK_TOL = 1e-10
 """Relative pivot threshold of ``G M^-1 G^T`` below which a closure direction is redundant."""
 
 
-@njit(cache=True)
+@inline_kernel
 def _constraint_operators_into(sys: System, ws: Workspace) -> None:
     """``ws.K = G M^-1 G^T`` factored (pivoted Cholesky, ``ws.piv``), from the sweep's columns."""
     nv = ws.G.shape[1]
@@ -101,7 +101,7 @@ def _constraint_operators_into(sys: System, ws: Workspace) -> None:
     piv[NC] = rank
 
 
-@njit(cache=True)
+@inline_kernel
 def _constraint_solve_into(ws: Workspace, r: np.ndarray, lam: np.ndarray) -> None:
     """``lam = K^+ r`` on the factored rank (redundant rows get 0)."""
     K = ws.K
@@ -126,7 +126,7 @@ def _constraint_solve_into(ws: Workspace, r: np.ndarray, lam: np.ndarray) -> Non
         lam[piv[i]] = b[i]
 
 
-@njit(cache=True)
+@kernel
 def derivative_into(
     sys: System, ws: Workspace, y: np.ndarray, alpha: float, beta: float, dy: np.ndarray
 ) -> None:
@@ -175,7 +175,7 @@ def derivative_into(
     dy[2 * nv] = ws.energy[0]
 
 
-@njit(cache=True)
+@inline_kernel
 def closure_operators_into(sys: System, ws: Workspace, q: np.ndarray) -> None:
     """At configuration ``q``: kinematics, ``phi``, ``G``, ``M^-1 G^T`` (``ws.vd[:, 1:]``), ``K``."""
     nv = q.shape[0]
@@ -190,7 +190,7 @@ def closure_operators_into(sys: System, ws: Workspace, q: np.ndarray) -> None:
     _constraint_operators_into(sys, ws)
 
 
-@njit(cache=True)
+@kernel
 def apply_increment_into(ws: Workspace, q: np.ndarray, dv: np.ndarray) -> None:
     """Move ``q`` in place by a small velocity-space increment ``dv`` (root twist in body
     coordinates, then joints): ``R_0 <- R_0 exp([w×])``, ``r <- r + R_0 dv_lin``, ``q_J += dv_J``."""
@@ -214,7 +214,7 @@ def apply_increment_into(ws: Workspace, q: np.ndarray, dv: np.ndarray) -> None:
         q[k] += dv[k]
 
 
-@njit(cache=True)
+@kernel
 def project_into(sys: System, ws: Workspace, y: np.ndarray, tol: float, max_iter: int) -> bool:
     """Project ``y`` in place onto the position and velocity closure manifolds (tree: no-op).
 

@@ -13,14 +13,14 @@ inertia neglected): potential ``T |anchor - c|``.
 """
 
 import numpy as np
-from numba import njit
 
 from origami_sim.dynamics.system import System
 from origami_sim.dynamics.workspace import Workspace
 from origami_sim.hinges.kernel import hinge_load
+from origami_sim.numba_cache import kernel
 
 
-@njit(cache=True)
+@kernel
 def _law(sys: System, h: int, q6: np.ndarray, qd6: np.ndarray, out: np.ndarray) -> float:
     """Hinge ``h``'s packed law at ``(q6, qd6)`` into ``out``; returns its potential (J)."""
     k = sys.hinge_kinds[h]
@@ -36,7 +36,7 @@ def _law(sys: System, h: int, q6: np.ndarray, qd6: np.ndarray, out: np.ndarray) 
     )
 
 
-@njit(cache=True)
+@kernel
 def loads_into(sys: System, ws: Workspace) -> None:
     """Hinge, gravity and offload loads: ``ws.tau``, ``ws.f_ext``, ``ws.hq/hqd/hload``, ``ws.energy``.
 
@@ -92,7 +92,7 @@ def loads_into(sys: System, ws: Workspace) -> None:
     ws.energy[2] = _field_into(sys, ws)
 
 
-@njit(cache=True)
+@kernel
 def _field_into(sys: System, ws: Workspace) -> float:
     """Adds gravity and offload-line forces (at the CoMs) to ``ws.f_ext``; returns their potential (J)."""
     nb = sys.parent.shape[0]

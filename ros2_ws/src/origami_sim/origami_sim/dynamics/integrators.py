@@ -23,12 +23,12 @@ Status codes (``STATUS_*``) report how the loop ended; the caller turns failures
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
 from origami_sim.dynamics.equations import derivative_into, project_into
 from origami_sim.dynamics.spatial import mrp_shadow_into
 from origami_sim.dynamics.system import System
 from origami_sim.dynamics.workspace import Workspace, make_workspace
+from origami_sim.numba_cache import inline_kernel, kernel
 
 RK4 = 0
 DOPRI5 = 1
@@ -83,29 +83,38 @@ class LoopOptions(NamedTuple):
     """Stop the loop at the event."""
 
 
-# Dormand-Prince 5(4) tableau
+# Butcher tableaux, padded to N_STAGES = 7 stages: A[s, :s] stage coefficients, B the weights,
+# E = B - B* the embedded error weights (zero for RK4, which has no error estimate).
+_A_RK4 = np.zeros((7, 7))
+_A_RK4[1, 0] = 0.5
+_A_RK4[2, 1] = 0.5
+_A_RK4[3, 2] = 1.0
+_B_RK4 = np.array([1 / 6, 1 / 3, 1 / 3, 1 / 6, 0.0, 0.0, 0.0])
+_E_RK4 = np.zeros(7)
+# Dormand-Prince 5(4)
 _A = np.array(
     [
-        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
-        [1 / 5, 0.0, 0.0, 0.0, 0.0, 0.0],
-        [3 / 40, 9 / 40, 0.0, 0.0, 0.0, 0.0],
-        [44 / 45, -56 / 15, 32 / 9, 0.0, 0.0, 0.0],
-        [19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729, 0.0, 0.0],
-        [9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656, 0.0],
-        [35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84],
+        [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [1 / 5, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [3 / 40, 9 / 40, 0.0, 0.0, 0.0, 0.0, 0.0],
+        [44 / 45, -56 / 15, 32 / 9, 0.0, 0.0, 0.0, 0.0],
+        [19372 / 6561, -25360 / 2187, 64448 / 6561, -212 / 729, 0.0, 0.0, 0.0],
+        [9017 / 3168, -355 / 33, 46732 / 5247, 49 / 176, -5103 / 18656, 0.0, 0.0],
+        [35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0.0],
     ]
 )
 _B5 = np.array([35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0.0])
 _E = _B5 - np.array([5179 / 57600, 0.0, 7571 / 16695, 393 / 640, -92097 / 339200, 187 / 2100, 1 / 40])
 
 
-@njit(cache=True)
-def _stage_state(y: np.ndarray, k: np.ndarray, coef: np.ndarray, h: float, out: np.ndarray) -> None:
-    """``out = y + h sum_j coef[j] k[j]`` (stages with a zero coefficient skipped)."""
+@inline_kernel
+def _stage_state(y: np.ndarray, k: np.ndarray, coef: np.ndarray, n_terms: int, h: float,
+                 out: np.ndarray) -> None:
+    """``out = y + h sum_{j < n_terms} coef[j] k[j]`` (stages with a zero coefficient skipped)."""
     n = y.shape[0]
     for i in range(n):
         out[i] = y[i]
-    for j in range(coef.shape[0]):
+    for j in range(n_terms):
         f = h * coef[j]
         if f != 0.0:
             kj = k[j]
@@ -113,46 +122,30 @@ def _stage_state(y: np.ndarray, k: np.ndarray, coef: np.ndarray, h: float, out: 
                 out[i] += f * kj[i]
 
 
-@njit(cache=True)
-def _rk4_step_into(
-    sys: System, ws: Workspace, y: np.ndarray, h: float, alpha: float, beta: float
+@inline_kernel
+def _rk_step_into(
+    sys: System, ws: Workspace, y: np.ndarray, h: float, n_stages: int, A: np.ndarray,
+    B: np.ndarray, E: np.ndarray, alpha: float, beta: float
 ) -> None:
-    """``ws.y_new`` = one classical fourth-order Runge-Kutta step of size ``h`` (s) from ``y``."""
-    k = ws.k
-    ys = ws.y_stage
-    n = y.shape[0]
-    derivative_into(sys, ws, y, alpha, beta, k[0])
-    for i in range(n):
-        ys[i] = y[i] + 0.5 * h * k[0, i]
-    derivative_into(sys, ws, ys, alpha, beta, k[1])
-    for i in range(n):
-        ys[i] = y[i] + 0.5 * h * k[1, i]
-    derivative_into(sys, ws, ys, alpha, beta, k[2])
-    for i in range(n):
-        ys[i] = y[i] + h * k[2, i]
-    derivative_into(sys, ws, ys, alpha, beta, k[3])
-    for i in range(n):
-        ws.y_new[i] = y[i] + (h / 6.0) * (k[0, i] + 2.0 * k[1, i] + 2.0 * k[2, i] + k[3, i])
+    """One explicit Runge-Kutta step of size ``h`` (s) from ``y`` with the tableau ``(A, B, E)``.
 
-
-@njit(cache=True)
-def _dopri5_step_into(
-    sys: System, ws: Workspace, y: np.ndarray, h: float, alpha: float, beta: float
-) -> None:
-    """``ws.y_new`` = one Dormand-Prince step (5th order), ``ws.y_err`` its 5th - 4th estimate."""
-    for s in range(7):
-        _stage_state(y, ws.k[:s], _A[s, :s], h, ws.y_stage)
+    ``k_s = f(y + h sum_{j<s} A[s, j] k_j)``; ``ws.y_new = y + h sum_s B[s] k_s``;
+    ``ws.y_err = h sum_s E[s] k_s``. One call site of the derivative serves both methods
+    (RK4: 4 stages; Dormand-Prince: 7), so the step loop compiles it once.
+    """
+    for s in range(n_stages):
+        _stage_state(y, ws.k, A[s], s, h, ws.y_stage)
         derivative_into(sys, ws, ws.y_stage, alpha, beta, ws.k[s])
-    _stage_state(y, ws.k, _B5, h, ws.y_new)
+    _stage_state(y, ws.k, B, n_stages, h, ws.y_new)
     n = y.shape[0]
     for i in range(n):
         acc = 0.0
-        for s in range(7):
-            acc += _E[s] * ws.k[s, i]
+        for s in range(n_stages):
+            acc += E[s] * ws.k[s, i]
         ws.y_err[i] = h * acc
 
 
-@njit(cache=True)
+@inline_kernel
 def _finish_step(sys: System, ws: Workspace, opts: LoopOptions) -> bool:
     """Shadow-set switch of ``ws.y_new``'s root MRP, then the optional closure projection;
     False when the projection did not converge or the state is not finite / too fast."""
@@ -163,7 +156,7 @@ def _finish_step(sys: System, ws: Workspace, opts: LoopOptions) -> bool:
     return _healthy(y)
 
 
-@njit(cache=True)
+@inline_kernel
 def _healthy(y: np.ndarray) -> bool:
     """All components finite and every generalized velocity below VELOCITY_LIMIT."""
     nv = (y.shape[0] - 1) // 2
@@ -176,7 +169,7 @@ def _healthy(y: np.ndarray) -> bool:
     return True
 
 
-@njit(cache=True)
+@inline_kernel
 def _hermite_root(q0: float, d0: float, q1: float, d1: float, h: float, threshold: float) -> float:
     """Fraction s in [0, 1] of the step where the interpolant first reaches ``|q| <= threshold``.
 
@@ -200,7 +193,7 @@ def _hermite_root(q0: float, d0: float, q1: float, d1: float, h: float, threshol
     return 0.5 * (lo + hi)
 
 
-@njit(cache=True)
+@kernel
 def run_into(
     sys: System,
     ws: Workspace,
@@ -222,6 +215,11 @@ def run_into(
     ny = y.shape[0]
     for i in range(ny):
         ys[0, i] = y[i]
+    rk4 = opts.method == RK4
+    n_stages = 4 if rk4 else 7
+    A = _A_RK4 if rk4 else _A
+    B = _B_RK4 if rk4 else _B5
+    E = _E_RK4 if rk4 else _E
     t = t0
     t_event = np.nan
     n_steps = 0
@@ -230,7 +228,7 @@ def run_into(
     watching = ev >= 0 and abs(y[ev]) > opts.event_threshold
     for k in range(n_out):
         t_target = t0 + (k + 1) * dt_out
-        if opts.method == 0:
+        if rk4:
             nsub = int(np.ceil(dt_out / opts.h - 1e-9))
             hs = dt_out / nsub
         else:
@@ -240,10 +238,29 @@ def run_into(
         frac = 0.0  # RK4: fraction of the current sub-interval done
         halved = 0
         while sub < nsub:
-            if opts.method == 0:
-                h_used = hs / (1 << halved)
-                _rk4_step_into(sys, ws, y, h_used, opts.alpha, opts.beta)
-                if not _finish_step(sys, ws, opts):
+            if rk4:
+                h_try = hs / (1 << halved)
+            else:
+                remaining = t_target - t
+                if remaining <= 1e-12 * max(1.0, abs(t_target)):
+                    break
+                h_try = min(hs, remaining)
+            _rk_step_into(sys, ws, y, h_try, n_stages, A, B, E, opts.alpha, opts.beta)
+            enorm = 0.0  # RK4: no error estimate, every step is a candidate
+            factor = 1.0
+            if not rk4:
+                acc = 0.0
+                for i in range(ny):
+                    sc = opts.atol + opts.rtol * max(abs(y[i]), abs(ws.y_new[i]))
+                    e = ws.y_err[i] / sc
+                    acc += e * e
+                enorm = np.sqrt(acc / ny)
+                if not np.isfinite(enorm):
+                    enorm = 1e10
+                factor = min(5.0, max(0.2, 0.9 * enorm ** (-0.2))) if enorm > 0 else 5.0
+            accepted = enorm <= 1.0 and _finish_step(sys, ws, opts)
+            if rk4:
+                if not accepted:
                     if halved < MAX_HALVINGS:
                         halved += 1
                         continue
@@ -255,21 +272,6 @@ def run_into(
                     frac = 0.0
                     halved = 0
             else:
-                remaining = t_target - t
-                if remaining <= 1e-12 * max(1.0, abs(t_target)):
-                    break
-                h_try = min(hs, remaining)
-                _dopri5_step_into(sys, ws, y, h_try, opts.alpha, opts.beta)
-                acc = 0.0
-                for i in range(ny):
-                    sc = opts.atol + opts.rtol * max(abs(y[i]), abs(ws.y_new[i]))
-                    e = ws.y_err[i] / sc
-                    acc += e * e
-                enorm = np.sqrt(acc / ny)
-                if not np.isfinite(enorm):
-                    enorm = 1e10
-                factor = min(5.0, max(0.2, 0.9 * enorm ** (-0.2))) if enorm > 0 else 5.0
-                accepted = enorm <= 1.0 and _finish_step(sys, ws, opts)
                 if not accepted:
                     hs = h_try * (factor if enorm > 1.0 else 0.25)
                     if hs < 1e-14 * max(1.0, abs(t)):
@@ -278,10 +280,10 @@ def run_into(
                             status = STATUS_NONFINITE if not _healthy(ws.y_new) else STATUS_PROJECTION_FAILED
                         return k, status, t, t_event, hs, n_steps
                     continue
-                h_used = h_try
                 if h_try == hs or factor < 1.0:
                     hs = h_try * factor
                 # a step clipped by the output grid keeps its unclipped proposal
+            h_used = h_try
             y_new = ws.y_new
             n_steps += 1
             if watching:
@@ -305,19 +307,19 @@ def run_into(
     return n_out, STATUS_DONE, t, t_event, h_next, n_steps
 
 
-@njit(cache=True)
 def integrate(
     sys: System, y0: np.ndarray, t0: float, n_out: int, dt_out: float, opts: LoopOptions
 ) -> tuple[np.ndarray, int, int, float, float, np.ndarray, float, int]:
     """Advance ``y0`` over ``n_out`` output intervals of ``dt_out`` s (allocates ws and outputs).
 
     Returns ``(ys[n_out + 1, ny], n_done, status, t_end, t_event, y_end, h_next, n_steps)``
-    (see :func:`run_into`; ``y_end`` is the last good state).
+    (see :func:`run_into`; ``y_end`` is the last good state). Plain Python around the compiled
+    :func:`run_into` (kernels never allocate).
     """
     ws = make_workspace(sys)
-    y = y0.copy()
-    ys = np.zeros((n_out + 1, y0.shape[0]))
+    y = np.array(y0, dtype=float)
+    ys = np.zeros((n_out + 1, y.shape[0]))
     n_done, status, t_end, t_event, h_next, n_steps = run_into(
-        sys, ws, y, ys, t0, n_out, dt_out, opts
+        sys, ws, y, ys, float(t0), int(n_out), float(dt_out), opts
     )
     return ys, n_done, status, t_end, t_event, y, h_next, n_steps

@@ -21,10 +21,11 @@ bottom are plain-Python conveniences (model building, analysis, tests) around th
 """
 
 import numpy as np
-from numba import njit
+
+from origami_sim.numba_cache import kernel
 
 
-@njit(cache=True)
+@kernel
 def joint_rotations_into(q6: np.ndarray, R2: np.ndarray, R3: np.ndarray, RJ: np.ndarray) -> None:
     """``R2 = R2(theta2)``, ``R3 = R3(theta3)``, ``RJ = R1(theta1) R2 R3`` (A1 axes in A0)."""
     c1, s1 = np.cos(q6[0]), np.sin(q6[0])
@@ -48,7 +49,7 @@ def joint_rotations_into(q6: np.ndarray, R2: np.ndarray, R3: np.ndarray, RJ: np.
     RJ[2, 2] = c1 * c2
 
 
-@njit(cache=True)
+@kernel
 def motion_subspace_into(R2: np.ndarray, R3: np.ndarray, RJ: np.ndarray, S: np.ndarray) -> None:
     """``S[:] =`` the joint's motion subspace (6x6, A1 coordinates), one column per component.
 
@@ -71,7 +72,7 @@ def motion_subspace_into(R2: np.ndarray, R3: np.ndarray, RJ: np.ndarray, S: np.n
             S[3 + j, 3 + k] = RJ[k, j]
 
 
-@njit(cache=True)
+@kernel
 def joint_bias_into(
     R2: np.ndarray, R3: np.ndarray, RJ: np.ndarray, qd6: np.ndarray, c: np.ndarray
 ) -> None:

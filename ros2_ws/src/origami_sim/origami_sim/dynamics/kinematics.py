@@ -11,7 +11,6 @@ plain-Python conveniences for model assembly, analysis and tests.
 """
 
 import numpy as np
-from numba import njit
 
 from origami_sim.dynamics.joints import joint_bias_into, joint_rotations_into, motion_subspace_into
 from origami_sim.dynamics.spatial import (
@@ -22,9 +21,10 @@ from origami_sim.dynamics.spatial import (
 )
 from origami_sim.dynamics.system import System
 from origami_sim.dynamics.workspace import Workspace, make_workspace
+from origami_sim.numba_cache import kernel
 
 
-@njit(cache=True)
+@kernel
 def kinematics_into(sys: System, ws: Workspace, q: np.ndarray) -> None:
     """Poses ``ws.R, ws.p`` (world), joint transforms ``ws.Xup`` and subspaces ``ws.S``; ``ws.q6``.
 
@@ -99,7 +99,7 @@ def kinematics_into(sys: System, ws: Workspace, q: np.ndarray) -> None:
             Si[5, k] += ps[0] * w1 - ps[1] * w0
 
 
-@njit(cache=True)
+@kernel
 def velocities_into(sys: System, ws: Workspace, v: np.ndarray) -> None:
     """Body velocities ``ws.vb``, velocity products ``ws.c`` and ``ws.a0``; joint rates ``ws.qd6``.
 
@@ -159,7 +159,7 @@ def velocities_into(sys: System, ws: Workspace, v: np.ndarray) -> None:
             ws.a0[i, a] += ci[a]
 
 
-@njit(cache=True)
+@kernel
 def configuration_rate_into(ws: Workspace, q: np.ndarray, v: np.ndarray, qd: np.ndarray) -> None:
     """``qd[:] = q_dot``: ``sigma_dot = B(sigma) omega``, ``r_dot = R_0 v_0``; joints ``v``.
 

@@ -9,12 +9,12 @@ kernel compiles to one specialisation. Their interpreted twins
 """
 
 import numpy as np
-from numba import njit
 
 from origami_sim.dynamics.backend import numpy_equivalent
+from origami_sim.numba_cache import kernel
 
 
-@njit(cache=True)
+@kernel
 def mm_to(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> None:
     """``C[:] = A @ B`` (``C`` must not overlap ``A`` or ``B``)."""
     n, k = A.shape
@@ -27,7 +27,7 @@ def mm_to(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> None:
             C[i, j] = s
 
 
-@njit(cache=True)
+@kernel
 def tmm_to(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> None:
     """``C[:] = A.T @ B`` (``C`` must not overlap ``A`` or ``B``)."""
     k, n = A.shape
@@ -40,7 +40,7 @@ def tmm_to(A: np.ndarray, B: np.ndarray, C: np.ndarray) -> None:
             C[i, j] = s
 
 
-@njit(cache=True)
+@kernel
 def mv_to(A: np.ndarray, x: np.ndarray, y: np.ndarray) -> None:
     """``y[:] = A @ x`` (``y`` must not overlap ``A`` or ``x``)."""
     n, k = A.shape
@@ -51,7 +51,7 @@ def mv_to(A: np.ndarray, x: np.ndarray, y: np.ndarray) -> None:
         y[i] = s
 
 
-@njit(cache=True)
+@kernel
 def tmv_to(A: np.ndarray, x: np.ndarray, y: np.ndarray) -> None:
     """``y[:] = A.T @ x`` (``y`` must not overlap ``A`` or ``x``)."""
     k, n = A.shape
@@ -62,7 +62,7 @@ def tmv_to(A: np.ndarray, x: np.ndarray, y: np.ndarray) -> None:
         y[i] = s
 
 
-@njit(cache=True)
+@kernel
 def dot(x: np.ndarray, y: np.ndarray) -> float:
     """``x @ y`` for vectors."""
     s = 0.0
@@ -71,7 +71,7 @@ def dot(x: np.ndarray, y: np.ndarray) -> float:
     return s
 
 
-@njit(cache=True)
+@kernel
 def cross_to(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> None:
     """``c[:] = a × b`` for 3-vectors (``c`` must not overlap ``a`` or ``b``)."""
     c0 = a[1] * b[2] - a[2] * b[1]
@@ -82,7 +82,7 @@ def cross_to(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> None:
     c[2] = c2
 
 
-@njit(cache=True)
+@kernel
 def cholesky_to(A: np.ndarray, n: int, L: np.ndarray) -> None:
     """Lower Cholesky factor of the leading ``n x n`` block of SPD ``A``: ``A = L L^T`` (upper part 0)."""
     for j in range(n):
@@ -100,7 +100,7 @@ def cholesky_to(A: np.ndarray, n: int, L: np.ndarray) -> None:
             L[i, j] = 0.0
 
 
-@njit(cache=True)
+@kernel
 def cholesky_solve_to(L: np.ndarray, n: int, b: np.ndarray) -> None:
     """``b[:n] = (L L^T)^-1 b[:n]`` in place (forward then back substitution)."""
     for i in range(n):
@@ -115,7 +115,7 @@ def cholesky_solve_to(L: np.ndarray, n: int, b: np.ndarray) -> None:
         b[i] = s / L[i, i]
 
 
-@njit(cache=True)
+@kernel
 def spd_inverse_to(A: np.ndarray, n: int, L: np.ndarray, Ainv: np.ndarray) -> None:
     """``Ainv[:n, :n] = A[:n, :n]^-1`` of an SPD block via its Cholesky factor (``L`` is scratch)."""
     cholesky_to(A, n, L)

@@ -7,13 +7,13 @@
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
 from origami_sim.dynamics.closure import closure_error_into, cut_pose_into, cut_velocity_into
 from origami_sim.dynamics.forces import loads_into
 from origami_sim.dynamics.kinematics import kinematics_into, velocities_into
 from origami_sim.dynamics.system import System
 from origami_sim.dynamics.workspace import Workspace, make_workspace
+from origami_sim.numba_cache import kernel
 
 
 class Samples(NamedTuple):
@@ -53,7 +53,7 @@ class Samples(NamedTuple):
     """[N] largest relative speed (m/s) of those end points."""
 
 
-@njit(cache=True)
+@kernel
 def evaluate_into(sys: System, ws: Workspace, y: np.ndarray) -> tuple[float, float, float]:
     """Kinematics, cut joint and loads at state ``y`` into ``ws``; returns ``(KE J, hinge
     potential J, field potential J)``. The spatial momentum about the world origin (world
@@ -95,47 +95,51 @@ def evaluate_into(sys: System, ws: Workspace, y: np.ndarray) -> tuple[float, flo
     return ke, ws.energy[1], ws.energy[2]
 
 
-@njit(cache=True)
-def _sample_arrays(sys: System, ys: np.ndarray) -> tuple:  # type: ignore[type-arg]
-    n = ys.shape[0]
+@kernel
+def samples_into(sys: System, ws: Workspace, ys: np.ndarray, out: Samples) -> None:
+    """Evaluate the states ``ys`` (rows) into the preallocated arrays of ``out``."""
     nb = sys.parent.shape[0]
     nh = sys.hinge_kinds.shape[0]
     nv = (ys.shape[1] - 1) // 2
-    ws = make_workspace(sys)
-    rot = np.zeros((n, nb, 3, 3))
-    pos = np.zeros((n, nb, 3))
-    hq = np.zeros((n, nh, 6))
-    hqd = np.zeros((n, nh, 6))
-    hl = np.zeros((n, nh, 6))
-    mrp = np.zeros((n, 3))
-    rate = np.zeros((n, 3))
-    ke = np.zeros(n)
-    vh = np.zeros(n)
-    work = np.zeros(n)
-    vf = np.zeros(n)
-    mom = np.zeros((n, 6))
-    cpos = np.zeros((n, 6))
-    cvel = np.zeros((n, 6))
-    gap = np.zeros(n)
-    gap_rate = np.zeros(n)
-    for k in range(n):
+    for k in range(ys.shape[0]):
         y = ys[k]
-        ke[k], vh[k], vf[k] = evaluate_into(sys, ws, y)
-        rot[k] = ws.R
-        pos[k] = ws.p
-        hq[k] = ws.hq
-        hqd[k] = ws.hqd
-        hl[k] = ws.hload
-        mom[k] = ws.s6[6]
+        ke, vh, vf = evaluate_into(sys, ws, y)
+        out.kinetic[k] = ke
+        out.hinge_potential[k] = vh
+        out.field_potential[k] = vf
+        for i in range(nb):
+            for a in range(3):
+                out.position[k, i, a] = ws.p[i, a]
+                for b in range(3):
+                    out.rotation[k, i, a, b] = ws.R[i, a, b]
+        for h in range(nh):
+            for c in range(6):
+                out.hinge_q[k, h, c] = ws.hq[h, c]
+                out.hinge_qd[k, h, c] = ws.hqd[h, c]
+                out.hinge_load[k, h, c] = ws.hload[h, c]
+        for c in range(6):
+            out.momentum[k, c] = ws.s6[6, c]
         for a in range(3):
-            mrp[k, a] = y[a]
-            rate[k, a] = y[nv + a]
-        work[k] = y[2 * nv]
+            out.root_mrp[k, a] = y[a]
+            out.root_rate[k, a] = y[nv + a]
+        out.hinge_work[k] = y[2 * nv]
         if sys.cut_bodies[0] >= 0:
-            gap[k], gap_rate[k] = closure_error_into(sys, ws, cpos[k], cvel[k])
-    return rot, pos, hq, hqd, hl, mrp, rate, ke, vh, work, vf, mom, cpos, cvel, gap, gap_rate
+            gap, gap_rate = closure_error_into(sys, ws, out.closure_pos[k], out.closure_vel[k])
+            out.closure_gap[k] = gap
+            out.closure_gap_rate[k] = gap_rate
 
 
 def sample_outputs(sys: System, ys: np.ndarray) -> Samples:
     """Evaluate the outputs of the states ``ys`` ([N, 2 nv + 1]), compiled."""
-    return Samples(*_sample_arrays(sys, np.ascontiguousarray(np.atleast_2d(ys), dtype=float)))
+    ys = np.ascontiguousarray(np.atleast_2d(ys), dtype=float)
+    n, nb, nh = ys.shape[0], sys.n_bodies, int(sys.hinge_kinds.shape[0])
+    out = Samples(
+        rotation=np.zeros((n, nb, 3, 3)), position=np.zeros((n, nb, 3)),
+        hinge_q=np.zeros((n, nh, 6)), hinge_qd=np.zeros((n, nh, 6)),
+        hinge_load=np.zeros((n, nh, 6)), root_mrp=np.zeros((n, 3)), root_rate=np.zeros((n, 3)),
+        kinetic=np.zeros(n), hinge_potential=np.zeros(n), hinge_work=np.zeros(n),
+        field_potential=np.zeros(n), momentum=np.zeros((n, 6)), closure_pos=np.zeros((n, 6)),
+        closure_vel=np.zeros((n, 6)), closure_gap=np.zeros(n), closure_gap_rate=np.zeros(n),
+    )
+    samples_into(sys, make_workspace(sys), ys, out)
+    return out

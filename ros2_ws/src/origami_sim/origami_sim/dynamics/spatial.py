@@ -21,12 +21,12 @@ building, analysis and tests: each allocates its result and calls the one kernel
 """
 
 import numpy as np
-from numba import njit
 
 from origami_sim.dynamics.linalg import dot
+from origami_sim.numba_cache import kernel
 
 
-@njit(cache=True)
+@kernel
 def skew_into(v: np.ndarray, m: np.ndarray) -> None:
     """``m[:] = [v×]`` (3x3): ``[v×] w = v × w``."""
     m[0, 0] = 0.0
@@ -40,7 +40,7 @@ def skew_into(v: np.ndarray, m: np.ndarray) -> None:
     m[2, 2] = 0.0
 
 
-@njit(cache=True)
+@kernel
 def rot_axis_into(k: int, angle: float, r: np.ndarray) -> None:
     """``r[:] =`` the active rotation by ``angle`` (rad) about coordinate axis ``k`` (0, 1, 2)."""
     c = np.cos(angle)
@@ -56,7 +56,7 @@ def rot_axis_into(k: int, angle: float, r: np.ndarray) -> None:
     r[j, i] = s
 
 
-@njit(cache=True)
+@kernel
 def rot_about_into(axis: np.ndarray, angle: float, r: np.ndarray) -> None:
     """``r[:] =`` the active rotation by ``angle`` (rad) about unit ``axis`` (Rodrigues' formula)."""
     s = np.sin(angle)
@@ -74,7 +74,7 @@ def rot_about_into(axis: np.ndarray, angle: float, r: np.ndarray) -> None:
     r[2, 1] = s * x + c1 * y * z
 
 
-@njit(cache=True)
+@kernel
 def mrp_to_rot_into(sigma: np.ndarray, R: np.ndarray) -> None:
     """``R[:] =`` the active rotation (body axes in world) of the MRP ``sigma``.
 
@@ -95,7 +95,7 @@ def mrp_to_rot_into(sigma: np.ndarray, R: np.ndarray) -> None:
     R[2, 1] += a * sigma[0]
 
 
-@njit(cache=True)
+@kernel
 def rot_to_quat_into(R: np.ndarray, q: np.ndarray) -> None:
     """``q[:] =`` the unit quaternion ``[x, y, z, w]`` (w >= 0) of ``R`` (Shepperd's method)."""
     tr = R[0, 0] + R[1, 1] + R[2, 2]
@@ -130,7 +130,7 @@ def rot_to_quat_into(R: np.ndarray, q: np.ndarray) -> None:
         q[k] /= n
 
 
-@njit(cache=True)
+@kernel
 def rot_to_mrp_into(R: np.ndarray, quat: np.ndarray, sigma: np.ndarray) -> None:
     """``sigma[:] =`` the MRP with ``|sigma| <= 1`` of ``R`` (``quat`` [4] is scratch)."""
     rot_to_quat_into(R, quat)
@@ -138,7 +138,7 @@ def rot_to_mrp_into(R: np.ndarray, quat: np.ndarray, sigma: np.ndarray) -> None:
         sigma[k] = quat[k] / (1.0 + quat[3])
 
 
-@njit(cache=True)
+@kernel
 def mrp_rate_into(sigma: np.ndarray, omega: np.ndarray, out: np.ndarray) -> None:
     """``out[:] = B(sigma) omega``: the MRP rate for the body-frame angular velocity ``omega``."""
     s2 = dot(sigma, sigma)
@@ -151,7 +151,7 @@ def mrp_rate_into(sigma: np.ndarray, omega: np.ndarray, out: np.ndarray) -> None
     out[2] = 0.25 * ((1.0 - s2) * omega[2] + 2.0 * cz + 2.0 * sigma[2] * so)
 
 
-@njit(cache=True)
+@kernel
 def mrp_shadow_into(sigma: np.ndarray) -> None:
     """Switch ``sigma`` in place to its shadow set ``-sigma / |sigma|^2`` when ``|sigma| > 1``."""
     s2 = dot(sigma, sigma)
@@ -160,7 +160,7 @@ def mrp_shadow_into(sigma: np.ndarray) -> None:
             sigma[k] = -sigma[k] / s2
 
 
-@njit(cache=True)
+@kernel
 def xform_pose_into(R: np.ndarray, p: np.ndarray, X: np.ndarray) -> None:
     """``X[:] = BX_A`` for the pose ``(R, p)`` of B in A: ``E = R^T``, ``r = p``."""
     for a in range(3):
@@ -176,7 +176,7 @@ def xform_pose_into(R: np.ndarray, p: np.ndarray, X: np.ndarray) -> None:
         X[3 + a, 2] = -(e0 * p[1] - e1 * p[0])
 
 
-@njit(cache=True)
+@kernel
 def xform_inverse_pose_into(R: np.ndarray, p: np.ndarray, X: np.ndarray) -> None:
     """``X[:] = AX_B`` (B-coordinates to A-coordinates) for the pose ``(R, p)`` of B in A.
 
@@ -194,7 +194,7 @@ def xform_inverse_pose_into(R: np.ndarray, p: np.ndarray, X: np.ndarray) -> None
         X[5, b] = p[0] * r1 - p[1] * r0
 
 
-@njit(cache=True)
+@kernel
 def crm_mv_into(v: np.ndarray, m: np.ndarray, out: np.ndarray) -> None:
     """``out[:] = v × m`` (spatial motion cross product, Featherstone's ``crm(v) m``)."""
     w0, w1, w2, l0, l1, l2 = v[0], v[1], v[2], v[3], v[4], v[5]
@@ -207,7 +207,7 @@ def crm_mv_into(v: np.ndarray, m: np.ndarray, out: np.ndarray) -> None:
     out[5] = w0 * b1 - w1 * b0 + l0 * a1 - l1 * a0
 
 
-@njit(cache=True)
+@kernel
 def crf_mv_into(v: np.ndarray, f: np.ndarray, out: np.ndarray) -> None:
     """``out[:] = v ×* f`` (spatial force cross product, Featherstone's ``crf(v) f``)."""
     w0, w1, w2, l0, l1, l2 = v[0], v[1], v[2], v[3], v[4], v[5]
@@ -220,7 +220,7 @@ def crf_mv_into(v: np.ndarray, f: np.ndarray, out: np.ndarray) -> None:
     out[5] = w0 * f1 - w1 * f0
 
 
-@njit(cache=True)
+@kernel
 def rotation_vector_into(R: np.ndarray, quat: np.ndarray, out: np.ndarray) -> None:
     """``out[:] =`` the rotation vector (axis × angle, angle in [0, pi]) of ``R`` (``quat`` scratch)."""
     rot_to_quat_into(R, quat)

@@ -17,7 +17,6 @@ columns 1..NC: ``M^-1 G^T`` with zero bias), ``ny = 2 nv + 1`` integrator state.
 from typing import NamedTuple
 
 import numpy as np
-from numba import njit
 
 from origami_sim.dynamics.system import System
 
@@ -142,11 +141,13 @@ class Workspace(NamedTuple):
     """[ny] local error estimate of a step."""
 
 
-@njit(cache=True)
 def make_workspace(sys: System) -> Workspace:
-    """Allocate the workspace of ``sys`` (the only allocation of a run besides its outputs)."""
+    """Allocate the workspace of ``sys`` (the only allocation of a run besides its outputs).
+
+    Plain Python: kernels never allocate (:func:`origami_sim.numba_cache.kernel`).
+    """
     nb = sys.parent.shape[0]
-    nv = sys.dof_start[nb - 1] + sys.dof_count[nb - 1]
+    nv = int(sys.dof_start[nb - 1] + sys.dof_count[nb - 1])
     nh = sys.hinge_kinds.shape[0]
     ny = 2 * nv + 1
     return Workspace(

@@ -9,13 +9,13 @@ past the stop, else 0 (J).
 """
 
 import numpy as np
-from numba import njit
 
 from origami_sim.hinges import kinds
 from origami_sim.hinges.base import HingeLaw
+from origami_sim.numba_cache import kernel
 
 
-@njit(cache=True)
+@kernel
 def contact_load(p: np.ndarray, q: np.ndarray, qd: np.ndarray, out: np.ndarray) -> float:
     """Add the contact load to ``out``; return its elastic potential (J).
 

@@ -6,7 +6,6 @@ state, load and sign conventions). All inputs and outputs are SI.
 """
 
 import numpy as np
-from numba import njit
 
 from origami_sim.hinges.contact import contact_load
 from origami_sim.hinges.kinds import (
@@ -22,9 +21,10 @@ from origami_sim.hinges.primary_moment import eq5_load
 from origami_sim.hinges.secondary_loads import eq4_load
 from origami_sim.hinges.spring_damper import spring_damper_load
 from origami_sim.hinges.tape_spring import tape_spring_load
+from origami_sim.numba_cache import kernel
 
 
-@njit(cache=True)
+@kernel
 def hinge_load(
     kinds: np.ndarray,
     offsets: np.ndarray,

@@ -13,14 +13,14 @@ from collections.abc import Sequence
 from itertools import pairwise
 
 import numpy as np
-from numba import njit
 from scipy.interpolate import PchipInterpolator
 
 from origami_sim.hinges import kinds
 from origami_sim.hinges.base import HingeLaw
+from origami_sim.numba_cache import kernel
 
 
-@njit(cache=True)
+@kernel
 def monotone_moment_load(p: np.ndarray, q: np.ndarray, qd: np.ndarray, out: np.ndarray) -> float:
     """Add the monotone-spline M01 (N·m) to ``out[0]``; return its potential (J).
 

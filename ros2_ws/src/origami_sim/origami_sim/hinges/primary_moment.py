@@ -17,10 +17,10 @@ zero at the deployed state; the moment jumps at ``x = 0`` (the inverse terms), `
 from collections.abc import Mapping
 
 import numpy as np
-from numba import njit
 
 from origami_sim.hinges import kinds
 from origami_sim.hinges.base import HingeLaw
+from origami_sim.numba_cache import kernel
 
 A_NAMES = ("a2", "a3", "a4", "a5", "a6")
 B_NAMES = ("b1", "b2", "b3", "b4")
@@ -32,7 +32,7 @@ COEFFICIENT_NAMES = A_NAMES + B_NAMES + C_NAMES
 _N_HEAD = 4
 
 
-@njit(cache=True)
+@kernel
 def eq5_moment_table(p: np.ndarray, x: float) -> float:
     """Eq. 5 moment in table units at table angle ``x`` (packed parameters ``p``)."""
     if x >= 0.0:
@@ -50,7 +50,7 @@ def eq5_moment_table(p: np.ndarray, x: float) -> float:
     return p[_N_HEAD + 9] * x + p[_N_HEAD + 10] * x * x
 
 
-@njit(cache=True)
+@kernel
 def eq5_integral_table(p: np.ndarray, x: float) -> float:
     """``int_0^x M(s) ds`` in table units (moment unit × angle unit)."""
     if x >= 0.0:
@@ -71,7 +71,7 @@ def eq5_integral_table(p: np.ndarray, x: float) -> float:
     return p[_N_HEAD + 9] * x * x / 2.0 + p[_N_HEAD + 10] * x * x * x / 3.0
 
 
-@njit(cache=True)
+@kernel
 def eq5_load(p: np.ndarray, q: np.ndarray, qd: np.ndarray, out: np.ndarray) -> float:
     """Add the Eq. 5 M01 (N·m) to ``out[0]``; return the potential (J)."""
     sign, angle_scale, load_scale = p[0], p[1], p[2]

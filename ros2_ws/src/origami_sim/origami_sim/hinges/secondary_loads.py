@@ -11,10 +11,10 @@ field need not derive from a potential, so the law reports none (NaN).
 from collections.abc import Mapping, Sequence
 
 import numpy as np
-from numba import njit
 
 from origami_sim.hinges import kinds
 from origami_sim.hinges.base import HingeLaw
+from origami_sim.numba_cache import kernel
 
 STATE_NAMES = ("theta1", "theta2", "theta3", "delta1", "delta2", "delta3")
 LOAD_NAMES = ("M01", "M02", "M03", "N01", "N02", "N03")
@@ -28,7 +28,7 @@ TERM_NAMES = LINEAR_NAMES + QUADRATIC_NAMES
 _BLOCK = 2 + len(TERM_NAMES)  # component, unit scale, 27 coefficients
 
 
-@njit(cache=True)
+@kernel
 def eq4_polynomial(coef: np.ndarray, x: tuple[float, ...] | np.ndarray) -> float:
     """``sum a_i x_i + sum_{j<=k} b_jk x_j x_k`` with ``coef`` in :data:`TERM_NAMES` order."""
     p = 0.0
@@ -42,7 +42,7 @@ def eq4_polynomial(coef: np.ndarray, x: tuple[float, ...] | np.ndarray) -> float
     return p
 
 
-@njit(cache=True)
+@kernel
 def eq4_load(p: np.ndarray, q: np.ndarray, qd: np.ndarray, out: np.ndarray) -> float:
     """Add the Eq. 4 loads to ``out``; return NaN (no potential).
 

@@ -8,13 +8,13 @@ Stiffness in N·m/rad (angles) or N/m (displacements), damping in N·m·s/rad or
 from collections.abc import Sequence
 
 import numpy as np
-from numba import njit
 
 from origami_sim.hinges import kinds
 from origami_sim.hinges.base import HingeLaw
+from origami_sim.numba_cache import kernel
 
 
-@njit(cache=True)
+@kernel
 def spring_damper_load(p: np.ndarray, q: np.ndarray, qd: np.ndarray, out: np.ndarray) -> float:
     """Add the spring-damper load to ``out``; return the spring potential (J).
 

@@ -21,11 +21,11 @@ All values cover ``n_tapes`` identical tapes acting as one hinge.
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
 from scipy.optimize import brentq, minimize_scalar
 
 from origami_sim.hinges import kinds
 from origami_sim.hinges.base import HingeLaw
+from origami_sim.numba_cache import kernel
 
 
 @dataclass(frozen=True)
@@ -70,7 +70,7 @@ class TapeGeometry:
         return self.youngs_modulus * self.second_moment / self.length
 
 
-@njit(cache=True)
+@kernel
 def _branch(k: float, w: float, m_steady: float, u: float) -> tuple[float, float]:
     """(restoring moment magnitude N·m, potential J) of one branch at fold magnitude ``u``."""
     s = u / w
@@ -83,7 +83,7 @@ def _branch(k: float, w: float, m_steady: float, u: float) -> tuple[float, float
     return moment, energy
 
 
-@njit(cache=True)
+@kernel
 def tape_spring_load(p: np.ndarray, q: np.ndarray, qd: np.ndarray, out: np.ndarray) -> float:
     """Add the tape-spring M01 (N·m) to ``out[0]``; return its potential (J).
 
