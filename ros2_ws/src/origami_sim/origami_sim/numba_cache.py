@@ -30,8 +30,9 @@ PACKAGE_ROOT = Path(__file__).resolve().parent
 """The ``origami_sim`` package directory of this install."""
 COMPILED_SUBPACKAGES = ("dynamics", "hinges")
 """Subpackages whose njit functions the locator files (and whose sources it hashes)."""
-COLD_COMPILE_ESTIMATE_S = 300
-"""CPU seconds of a cold compile of the whole engine (measured: 301 s on the project machine)."""
+COLD_COMPILE_ESTIMATE_S = 240
+"""CPU seconds of a cold compile of the whole engine (measured: 234 s, on the shared project
+machine at load 16, ``python -m origami_sim.dynamics`` on an empty cache)."""
 
 _installed = False
 _notified = False
