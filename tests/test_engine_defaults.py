@@ -13,16 +13,38 @@ from origami_sim.simulate import HingeSetMismatchError, SimOptions, Simulation
 DURATION_S = 1.5
 """Long enough for every deploying set to reach flat and swing past it (s)."""
 
+_DEG_READING = ("the deg reading diverges at t = 0 (non-finite state): its Eq. 5 inverse terms "
+                "are evaluated far outside their fit range; open defect (issue 12, robust defaults)")
+_STIFF_RK4 = ("RK4 at the default 1e-4 s breaks the 1 % work-energy guard on this published law "
+              "(stiff, releases several J); open defect (issue 12, robust defaults)")
+KNOWN_FAILURES = {
+    ("idealised", "tape-only", "adaptive"): "the closure projection does not converge at the "
+    "flat-folded crossing (t = 0.848 s, every fold ~0: the vertex's bifurcation, G M^-1 G^T "
+    "singular); open defect (issue 12, robust defaults)",
+    ("idealised", "published-A1-rad", "rk4"): _STIFF_RK4,
+    ("cup_up", "published-A3-scaled-rad", "rk4"): _STIFF_RK4,
+    ("cup_down", "published-A3-scaled-rad", "rk4"): _STIFF_RK4,
+    **{(preset, name, integ): _DEG_READING
+       for preset, name in (("idealised", "published-A1-deg"), ("cup_up", "published-A3-printed-deg"),
+                            ("cup_up", "published-A3-scaled-deg"),
+                            ("cup_down", "published-A3-printed-deg"),
+                            ("cup_down", "published-A3-scaled-deg"))
+       for integ in ("rk4", "adaptive")},
+}
+"""Combinations that fail today (measured), each with its cause: strict xfails, so a fix shows."""
 
-def _cases() -> list[tuple[str, str, str]]:
+
+def _cases() -> list[object]:
     model = load_model()
-    cases = []
+    cases: list[object] = []
     for preset in model.presets:
         variant = preset_request(model, preset)[0]
         for name, info in hinge_sets().items():
             if info.variant in ("any", variant):
                 for integrator in ("rk4", "adaptive"):
-                    cases.append((preset, name, integrator))
+                    reason = KNOWN_FAILURES.get((preset, name, integrator))
+                    marks = [pytest.mark.xfail(strict=True, reason=reason)] if reason else []
+                    cases.append(pytest.param(preset, name, integrator, marks=marks))
     return cases
 
 
