@@ -8,7 +8,12 @@ the fold 4-3 theta1 RMSE. ``--json`` also writes every trial's full metrics (SI)
 provenance; ``--rrd-dir`` writes each trial's ``.rrd`` and ``campaign.rrd``, one recording
 comparing the trials.
 
-Usage: ``origami_campaign bags/ [--json out/campaign.json] [--rrd-dir out/campaign]``.
+``--rig my_rig.yaml`` reads recordings from another rig through its rig description
+(:mod:`vicon_replay.rig`: topic map, model, registration; registered from each trial's motion
+when the rig stores none).
+
+Usage: ``origami_campaign bags/ [--rig my_rig.yaml] [--json out/campaign.json]
+[--rrd-dir out/campaign]``. Exit 1 when nothing was compared (every reason printed).
 """
 
 from __future__ import annotations
@@ -32,6 +37,8 @@ from origami_sim.compare.summary import write_json
 from origami_sim.model.prototype import load_model
 from origami_sim.simulate import SimOptions
 from tqdm import tqdm
+
+from vicon_replay.rig import Rig, RigError, load_rig
 
 from origami_twin.trial import TrialError, TrialResult, compare_trial
 
@@ -101,7 +108,13 @@ def campaign_table(results: list[TrialResult]) -> str:
                 _cell(m["deployment_time_error_s"]),
                 _cell(m["fold_4_3/theta1/rmse_rad"], DEG, 2),
                 f"{_cell(m['measured/overshoot_rad'], DEG, 1)}/{_cell(m['predicted/overshoot_rad'], DEG, 1)}",
-                "prediction diverged" if r.error else "",
+                "; ".join(
+                    note for note, on in (
+                        ("prediction diverged", r.error),
+                        ("registered from this trial",
+                         r.registration and r.registration.get("made_from_this_trial")),
+                    ) if on
+                ),
             ]
         )
     lines = ["Campaign: measured vs predicted deployment", "", *_table(rows), ""]
@@ -204,7 +217,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         "folder", type=Path, nargs="?", default=Path("bags"), help="folder of trial bags"
     )
     parser.add_argument("--model", help="model file (default: the shipped prototype)")
-    parser.add_argument("--variant", default="4dof", help="model variant (1dof, 4dof)")
+    parser.add_argument("--rig", type=Path, help="rig description (YAML) the trials were "
+                        "recorded on: topic map, model, registration (not with --model)")
+    parser.add_argument("--variant", help="model variant (1dof, 4dof; default the rig's, 4dof)")
     parser.add_argument("--hinge-set", help="fold 4-3 hinge law (default: the simulator's default)")
     parser.add_argument("--integrator", default="adaptive", choices=("adaptive", "rk4"))
     parser.add_argument("--step", type=float, default=1e-4, help="RK4 step (s)")
@@ -224,7 +239,17 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not bags:
         print(f"origami_campaign: error: no trial bag in {args.folder}", file=sys.stderr)
         return 1
-    model = load_model(args.model) if args.model else load_model()
+    rig: Rig | None = None
+    try:
+        if args.rig is not None:
+            if args.model:
+                raise RigError(f"--model with --rig {args.rig}: the rig names its model; give one")
+            rig = load_rig(args.rig)
+    except RigError as exc:
+        print(f"origami_campaign: error: {exc}", file=sys.stderr)
+        return 1
+    variant = args.variant or (rig.variant if rig is not None else "4dof")
+    model = load_model(args.model) if args.model else None if rig is not None else load_model()
     settings = SessionSettings(
         metrics=MetricSettings(deployment_threshold_rad=math.radians(args.deployment_threshold_deg))
     )
@@ -239,11 +264,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             result = compare_trial(
                 bag,
                 model=model,
-                variant=args.variant,
+                variant=variant,
                 hinge_set=args.hinge_set,
                 options=options,
                 settings=settings,
                 rrd=rrd,
+                rig=rig,
             )
         except TrialError as exc:
             failed[bag.name] = str(exc)
@@ -267,7 +293,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             print(f"origami_campaign: error: {exc}", file=sys.stderr)
             return 1
         print(f"\nmetrics of every trial: {args.json}")
-    return 0 if results else 1
+    if not results:
+        print(f"origami_campaign: error: no trial of {args.folder} compared", file=sys.stderr)
+        return 1
+    return 0
 
 
 if __name__ == "__main__":

@@ -13,7 +13,13 @@ with SIGINT (their clean-shutdown path), and the demo prints where the outputs a
 open them. Ctrl-C stops everything cleanly at any moment; what was received is kept.
 
 Usage: ``python -m origami_twin.demo --out out [--bags bags | --bag bags/<trial>] [--rate 1.0]
-[--force]`` (default trial: the first of ``./bags`` by recorded trial id).
+[--rig my_rig.yaml] [--force]`` (default trial: the first of ``./bags`` by recorded trial id).
+``--rig``: a recording from another rig, read through its rig description
+(:mod:`vicon_replay.rig`; the replay registers it from the trial when the rig stores no
+registration, the simulator and comparator get the rig's model). The bag's topics are checked
+first (the expected and the found ones named); the waiting messages name what has not come
+yet (a pose topic, the release, the prediction); a replay that measured no release or a run
+that compared nothing ends with exit 1 and the reason.
 Outputs in ``--out``: ``comparison.rrd``, ``comparison_bag/``, ``summary.json``,
 ``replay_summary.json`` (what was replayed), ``logs/<process>.log``; the outputs of an earlier
 run are replaced only with ``--force`` (``make demo`` passes it), and an unwritable ``--out`` is
@@ -40,6 +46,7 @@ from origami_msgs_py.bagio import Bag, BagError
 from origami_msgs_py.output_files import OutputError
 from origami_msgs_py.readiness import ReadinessMonitor
 from origami_sim.compare.record import check_outputs
+from vicon_replay.rig import Rig, RigError, load_rig
 
 from origami_twin.graph import (
     NoFreeDomainError,
@@ -52,6 +59,8 @@ BAGS = Path("bags")
 """Where trials are looked for by default: ``bags/`` of the current directory."""
 REPLAY_SUMMARY = "replay_summary.json"
 """The replay's summary file in the output folder (what was replayed, per topic)."""
+RIG_MODEL = "rig_model.yaml"
+"""The rig's model with its sector-angle override, for the simulator and comparator."""
 
 
 class DemoError(RuntimeError):
@@ -158,11 +167,15 @@ class Probe:
         self.last_activity = time.monotonic()
         self.last_measured_ns = 0
         self.last_residual_ns = 0
+        self.counts: dict[str, int] = {}
         self.monitor = ReadinessMonitor(self.node)
+        self.poses = [contract.panel_pose_topic(p) for p in contract.PANELS]
         for spec in (
             contract.MEASURED_HINGE_STATES,
             contract.PREDICTED_HINGE_STATES,
             contract.RESIDUALS,
+            contract.RELEASE,
+            *self.poses,
         ):
             self.node.create_subscription(
                 rclpy_class(spec.msgtype),
@@ -175,10 +188,13 @@ class Probe:
     def _seen(self, topic: str) -> Callable[[bytes], None]:
         from origami_msgs_py.convert import deserialize, stamp_to_ns
 
-        msgtype = self._contract.MEASURED_HINGE_STATES.msgtype  # all three are JointState
+        msgtype = self._contract.MEASURED_HINGE_STATES.msgtype  # hinge states are JointState
 
         def seen(data: bytes) -> None:
             self.last_activity = time.monotonic()
+            self.counts[topic] = self.counts.get(topic, 0) + 1
+            if topic not in self.hinge_topics:
+                return
             stamp = stamp_to_ns(deserialize(bytes(data), msgtype).header.stamp)
             if topic == self._contract.MEASURED_HINGE_STATES.name:
                 self.last_measured_ns = max(self.last_measured_ns, stamp)
@@ -186,6 +202,27 @@ class Probe:
                 self.last_residual_ns = max(self.last_residual_ns, stamp)
 
         return seen
+
+    @property
+    def hinge_topics(self) -> tuple[str, ...]:
+        """The JointState topics whose stamps are followed."""
+        c = self._contract
+        return c.MEASURED_HINGE_STATES.name, c.PREDICTED_HINGE_STATES.name, c.RESIDUALS.name
+
+    def waiting_for(self) -> str:
+        """What has not come yet, named: pose topics, the release, the prediction."""
+        c = self._contract
+        silent = [s.name for s in self.poses if not self.counts.get(s.name)]
+        if silent:
+            return f"no pose yet on {', '.join(silent)}"
+        if not self.counts.get(c.RELEASE.name):
+            return f"no release detected yet ({c.RELEASE.name}); poses received " + ", ".join(
+                f"{s.name} {self.counts[s.name]}" for s in self.poses
+            )
+        if not self.counts.get(c.PREDICTED_HINGE_STATES.name):
+            return (f"released; no prediction yet on {c.PREDICTED_HINGE_STATES.name} (the "
+                    "simulator may be compiling its kernels)")
+        return "waiting for the comparison to catch up"
 
     def caught_up(self, tolerance_ns: int = 30_000_000) -> bool:
         """The comparator has published the residuals up to the last measured sample (within
@@ -236,8 +273,10 @@ class Demo:
         domain: int,
         viewer_url: str,
         force: bool = False,
+        rig: Path | None = None,
     ) -> None:
         self.bag, self.out, self.rate, self.domain = bag, out, rate, domain
+        self.rig = rig
         self.force = force
         self.viewer_url = viewer_url
         self.logs = out / "logs"
@@ -304,7 +343,7 @@ class Demo:
                     behind = (probe.last_measured_ns - probe.last_residual_ns) * 1e-9
                     print(f"  ... compared up to {behind:.2f} s before the bag's end", flush=True)
                 else:
-                    print("  ... no prediction yet (the simulator may be compiling)", flush=True)
+                    print(f"  ... {probe.waiting_for()}", flush=True)
             probe.spin(0.1)
 
     def run(self) -> int:
@@ -317,9 +356,11 @@ class Demo:
             self.force,
         )
         print(f"origami twin demo: {self.bag} at {self.rate}x, ROS_DOMAIN_ID={self.domain}")
+        model = self.expect_topics()
         comparator = self.start(
             "comparator",
             {
+                **model,
                 "use_sim_time": True,
                 "output_dir": self.out,
                 "overwrite": self.force,
@@ -333,6 +374,7 @@ class Demo:
                 "use_sim_time": True,
                 "initial_state": "measured",
                 "duration": bag_duration_s(self.bag),
+                **model,
             },
         )
         replay = self.start(
@@ -343,15 +385,22 @@ class Demo:
                 "start_paused": True,
                 "summary_file": self.out / REPLAY_SUMMARY,
                 "overwrite": self.force,
+                "rig": self.rig or "",
             },
         )
         with Probe(self.domain) as probe:
             probe.resume_when_matched(
                 ["comparator", "origami_sim"], alive=lambda: self.check_alive(replay_too=True)
             )
+            next_note = time.monotonic() + 30.0
             while replay.process.poll() is None:
                 self.check_alive()
                 probe.spin(0.2)
+                if time.monotonic() > next_note:
+                    next_note += 30.0
+                    print(f"  ... replaying: {probe.waiting_for()}", flush=True)
+            if replay.process.returncode != 0:
+                raise DemoError(f"vicon_replay: {error_line(replay.log_path)}")
             self.wait_caught_up(probe, simulator)
         simulator.stop()
         comparator_code = comparator.stop()
@@ -365,7 +414,58 @@ class Demo:
                 f"comparator failed (code {comparator_code}), see {comparator.log_path}"
             )
         self.report()
+        self.check_compared()
         return 0
+
+    def expect_topics(self) -> dict[str, object]:
+        """Check the bag holds the topics the replay reads (the rig's, else the contract's
+        panel poses), saying which; returns the model parameters for the simulator and the
+        comparator (the rig's model and variant, else none).
+
+        Raises:
+            DemoError: the bag lacks them (expected and found named), or a bad rig file.
+        """
+        try:
+            with Bag(self.bag) as opened:
+                found = {t.name: t.msgtype for t in opened.topics.values() if t.count}
+        except BagError as exc:
+            raise DemoError(f"cannot read the bag: {exc}") from exc
+        have = ", ".join(sorted(found)) or "nothing"
+        if self.rig is None:
+            from origami_msgs_py import contract
+
+            wanted = [contract.panel_pose_topic(p).name for p in contract.PANELS]
+            if missing := [t for t in wanted if t not in found]:
+                raise DemoError(
+                    f"{self.bag} has no {', '.join(missing)} (the contract's panel poses); found "
+                    f"{have}. A recording from another rig: pass --rig <rig description>"
+                )
+            print(f"  expects {', '.join(wanted)}; found {have}", flush=True)
+            return {}
+        try:
+            rig: Rig = load_rig(self.rig)
+            rig.check_topics(found, str(self.bag))
+            self.out.mkdir(parents=True, exist_ok=True)
+            model = rig.model_file_for_nodes(self.out / RIG_MODEL)
+        except RigError as exc:
+            raise DemoError(str(exc)) from exc
+        expected = ", ".join(s.describe() for s in rig.panels.values())
+        print(f"  rig {rig.name!r} expects {expected}; found {have}", flush=True)
+        return {"model": model or "", "variant": rig.variant}
+
+    def check_compared(self) -> None:
+        """Raise when the run compared nothing (no residual recorded), naming what came."""
+        from origami_msgs_py import contract
+
+        summary = self.out / "summary.json"
+        document = json.loads(summary.read_text()) if summary.exists() else {}
+        recorded = document.get("recorded", {})
+        if not recorded.get(contract.RESIDUALS.name):
+            raise DemoError(
+                f"nothing was compared: no {contract.RESIDUALS.name} in {summary} (recorded: "
+                + (", ".join(f"{t} {n}" for t, n in sorted(recorded.items())) or "nothing")
+                + ")"
+            )
 
     def stop_all(self) -> None:
         """Stop every child still running (Ctrl-C, an error)."""
@@ -392,6 +492,12 @@ class Demo:
             f"  {summary}   the metrics (SI units, NaN as null)\n"
             f"  {self.logs}/   one log per process"
         )
+
+
+def error_line(log: Path) -> str:
+    """The last ``error:`` line of a process log (else its last line): the one-line reason."""
+    lines = log.read_text(errors="replace").strip().splitlines() or ["(empty log)"]
+    return next((line for line in reversed(lines) if "error:" in line), lines[-1]).strip()
 
 
 def bag_duration_s(bag: Path) -> float:
@@ -438,6 +544,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         "--viewer-url", default="", help="also stream to a viewer: rerun+http://HOST:PORT/proxy"
     )
     parser.add_argument("--force", action="store_true", help="replace an earlier run's outputs")
+    parser.add_argument("--rig", type=Path,
+                        help="rig description (YAML) of a recording from another rig")
     args = parser.parse_args(argv)
     if not args.rate > 0.0:
         parser.error(f"--rate must be positive, got {args.rate}")
@@ -447,7 +555,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         if not bag.exists():
             raise DemoError(f"{bag}: no such bag")
         with claim_domain(args.domain_id) as domain:
-            demo = Demo(bag, args.out.resolve(), args.rate, domain, args.viewer_url, args.force)
+            demo = Demo(bag, args.out.resolve(), args.rate, domain, args.viewer_url, args.force,
+                        args.rig.resolve() if args.rig else None)
             try:
                 return demo.run()
             finally:

@@ -12,6 +12,15 @@ exactly as the simulator node publishes it; then feed both streams through a
 :class:`~origami_sim.compare.session.ComparisonSession`.
 
 A diverging prediction is kept up to the divergence and reported in :attr:`TrialResult.error`.
+
+With a rig description (:mod:`vicon_replay.rig`) the trial is read through it: the lab's
+topics (TransformStamped, PoseStamped, ``/tf``, markers) become the MODEL panel frames
+(:func:`vicon_replay.rig_bag.read_contract_samples`), registered with the rig's stored
+registration or, when it stores none, one from the trial's own motion
+(:func:`vicon_replay.rig_bag.registered_rig`); the rig names the model (sector angle override),
+the variant and, when the bag does not say, the orientation. A measured state at release that
+the model cannot start from is refused with the numbers
+(:func:`vicon_replay.plausibility.check_release_state`).
 """
 
 from __future__ import annotations
@@ -40,6 +49,10 @@ from origami_sim.measured.measurement import (
 from origami_sim.model.prototype import PrototypeModel, load_model
 from origami_sim.predicted_streams import predicted_messages, sample_stamp_ns
 from origami_sim.simulate import DivergenceError, SimOptions, Simulation
+from vicon_replay.plausibility import ImplausibleStateError, check_release_state
+from vicon_replay.registration import RegistrationError
+from vicon_replay.rig import Rig, RigError
+from vicon_replay.rig_bag import read_contract_samples, registered_rig
 
 ORIENTATIONS = ("cup_up", "cup_down")
 
@@ -60,6 +73,9 @@ class TrialResult:
     error: str | None = None
     provenance: dict[str, str] = field(default_factory=dict)
     """:class:`~origami_msgs_py.provenance.Provenance` fields of the comparison."""
+    registration: dict | None = None
+    """The rig's segment registration used (:meth:`Registration.to_dict
+    <vicon_replay.registration.Registration.to_dict>`, plus ``made_from_this_trial``)."""
 
 
 def custom_data(bag: Path) -> dict[str, str]:
@@ -89,17 +105,58 @@ def is_synthetic(bag: Path, custom: dict[str, str] | None = None) -> bool:
 
 
 def read_measured(
-    bag: Path, model: PrototypeModel, variant: str, subject: str = contract.SUBJECT
+    bag: Path,
+    model: PrototypeModel,
+    variant: str,
+    subject: str = contract.SUBJECT,
+    rig: Rig | None = None,
 ) -> MeasuredTrial:
-    """The measured side of a trial, as ``vicon_replay`` would publish it."""
+    """The measured side of a trial, as ``vicon_replay`` would publish it (through ``rig``,
+    registered, when given), its state at release checked plausible for ``model``."""
     try:
-        samples = [(topic, sample) for topic, _, sample in read_samples(bag)]
+        if rig is None:
+            samples = [(topic, sample) for topic, _, sample in read_samples(bag)]
+        else:
+            samples = read_contract_samples(bag, rig, subject)
+    except RigError as exc:  # names the bag, the expected and the found topics
+        raise TrialError(str(exc)) from exc
     except Exception as exc:  # rosbags raises several types; name the bag
         raise TrialError(f"{bag}: cannot read the bag ({exc})") from exc
     try:
-        return measure_trial(samples, HingeStateDeriver(model, variant), subject)
+        measured = measure_trial(samples, HingeStateDeriver(model, variant), subject)
     except TrialMeasurementError as exc:
-        raise TrialError(f"{bag}: {exc}") from exc
+        read = f" (read through rig {rig.name!r}: {_sources(rig)})" if rig is not None else ""
+        raise TrialError(f"{bag}: {exc}{read}") from exc
+    states = measured.start.states
+    if all(name in states for name in PLAUSIBILITY_STATES):
+        try:
+            check_release_state(model, states, variant)
+        except ImplausibleStateError as exc:
+            raise TrialError(f"{bag}: {exc}") from exc
+    return measured
+
+
+PLAUSIBILITY_STATES = ("fold_4_3/theta1", "fold_4_3/delta2", "fold_4_3/delta3")
+"""The hinge states :func:`~vicon_replay.plausibility.check_release_state` reads."""
+
+
+def _sources(rig: Rig) -> str:
+    return ", ".join(f"{p} {s.describe()}" for p, s in rig.panels.items())
+
+
+def trial_rig(bag: Path, rig: Rig) -> tuple[Rig, bool]:
+    """``rig`` registered for ``bag`` (stored, else from the trial's motion) and whether the
+    registration was made now.
+
+    Raises:
+        TrialError: the bag does not match the rig, or its motion does not register it.
+    """
+    try:
+        return registered_rig(bag, rig, "origami_campaign")
+    except RigError as exc:
+        raise TrialError(str(exc)) from exc
+    except (RegistrationError, ImplausibleStateError) as exc:
+        raise TrialError(f"{bag}: cannot register rig {rig.name!r}: {exc}") from exc
 
 
 def predict(
@@ -148,14 +205,25 @@ def compare_trial(
     options: SimOptions | None = None,
     settings: SessionSettings | None = None,
     rrd: Path | None = None,
+    rig: Rig | None = None,
 ) -> TrialResult:
-    """Compare one trial bag against the model (see the module docstring)."""
+    """Compare one trial bag against the model (see the module docstring); with ``rig`` the
+    model defaults to the rig's."""
     bag = Path(bag)
+    registration = None
+    if rig is not None:
+        rig, made_now = trial_rig(bag, rig)
+        if rig.registration is not None:
+            registration = {**rig.registration.to_dict(), "made_from_this_trial": made_now}
+        try:
+            model = model or rig.load_model()
+        except RigError as exc:
+            raise TrialError(str(exc)) from exc
     model = model or load_model()
     provenance = Provenance.of_trial(
         bag, model=model.source, hinge_set=hinge_set or f"{default_hinge_set()} (default)"
     )
-    measured = read_measured(bag, model, variant)
+    measured = read_measured(bag, model, variant, rig=rig)
     predicted, error = predict(measured, model, variant, hinge_set, options or SimOptions())
     log = None
     if rrd:
@@ -174,16 +242,23 @@ def compare_trial(
     if log:
         log.close()
     custom = custom_data(bag)
+    orientation = orientation_of(bag, custom)
+    if orientation == "unknown" and rig is not None and rig.orientation:
+        orientation = rig.orientation
     return TrialResult(
         name=bag.name,
-        orientation=orientation_of(bag, custom),
+        orientation=orientation,
         metrics=session.values(),
         release_state=dict(
             zip(contract.HINGE_STATES, release_state.position.tolist(), strict=True)
         ),
         synthetic=is_synthetic(bag, custom),
         error=error,
-        provenance=provenance.as_dict(),
+        provenance={
+            **provenance.as_dict(),
+            **({"rig": str(rig.source or rig.name)} if rig is not None else {}),
+        },
+        registration=registration,
     )
 
 

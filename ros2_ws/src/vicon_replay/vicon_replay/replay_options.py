@@ -50,6 +50,10 @@ PARAMETERS: tuple[ParameterSpec, ...] = (
       "`prototype.yaml`"),
     P("subject", "string", contract.SUBJECT, "Vicon subject of the measured panels "
       "(`/vicon/<subject>/P1..P4`)"),
+    P("rig", "string", "", "Rig description (YAML): read the lab's topics (TransformStamped, "
+      "PoseStamped, `/tf`, markers) through it, registered (the stored registration, else one "
+      "from this bag's motion), and publish the model panel frames on `/vicon/<subject>/P1..P4`"
+      "; empty = the bag holds the contract's topics"),
     P("seek_to", "double", 0.0, "Seek target from the bag start; setting it seeks at once, "
       "`~/seek` seeks to it again", unit="s", minimum=0.0, runtime=True),
     P("realtime_priority", "integer", 0, "SCHED_FIFO priority of the replay thread; needs "
@@ -79,6 +83,7 @@ class ReplayOptions:
     derive_hinge_states: bool = True
     model: str = ""
     subject: str = contract.SUBJECT
+    rig: str = ""
     seek_to: float = 0.0
     realtime_priority: int = 0
     summary_file: str = ""
@@ -107,6 +112,11 @@ class ReplayOptions:
             raise ParameterError(
                 f"parameter until:={self.until} must be after start_offset:={self.start_offset} "
                 "(s from the bag start)"
+            )
+        if self.rig and self.model:
+            raise ParameterError(
+                f"parameter model:={self.model} with rig:={self.rig}: the rig description names "
+                "its model (model.file, sector_angle_deg); give one of them"
             )
 
 

@@ -7,11 +7,25 @@ routes the topics, vets panel poses while they wait for their deadline (no decod
 critical path), and runs the measured path (:mod:`origami_sim.measured.measurement`: capture
 frames, derived hinge states, the release and the state then) in a worker thread so it never
 delays a deadline. Times: ns of bag time unless named otherwise.
+
+With a rig description (``rig`` parameter, :mod:`vicon_replay.rig`) the lab's topics are read
+through it: the rig is checked against the bag (:meth:`Rig.check_topics
+<vicon_replay.rig.Rig.check_topics>`), registered (its stored registration, else
+:func:`vicon_replay.rig_bag.registered_rig` on this bag's motion), and each recorded message
+is turned into the MODEL panel frames (:func:`vicon_replay.rig_bag.contract_poses`, i.e.
+:meth:`Rig.map_message <vicon_replay.rig.Rig.map_message>`) while it waits for its deadline;
+those go out on ``/vicon/<subject>/P1..P4`` and feed the measured path. Through a rig, a
+release state the model cannot start from (:func:`vicon_replay.plausibility.check_release_state`)
+is refused, not announced, and a full pass that found no release is a failure; both say why
+(:meth:`ReplaySession.unmeasured_reason`, with :attr:`ReleaseDetector.refusal
+<origami_sim.measured.release.ReleaseDetector.refusal>`). A bag in the contract's layout is
+the model's frames by definition (or a test's construct): the same findings are warnings.
 """
 
 from __future__ import annotations
 
 import json
+import os
 import queue
 import threading
 from collections.abc import Callable, Generator
@@ -29,9 +43,13 @@ from origami_sim.measured import deriver as hinge_states
 from origami_sim.measured.measurement import FrameAssembler, Measurement
 from origami_sim.measured.release import Release, relative_coordinates
 
+from vicon_replay.plausibility import ImplausibleStateError, check_release_state
 from vicon_replay.player import Player
 from vicon_replay.qos import QosOverrideError, load_overrides, scaled_depth, topic_qos
-from vicon_replay.replay_options import ReplayOptions
+from vicon_replay.registration import RegistrationError
+from vicon_replay.replay_options import NODE_NAME, ReplayOptions
+from vicon_replay.rig import Rig, RigError, load_rig
+from vicon_replay.rig_bag import contract_poses, registered_rig
 from vicon_replay.schedule import NS_PER_S, playback_window
 
 POSE_TYPE = "geometry_msgs/msg/TransformStamped"
@@ -39,6 +57,11 @@ MEASUREMENT_BACKLOG = 1000
 """Frames (10 s at 100 Hz) that may wait for hinge states and release detection; beyond that
 (replaying far faster than they can be computed) frames are dropped from the measurement and
 counted, so memory stays bounded."""
+
+
+class RigReplayError(ValueError):
+    """The bag cannot be read through the rig description (topics that do not match, a motion
+    that does not register, an implausible registered state); one line naming what was expected."""
 
 
 @dataclass
@@ -52,6 +75,8 @@ class Route:
     qos: contract.QosSpec | None = None
     skip_reason: str | None = None
     panel: str | None = None
+    mapped: bool = False
+    """Read through the rig: not published as recorded, its model panel poses are."""
 
 
 class ReplaySession:
@@ -60,15 +85,23 @@ class ReplaySession:
     Args:
         options: Validated options.
         warn: Where warnings go (the node's logger).
+        info: Where notes go (the registration made from this bag); default ``warn``.
 
     Raises:
         BagError: The bag cannot be replayed (the text names it and why).
+        RigReplayError: The bag cannot be read through ``rig`` (the text says why).
         OutputError: ``summary_file`` exists (without ``overwrite``) or cannot be written.
     """
 
-    def __init__(self, options: ReplayOptions, warn: Callable[[str], None]) -> None:
+    def __init__(
+        self,
+        options: ReplayOptions,
+        warn: Callable[[str], None],
+        info: Callable[[str], None] | None = None,
+    ) -> None:
         self.options = options
         self.warn = warn
+        self.info = info or warn
         if options.summary_file:  # refused now, not after the whole replay
             check_writable([Path(options.summary_file)], options.overwrite)
         self.bag = Bag(options.bag)
@@ -92,8 +125,15 @@ class ReplaySession:
             )
         except ValueError as exc:
             raise BagError(str(exc)) from exc
+        self.rig: Rig | None = None
+        self.registered_here = False  # the rig's registration was made from this bag
+        if options.rig:
+            self.rig = self._load_rig()
+        self.rig_outputs: dict[str, Route] = {}  # panel -> its model frame's contract topic
         self.routes = self._routes()
-        self.panel_routes = {r.panel: r for r in self.routes.values() if r.panel is not None}
+        self.panel_routes = self.rig_outputs or {
+            r.panel: r for r in self.routes.values() if r.panel is not None
+        }
         self.measured = len(self.panel_routes) == len(contract.PANELS)
         self.deriver = self._deriver()
         self.measurement = Measurement(self.deriver)
@@ -102,11 +142,37 @@ class ReplaySession:
         self.player: Player | None = None
         self._frames = FrameAssembler(contract.PANELS)
         self._pending_pose: PanelPose | None = None  # vetted by _check, used by _deliver
+        self._pending_mapped: list[tuple[PanelPose, bytes, bool]] = []  # rig: the same
+        self._complete_frames = 0
+        self.refusal: str | None = None  # a release state refused as implausible
         self._last_pose_stamp: dict[str, int] = {}
         self._measurements: queue.Queue[Any] = queue.Queue(maxsize=MEASUREMENT_BACKLOG)
         self._measurer: threading.Thread | None = None
 
     # Plan.
+
+    def _load_rig(self) -> Rig:
+        """The rig, checked against the bag and registered (see the module docstring)."""
+        try:
+            rig = load_rig(self.options.rig)
+            found = {name: info.msgtype for name, info in self.bag.topics.items()}
+            rig.check_topics(found, str(self.bag.path))
+            left_out = sorted(set(rig.topics()) - set(self.topics))
+            if left_out:
+                raise RigReplayError(
+                    f"topics/topics_regex leave out the rig's topic(s) {left_out}; select them "
+                    f"too (the rig {rig.name!r} reads {sorted(rig.topics())})"
+                )
+            rig, self.registered_here = registered_rig(self.options.bag, rig, NODE_NAME)
+        except (RigError, RegistrationError, ImplausibleStateError) as exc:
+            raise RigReplayError(f"rig {self.options.rig}: {exc}") from None
+        if self.registered_here and rig.registration is not None:
+            self.info(
+                f"rig {rig.name!r} holds no registration: registered from this bag's motion ("
+                + "; ".join(rig.registration.summary_lines())
+                + "); vicon_register stores one for later trials"
+            )
+        return rig
 
     def _routes(self) -> dict[str, Route]:
         try:
@@ -117,11 +183,20 @@ class ReplaySession:
         subject = self.options.subject
         panels = {contract.panel_pose_topic(p, subject).name: p for p in contract.PANELS}
         routes: dict[str, Route] = {}
+        rig_topics = self.rig.topics() if self.rig is not None else {}
         for topic in self.topics:
             info = self.bag.topics[topic]
             output = remaps.get(topic, topic)
             panel = panels.get(topic) if info.msgtype == POSE_TYPE else None
-            route = Route(topic, output, info.msgtype, panel=panel)
+            if topic in rig_topics:
+                routes[topic] = Route(topic, output, info.msgtype, mapped=True)
+                continue
+            route = Route(topic, output, info.msgtype, panel=None if self.rig else panel)
+            if self.rig is not None and topic in panels:
+                route.skip_reason = f"replaced by the model panel frames of rig {self.rig.name!r}"
+                self.warn(f"{topic}: {route.skip_reason}: its recorded messages are skipped")
+                routes[topic] = route
+                continue
             try:
                 route.message_class = rclpy_class(info.msgtype)
             except (ImportError, AttributeError, ValueError):
@@ -132,6 +207,13 @@ class ReplaySession:
                 recorded = topic_qos(output, info.offered_qos)
                 route.qos = override or scaled_depth(recorded, self.options.rate)
             routes[topic] = route
+        if self.rig is not None:
+            for panel, name in ((p, contract.panel_pose_topic(p, subject)) for p in contract.PANELS):
+                self.rig_outputs[panel] = Route(
+                    name.name, remaps.get(name.name, name.name), POSE_TYPE,
+                    message_class=rclpy_class(POSE_TYPE),
+                    qos=scaled_depth(name.qos, self.options.rate), panel=panel,
+                )
         with_messages = [r for r in routes.values() if self.bag.topics[r.topic].count]
         if all(r.skip_reason is not None for r in with_messages):
             raise BagError(
@@ -139,6 +221,12 @@ class ReplaySession:
                 + "; ".join(f"{r.topic}: {r.skip_reason}" for r in with_messages)
             )
         return routes
+
+    def publications(self) -> list[Route]:
+        """The routes that need a publisher: recorded topics published as recorded, and the
+        model panel frames of a rig's topics (each keyed by its ``topic``)."""
+        recorded = [r for r in self.routes.values() if r.skip_reason is None and r.qos is not None]
+        return recorded + list(self.rig_outputs.values())
 
     def _deriver(self) -> hinge_states.HingeStateDeriver | None:
         """The hinge-state deriver when the bag has all panel poses but no hinge states."""
@@ -155,6 +243,8 @@ class ReplaySession:
         recorded = contract.MEASURED_HINGE_STATES.name in self.bag.topics
         if not (self.options.derive_hinge_states and self.measured and not recorded):
             return None
+        if self.rig is not None:  # loaded once already: its model file is readable
+            return hinge_states.HingeStateDeriver(self.rig.load_model(), self.rig.variant)
         try:
             return hinge_states.HingeStateDeriver.from_model_file(self.options.model or None)
         except hinge_states.HingeDerivationUnavailableError as exc:
@@ -197,11 +287,18 @@ class ReplaySession:
     def _warm_up(self) -> None:
         """Build rosbags' (de)serializers and import lazily loaded code before the first deadline,
         so that the first messages are not late."""
-        if self.panel_routes:
+        if self.rig is not None:
+            topic, msgtype = next(iter(self.rig.topics().items()))
+            first = next(self.bag.messages([topic]), None)
+            if first is not None:
+                for sample in contract_poses(self.rig, topic, msgtype, first.data):
+                    serialize(sample)
+        elif self.panel_routes:
             route = next(iter(self.panel_routes.values()))
             first = next(self.bag.messages([route.topic]), None)
             if first is not None:
                 from_message(deserialize(first.data, POSE_TYPE), POSE_TYPE, panel=route.panel)
+        if self.panel_routes:
             identity = Pose(np.zeros(3), np.array([0.0, 0.0, 0.0, 1.0]))
             frame = {p: identity for p in contract.PANELS}
             relative_coordinates(frame, contract.PANELS[-1])
@@ -213,9 +310,12 @@ class ReplaySession:
         """Runs while the message waits for its deadline: no decoding on the critical path."""
         assert self.player is not None
         self._pending_pose = None  # a message read before a seek is never published
+        self._pending_mapped = []
         route = self.routes[message.topic]
         if route.skip_reason is not None:
             return route.skip_reason
+        if route.mapped:
+            return self._check_mapped(route, message)
         if route.panel is not None:
             try:
                 sample = from_message(
@@ -226,13 +326,33 @@ class ReplaySession:
             assert isinstance(sample, PanelPose)
             if not sample.pose.is_valid:
                 return "invalid pose (NaN or non-unit quaternion)"
-            last = self._last_pose_stamp.get(route.panel)
-            if last is not None and sample.stamp_ns <= last:
-                # Published as recorded, but kept out of the measurements, which need time order.
-                self.player.stats.event("non_monotonic_pose_stamp")
-            else:
-                self._last_pose_stamp[route.panel] = sample.stamp_ns
+            if self._in_order(sample):
                 self._pending_pose = sample
+        return None
+
+    def _in_order(self, sample: PanelPose) -> bool:
+        """Whether ``sample`` is newer than its panel's last (the measurements need time order;
+        an older one is published as recorded and counted)."""
+        assert self.player is not None
+        last = self._last_pose_stamp.get(sample.panel)
+        if last is not None and sample.stamp_ns <= last:
+            self.player.stats.event("non_monotonic_pose_stamp")
+            return False
+        self._last_pose_stamp[sample.panel] = sample.stamp_ns
+        return True
+
+    def _check_mapped(self, route: Route, message: BagMessage) -> str | None:
+        """A rig topic's message -> the model panel frames it carries, serialized."""
+        assert self.rig is not None
+        try:
+            samples = contract_poses(
+                self.rig, route.topic, route.msgtype, message.data, self.options.subject
+            )
+        except Exception:  # a payload rosbags cannot decode is no pose
+            return "undecodable pose"
+        if not samples:
+            return "no mapped pose (an unmapped child frame, NaN, or too few markers)"
+        self._pending_mapped = [(s, serialize(s), self._in_order(s)) for s in samples]
         return None
 
     def _on_jump(self) -> None:
@@ -242,14 +362,28 @@ class ReplaySession:
 
     def _deliver(self, message: BagMessage) -> None:
         route = self.routes[message.topic]
+        if route.mapped:
+            assert self.player is not None
+            mapped, self._pending_mapped = self._pending_mapped, []
+            for pose, data, in_order in mapped:
+                output = self.rig_outputs[pose.panel]
+                self._publish_route(output, data)
+                self.player.stats.published(output.topic, None)
+                if in_order:
+                    self._add_to_frame(pose)
+            return
         self._publish_route(route, message.data)
         if route.panel is not None and self._pending_pose is not None:
             pose, self._pending_pose = self._pending_pose, None
-            frame = self._frames.add(pose)
-            if frame is not None:
-                self._queue_measurement((pose.stamp_ns, frame))
+            self._add_to_frame(pose)
         elif message.topic == contract.MEASURED_HINGE_STATES.name:
             self._queue_measurement(message.data)
+
+    def _add_to_frame(self, pose: PanelPose) -> None:
+        frame = self._frames.add(pose)
+        if frame is not None:
+            self._complete_frames += 1
+            self._queue_measurement((pose.stamp_ns, frame))
 
     def _queue_measurement(self, item: Any) -> None:
         assert self.player is not None
@@ -276,10 +410,59 @@ class ReplaySession:
             elif result.failure is not None:
                 self.player.stats.skipped(name, result.failure)
             if result.release is not None and result.release_state is not None:
+                implausible = self._implausible(result.release, result.release_state)
+                if implausible is not None:
+                    self.warn(implausible)
+                    if self.rig is not None:
+                        self.refusal = implausible
+                        self.player.stats.event("implausible_release_refused")
+                        continue
                 self.release, self.release_state = result.release, result.release_state
                 self.player.stats.event("release")
                 if self._announce is not None:
                     self._announce(result.release, serialize(result.release_state))
+
+    def _implausible(self, release: Release, state: HingeStates) -> str | None:
+        """Why the measured state at ``release`` is refused (``None``: plausible, or nothing
+        derived to check)."""
+        if self.deriver is None or not len(state.names):
+            return None
+        values = dict(zip(state.names, state.position.tolist(), strict=True))
+        try:
+            check_release_state(self.deriver.model, values, self.deriver.variant)
+        except ImplausibleStateError as exc:
+            if self.rig is None:
+                return f"{self.bag.path}: release at bag time {self.bag_time_s(release.stamp_ns):.3f} s: {exc}"
+            return (
+                f"{self.bag.path} read through rig {self.options.rig}: release at bag time "
+                f"{self.bag_time_s(release.stamp_ns):.3f} s not announced: {exc}"
+            )
+        return None
+
+    def unmeasured_reason(self) -> str | None:
+        """Why a replay that should have measured a deployment measured none (one line), or
+        ``None``: a refused release state; or, after a full pass of a bag with the four panel
+        poses and no recorded release, no complete frame or no release detected (a failure
+        through a rig, a warning otherwise: see the module docstring)."""
+        if self.refusal is not None:
+            return self.refusal
+        recorded = contract.RELEASE.name in self.topics
+        if not self.measured or recorded or self.release is not None or not self._full_pass():
+            return None
+        if self.rig is not None:
+            sources = ", ".join(s.describe() for s in self.rig.panels.values())
+        else:
+            sources = ", ".join(r.topic for r in self.panel_routes.values())
+        if not self._complete_frames:
+            return (
+                f"{self.bag.path}: no complete frame of the four panel poses (one valid pose "
+                f"per panel with the same stamp) from {sources}"
+            )
+        why = self.measurement.detector.refusal or "the structure never moves"
+        return (
+            f"{self.bag.path}: no clamp release detected in {self._complete_frames} complete "
+            f"frames of {sources} ({why})"
+        )
 
     def finish_measurements(self) -> None:
         """Let the worker handle every queued frame, then stop it."""
@@ -333,6 +516,16 @@ class ReplaySession:
                     zip(self.release_state.names, self.release_state.position.tolist(),
                         strict=True)
                 ),
+                "rig": None if self.rig is None else {
+                    "file": self.options.rig,
+                    "name": self.rig.name,
+                    "registration": "registered from this bag" if self.registered_here
+                    else "stored in the rig",
+                    "read_through_rig": sorted(self.rig.topics()),
+                    "segments": None if self.rig.registration is None
+                    else self.rig.registration.to_dict(),
+                },
+                "not_measured": self.unmeasured_reason(),
                 **self.player.stats.as_dict(),
             }
             write_text(
@@ -346,20 +539,39 @@ class ReplaySession:
         """Topics of which a full pass read fewer messages than the storage holds."""
         assert self.player is not None
         stats = self.player.stats
-        full_pass = (
-            self.window.end_ns is None
-            and self.window.begin_ns == self.bag_start_ns
-            and not stats.events.get("seek")
-            and not stats.events.get("loop")
-        )
         short: dict[str, tuple[int, int]] = {}
-        if full_pass and self.player.completed:
+        if self._full_pass():
             for topic in self.topics:
                 counts = stats.topics.get(topic)
                 seen = 0 if counts is None else counts.published + sum(counts.skipped.values())
                 if seen != self.bag.topics[topic].count:
                     short[topic] = (seen, self.bag.topics[topic].count)
         return short
+
+    def raise_priority(self, warn: Callable[[str], None]) -> None:
+        """Run the calling (replay) thread under SCHED_FIFO when ``realtime_priority`` asks.
+
+        Other threads keep normal scheduling, so a loaded machine delays /clock and the
+        measurements, not the deadlines. Needs CAP_SYS_NICE; without it ``warn`` says so."""
+        priority = self.options.realtime_priority
+        if priority <= 0:
+            return
+        try:
+            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
+        except (OSError, ValueError) as exc:
+            warn(f"realtime_priority {priority} not applied: {exc}")
+
+    def _full_pass(self) -> bool:
+        """The replay read the whole bag once, start to end (no window, seek or loop)."""
+        assert self.player is not None
+        stats = self.player.stats
+        return (
+            self.window.end_ns is None
+            and self.window.begin_ns == self.bag_start_ns
+            and not stats.events.get("seek")
+            and not stats.events.get("loop")
+            and self.player.completed
+        )
 
     def close(self) -> None:
         """Close the bag."""

@@ -36,7 +36,13 @@ import yaml
 from numpy.typing import NDArray
 from origami_msgs_py.convert import stamp_to_ns
 from origami_msgs_py.samples import Pose
-from origami_sim.model.prototype import PANELS, ModelFileError, PrototypeModel, load_model
+from origami_sim.model.prototype import (
+    DEFAULT_MODEL,
+    PANELS,
+    ModelFileError,
+    PrototypeModel,
+    load_model,
+)
 from origami_sim.model.rigid_fit import FitRefusedError, fit_rigid
 from scipy.spatial.transform import Rotation
 
@@ -132,6 +138,32 @@ class Rig:
             return load_model(self.model_file, **overrides)
         except ModelFileError as exc:
             raise RigFileError(f"{self._where()}: model: {exc}") from None
+
+    def model_file_for_nodes(self, target: str | Path) -> Path | None:
+        """The model file the other nodes (simulator, comparator) should load for this rig:
+        ``None`` (the shipped model), the rig's model file, or, with a sector-angle override,
+        ``target``, written as that file with ``geometry.sector_angle_alpha_deg`` replaced.
+
+        Raises:
+            RigFileError: the model file cannot be read or ``target`` written.
+        """
+        if self.sector_angle_deg is None:
+            return self.model_file
+        self.load_model()  # the override makes a valid model (else the one-line reason)
+        source = self.model_file or DEFAULT_MODEL
+        try:
+            doc = yaml.safe_load(source.read_text(encoding="utf-8"))
+            doc["geometry"]["sector_angle_alpha_deg"] = float(self.sector_angle_deg)
+            out = Path(target)
+            out.write_text(
+                f"# {source} with the sector angle of rig {self.name!r} "
+                f"({self.sector_angle_deg} deg, {self._where()}).\n"
+                + yaml.safe_dump(doc, sort_keys=False)
+            )
+        except (OSError, yaml.YAMLError, TypeError, KeyError) as exc:
+            raise RigFileError(f"{self._where()}: cannot write the rig's model to {target}: "
+                               f"{exc}") from None
+        return out
 
     @property
     def needs_registration(self) -> bool:

@@ -20,25 +20,21 @@ from __future__ import annotations
 
 import argparse
 import sys
-from dataclasses import replace
-from datetime import UTC, datetime
 from pathlib import Path
 
 import numpy as np
 from origami_msgs_py import contract
 from origami_msgs_py.bagio import BagError
-from origami_sim.model.hinge_states import hinge_states_from_panel_poses
 
-from vicon_replay.plausibility import ImplausibleStateError, check_frame, check_release_state
-from vicon_replay.registration import (
-    Registration,
-    RegistrationError,
-    SegmentTrack,
-    apply,
-    register_segments,
+from vicon_replay.plausibility import ImplausibleStateError
+from vicon_replay.registration import RegistrationError
+from vicon_replay.rig import RigError, load_rig
+from vicon_replay.rig_bag import (
+    SECTOR_ANGLE_TOLERANCE_DEG,
+    SectorAngleMismatchError,
+    convert_to_contract,
+    register_rig,
 )
-from vicon_replay.rig import Rig, RigError, load_rig
-from vicon_replay.rig_bag import convert_to_contract, read_segment_tracks
 
 PROG = "vicon_register"
 
@@ -74,43 +70,11 @@ def _parser() -> argparse.ArgumentParser:
         help="store the measured sector angle as the rig's model override",
     )
     parser.add_argument(
-        "--sector-angle-tolerance", type=float, default=0.5, metavar="DEG",
-        help="largest accepted |measured - model| sector angle (deg, default 0.5)",
+        "--sector-angle-tolerance", type=float, default=SECTOR_ANGLE_TOLERANCE_DEG, metavar="DEG",
+        help=f"largest accepted |measured - model| sector angle (deg, default "
+        f"{SECTOR_ANGLE_TOLERANCE_DEG})",
     )
     return parser
-
-
-def _first_frame(tracks: dict[str, SegmentTrack]) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """The segment poses of the first stamp every panel has."""
-    common = None
-    for track in tracks.values():
-        common = track.stamps_ns if common is None else np.intersect1d(common, track.stamps_ns)
-    if common is None or common.size == 0:
-        raise RegistrationError("no frame holds all four panels")
-    out = {}
-    for panel, track in tracks.items():
-        k = int(np.searchsorted(track.stamps_ns, common[0]))
-        out[panel] = (track.rotations[k], track.translations[k])
-    return out
-
-
-def check_registered_start(
-    rig: Rig, registration: Registration, tracks: dict[str, SegmentTrack]
-) -> dict[str, float]:
-    """Hinge states of the first complete frame through ``registration``, checked plausible.
-
-    Raises:
-        ImplausibleStateError: panels not adjacent, offsets off the model, not folded.
-    """
-    model = rig.load_model()
-    poses = {
-        p: apply(registration.transforms[p], registration.mirrored, R, t)
-        for p, (R, t) in _first_frame(tracks).items()
-    }
-    check_frame(model, poses, rig.variant)
-    states = hinge_states_from_panel_poses(model, poses, rig.variant)
-    check_release_state(model, states, rig.variant)
-    return states
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -124,37 +88,19 @@ def main(argv: list[str] | None = None) -> int:
             if args.write_bag is None:
                 raise RigError("--use-stored does nothing without --write-bag")
         else:
-            tracks = read_segment_tracks(args.bag, rig)
-            model = rig.load_model()
-            registration = register_segments(
-                tracks, model, reference_points=rig.reference_points()
+            previous = rig.sector_angle_deg
+            rig, states = register_rig(
+                args.bag,
+                rig,
+                tool=PROG,
+                adopt_sector_angle=args.adopt_sector_angle,
+                sector_angle_tolerance_deg=args.sector_angle_tolerance,
             )
-            registration = replace(
-                registration,
-                provenance={
-                        "bag": str(args.bag.resolve()),
-                        "tool": PROG,
-                        "created_utc": datetime.now(UTC).isoformat(timespec="seconds"),
-                    "method": "SARA fold axes, SCoRE vertex, Miura rest (Ehrig 2006/2007)",
-                },
-            )
-            for line in registration.summary_lines():
+            assert rig.registration is not None
+            for line in rig.registration.summary_lines():
                 print(f"{PROG}: {line}")
-            measured = float(np.degrees(registration.sector_angle_rad))
-            nominal = float(np.degrees(model.alpha))
-            if abs(measured - nominal) > args.sector_angle_tolerance:
-                if not args.adopt_sector_angle:
-                    print(
-                        f"{PROG}: error: sector angle measured {measured:.3f} deg, model "
-                        f"{nominal:.3f} deg (tolerance {args.sector_angle_tolerance} deg): pass "
-                        "--adopt-sector-angle to store the measured one, or fix the model file",
-                        file=sys.stderr,
-                    )
-                    return 4
-                rig = replace(rig, sector_angle_deg=round(measured, 4))
-                print(f"{PROG}: adopted the measured sector angle {measured:.4f} deg")
-            rig = rig.with_registration(registration)
-            states = check_registered_start(rig, registration, tracks)
+            if rig.sector_angle_deg != previous:
+                print(f"{PROG}: adopted the measured sector angle {rig.sector_angle_deg:.4f} deg")
             print(
                 f"{PROG}: first frame: fold 4-3 theta1 "
                 f"{np.degrees(states['fold_4_3/theta1']):.2f} deg, fold 2-1 "
@@ -169,6 +115,9 @@ def main(argv: list[str] | None = None) -> int:
     except (RigError, BagError, FileExistsError) as err:
         print(f"{PROG}: error: {err}", file=sys.stderr)
         return 2
+    except SectorAngleMismatchError as err:
+        print(f"{PROG}: error: {err}", file=sys.stderr)
+        return 4
     except (RegistrationError, ImplausibleStateError) as err:
         print(f"{PROG}: error: cannot register: {err}", file=sys.stderr)
         return 3

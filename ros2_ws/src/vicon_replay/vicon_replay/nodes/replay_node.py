@@ -8,8 +8,9 @@ worker thread, so neither delays a deadline.
 
 Run: ``vicon_replay --ros-args -p bag:=bags/trial.mcap -p rate:=2.0`` or
 ``python -m vicon_replay.nodes.replay_node --ros-args -p bag:=...``; ``--help`` lists the
-parameters. Exit status: 0 done or stopped by SIGINT/SIGTERM, 1 a bag that cannot be replayed,
-2 a bad parameter.
+parameters. Exit status: 0 done or stopped by SIGINT/SIGTERM, 1 a bag that cannot be replayed
+(also: not through the ``rig`` description, or a full pass of panel poses that measured no
+release; the one-line reason says what was expected), 2 a bad parameter.
 """
 
 from __future__ import annotations
@@ -20,7 +21,6 @@ EARLY_STOP = install_for("vicon_replay", "vicon_replay.nodes.replay_node")
 """Signals taken over before the heavy imports when this process runs the node."""
 
 import contextlib  # noqa: E402 (after the signals are taken over)
-import os  # noqa: E402
 import sys  # noqa: E402
 import threading  # noqa: E402
 from typing import Any  # noqa: E402
@@ -42,7 +42,7 @@ from rosgraph_msgs.msg import Clock  # noqa: E402
 from std_srvs.srv import SetBool, Trigger  # noqa: E402
 
 from vicon_replay.replay_options import NODE_NAME, PARAMETERS, SUMMARY, ReplayOptions  # noqa: E402
-from vicon_replay.replay_session import ReplaySession, Route  # noqa: E402
+from vicon_replay.replay_session import ReplaySession, RigReplayError, Route  # noqa: E402
 from vicon_replay.schedule import NS_PER_S  # noqa: E402
 
 EXIT_OK, EXIT_BAG, EXIT_PARAMETER = 0, 1, 2
@@ -54,11 +54,11 @@ class ReplayNode(Node):
     def __init__(self, **kwargs: Any) -> None:
         super().__init__(NODE_NAME, **kwargs)
         self.options = ReplayOptions.from_parameters(parameters.declare(self, PARAMETERS))
-        self.session = ReplaySession(self.options, warn=self.get_logger().warning)
+        logger = self.get_logger()
+        self.session = ReplaySession(self.options, warn=logger.warning, info=logger.info)
         self.publishers_by_topic = {
             r.topic: self.create_publisher(r.message_class, r.output, r.qos.to_rclpy())
-            for r in self.session.routes.values()
-            if r.skip_reason is None and r.qos is not None
+            for r in self.session.publications()
         }
         self.release_publisher = self._contract_publisher(contract.RELEASE, self.session.measured)
         self.hinge_publisher = self._contract_publisher(
@@ -158,19 +158,6 @@ class ReplayNode(Node):
 
         self.create_service(SetBool, "~/set_paused", set_paused)
 
-    def raise_priority(self) -> None:
-        """Run the calling (replay) thread under SCHED_FIFO when ``realtime_priority`` asks.
-
-        Other threads keep normal scheduling, so a loaded machine delays /clock and the
-        measurements, not the deadlines. Needs CAP_SYS_NICE; without it a warning is logged."""
-        priority = self.options.realtime_priority
-        if priority <= 0:
-            return
-        try:
-            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
-        except (OSError, ValueError) as exc:
-            self.get_logger().warning(f"realtime_priority {priority} not applied: {exc}")
-
     def linger(self, timeout_s: float = 3.0) -> None:
         """Give reliable subscribers time to acknowledge the last messages before exit."""
         for publisher in self.publishers_by_topic.values():
@@ -212,7 +199,7 @@ def main(args: list[str] | None = None) -> int:
     sys.setswitchinterval(2e-4)
     try:
         node = ReplayNode()
-    except (BagError, OutputError, parameters.ParameterError) as exc:
+    except (BagError, OutputError, RigReplayError, parameters.ParameterError) as exc:
         print(f"{NODE_NAME}: error: {exc}", file=sys.stderr)
         rclpy.try_shutdown()
         return EXIT_PARAMETER if isinstance(exc, parameters.ParameterError) else EXIT_BAG
@@ -221,7 +208,7 @@ def main(args: list[str] | None = None) -> int:
     spinner = threading.Thread(target=_spin, args=(executor,), daemon=True)
     spinner.start()
     stop.running(node.player.stop)
-    node.raise_priority()
+    node.session.raise_priority(node.get_logger().warning)
     code = EXIT_OK
     try:
         node.player.run()
@@ -236,6 +223,9 @@ def main(args: list[str] | None = None) -> int:
         summary, code = node.session.summary(write=False), EXIT_BAG
     print(summary, flush=True)
     node.get_logger().info(summary)
+    if (reason := node.session.unmeasured_reason()) is not None:  # a failure through a rig
+        print(f"{NODE_NAME}: {'error' if node.session.rig else 'warning'}: {reason}", file=sys.stderr)
+        code = EXIT_BAG if node.session.rig is not None else code
     node.linger()
     _close(node, executor, spinner)
     return code
