@@ -37,7 +37,6 @@ from origami_sim.compare.summary import write_json
 from origami_sim.model.prototype import load_model
 from origami_sim.simulate import SimOptions
 from tqdm import tqdm
-
 from vicon_replay.rig import Rig, RigError, load_rig
 
 from origami_twin.trial import TrialError, TrialResult, compare_trial

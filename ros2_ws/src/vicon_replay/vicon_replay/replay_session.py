@@ -164,8 +164,12 @@ class ReplaySession:
                     f"too (the rig {rig.name!r} reads {sorted(rig.topics())})"
                 )
             rig, self.registered_here = registered_rig(self.options.bag, rig, NODE_NAME)
-        except (RigError, RegistrationError, ImplausibleStateError) as exc:
+        except RigError as exc:
             raise RigReplayError(f"rig {self.options.rig}: {exc}") from None
+        except (RegistrationError, ImplausibleStateError) as exc:
+            raise RigReplayError(
+                f"rig {self.options.rig}: cannot register from {self.bag.path}: {exc}"
+            ) from None
         if self.registered_here and rig.registration is not None:
             self.info(
                 f"rig {rig.name!r} holds no registration: registered from this bag's motion ("
@@ -431,12 +435,10 @@ class ReplaySession:
         try:
             check_release_state(self.deriver.model, values, self.deriver.variant)
         except ImplausibleStateError as exc:
+            at = f"release at bag time {self.bag_time_s(release.stamp_ns):.3f} s"
             if self.rig is None:
-                return f"{self.bag.path}: release at bag time {self.bag_time_s(release.stamp_ns):.3f} s: {exc}"
-            return (
-                f"{self.bag.path} read through rig {self.options.rig}: release at bag time "
-                f"{self.bag_time_s(release.stamp_ns):.3f} s not announced: {exc}"
-            )
+                return f"{self.bag.path}: {at}: {exc}"
+            return f"{self.bag.path} read through rig {self.options.rig}: {at} not announced: {exc}"
         return None
 
     def unmeasured_reason(self) -> str | None:
