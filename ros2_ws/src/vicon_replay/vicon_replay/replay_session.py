@@ -76,7 +76,8 @@ class Route:
     skip_reason: str | None = None
     panel: str | None = None
     mapped: bool = False
-    """Read through the rig: not published as recorded, its model panel poses are."""
+    """Read through the rig: its model panel poses are published (and the message as recorded
+    where rclpy has its class and the name is not one of the model panel topics)."""
 
 
 class ReplaySession:
@@ -192,25 +193,29 @@ class ReplaySession:
             info = self.bag.topics[topic]
             output = remaps.get(topic, topic)
             panel = panels.get(topic) if info.msgtype == POSE_TYPE else None
-            if topic in rig_topics:
-                routes[topic] = Route(topic, output, info.msgtype, mapped=True)
-                continue
             route = Route(topic, output, info.msgtype, panel=None if self.rig else panel)
-            if self.rig is not None and topic in panels:
+            routes[topic] = route
+            if topic in rig_topics:
+                route.mapped = True
+                if topic in panels or output in panels:  # its model frames take the name
+                    continue
+            elif self.rig is not None and topic in panels:
                 route.skip_reason = f"replaced by the model panel frames of rig {self.rig.name!r}"
                 self.warn(f"{topic}: {route.skip_reason}: its recorded messages are skipped")
-                routes[topic] = route
                 continue
             try:
                 route.message_class = rclpy_class(info.msgtype)
             except (ImportError, AttributeError, ValueError):
+                if route.mapped:
+                    self.warn(f"{topic}: no rclpy interface for {info.msgtype}: published only "
+                              "as the model panel frames it carries")
+                    continue
                 route.skip_reason = f"no rclpy interface for {info.msgtype}"
                 self.warn(f"{topic}: {route.skip_reason}: its messages are skipped")
             else:
                 override = overrides.get(output, overrides.get(topic))
                 recorded = topic_qos(output, info.offered_qos)
                 route.qos = override or scaled_depth(recorded, self.options.rate)
-            routes[topic] = route
         if self.rig is not None:
             for panel, name in ((p, contract.panel_pose_topic(p, subject)) for p in contract.PANELS):
                 self.rig_outputs[panel] = Route(
@@ -368,6 +373,8 @@ class ReplaySession:
         route = self.routes[message.topic]
         if route.mapped:
             assert self.player is not None
+            if route.qos is not None:
+                self._publish_route(route, message.data)
             mapped, self._pending_mapped = self._pending_mapped, []
             for pose, data, in_order in mapped:
                 output = self.rig_outputs[pose.panel]

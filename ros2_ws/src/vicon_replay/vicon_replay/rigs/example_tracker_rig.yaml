@@ -1,7 +1,10 @@
 # Rig description (vicon_replay.rig): how one test rig's Vicon recordings map onto the model.
 # Written once per rig, reused for every trial recorded on it. `vicon_register <bag> --rig
 # <this file>` fills in `registration` from one deployment trial; every later trial of the rig
-# reuses it (re-register when a Vicon object is re-created or a target moves).
+# reuses it (re-register when a Vicon object is re-created or a target moves). Every tool reads
+# recordings through it: `origami_campaign <folder> --rig <this file>`, the demo's `--rig`,
+# `vicon_replay --ros-args -p rig:=<this file>` (without a stored registration they register
+# from the trial's own motion, and say so).
 #
 # This example: Vicon Tracker with one subject per panel (vicon_bridge topics
 # /vicon/panel1/panel1 ...), each object's origin at its markers' centroid and its axes along
