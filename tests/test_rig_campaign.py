@@ -94,7 +94,8 @@ def test_a_topic_map_that_does_not_match_names_the_expected_and_found_topics(
     assert code == 1
     _one_line_reason(printed, err, path.name, "does not match rig 'wrong'")
     assert "expected /vrpn_mocap/P1/pose (geometry_msgs/msg/PoseStamped)" in printed
-    assert "found /vicon/panel1/panel1 (geometry_msgs/msg/TransformStamped)" in printed
+    found = printed.split("; found ", 1)[1]
+    assert "/vicon/panel1/panel1 (geometry_msgs/msg/TransformStamped)" in found
 
 
 def test_a_recording_that_does_not_determine_the_registration_is_refused(

@@ -44,15 +44,16 @@ def test_the_replay_reads_tf_through_the_rig_and_finds_the_release(
     ros_graph, mirror_tf, tmp_path: Path
 ) -> None:
     path, doc, rig = mirror_tf
-    topics = {contract.RELEASE.name: contract.RELEASE, "/vicon/origami/P3": contract.topic_by_name(
-        "/vicon/origami/P3")}
+    topics = {contract.RELEASE.name: contract.RELEASE,
+              "/vicon/origami/P3": contract.topic_by_name("/vicon/origami/P3")}
     receiver = Receiver(ros_graph, topics)
     summary_file = tmp_path / "summary.json"
     replay = start_replay(ros_graph, path, rig=str(rig), rate=4.0, start_paused=True,
                           summary_file=str(summary_file))
     ros_graph.wait_until_matched(["vicon_replay"])
     assert receiver.call(ros_graph, "resume").success
-    assert replay.wait(timeout=120.0) == 0, ros_graph.log("replay")
+    assert ros_graph.spin_until(lambda: replay.poll() is not None, timeout=120.0)
+    assert replay.wait() == 0, ros_graph.log("replay")
     assert "registered from this bag's motion" in ros_graph.log("replay")
     summary = json.loads(summary_file.read_text())
     assert summary["rig"]["registration"] == "registered from this bag"
@@ -65,7 +66,6 @@ def test_the_replay_reads_tf_through_the_rig_and_finds_the_release(
     assert abs(theta1 - derived["initial_state"]["fold_4_3/theta1"]) < THETA1_TOLERANCE_RAD
     for panel in PANELS:
         assert summary["topics"][f"/vicon/origami/{panel}"]["published"] > 100
-    assert ros_graph.spin_until(lambda: bool(receiver.received[contract.RELEASE.name]), 10.0)
     (released,) = stamps(receiver.received[contract.RELEASE.name], contract.RELEASE.msgtype)
     assert released == summary["release_stamp_ns"]
     assert len(receiver.received["/vicon/origami/P3"]) == summary["topics"][
