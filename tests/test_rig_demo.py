@@ -52,8 +52,8 @@ def test_the_demo_runs_from_the_rig_description(ros_graph, sector_pose, tmp_path
     )
     assert demo.wait(timeout=800) == 0, ros_graph.log("demo")
     printed = ros_graph.log("demo")
-    assert "rig 'sector_pose' expects P1 /vrpn_mocap/origami_P1/pose (PoseStamped)" in printed
-    assert "found /vicon/markers" in printed
+    assert "rig 'sector_pose' expects /vrpn_mocap/origami_P1/pose (PoseStamped)" in printed
+    assert "; found /vrpn_mocap/origami_P1/pose" in printed
     alpha = yaml.safe_load((out / RIG_MODEL).read_text())["geometry"]["sector_angle_alpha_deg"]
     assert alpha == 55.0 and load_model(out / RIG_MODEL).alpha == pytest.approx(0.9599, abs=1e-4)
     replay = json.loads((out / REPLAY_SUMMARY).read_text())
@@ -83,5 +83,5 @@ def test_a_topic_map_that_does_not_match_stops_the_demo_before_it_starts(
     err = capsys.readouterr().err.strip()
     assert err.startswith("demo: error:") and "\n" not in err
     assert "does not match rig 'wrong': no /tf" in err
-    assert "found /vicon/markers (visualization_msgs/msg/MarkerArray)" in err
+    assert "found /vrpn_mocap/origami_P1/pose (geometry_msgs/msg/PoseStamped)" in err
     assert not (out / "logs").exists()  # nothing was started
