@@ -29,6 +29,7 @@ import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from origami_msgs_py import contract
 from origami_msgs_py.bag import read_samples
@@ -73,7 +74,7 @@ class TrialResult:
     error: str | None = None
     provenance: dict[str, str] = field(default_factory=dict)
     """:class:`~origami_msgs_py.provenance.Provenance` fields of the comparison."""
-    registration: dict | None = None
+    registration: dict[str, Any] | None = None
     """The rig's segment registration used (:meth:`Registration.to_dict
     <vicon_replay.registration.Registration.to_dict>`, plus ``made_from_this_trial``)."""
 
