@@ -16,8 +16,13 @@ at the same absolute paths, e.g. on a shared file system. A trial that cannot be
 named and skipped; a trial lost to anything else (its worker lost after retries, an unexpected
 error) is named too, and the exit status is 2.
 
-Usage: ``origami_campaign bags/ [--json out/campaign.json] [--rrd-dir out/campaign]
-[--scheduler tcp://host:8786 | --workers N]``.
+``--rig my_rig.yaml`` reads recordings from another rig through its rig description
+(:mod:`vicon_replay.rig`: topic map, model, registration; registered from each trial's motion
+when the rig stores none).
+
+Usage: ``origami_campaign bags/ [--rig my_rig.yaml] [--json out/campaign.json]
+[--rrd-dir out/campaign] [--scheduler tcp://host:8786 | --workers N]``. Exit 1 when nothing
+was compared (every reason printed), 2 when a trial was lost.
 """
 
 from __future__ import annotations
@@ -43,6 +48,7 @@ from origami_sim.compare.session import SessionSettings
 from origami_sim.compare.summary import write_json
 from origami_sim.model.prototype import load_model
 from origami_sim.simulate import SimOptions
+from vicon_replay.rig import Rig, RigError, load_rig
 
 from origami_twin.execution import (
     SCHEDULER_ENV,
@@ -118,7 +124,13 @@ def campaign_table(results: list[TrialResult]) -> str:
                 _cell(m["deployment_time_error_s"]),
                 _cell(m["fold_4_3/theta1/rmse_rad"], DEG, 2),
                 f"{_cell(m['measured/overshoot_rad'], DEG, 1)}/{_cell(m['predicted/overshoot_rad'], DEG, 1)}",
-                "prediction diverged" if r.error else "",
+                "; ".join(
+                    note for note, on in (
+                        ("prediction diverged", r.error),
+                        ("registered from this trial",
+                         r.registration and r.registration.get("made_from_this_trial")),
+                    ) if on
+                ),
             ]
         )
     lines = ["Campaign: measured vs predicted deployment", "", *_table(rows), ""]
@@ -268,7 +280,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         "folder", type=Path, nargs="?", default=Path("bags"), help="folder of trial bags"
     )
     parser.add_argument("--model", help="model file (default: the shipped prototype)")
-    parser.add_argument("--variant", default="4dof", help="model variant (1dof, 4dof)")
+    parser.add_argument("--rig", type=Path, help="rig description (YAML) the trials were "
+                        "recorded on: topic map, model, registration (not with --model)")
+    parser.add_argument("--variant", help="model variant (1dof, 4dof; default the rig's, 4dof)")
     parser.add_argument("--hinge-set", help="fold 4-3 hinge law (default: the simulator's default)")
     parser.add_argument("--integrator", default="adaptive", choices=("adaptive", "rk4"))
     parser.add_argument("--step", type=float, default=1e-4, help="RK4 step (s)")
@@ -293,16 +307,27 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not bags:
         print(f"origami_campaign: error: no trial bag in {args.folder}", file=sys.stderr)
         return 1
-    model = load_model(args.model) if args.model else load_model()
+    rig: Rig | None = None
+    try:
+        if args.rig is not None:
+            if args.model:
+                raise RigError(f"--model with --rig {args.rig}: the rig names its model; give one")
+            rig = load_rig(args.rig)
+    except RigError as exc:
+        print(f"origami_campaign: error: {exc}", file=sys.stderr)
+        return 1
+    variant = args.variant or (rig.variant if rig is not None else "4dof")
+    model = load_model(args.model) if args.model else None if rig is not None else load_model()
     settings = SessionSettings(
         metrics=MetricSettings(deployment_threshold_rad=math.radians(args.deployment_threshold_deg))
     )
     trial_settings = {
         "model": model,
-        "variant": args.variant,
+        "variant": variant,
         "hinge_set": args.hinge_set,
         "options": SimOptions(integrator=args.integrator, step=args.step),
         "settings": settings,
+        "rig": rig,
     }
     cluster = ClusterSettings(scheduler=args.scheduler, n_workers=args.workers,
                               progress=not args.no_progress)
@@ -328,7 +353,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     if lost:
         print(f"origami_campaign: {len(lost)} trials lost: {', '.join(lost)}", file=sys.stderr)
         return 2
-    return 0 if results else 1
+    if not results:
+        print(f"origami_campaign: error: no trial of {args.folder} compared", file=sys.stderr)
+        return 1
+    return 0
 
 
 if __name__ == "__main__":
