@@ -46,7 +46,7 @@ def tracker(tmp_path_factory: pytest.TempPathFactory):
 
 
 def _run(args: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str, str]:
-    code = campaign.main([*args, "--no-progress"])
+    code = campaign.main([*args, "--no-progress", "--workers", "0"])  # in this process
     captured = capsys.readouterr()
     return code, captured.out, captured.err
 
@@ -80,7 +80,8 @@ def test_the_campaign_runs_from_the_rig_description_and_finds_the_truth(
 def _one_line_reason(printed: str, err: str, bag: str, wanted: str) -> None:
     line = next(x for x in printed.splitlines() if x.startswith(f"not compared: {bag}: "))
     assert wanted in line, line
-    assert err.strip().splitlines() == [err.strip()] and "error: no trial" in err
+    errors = [x for x in err.splitlines() if "error:" in x]  # beside the execution layer's lines
+    assert len(errors) == 1 and "error: no trial" in errors[0], err
 
 
 def test_a_topic_map_that_does_not_match_names_the_expected_and_found_topics(
