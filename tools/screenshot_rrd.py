@@ -1,10 +1,27 @@
 #!/usr/bin/env python3
-"""Serve an ``.rrd`` in Rerun's web viewer on 127.0.0.1 and screenshot it in headless Chromium.
+"""Open an ``.rrd`` in Rerun's web viewer on 127.0.0.1 and screenshot it in headless Chromium.
 
 Shows what a reviewer sees when opening the file with its default blueprint, without a display
-or a GPU: Chromium renders WebGL in software (SwiftShader), which needs about ten seconds to
-draw. Chromium is driven over ``--remote-debugging-pipe`` (the DevTools protocol on file
-descriptors 3 and 4), so nothing beyond the standard library is needed.
+or a GPU (Chromium renders WebGL in software, SwiftShader). How, for rerun-sdk 0.41:
+
+* The ``.rrd`` and one ``.rbl`` blueprint per tab are served over HTTP on 127.0.0.1 by this
+  process (with ``Access-Control-Allow-Origin``, as the viewer page is on another port), and
+  ``rerun --web-viewer --bind 127.0.0.1 URL...`` hosts only the viewer's page and wasm. The page
+  is opened as ``http://127.0.0.1:PORT/?url=<rrd URL>&url=<rbl URL>&renderer=webgl``: one
+  URL-encoded ``url`` parameter per file. (Passing the *file path* to ``rerun --web-viewer``
+  instead streams it through a gRPC proxy that, on a loaded machine, delivers it only minutes
+  later: the page showed the viewer's "Welcome" screen meanwhile.)
+* Waiting is on events, each with a timeout that fails loudly: both files fetched from the
+  file server; every row ingested (the viewer's own state, ``WebHandle.viewer_state()``, the
+  Viewer Control API's ``GetStateResponse``, reports the ``bag_time`` range of the recording,
+  compared with the file's last stamp); then the drawing settled (two identical consecutive
+  screenshots). The blueprint's time panel is in ``Following`` mode, so the time cursor ends on
+  the last sample: the 3D view shows the deployed structure and every plot is complete.
+* Further tabs load their ``.rbl`` into the same page (``WebHandle.add_receiver``), so the
+  recording is ingested once; each screenshot is taken once the picture changed and settled.
+
+Chromium is driven over ``--remote-debugging-pipe`` (the DevTools protocol on file descriptors
+3 and 4), so nothing beyond the standard library (and the venv's rerun/numpy) is needed.
 
 Usage::
 
@@ -12,12 +29,11 @@ Usage::
     .venv/bin/python tools/screenshot_rrd.py out/comparison.rrd --tab Residuals --png res.png
     .venv/bin/python tools/screenshot_rrd.py out/comparison.rrd --all-tabs --png docs/review/
 
-``--tab`` opens the file with the suite's default blueprint on that tab (a ``.rbl`` blueprint
-file loaded after the recording, with the 3D eye framing every panel pose of the file);
-``--all-tabs`` writes one ``<stem>_<tab>.png`` per tab into the ``--png`` folder.
-
-Needs ``chromium`` (Debian: ``apt-get install -y chromium``) and the ``rerun`` CLI of the venv.
-Exit status 0 when the screenshot was written.
+``--tab`` opens the file with the suite's default blueprint on that tab (the 3D eye framing
+every panel pose of the file); ``--all-tabs`` writes one ``<stem>_<tab>.png`` per tab into the
+``--png`` folder. Needs ``chromium`` (Debian: ``apt-get install -y chromium``) and the
+``rerun`` CLI of the venv. Exit status 0 when every screenshot was written, 1 otherwise (one
+line naming what did not happen in time and where the logs are).
 """
 
 from __future__ import annotations
@@ -25,6 +41,8 @@ from __future__ import annotations
 import argparse
 import base64
 import contextlib
+import functools
+import http.server
 import json
 import os
 import shutil
@@ -33,11 +51,15 @@ import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 import urllib.parse
 import urllib.request
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
+
+T = TypeVar("T")
 
 CHROMIUM_FLAGS = (
     "--headless",
@@ -49,6 +71,8 @@ CHROMIUM_FLAGS = (
     "--no-first-run",
     "--enable-unsafe-swiftshader",
 )
+POLL_S = 2.0
+"""Interval between two looks at the page (s); settled = two identical screenshots this apart."""
 
 
 def free_port() -> int:
@@ -56,6 +80,24 @@ def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return int(s.getsockname()[1])
+
+
+def tab_file_name(tab: str) -> str:
+    """``Constraint & energy`` -> ``Constraint_and_energy`` (screenshot and blueprint names)."""
+    return tab.replace(" ", "_").replace("&", "and")
+
+
+def wait_for(what: str, check: Callable[[], T | None], timeout_s: float, poll_s: float = POLL_S) -> T:
+    """Poll ``check`` until it returns something other than None; ``TimeoutError`` naming
+    ``what`` after ``timeout_s``."""
+    deadline = time.monotonic() + timeout_s
+    while True:
+        value = check()
+        if value is not None:
+            return value
+        if time.monotonic() > deadline:
+            raise TimeoutError(f"{what}: not within {timeout_s:.0f} s")
+        time.sleep(poll_s)
 
 
 def stop_group(process: subprocess.Popen[bytes]) -> None:
@@ -73,20 +115,52 @@ def stop_group(process: subprocess.Popen[bytes]) -> None:
         return
 
 
-def wait_http(url: str, timeout_s: float) -> None:
-    """Wait until ``url`` answers, or raise ``TimeoutError``."""
-    deadline = time.monotonic() + timeout_s
-    while time.monotonic() < deadline:
-        with contextlib.suppress(OSError), urllib.request.urlopen(url, timeout=2):
-            return
-        time.sleep(0.2)
-    raise TimeoutError(f"{url} did not answer within {timeout_s:.0f} s")
+class FileServer:
+    """A folder served over HTTP on 127.0.0.1 (any origin may fetch), remembering what was
+    fetched so the caller can wait for the viewer to have asked for its files."""
+
+    def __init__(self, folder: Path) -> None:
+        served: set[str] = set()
+        self._served = served
+
+        class Handler(http.server.SimpleHTTPRequestHandler):
+            def end_headers(self) -> None:
+                self.send_header("Access-Control-Allow-Origin", "*")
+                super().end_headers()
+
+            def do_GET(self) -> None:  # noqa: N802 (http.server's name)
+                super().do_GET()
+                served.add(urllib.parse.urlsplit(self.path).path.lstrip("/"))
+
+            def log_message(self, format: str, *args: Any) -> None:  # noqa: A002
+                pass  # the viewer's fetches are not news
+
+        self._server = http.server.ThreadingHTTPServer(
+            ("127.0.0.1", 0), functools.partial(Handler, directory=str(folder))
+        )
+        self._thread = threading.Thread(target=self._server.serve_forever, daemon=True)
+        self._thread.start()
+
+    def url(self, name: str) -> str:
+        """The URL of ``name`` in the served folder."""
+        return f"http://127.0.0.1:{self._server.server_address[1]}/{urllib.parse.quote(name)}"
+
+    def fetched(self, name: str) -> bool:
+        """Whether ``name`` was sent in full at least once."""
+        return name in self._served
+
+    def close(self) -> None:
+        """Stop serving."""
+        self._server.shutdown()
+        self._server.server_close()
+        self._thread.join(timeout=5)
 
 
 class DevTools:
     """The DevTools protocol over Chromium's ``--remote-debugging-pipe`` (NUL-framed JSON)."""
 
     def __init__(self, chromium: str, width: int, height: int, log: Path) -> None:
+        profile = log.parent / "chromium-profile"  # fresh: no state kept from another run
         to_chrome_r, self._to_chrome = os.pipe()
         self._from_chrome, from_chrome_w = os.pipe()
         os.set_inheritable(to_chrome_r, True)
@@ -102,6 +176,7 @@ class DevTools:
                 chromium,
                 *CHROMIUM_FLAGS,
                 "--remote-debugging-pipe",
+                f"--user-data-dir={profile}",
                 f"--window-size={width},{height}",
             ],
             stdout=self._log,
@@ -154,135 +229,324 @@ class DevTools:
         self._log.close()
 
 
-def tab_blueprint(rrd: Path, tab: str, folder: Path) -> Path:
-    """A ``.rbl`` of the default blueprint on ``tab``, framing the panel poses of ``rrd``."""
+class ViewerPage:
+    """One tab of Chromium showing the Rerun web viewer."""
+
+    def __init__(self, browser: DevTools, url: str, width: int, height: int) -> None:
+        self.browser = browser
+        target = browser.call("Target.createTarget", {"url": "about:blank"})["targetId"]
+        self.session = browser.call(
+            "Target.attachToTarget", {"targetId": target, "flatten": True}
+        )["sessionId"]
+        browser.call(
+            "Emulation.setDeviceMetricsOverride",
+            {"width": width, "height": height, "deviceScaleFactor": 1, "mobile": False},
+            self.session,
+        )
+        browser.call("Page.navigate", {"url": url}, self.session)
+
+    def evaluate(self, expression: str) -> Any:
+        """The value of a JavaScript expression in the page (None when undefined)."""
+        reply = self.browser.call(
+            "Runtime.evaluate", {"expression": expression, "returnByValue": True}, self.session
+        )
+        if "exceptionDetails" in reply:
+            raise RuntimeError(f"page: {expression[:60]}...: {reply['exceptionDetails']}")
+        return reply["result"].get("value")
+
+    def screenshot(self) -> bytes:
+        """The page as PNG bytes."""
+        data = self.browser.call("Page.captureScreenshot", {"format": "png"}, self.session)
+        return base64.b64decode(data["data"])
+
+    def viewer_state(self) -> bytes | None:
+        """The viewer's encoded ``GetStateResponse``, or None before the viewer has started."""
+        encoded = self.evaluate(
+            "window._handle && !window._handle.has_panicked() ? "
+            "btoa(Array.from(window._handle.viewer_state(), c => String.fromCharCode(c))"
+            ".join('')) : null"
+        )
+        if self.evaluate("window._handle ? window._handle.has_panicked() : false"):
+            raise RuntimeError(f"the viewer crashed: {self.evaluate('window._handle.panic_message()')}")
+        return None if encoded is None else base64.b64decode(encoded)
+
+    def add_receiver(self, url: str) -> None:
+        """Load one more file (here: a blueprint) into the running viewer."""
+        self.evaluate(f"window._handle.add_receiver({json.dumps(url)})")
+
+
+def _varint(data: bytes, i: int) -> tuple[int, int]:
+    value = shift = 0
+    while True:
+        byte = data[i]
+        value |= (byte & 0x7F) << shift
+        i += 1
+        if byte < 0x80:
+            return value, i
+        shift += 7
+
+
+def protobuf_fields(data: bytes) -> list[tuple[int, int | bytes]] | None:
+    """The ``(field number, value)`` pairs of a protobuf message (varints as int, length-
+    delimited as bytes), or None when ``data`` is not a well-formed message."""
+    out: list[tuple[int, int | bytes]] = []
+    i = 0
+    try:
+        while i < len(data):
+            key, i = _varint(data, i)
+            number, wire = key >> 3, key & 7
+            if number == 0:
+                return None
+            if wire == 0:
+                value, i = _varint(data, i)
+                out.append((number, value))
+            elif wire == 2:
+                length, i = _varint(data, i)
+                if i + length > len(data):
+                    return None
+                out.append((number, data[i : i + length]))
+                i += length
+            elif wire in (1, 5):
+                i += 8 if wire == 1 else 4
+            else:
+                return None
+    except IndexError:
+        return None
+    return out
+
+
+def timeline_ranges(state: bytes) -> dict[str, tuple[int, int]]:
+    """Timeline name -> ``(min, max)`` (ns) in a viewer's ``GetStateResponse``.
+
+    A timeline's entry is the message ``{1: {1: name}, 2: kind, 3: {1: min, 2: max}}``; it is
+    looked for at any depth, so the surrounding layout of the response does not matter.
+    """
+    found: dict[str, tuple[int, int]] = {}
+
+    def walk(message: bytes, depth: int) -> None:
+        parts = protobuf_fields(message)
+        if parts is None or depth > 6:
+            return
+        fields = dict(parts)
+        name, bounds = fields.get(1), fields.get(3)
+        if isinstance(name, bytes) and isinstance(bounds, bytes) and isinstance(fields.get(2), int):
+            inner = dict(protobuf_fields(name) or [])
+            limits = dict(protobuf_fields(bounds) or [])
+            label = inner.get(1)
+            if isinstance(label, bytes) and isinstance(limits.get(2), int):
+                with contextlib.suppress(UnicodeDecodeError):
+                    signed = [v - (1 << 64) if v >= 1 << 63 else v for v in
+                              (int(limits.get(1, 0)), int(limits[2]))]
+                    found[label.decode()] = (signed[0], signed[1])
+                    return
+        for _, value in parts:
+            if isinstance(value, bytes) and len(value) > 2:
+                walk(value, depth + 1)
+
+    walk(state, 0)
+    return found
+
+
+def last_stamp_ns(rrd: Path) -> tuple[int, list[Any]]:
+    """The last ``bag_time`` stamp (ns) of ``rrd`` and the panel translations (m) it holds."""
     import numpy as np
-    from origami_sim.compare.rerun_log import APPLICATION_ID, TABS, blueprint, framing_eye
     from origami_sim.compare.rrd_read import read_rrd
 
-    if tab not in TABS:
-        raise ValueError(f"unknown tab {tab!r}; the tabs are {', '.join(TABS)}")
     contents = read_rrd(rrd)
+    last = max(int(np.max(times)) for parts in contents.temporal.values() for times, _ in parts)
     translations = [
         np.asarray(values, dtype=float).reshape(-1, 3)
         for (entity, component), parts in contents.temporal.items()
         if entity.startswith("/world/") and component == "Transform3D:translation"
         for _, values in parts
     ]
+    return last, translations
+
+
+def write_tab_blueprints(translations: list[Any], tabs: Sequence[str], folder: Path) -> list[Path]:
+    """One ``.rbl`` per tab: the default blueprint on that tab, the 3D eye framing
+    ``translations`` (m), the time cursor following the data to its end."""
+    import numpy as np
+    import rerun.blueprint as rrb
+    from origami_sim.compare.rerun_log import (
+        APPLICATION_ID,
+        RELEASE_TIMELINE,
+        TABS,
+        blueprint,
+        framing_eye,
+    )
+
+    unknown = [tab for tab in tabs if tab not in TABS]
+    if unknown:
+        raise ValueError(f"unknown tab {unknown[0]!r}; the tabs are {', '.join(TABS)}")
     eye = None
     if translations:
         points = np.vstack(translations)
         eye = framing_eye(points.min(axis=0), points.max(axis=0))
-    path = folder / f"{tab.replace(' ', '_').replace('&', 'and')}.rbl"
-    blueprint(eye=eye, active_tab=tab).save(APPLICATION_ID, path)
-    return path
+    paths = []
+    for tab in tabs:
+        layout = blueprint(eye=eye, active_tab=tab)
+        layout.time_panel = rrb.TimePanel(
+            state="collapsed", timeline=RELEASE_TIMELINE, play_state="following"
+        )
+        path = folder / f"{tab_file_name(tab)}.rbl"
+        layout.save(APPLICATION_ID, path)
+        paths.append(path)
+    return paths
 
 
-def screenshot(
+def settled(page: ViewerPage, previous: bytes | None, timeout_s: float, what: str) -> bytes:
+    """The page's screenshot once it differs from ``previous`` and two consecutive looks
+    ``POLL_S`` apart are identical."""
+    last: list[bytes] = []
+
+    def check() -> bytes | None:
+        image = page.screenshot()
+        if image == previous:
+            return None
+        done = bool(last) and image == last[-1]
+        last[:] = [image]
+        return image if done else None
+
+    return wait_for(f"{what}: the drawing did not settle", check, timeout_s)
+
+
+@contextlib.contextmanager
+def web_viewer(rerun: Path, urls: Sequence[str], log: Path) -> Iterator[str]:
+    """``rerun --web-viewer`` on 127.0.0.1 hosting the viewer for ``urls``; yields the page URL."""
+    port = free_port()
+    env = dict(os.environ, BROWSER="true")  # the viewer must not try to open a browser itself
+    with log.open("wb") as out:
+        server = subprocess.Popen(
+            [rerun, "--web-viewer", "--bind", "127.0.0.1", "--web-viewer-port", str(port),
+             "--renderer", "webgl", *urls],
+            stdout=out, stderr=subprocess.STDOUT, env=env, start_new_session=True,
+        )
+        try:
+            def answers() -> bool | None:
+                if server.poll() is not None:
+                    raise RuntimeError(f"rerun --web-viewer exited with {server.returncode}")
+                with contextlib.suppress(OSError), urllib.request.urlopen(
+                    f"http://127.0.0.1:{port}/", timeout=2
+                ):
+                    return True
+                return None
+
+            wait_for(f"rerun --web-viewer on port {port}", answers, 60.0, poll_s=0.2)
+            query = urllib.parse.urlencode(
+                [("url", u) for u in urls] + [("renderer", "webgl"), ("hide_welcome_screen", "")]
+            )
+            yield f"http://127.0.0.1:{port}/?{query}"
+        finally:
+            stop_group(server)
+
+
+def screenshot_tabs(
     rrd: Path,
-    png: Path,
+    pngs: dict[str, Path],
     *,
-    width: int = 1600,
-    height: int = 1000,
-    settle_s: float = 20.0,
-    tab: str | None = None,
-) -> Path:
-    """Serve ``rrd`` with ``rerun --web-viewer`` on 127.0.0.1 and write a screenshot to ``png``
-    (of ``tab`` of the default blueprint when given, see :func:`tab_blueprint`)."""
+    width: int = 1200,
+    height: int = 800,
+    timeout_s: float = 600.0,
+) -> dict[str, Path]:
+    """Screenshot ``rrd`` on each tab of its default blueprint, ``{tab: png path}``; the first
+    tab's wait includes loading the viewer and ingesting the recording (minutes in software
+    WebGL on a loaded 2-core machine), each later one only the switch."""
     if not rrd.is_file():
         raise FileNotFoundError(f"{rrd}: no such .rrd file")
+    if not pngs:
+        raise ValueError("no tab to screenshot")
     chromium = shutil.which("chromium") or shutil.which("chromium-browser")
     if chromium is None:
         raise FileNotFoundError("chromium not found (Debian: apt-get install -y chromium)")
     rerun = Path(sys.executable).parent / "rerun"
     if not rerun.exists():
         rerun = Path(shutil.which("rerun") or "rerun")
-    web_port, grpc_port = free_port(), free_port()
-    png.parent.mkdir(parents=True, exist_ok=True)
-    env = dict(os.environ, BROWSER="true")  # the viewer must not try to open a browser itself
     logs = Path(tempfile.mkdtemp(prefix="screenshot_rrd_"))  # named in errors, else removed
-    extra = [str(tab_blueprint(rrd, tab, logs))] if tab else []
-    server_log = (logs / "rerun.log").open("wb")
-    server = subprocess.Popen(
-        [
-            rerun,
-            "--web-viewer",
-            "--bind",
-            "127.0.0.1",
-            "--web-viewer-port",
-            str(web_port),
-            "--port",
-            str(grpc_port),
-            "--renderer",
-            "webgl",
-            str(rrd),
-            *extra,
-        ],
-        stdout=server_log,
-        stderr=subprocess.STDOUT,
-        env=env,
-        start_new_session=True,
-    )
+    served = logs / "served"
+    served.mkdir()
+    recording = served / "recording.rrd"
+    with contextlib.suppress(OSError):
+        os.link(rrd, recording)
+    if not recording.exists():
+        shutil.copyfile(rrd, recording)
+    last_ns, translations = last_stamp_ns(rrd)
+    tabs = list(pngs)
+    blueprints = write_tab_blueprints(translations, tabs, served)
+    files = FileServer(served)
     browser: DevTools | None = None
     try:
-        wait_http(f"http://127.0.0.1:{web_port}/", 30.0)
-        proxy = urllib.parse.quote(f"rerun+http://127.0.0.1:{grpc_port}/proxy", safe="")
-        url = f"http://127.0.0.1:{web_port}/?url={proxy}&renderer=webgl"
-        browser = DevTools(chromium, width, height, logs / "chromium.log")
-        target = browser.call("Target.createTarget", {"url": url})["targetId"]
-        session = browser.call("Target.attachToTarget", {"targetId": target, "flatten": True})[
-            "sessionId"
-        ]
-        browser.call(
-            "Emulation.setDeviceMetricsOverride",
-            {"width": width, "height": height, "deviceScaleFactor": 1, "mobile": False},
-            session,
-        )
-        time.sleep(settle_s)  # software WebGL: load the wasm bundle, stream the file, draw
-        data = browser.call("Page.captureScreenshot", {"format": "png"}, session)["data"]
-        png.write_bytes(base64.b64decode(data))
+        urls = [files.url(recording.name), files.url(blueprints[0].name)]
+        with web_viewer(rerun, urls, logs / "rerun.log") as page_url:
+            browser = DevTools(chromium, width, height, logs / "chromium.log")
+            page = ViewerPage(browser, page_url, width, height)
+            for path in (recording, blueprints[0]):
+                wait_for(f"the viewer fetching {path.name}",
+                         lambda p=path: files.fetched(p.name) or None, timeout_s)
+
+            def ingested() -> bool | None:
+                state = page.viewer_state()
+                span = timeline_ranges(state).get("bag_time") if state else None
+                return True if span is not None and span[1] >= last_ns else None
+
+            wait_for(f"the viewer ingesting {rrd} (bag_time up to {last_ns} ns)", ingested,
+                     timeout_s)
+            previous = None
+            for tab, rbl in zip(tabs, blueprints, strict=True):
+                if previous is not None:
+                    page.add_receiver(files.url(rbl.name))
+                    wait_for(f"the viewer fetching {rbl.name}",
+                             lambda r=rbl: files.fetched(r.name) or None, timeout_s)
+                previous = settled(page, previous, timeout_s, f"tab {tab!r}")
+                pngs[tab].parent.mkdir(parents=True, exist_ok=True)
+                pngs[tab].write_bytes(previous)
         shutil.rmtree(logs, ignore_errors=True)
-        return png
+        return pngs
     except (OSError, RuntimeError, TimeoutError) as exc:
         raise RuntimeError(f"{exc} (logs of the viewer and of chromium in {logs})") from exc
     finally:
         if browser is not None:
             browser.close()
-        stop_group(server)
-        server_log.close()
+        files.close()
+
+
+def screenshot(rrd: Path, png: Path, *, tab: str | None = None, **options: Any) -> Path:
+    """One screenshot of ``rrd`` (on ``tab`` of the default blueprint, default its first)."""
+    from origami_sim.compare.rerun_log import TABS
+
+    return screenshot_tabs(rrd, {tab or TABS[0]: png}, **options)[tab or TABS[0]]
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Command line: ``screenshot_rrd.py FILE.rrd [--png OUT.png] [--settle S]``."""
+    """Command line: ``screenshot_rrd.py FILE.rrd [--png OUT] [--tab TAB | --all-tabs]``."""
+    from origami_sim.compare.rerun_log import TABS
+
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("rrd", type=Path, help="the .rrd file to show")
     parser.add_argument("--png", type=Path, help="screenshot path (default: next to the .rrd)")
-    parser.add_argument("--width", type=int, default=1600, help="viewport width (px)")
-    parser.add_argument("--height", type=int, default=1000, help="viewport height (px)")
-    parser.add_argument("--settle", type=float, default=20.0, help="seconds to let it draw")
-    parser.add_argument("--tab", help="open this tab of the default blueprint")
+    parser.add_argument("--width", type=int, default=1200, help="viewport width (px)")
+    parser.add_argument("--height", type=int, default=800, help="viewport height (px)")
+    parser.add_argument(
+        "--timeout", type=float, default=600.0, help="longest wait for each step (s)"
+    )
+    parser.add_argument("--tab", choices=TABS, help="open this tab of the default blueprint")
     parser.add_argument(
         "--all-tabs", action="store_true", help="one screenshot per tab into the --png folder"
     )
     args = parser.parse_args(argv)
     if args.all_tabs:
-        from origami_sim.compare.rerun_log import TABS
-
         folder = args.png or args.rrd.parent
-        jobs = [
-            (t, folder / f"{args.rrd.stem}_{t.replace(' ', '_').replace('&', 'and')}.png")
-            for t in TABS
-        ]
+        jobs = {t: folder / f"{args.rrd.stem}_{tab_file_name(t)}.png" for t in TABS}
     else:
-        jobs = [(args.tab, args.png or args.rrd.with_suffix(".png"))]
-    for tab, png in jobs:
-        try:
-            screenshot(
-                args.rrd, png, width=args.width, height=args.height, settle_s=args.settle, tab=tab
-            )
-        except (OSError, RuntimeError, TimeoutError, ValueError) as exc:
-            print(f"screenshot_rrd: error: {exc}", file=sys.stderr)
-            return 1
+        jobs = {args.tab or TABS[0]: args.png or args.rrd.with_suffix(".png")}
+    try:
+        written = screenshot_tabs(
+            args.rrd, jobs, width=args.width, height=args.height, timeout_s=args.timeout
+        )
+    except (OSError, RuntimeError, TimeoutError, ValueError) as exc:
+        print(f"screenshot_rrd: error: {exc}", file=sys.stderr)
+        return 1
+    for png in written.values():
         print(f"screenshot: {png}")
     return 0
 

@@ -14,7 +14,8 @@ Examples::
     origami_report --sets physical published-A1-rad --initial idealised --duration 0.5
     origami_report --json report.json --jobs 2
 
-"First deployment" is the first time fold 4-3's |theta1| falls to ``--threshold-deg``.
+"First deployment" is the first time fold 4-3's |theta1| falls to ``--threshold-deg``. A
+progress bar counting the runs goes to stderr when it is a terminal (``--no-progress``: none).
 """
 
 from __future__ import annotations
@@ -24,12 +25,13 @@ import json
 import sys
 import time
 from collections.abc import Sequence
-from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
 from origami_msgs_py.output_files import OutputError, check_writable, write_text
+from tqdm import tqdm
 
 from origami_sim.hinges.energy_budget import energy_budget
 from origami_sim.hinges.registry import (
@@ -212,6 +214,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", metavar="PATH", help="also write the rows as JSON ('-' = stdout only)")
     p.add_argument("--jobs", type=int, default=1, help="runs in parallel (processes)")
     p.add_argument("--force", action="store_true", help="replace an existing --json file")
+    p.add_argument("--no-progress", action="store_true",
+                   help="no progress bar (default: on a terminal)")
     return p
 
 
@@ -237,12 +241,20 @@ def main(argv: Sequence[str] | None = None) -> int:
         print("origami_report: no run matches the selected sets and initial states",
               file=sys.stderr)
         return 2
-    if args.jobs > 1:
-        with ProcessPoolExecutor(max_workers=args.jobs) as pool:
-            futures = [pool.submit(run_one, *run, options) for run in runs]
-            rows = [f.result() for f in futures]
-    else:
-        rows = [run_one(*run, options) for run in runs]
+    with tqdm(total=len(runs), desc="origami_report", unit="run", file=sys.stderr,
+              disable=True if args.no_progress else None) as bar:  # None: only on a terminal
+        if args.jobs > 1:
+            with ProcessPoolExecutor(max_workers=args.jobs) as pool:
+                futures = [pool.submit(run_one, *run, options) for run in runs]
+                for _ in as_completed(futures):
+                    bar.update()
+                rows = [f.result() for f in futures]
+        else:
+            rows = []
+            for run in runs:
+                bar.set_postfix_str(" ".join(run), refresh=False)
+                rows.append(run_one(*run, options))
+                bar.update()
     header = (f"first deployment (|theta1| <= {args.threshold_deg:g} deg) within {args.duration:g} s; "
               f"{args.integrator}" + (f" rtol {args.rtol:g}" if args.integrator == "adaptive"
                                       else f" step {args.step:g} s")

@@ -7,6 +7,9 @@ Examples::
     origami_synth --out /tmp/one --trial cup_up_07        # one trial of the campaign
     origami_synth --out /tmp/lab --trial cup_down_01 --subjects per_panel \
         --segment-frames centroid --mirror --sector-angle 55 --message tf   # another lab's rig
+
+A progress bar counting the trials goes to stderr when it is a terminal (``--no-progress``:
+none).
 """
 
 from __future__ import annotations
@@ -17,10 +20,11 @@ from dataclasses import replace
 from pathlib import Path
 
 from origami_msgs_py.output_files import OutputError, check_writable, output_error
+from tqdm import tqdm
 
 from origami_sim.synthetic.generator import DEFAULT_SEED, FULL_TRIALS, generate_campaign
 from origami_sim.synthetic.rigs import MESSAGES, SEGMENT_FRAMES, SUBJECTS, RigVariant
-from origami_sim.synthetic.trials import CampaignDesign
+from origami_sim.synthetic.trials import ORIENTATIONS, CampaignDesign
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -43,6 +47,9 @@ def _parser() -> argparse.ArgumentParser:
     group.add_argument("--trial", help="only this trial, e.g. cup_up_07")
     parser.add_argument(
         "--force", action="store_true", help="replace existing synthetic trial directories"
+    )
+    parser.add_argument(
+        "--no-progress", action="store_true", help="no progress bar (default: on a terminal)"
     )
     rig = parser.add_argument_group(
         "recording as another rig", "the truth file then holds the true segment transforms"
@@ -92,16 +99,33 @@ def main(argv: list[str] | None = None) -> int:
             if not args.deployment_duration > 0.0:
                 raise ValueError(f"--deployment-duration must be > 0, got {args.deployment_duration}")
             design = replace(design, deployment_duration_s=args.deployment_duration)
-        paths = generate_campaign(
-            args.out,
-            seed=args.seed,
-            trials_per_orientation=n,
-            only=args.trial,
-            overwrite=args.force,
-            progress=lambda trial: print(f"origami_synth: {trial} ...", flush=True),
-            variant=None if variant.is_default else variant,
-            design=design,
-        )
+        with tqdm(
+            total=1 if args.trial else n * len(ORIENTATIONS),
+            desc="origami_synth",
+            unit="trial",
+            file=sys.stderr,
+            disable=True if args.no_progress else None,  # None: only on a terminal
+        ) as bar:
+
+            started: list[str] = []
+
+            def progress(trial: str) -> None:  # called as each trial starts
+                if started:  # the previous trial is done
+                    bar.update()
+                started.append(trial)
+                bar.set_postfix_str(trial)
+
+            paths = generate_campaign(
+                args.out,
+                seed=args.seed,
+                trials_per_orientation=n,
+                only=args.trial,
+                overwrite=args.force,
+                progress=progress,
+                variant=None if variant.is_default else variant,
+                design=design,
+            )
+            bar.update(bar.total - bar.n)
     except (FileExistsError, FileNotFoundError, ValueError, OutputError) as err:
         print(f"origami_synth: error: {err}", file=sys.stderr)
         return 2

@@ -7,6 +7,8 @@ Example::
 writes labelled markers on ``/vicon/markers`` and, with a test-article description, the panel
 poses on ``/vicon/<subject>/<panel>``; a Nexus CSV export's segment channels (RX..TZ, Vicon's
 own segment poses) go to ``/vicon/<subject>/<segment>``. It then prints what it read and wrote.
+While writing, a progress bar (recording seconds written) goes to stderr when it is a terminal
+(``--no-progress``: none).
 Exit status 0 on success, 1 when the file is refused (the message names the file and the
 reason), 2 for bad arguments, 130 when interrupted (the frames written so far stay in the bag).
 No ROS graph is needed; ``--ros-args -p name:=value`` is accepted as an alias of
@@ -24,6 +26,7 @@ from pathlib import Path
 from typing import TypeVar
 
 from origami_msgs_py.output_files import OutputError, check_writable, output_error, remove_bag
+from tqdm import tqdm
 
 from vicon_replay.importers import (
     READERS,
@@ -149,6 +152,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="refuse a file with any defect instead of reporting it",
     )
     parser.add_argument("--force", action="store_true", help="replace an existing output bag")
+    parser.add_argument(
+        "--no-progress", action="store_true", help="no progress bar (default: on a terminal)"
+    )
     return parser
 
 
@@ -193,15 +199,29 @@ def main(argv: Sequence[str] | None = None) -> int:
             start = os.stat(args.file).st_mtime_ns
         if args.output.exists():  # --force was given (checked above)
             remove_bag(args.output)
-        summary = recording_to_bag(
-            markers,
-            args.output,
-            start_time_ns=start,
-            article=article,
-            segments=segments,
-            max_residual_m=args.max_residual_mm * 1e-3,
-            timing=args.timing,
-        )
+        with tqdm(
+            desc="vicon_import",
+            unit="rec s",
+            file=sys.stderr,
+            disable=True if args.no_progress else None,  # None: only on a terminal
+            bar_format="{l_bar}{bar}| {n:.2f}/{total_fmt} rec s [{elapsed}<{remaining}]",
+        ) as bar:
+
+            def progress(written_s: float, duration_s: float) -> None:
+                if bar.total is None:
+                    bar.total = round(duration_s, 6)
+                bar.update(min(written_s, bar.total) - bar.n)
+
+            summary = recording_to_bag(
+                markers,
+                args.output,
+                start_time_ns=start,
+                article=article,
+                segments=segments,
+                max_residual_m=args.max_residual_mm * 1e-3,
+                timing=args.timing,
+                progress=progress,
+            )
     except (MocapImportError, ArticleError, ValueError, OutputError) as error:
         print(f"vicon_import: error: {error}", file=sys.stderr)
         return 1

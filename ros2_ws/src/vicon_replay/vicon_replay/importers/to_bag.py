@@ -24,7 +24,7 @@ from __future__ import annotations
 import hashlib
 import heapq
 import re
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
@@ -254,11 +254,13 @@ def recording_to_bag(
     segments: SegmentRecording | None = None,
     max_residual_m: float = DEFAULT_MAX_RESIDUAL_M,
     timing: str = "frames",
+    progress: Callable[[float, float], None] | None = None,
 ) -> ImportSummary:
     """Write markers (with ``article``: their panel poses) and/or segment poses to a new bag.
 
     Each capture is stamped from ``start_time_ns`` at its own first frame; messages are written
-    in stamp order.
+    in stamp order. ``progress(written_s, duration_s)`` is called after each message with the
+    recording time written so far and the whole recording's (s).
     """
     bag = Path(bag)
     if recording is None and segments is None:
@@ -307,6 +309,8 @@ def recording_to_bag(
                 summary.marker_messages += 1
             elif kind == "segment":
                 summary.segment_messages += 1
+            if progress is not None:
+                progress((stamp - summary.start_time_ns) * 1e-9, summary.duration_s)
     _write_provenance(summary, article, max_residual_m, timing)
     return summary
 
