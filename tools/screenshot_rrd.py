@@ -128,11 +128,11 @@ class FileServer:
                 self.send_header("Access-Control-Allow-Origin", "*")
                 super().end_headers()
 
-            def do_GET(self) -> None:  # noqa: N802 (http.server's name)
+            def do_GET(self) -> None:
                 super().do_GET()
                 served.add(urllib.parse.urlsplit(self.path).path.lstrip("/"))
 
-            def log_message(self, format: str, *args: Any) -> None:  # noqa: A002
+            def log_message(self, format: str, *args: Any) -> None:
                 pass  # the viewer's fetches are not news
 
         self._server = http.server.ThreadingHTTPServer(

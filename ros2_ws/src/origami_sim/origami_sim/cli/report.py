@@ -31,6 +31,7 @@ from pathlib import Path
 
 import numpy as np
 from origami_msgs_py.output_files import OutputError, check_writable, write_text
+from origami_msgs_py.provenance import SYNTHETIC, Provenance
 from tqdm import tqdm
 
 from origami_sim.hinges.energy_budget import energy_budget
@@ -259,7 +260,13 @@ def main(argv: Sequence[str] | None = None) -> int:
               f"{args.integrator}" + (f" rtol {args.rtol:g}" if args.integrator == "adaptive"
                                       else f" step {args.step:g} s")
               + f", {args.constraint}; initial states assembled on the closure constraint")
-    document = {"options": asdict(options), "rows": [asdict(r) for r in rows]}
+    provenance = Provenance.of_process(
+        source="published initial states: " + ", ".join(sorted({s for _, _, s in runs})),
+        data=SYNTHETIC,  # simulated, from the model's presets
+        hinge_set=", ".join(dict.fromkeys(name for name, _, _ in runs)),
+    )
+    document = {"options": asdict(options), "rows": [asdict(r) for r in rows],
+                "provenance": provenance.as_dict()}
     if args.json == "-":
         json.dump(document, sys.stdout, indent=2)
         print()

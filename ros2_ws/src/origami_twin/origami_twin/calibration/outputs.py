@@ -3,9 +3,11 @@
 The hinge-set file is a ``laws:`` coefficient file (:mod:`origami_sim.hinges.loader`) for fold
 4-3 with the Kapton folds' laws (``other_folds``) and the rig's loads (``lab_loads``), so
 ``--hinge-set fits/calibrated.yaml`` (batch, campaign, report) and ``hinge_set:=...yaml`` (the
-simulator node) load it as they load any set. Its ``provenance`` (trials and their sha256,
-software version, command), ``parameters`` (value, sigma or the reason it has none, unit) and
-``fit`` (metrics) are documentation the loader ignores.
+simulator node) load it as they load any set. Its ``provenance`` (the suite's
+:class:`~origami_msgs_py.provenance.Provenance` fields, plus each trial with its sha256),
+``parameters`` (value, sigma or the reason it has none, unit) and
+``fit`` (metrics) are documentation the loader ignores. ``calibration.json`` carries the same
+``provenance`` object.
 """
 
 from __future__ import annotations
@@ -13,13 +15,12 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Mapping, Sequence
-from datetime import UTC, datetime
-from importlib import metadata
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
+from origami_msgs_py.provenance import MEASURED, SYNTHETIC, UNKNOWN, Provenance, data_kind
 
 from origami_twin.calibration.fit import FitResult
 from origami_twin.calibration.twin import VARIANT, hinge_set_document
@@ -30,15 +31,19 @@ SYNTHETIC_NOTE = ("fitted to SYNTHETIC trials (origami_synth, labelled in each b
                   "parameters have a known truth, see bags/README.md")
 
 
-def software_version() -> str:
-    """Installed version of the suite's packages (``origami_twin x, origami_sim y``)."""
-    out = []
-    for pkg in ("origami_twin", "origami_sim"):
-        try:
-            out.append(f"{pkg} {metadata.version(pkg)}")
-        except metadata.PackageNotFoundError:
-            out.append(f"{pkg} (not installed)")
-    return ", ".join(out)
+def calibration_provenance(result: FitResult, command: str = "") -> Provenance:
+    """What a calibration was made from: its trials' bags (comma-separated, as their sha256),
+    synthetic when any trial is, the law fitted, the command line."""
+    trials = result.problem.trials
+    kinds = {data_kind(t.bag) for t in trials}
+    return Provenance.of_process(
+        source=", ".join(str(t.bag) for t in trials),
+        source_sha256=", ".join(t.sha256 for t in trials),
+        data=SYNTHETIC if SYNTHETIC in kinds or any(t.truth for t in trials)
+        else MEASURED if kinds == {MEASURED} else UNKNOWN,
+        hinge_set=f"calibrated {result.problem.pset.law} ({VARIANT})",
+        **({"command_line": command} if command else {}),
+    )
 
 
 def _num(x: float | None) -> float | None:
@@ -90,10 +95,8 @@ def write_hinge_set(
                            ", per-trial parameters at their mean")),
         **body,
         "provenance": {
+            **calibration_provenance(result, command).as_dict(),
             "generator": "origami_calibrate (origami_twin.calibration)",
-            "software": software_version(),
-            "created_utc": datetime.now(UTC).isoformat(timespec="seconds"),
-            "command": command,
             "variant": VARIANT,
             "law": pb.pset.law,
             "trials": [{"name": t.name, "bag": str(t.bag), "sha256": t.sha256,
@@ -124,8 +127,9 @@ def summary(
     held_out: Mapping[str, Sequence[HeldOut]] | None = None,
     truth_check: Sequence[Mapping[str, Any]] = (),
     mcmc: Mapping[str, Any] | None = None,
+    command: str = "",
 ) -> dict[str, Any]:
-    """The JSON summary of a calibration."""
+    """The JSON summary of a calibration (``command``: the command line, for the provenance)."""
     return {
         "trials": [t.name for t in result.problem.trials],
         "law": result.problem.pset.law,
@@ -146,6 +150,7 @@ def summary(
                      for key, rows in (held_out or {}).items()},
         "truth_check": list(truth_check),
         **({"mcmc": dict(mcmc)} if mcmc else {}),
+        "provenance": calibration_provenance(result, command).as_dict(),
     }
 
 

@@ -154,7 +154,8 @@ def calibrate(
         cal.posterior = sample_posterior(result, unc, map_fn=map_fn, **mcmc)
     cal.summary = outputs.summary(result, unc, metrics, apriori=apriori, held_out=cal.held_out,
                                   truth_check=truth_check(result, unc),
-                                  mcmc=cal.posterior.summary() if cal.posterior else None)
+                                  mcmc=cal.posterior.summary() if cal.posterior else None,
+                                  command=command)
     if out_dir is not None:
         out = Path(out_dir)
         cal.files["hinge_set"] = outputs.write_hinge_set(out / "calibrated.yaml", result, unc,

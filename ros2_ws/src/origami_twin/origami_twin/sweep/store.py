@@ -6,7 +6,8 @@ Layout of an output folder::
     <out>/parts/part-*.parquet one file per finished task (written to a temporary name, then
                                renamed: a part is either whole or absent)
     <out>/runs.parquet         every finished row, one per run id, sorted by index (rewritten,
-                               atomically, at the end of every session, interrupted or not)
+                               atomically, at the end of every session, interrupted or not);
+                               its schema metadata carries the provenance (``provenance/*``)
 
 A session that dies (Ctrl-C, SIGKILL, a lost cluster) loses at most the tasks in flight;
 ``--resume`` reads the parts, skips every run id they hold and runs the rest. The fingerprint
@@ -24,6 +25,7 @@ from typing import Any
 
 import pyarrow as pa
 import pyarrow.parquet as pq
+from origami_msgs_py.provenance import SYNTHETIC, Provenance, sha256_of
 
 from origami_twin.sweep.design import Run
 from origami_twin.sweep.spec import SweepSpec
@@ -65,6 +67,14 @@ class ResultStore:
         self.parts = self.out / "parts"
         self.schema = row_schema(spec, runs)
         self.final = self.out / "runs.parquet"
+        source = Path(spec.source)
+        self.provenance = Provenance.of_process(
+            source=spec.source,
+            source_sha256=sha256_of(source) if source.is_file() else "",
+            data=SYNTHETIC,  # every row is a simulation
+            model=spec.base.model or "",
+            hinge_set=spec.base.hinge_set,
+        )
         manifest = self.out / "manifest.json"
         fingerprint = spec.fingerprint()
         if manifest.exists():
@@ -139,6 +149,8 @@ class ResultStore:
     def consolidate(self) -> pa.Table:
         """Write ``runs.parquet`` from the parts (atomically) and return its table."""
         table = self.read_rows()
+        metadata = {**(table.schema.metadata or {}), **self.provenance.as_metadata()}
+        table = table.replace_schema_metadata(metadata)
         tmp = self.final.with_suffix(".tmp")
         pq.write_table(table, tmp)
         _fsync_rename(tmp, self.final)
