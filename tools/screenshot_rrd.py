@@ -11,14 +11,16 @@ or a GPU (Chromium renders WebGL in software, SwiftShader). How, for rerun-sdk 0
   URL-encoded ``url`` parameter per file. (Passing the *file path* to ``rerun --web-viewer``
   instead streams it through a gRPC proxy that, on a loaded machine, delivers it only minutes
   later: the page showed the viewer's "Welcome" screen meanwhile.)
-* Waiting is on events, each with a timeout that fails loudly: both files fetched from the
-  file server; every row ingested (the viewer's own state, ``WebHandle.viewer_state()``, the
-  Viewer Control API's ``GetStateResponse``, reports the ``bag_time`` range of the recording,
-  compared with the file's last stamp); then the drawing settled (two identical consecutive
-  screenshots). The blueprint's time panel is in ``Following`` mode, so the time cursor ends on
-  the last sample: the 3D view shows the deployed structure and every plot is complete.
-* Further tabs load their ``.rbl`` into the same page (``WebHandle.add_receiver``), so the
-  recording is ingested once; each screenshot is taken once the picture changed and settled.
+* Each tab is one page load of the ``.rrd`` with that tab's ``.rbl``. Waiting is on events,
+  each with a timeout that fails loudly: both files fetched from the file server; every row
+  ingested (the viewer's own state, ``WebHandle.viewer_state()``, the Viewer Control API's
+  ``GetStateResponse``, reports the ``bag_time`` range of the recording, compared with the
+  file's last stamp); then, at the screenshot's size, the drawing settled (two identical
+  consecutive screenshots). The page is small while the rows arrive (software WebGL redraws
+  every view as they do: a small page loads several times faster). The blueprint's time panel
+  is in ``Following`` mode, so the time cursor ends on the last sample: the 3D view shows the
+  deployed structure and every plot is complete. (Loading a second ``.rbl`` into a running
+  page, ``WebHandle.add_receiver``, fetches nothing in 0.41, hence one load per tab.)
 
 Chromium is driven over ``--remote-debugging-pipe`` (the DevTools protocol on file descriptors
 3 and 4), so nothing beyond the standard library (and the venv's rerun/numpy) is needed.
@@ -73,6 +75,9 @@ CHROMIUM_FLAGS = (
 )
 POLL_S = 2.0
 """Interval between two looks at the page (s); settled = two identical screenshots this apart."""
+LOADING_PX = (400, 300)
+"""Viewport while the recording is ingested (px): software WebGL redraws every view as rows
+arrive, and a small page makes that (and so the whole load) several times faster."""
 
 
 def free_port() -> int:
@@ -234,16 +239,24 @@ class ViewerPage:
 
     def __init__(self, browser: DevTools, url: str, width: int, height: int) -> None:
         self.browser = browser
-        target = browser.call("Target.createTarget", {"url": "about:blank"})["targetId"]
+        self.target = browser.call("Target.createTarget", {"url": "about:blank"})["targetId"]
         self.session = browser.call(
-            "Target.attachToTarget", {"targetId": target, "flatten": True}
+            "Target.attachToTarget", {"targetId": self.target, "flatten": True}
         )["sessionId"]
-        browser.call(
+        self.resize(width, height)
+        browser.call("Page.navigate", {"url": url}, self.session)
+
+    def resize(self, width: int, height: int) -> None:
+        """Set the viewport (px); the viewer lays itself out again."""
+        self.browser.call(
             "Emulation.setDeviceMetricsOverride",
             {"width": width, "height": height, "deviceScaleFactor": 1, "mobile": False},
             self.session,
         )
-        browser.call("Page.navigate", {"url": url}, self.session)
+
+    def close(self) -> None:
+        """Close this tab."""
+        self.browser.call("Target.closeTarget", {"targetId": self.target})
 
     def evaluate(self, expression: str) -> Any:
         """The value of a JavaScript expression in the page (None when undefined)."""
@@ -269,10 +282,6 @@ class ViewerPage:
         if self.evaluate("window._handle ? window._handle.has_panicked() : false"):
             raise RuntimeError(f"the viewer crashed: {self.evaluate('window._handle.panic_message()')}")
         return None if encoded is None else base64.b64decode(encoded)
-
-    def add_receiver(self, url: str) -> None:
-        """Load one more file (here: a blueprint) into the running viewer."""
-        self.evaluate(f"window._handle.add_receiver({json.dumps(url)})")
 
 
 def _varint(data: bytes, i: int) -> tuple[int, int]:
@@ -395,15 +404,12 @@ def write_tab_blueprints(translations: list[Any], tabs: Sequence[str], folder: P
     return paths
 
 
-def settled(page: ViewerPage, previous: bytes | None, timeout_s: float, what: str) -> bytes:
-    """The page's screenshot once it differs from ``previous`` and two consecutive looks
-    ``POLL_S`` apart are identical."""
+def settled(page: ViewerPage, timeout_s: float, what: str) -> bytes:
+    """The page's screenshot once two consecutive looks ``POLL_S`` apart are identical."""
     last: list[bytes] = []
 
     def check() -> bytes | None:
         image = page.screenshot()
-        if image == previous:
-            return None
         done = bool(last) and image == last[-1]
         last[:] = [image]
         return image if done else None
@@ -412,8 +418,9 @@ def settled(page: ViewerPage, previous: bytes | None, timeout_s: float, what: st
 
 
 @contextlib.contextmanager
-def web_viewer(rerun: Path, urls: Sequence[str], log: Path) -> Iterator[str]:
-    """``rerun --web-viewer`` on 127.0.0.1 hosting the viewer for ``urls``; yields the page URL."""
+def web_viewer(rerun: Path, urls: Sequence[str], log: Path) -> Iterator[Callable[[Sequence[str]], str]]:
+    """``rerun --web-viewer`` on 127.0.0.1 hosting the viewer page (for ``urls``: it then
+    starts no gRPC server); yields the function giving the page URL that opens some files."""
     port = free_port()
     env = dict(os.environ, BROWSER="true")  # the viewer must not try to open a browser itself
     with log.open("wb") as out:
@@ -433,10 +440,15 @@ def web_viewer(rerun: Path, urls: Sequence[str], log: Path) -> Iterator[str]:
                 return None
 
             wait_for(f"rerun --web-viewer on port {port}", answers, 60.0, poll_s=0.2)
-            query = urllib.parse.urlencode(
-                [("url", u) for u in urls] + [("renderer", "webgl"), ("hide_welcome_screen", "")]
-            )
-            yield f"http://127.0.0.1:{port}/?{query}"
+
+            def page_url(files: Sequence[str]) -> str:
+                query = urllib.parse.urlencode(
+                    [("url", u) for u in files]
+                    + [("renderer", "webgl"), ("persist", "0"), ("hide_welcome_screen", "")]
+                )
+                return f"http://127.0.0.1:{port}/?{query}"
+
+            yield page_url
         finally:
             stop_group(server)
 
@@ -449,9 +461,8 @@ def screenshot_tabs(
     height: int = 800,
     timeout_s: float = 600.0,
 ) -> dict[str, Path]:
-    """Screenshot ``rrd`` on each tab of its default blueprint, ``{tab: png path}``; the first
-    tab's wait includes loading the viewer and ingesting the recording (minutes in software
-    WebGL on a loaded 2-core machine), each later one only the switch."""
+    """Screenshot ``rrd`` on each tab of its default blueprint, ``{tab: png path}`` (each tab a
+    page load: tens of seconds in software WebGL on a 2-core machine, minutes under load)."""
     if not rrd.is_file():
         raise FileNotFoundError(f"{rrd}: no such .rrd file")
     if not pngs:
@@ -476,30 +487,27 @@ def screenshot_tabs(
     files = FileServer(served)
     browser: DevTools | None = None
     try:
-        urls = [files.url(recording.name), files.url(blueprints[0].name)]
-        with web_viewer(rerun, urls, logs / "rerun.log") as page_url:
+        urls = [files.url(recording.name), *(files.url(b.name) for b in blueprints)]
+        with web_viewer(rerun, urls[:2], logs / "rerun.log") as page_url:
             browser = DevTools(chromium, width, height, logs / "chromium.log")
-            page = ViewerPage(browser, page_url, width, height)
-            for path in (recording, blueprints[0]):
-                wait_for(f"the viewer fetching {path.name}",
-                         lambda p=path: files.fetched(p.name) or None, timeout_s)
-
-            def ingested() -> bool | None:
-                state = page.viewer_state()
-                span = timeline_ranges(state).get("bag_time") if state else None
-                return True if span is not None and span[1] >= last_ns else None
-
-            wait_for(f"the viewer ingesting {rrd} (bag_time up to {last_ns} ns)", ingested,
-                     timeout_s)
-            previous = None
             for tab, rbl in zip(tabs, blueprints, strict=True):
-                if previous is not None:
-                    page.add_receiver(files.url(rbl.name))
-                    wait_for(f"the viewer fetching {rbl.name}",
-                             lambda r=rbl: files.fetched(r.name) or None, timeout_s)
-                previous = settled(page, previous, timeout_s, f"tab {tab!r}")
+                page = ViewerPage(browser, page_url([urls[0], files.url(rbl.name)]), *LOADING_PX)
+                for path in (recording, rbl):
+                    wait_for(f"tab {tab!r}: the viewer fetching {path.name}",
+                             lambda p=path: files.fetched(p.name) or None, timeout_s)
+
+                def ingested(page: ViewerPage = page) -> bool | None:
+                    state = page.viewer_state()
+                    span = timeline_ranges(state).get("bag_time") if state else None
+                    return True if span is not None and span[1] >= last_ns else None
+
+                wait_for(f"tab {tab!r}: the viewer ingesting {rrd} (bag_time up to {last_ns} "
+                         "ns)", ingested, timeout_s)
+                page.resize(width, height)
+                image = settled(page, timeout_s, f"tab {tab!r}")
+                page.close()
                 pngs[tab].parent.mkdir(parents=True, exist_ok=True)
-                pngs[tab].write_bytes(previous)
+                pngs[tab].write_bytes(image)
         shutil.rmtree(logs, ignore_errors=True)
         return pngs
     except (OSError, RuntimeError, TimeoutError) as exc:
