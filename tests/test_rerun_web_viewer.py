@@ -1,25 +1,43 @@
-"""The .rrd opens in Rerun's web viewer with its default blueprint, and every tab draws its data:
-served on 127.0.0.1 by ``rerun --web-viewer``, each tab screenshotted in headless Chromium
-(software WebGL) by tools/screenshot_rrd.py --tab, and each screenshot must hold the palette
-colours its views plot (or, for the text tabs, rendered text). The recording is the SYNTHETIC
+"""The .rrd opens in Rerun's web viewer with its default blueprint, and every view of every tab
+draws its data: served on 127.0.0.1 (tools/screenshot_rrd.py: the viewer hosted by
+``rerun --web-viewer``, the file and the tab's blueprint over HTTP), each tab screenshotted in
+headless Chromium (software WebGL) once the viewer has ingested every row and the drawing has
+settled. Each view's cell of the screenshot must hold the palette colour of the series it
+plots (more pixels than a legend swatch: a drawn line), the closure-error views (automatic
+axis colours) coloured lines, and the text tabs rendered text. The recording is the SYNTHETIC
 trial of tests/test_compare_session.py. Screenshots are kept in $ORIGAMI_SCREENSHOT_DIR when
-set (docs/review/ holds the reviewed ones)."""
+set (docs/review/ holds the reviewed ones, of the demo's comparison).
+
+Opt-in (``ORIGAMI_WEB_VIEWER_TEST=1``), not part of ``make test`` even where Chromium is
+installed: each tab is a page load that takes 30-60 s on a quiet 2-core machine and several
+minutes under load (software WebGL), so the seven tabs exceed the suite's 60 s budget for one
+test and their duration depends on the machine's load.
+"""
 
 from __future__ import annotations
 
 import importlib.util
+import math
 import os
 import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
+import rerun.blueprint as rrb
 from matplotlib.image import imread
 from origami_msgs_py import palette
-from origami_sim.compare.rerun_log import TABS
+from origami_sim.compare.rerun_log import TABS, blueprint
 from test_compare_session import run_session, synthetic_trial
 
 REPO = Path(__file__).resolve().parents[1]
+WIDTH, HEIGHT = 1200, 800
+SCENE_SHARE = 2 / 5
+"""The 3D view's share of the width (the blueprint's ``column_shares=[2, 3]``)."""
+TOP_PX, BOTTOM_PX = 64, 32
+"""The viewer's top bar and tab bar above the tab's views, the collapsed time panel below."""
+LINE_PX = 120
+"""Pixels of one colour that make a drawn series: a legend swatch has about 50."""
 
 pytestmark = pytest.mark.slow
 
@@ -33,40 +51,136 @@ def _tool():
     return module
 
 
-def _has_color(image: np.ndarray, rgb: tuple[int, int, int], tolerance: int = 12) -> int:
+def pixels_of(image: np.ndarray, rgb: tuple[int, int, int], tolerance: int = 12) -> int:
+    """Pixels of ``image`` (floats 0..1) within ``tolerance`` of ``rgb`` (0..255)."""
     pixels = (image[..., :3] * 255).round().astype(int)
     return int(np.all(np.abs(pixels - np.array(rgb)) <= tolerance, axis=-1).sum())
 
 
-# Software WebGL on a loaded 2-core machine draws in 10-40 s, so this check is opt-in (it would
-# make the suite's outcome depend on machine load): ORIGAMI_WEB_VIEWER_TEST=1 make test.
+def coloured(image: np.ndarray) -> int:
+    """Saturated pixels (a plotted line in any colour; text, grid and background are grey)."""
+    rgb = image[..., :3]
+    return int(((rgb.max(axis=-1) - rgb.min(axis=-1)) > 0.25).sum())
+
+
+def view_cells(tab: str) -> list[tuple[rrb.View, np.s_]]:
+    """Each view of ``tab`` with its cell of the screenshot, inset by 15 % on every side.
+
+    The layout is the one the viewer gives the blueprint: the tab's views right of the 3D view,
+    a ``Grid`` in equal cells (``grid_columns``, else ceil(sqrt(n)) columns, filled row by row),
+    a ``Vertical`` in equal rows.
+    """
+    tabs = blueprint().root_container.contents[1]
+    container = tabs.contents[TABS.index(tab)]
+    views = [container] if isinstance(container, rrb.View) else list(container.contents)
+    if isinstance(container, rrb.Vertical):
+        columns = 1
+    else:
+        columns = getattr(container, "grid_columns", None) or math.ceil(math.sqrt(len(views)))
+    rows = math.ceil(len(views) / columns)
+    left, top = WIDTH * SCENE_SHARE, TOP_PX
+    width, height = (WIDTH - left) / columns, (HEIGHT - TOP_PX - BOTTOM_PX) / rows
+    cells = []
+    for k, view in enumerate(views):
+        x0, y0 = left + (k % columns) * width, top + (k // columns) * height
+        cells.append((view, np.s_[round(y0 + 0.15 * height) : round(y0 + 0.85 * height),
+                                  round(x0 + 0.15 * width) : round(x0 + 0.85 * width)]))
+    return cells
+
+
+def expected_colours(view: rrb.View) -> tuple[tuple[int, int, int], ...]:
+    """The palette colours a view's series are drawn in (empty: automatic colours or text)."""
+    origin = str(view.origin)
+    if origin.startswith(("/residuals", "/pose_errors")):
+        return (palette.RESIDUAL,)
+    if origin.startswith(("/hinge_states", "/root")):
+        return (palette.MEASURED,)
+    if origin.startswith("/energy"):
+        return (palette.A_PRIORI,)
+    return ()
+
+
+def check_tab(tab: str, image: np.ndarray) -> None:
+    """Every view of ``tab`` in ``image`` draws its data (see the module docstring)."""
+    assert image.shape[:2] == (HEIGHT, WIDTH)
+    for view, cell in view_cells(tab):
+        name = f"{tab}: view {view.name!r}"
+        if isinstance(view, rrb.TextDocumentView | rrb.TextLogView):
+            dark = int((image[cell][..., :3].mean(axis=-1) < 0.4).sum())
+            assert dark > 500, f"{name}: no text rendered ({dark} dark pixels)"
+        elif colours := expected_colours(view):
+            for rgb in colours:
+                count = pixels_of(image[cell], rgb)
+                assert count > LINE_PX, f"{name}: no series drawn in {rgb} ({count} px)"
+        else:
+            count = coloured(image[cell])
+            assert count > LINE_PX, f"{name}: no coloured series drawn ({count} px)"
+    if tab == "Hinge states":  # the prediction is drawn too, beside the measurement
+        assert pixels_of(image, palette.A_PRIORI) > LINE_PX * 3, f"{tab}: no prediction drawn"
+
+
 @pytest.mark.skipif(
     os.environ.get("ORIGAMI_WEB_VIEWER_TEST") != "1",
-    reason="web-viewer screenshot is opt-in: set ORIGAMI_WEB_VIEWER_TEST=1",
+    reason="web-viewer screenshots are opt-in (minutes of software WebGL): set "
+    "ORIGAMI_WEB_VIEWER_TEST=1",
 )
 @pytest.mark.skipif(
     shutil.which("chromium") is None, reason="chromium not installed (apt-get install -y chromium)"
 )
-def test_web_viewer_draws_every_tab(tmp_path: Path) -> None:
+@pytest.mark.timeout(3600)
+def test_web_viewer_draws_every_view_of_every_tab(tmp_path: Path) -> None:
     rrd = tmp_path / "synthetic.rrd"
     run_session(synthetic_trial(), rrd)
     keep = os.environ.get("ORIGAMI_SCREENSHOT_DIR")
     folder = Path(keep) if keep else tmp_path
-    expected = {
-        "Hinge states": (palette.MEASURED, palette.A_PRIORI),
-        "Residuals": (palette.RESIDUAL,),
-        "Pose errors": (palette.RESIDUAL,),
-        "Root body": (palette.MEASURED, palette.A_PRIORI),
-        "Constraint & energy": (palette.A_PRIORI,),
-    }
     tool = _tool()
+    pngs = {tab: folder / f"synthetic_{tool.tab_file_name(tab)}.png" for tab in TABS}
+    tool.screenshot_tabs(rrd, pngs, width=WIDTH, height=HEIGHT)
+    for tab, png in pngs.items():
+        check_tab(tab, imread(png))
+
+
+def test_a_page_without_data_fails_every_tab_check() -> None:
+    blank = np.full((HEIGHT, WIDTH, 4), 0.98)  # the viewer's light background, nothing drawn
     for tab in TABS:
-        name = tab.replace(" ", "_").replace("&", "and")
-        png = tool.screenshot(rrd, folder / f"synthetic_{name}.png", settle_s=30.0, tab=tab)
-        image = imread(png)
-        assert image.shape[:2] == (1000, 1600)
-        for rgb in expected.get(tab, ()):
-            assert _has_color(image, rgb) > 200, f"{tab}: nothing drawn in {rgb}"
-        if tab in ("Summary", "Metrics"):  # rendered text: many dark glyph pixels
-            dark = (image[..., :3].mean(axis=-1) < 0.3).sum()
-            assert dark > 2000, f"{tab}: no text rendered"
+        with pytest.raises(AssertionError, match=tab):
+            check_tab(tab, blank)
+
+
+def _varint(value: int) -> bytes:
+    out = b""
+    while True:
+        byte, value = value & 0x7F, value >> 7
+        out += bytes([byte | (0x80 if value else 0)])
+        if not value:
+            return out
+
+
+def _message(*fields: tuple[int, int | bytes]) -> bytes:
+    out = b""
+    for number, value in fields:
+        if isinstance(value, int):
+            out += _varint(number << 3) + _varint(value % (1 << 64))
+        else:
+            out += _varint(number << 3 | 2) + _varint(len(value)) + value
+    return out
+
+
+def test_the_viewer_state_gives_each_timeline_range() -> None:
+    """The shape of rerun 0.41's GetStateResponse timeline entries, nested as the viewer
+    nests them (recording, then its timelines), negative durations included."""
+
+    def timeline(name: str, kind: int, low: int, high: int) -> bytes:
+        return _message((1, _message((1, name.encode()))), (2, kind),
+                        (3, _message((1, low), (2, high))))
+
+    recording = _message((1, b"Recording:origami_twin:1"),
+                         (2, timeline("bag_time", 3, 1_700_000_000_000_000_000,
+                                      1_700_000_001_500_000_000)),
+                         (2, timeline("time_since_release", 2, -200_000_000, 1_300_000_000)))
+    state = _message((1, b"about:recording?app_id=origami_twin"), (3, recording))
+    assert _tool().timeline_ranges(state) == {
+        "bag_time": (1_700_000_000_000_000_000, 1_700_000_001_500_000_000),
+        "time_since_release": (-200_000_000, 1_300_000_000),
+    }
+    assert _tool().timeline_ranges(b"\xff\xff not a message") == {}
