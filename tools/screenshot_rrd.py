@@ -4,23 +4,22 @@
 Shows what a reviewer sees when opening the file with its default blueprint, without a display
 or a GPU (Chromium renders WebGL in software, SwiftShader). How, for rerun-sdk 0.41:
 
-* The ``.rrd`` and one ``.rbl`` blueprint per tab are served over HTTP on 127.0.0.1 by this
-  process (with ``Access-Control-Allow-Origin``, as the viewer page is on another port), and
-  ``rerun --web-viewer --bind 127.0.0.1 URL...`` hosts only the viewer's page and wasm. The page
-  is opened as ``http://127.0.0.1:PORT/?url=<rrd URL>&url=<rbl URL>&renderer=webgl``: one
-  URL-encoded ``url`` parameter per file. (Passing the *file path* to ``rerun --web-viewer``
-  instead streams it through a gRPC proxy that, on a loaded machine, delivers it only minutes
-  later: the page showed the viewer's "Welcome" screen meanwhile.)
-* Each tab is one page load of the ``.rrd`` with that tab's ``.rbl``. Waiting is on events,
-  each with a timeout that fails loudly: both files fetched from the file server; every row
-  ingested (the viewer's own state, ``WebHandle.viewer_state()``, the Viewer Control API's
-  ``GetStateResponse``, reports the ``bag_time`` range of the recording, compared with the
-  file's last stamp); then, at the screenshot's size, the drawing settled (two identical
-  consecutive screenshots). The page is small while the rows arrive (software WebGL redraws
-  every view as they do: a small page loads several times faster). The blueprint's time panel
-  is in ``Following`` mode, so the time cursor ends on the last sample: the 3D view shows the
-  deployed structure and every plot is complete. (Loading a second ``.rbl`` into a running
-  page, ``WebHandle.add_receiver``, fetches nothing in 0.41, hence one load per tab.)
+* For each tab, a copy of the recording whose only blueprint is the default one on that tab
+  (the viewer keeps a recording's own active blueprint over an ``.rbl`` loaded beside it) is
+  served over HTTP on 127.0.0.1 by this process (with ``Access-Control-Allow-Origin``: the
+  viewer page is on another port), and ``rerun --web-viewer --bind 127.0.0.1 URL`` hosts only
+  the viewer's page and wasm. The page is opened as
+  ``http://127.0.0.1:PORT/?url=<URL-encoded rrd URL>&renderer=webgl&persist=0``. (Passing the
+  *file path* to ``rerun --web-viewer`` instead streams it through a gRPC proxy that, on a
+  loaded machine, delivered it minutes later: the page showed the "Welcome" screen meanwhile.)
+* Waiting is on events, each with a timeout that fails loudly: the file fetched from the file
+  server; every row ingested (the viewer's own state, ``WebHandle.viewer_state()``, the Viewer
+  Control API's ``GetStateResponse``, reports the ``bag_time`` range of the recording, compared
+  with the file's last stamp); then, at the screenshot's size, the drawing settled (two
+  identical consecutive screenshots). The page is small while the rows arrive (software WebGL
+  redraws every view as they do: a small page loads several times faster). The blueprint's
+  time panel is in ``Following`` mode, so the time cursor ends on the last sample: the 3D view
+  shows the deployed structure and every plot is complete.
 
 Chromium is driven over ``--remote-debugging-pipe`` (the DevTools protocol on file descriptors
 3 and 4), so nothing beyond the standard library (and the venv's rerun/numpy) is needed.
@@ -134,8 +133,9 @@ class FileServer:
                 super().end_headers()
 
             def do_GET(self) -> None:
+                name = urllib.parse.unquote(urllib.parse.urlsplit(self.path).path.lstrip("/"))
                 super().do_GET()
-                served.add(urllib.parse.urlsplit(self.path).path.lstrip("/"))
+                served.add(name)
 
             def log_message(self, format: str, *args: Any) -> None:
                 pass  # the viewer's fetches are not news
@@ -372,10 +372,17 @@ def last_stamp_ns(rrd: Path) -> tuple[int, list[Any]]:
     return last, translations
 
 
-def write_tab_blueprints(translations: list[Any], tabs: Sequence[str], folder: Path) -> list[Path]:
-    """One ``.rbl`` per tab: the default blueprint on that tab, the 3D eye framing
-    ``translations`` (m), the time cursor following the data to its end."""
+def write_tab_recordings(rrd: Path, translations: list[Any], tabs: Sequence[str],
+                         folder: Path) -> list[Path]:
+    """One ``.rrd`` per tab: the recording of ``rrd`` (its chunks, properties included) with,
+    as its only blueprint, the default one on that tab, the 3D eye framing ``translations``
+    (m) and the time cursor following the data to its end.
+
+    The file's own blueprint is left out: the viewer keeps a recording's active blueprint over
+    an ``.rbl`` loaded beside it, so a tab cannot be chosen by adding one.
+    """
     import numpy as np
+    import rerun as rr
     import rerun.blueprint as rrb
     from origami_sim.compare.rerun_log import (
         APPLICATION_ID,
@@ -384,6 +391,7 @@ def write_tab_blueprints(translations: list[Any], tabs: Sequence[str], folder: P
         blueprint,
         framing_eye,
     )
+    from rerun.chunk import RrdReader
 
     unknown = [tab for tab in tabs if tab not in TABS]
     if unknown:
@@ -392,14 +400,22 @@ def write_tab_blueprints(translations: list[Any], tabs: Sequence[str], folder: P
     if translations:
         points = np.vstack(translations)
         eye = framing_eye(points.min(axis=0), points.max(axis=0))
+    reader = RrdReader(rrd)
+    store = next(entry for entry in reader.recordings() if entry.kind == "recording")
     paths = []
     for tab in tabs:
         layout = blueprint(eye=eye, active_tab=tab)
         layout.time_panel = rrb.TimePanel(
             state="collapsed", timeline=RELEASE_TIMELINE, play_state="following"
         )
-        path = folder / f"{tab_file_name(tab)}.rbl"
-        layout.save(APPLICATION_ID, path)
+        path = folder / f"{tab_file_name(tab)}.rrd"
+        rec = rr.RecordingStream(APPLICATION_ID, recording_id=store.recording_id,
+                                 send_properties=False)
+        rec.set_sinks(rr.FileSink(str(path)))
+        rec.send_chunks(reader.stream(store=store))
+        rec.send_blueprint(layout, make_active=True, make_default=True)
+        rec.flush()
+        rec.disconnect()
         paths.append(path)
     return paths
 
@@ -476,25 +492,18 @@ def screenshot_tabs(
     logs = Path(tempfile.mkdtemp(prefix="screenshot_rrd_"))  # named in errors, else removed
     served = logs / "served"
     served.mkdir()
-    recording = served / "recording.rrd"
-    with contextlib.suppress(OSError):
-        os.link(rrd, recording)
-    if not recording.exists():
-        shutil.copyfile(rrd, recording)
     last_ns, translations = last_stamp_ns(rrd)
     tabs = list(pngs)
-    blueprints = write_tab_blueprints(translations, tabs, served)
+    recordings = write_tab_recordings(rrd, translations, tabs, served)
     files = FileServer(served)
     browser: DevTools | None = None
     try:
-        urls = [files.url(recording.name), *(files.url(b.name) for b in blueprints)]
-        with web_viewer(rerun, urls[:2], logs / "rerun.log") as page_url:
+        with web_viewer(rerun, [files.url(recordings[0].name)], logs / "rerun.log") as page_url:
             browser = DevTools(chromium, width, height, logs / "chromium.log")
-            for tab, rbl in zip(tabs, blueprints, strict=True):
-                page = ViewerPage(browser, page_url([urls[0], files.url(rbl.name)]), *LOADING_PX)
-                for path in (recording, rbl):
-                    wait_for(f"tab {tab!r}: the viewer fetching {path.name}",
-                             lambda p=path: files.fetched(p.name) or None, timeout_s)
+            for tab, recording in zip(tabs, recordings, strict=True):
+                page = ViewerPage(browser, page_url([files.url(recording.name)]), *LOADING_PX)
+                wait_for(f"tab {tab!r}: the viewer fetching {recording.name}",
+                         lambda r=recording: files.fetched(r.name) or None, timeout_s)
 
                 def ingested(page: ViewerPage = page) -> bool | None:
                     state = page.viewer_state()
