@@ -36,8 +36,10 @@ SCENE_SHARE = 2 / 5
 """The 3D view's share of the width (the blueprint's ``column_shares=[2, 3]``)."""
 TOP_PX, BOTTOM_PX = 64, 32
 """The viewer's top bar and tab bar above the tab's views, the collapsed time panel below."""
-LINE_PX = 120
-"""Pixels of one colour that make a drawn series: a legend swatch has about 50."""
+TITLE_PX, INSET_PX = 30, 4
+"""A view's title bar (and a margin), the margin kept off a cell's other sides (px)."""
+LINE_PX = 100
+"""Pixels of one colour that make a drawn series: a legend swatch has about 45."""
 
 pytestmark = pytest.mark.slow
 
@@ -51,8 +53,9 @@ def _tool():
     return module
 
 
-def pixels_of(image: np.ndarray, rgb: tuple[int, int, int], tolerance: int = 12) -> int:
-    """Pixels of ``image`` (floats 0..1) within ``tolerance`` of ``rgb`` (0..255)."""
+def pixels_of(image: np.ndarray, rgb: tuple[int, int, int], tolerance: int = 30) -> int:
+    """Pixels of ``image`` (floats 0..1) within ``tolerance`` of ``rgb`` (0..255): a line's
+    anti-aliased edge included, no grey (text, grid) for any palette colour."""
     pixels = (image[..., :3] * 255).round().astype(int)
     return int(np.all(np.abs(pixels - np.array(rgb)) <= tolerance, axis=-1).sum())
 
@@ -64,7 +67,7 @@ def coloured(image: np.ndarray) -> int:
 
 
 def view_cells(tab: str) -> list[tuple[rrb.View, np.s_]]:
-    """Each view of ``tab`` with its cell of the screenshot, inset by 15 % on every side.
+    """Each view of ``tab`` with its cell of the screenshot, below the view's title bar.
 
     The layout is the one the viewer gives the blueprint: the tab's views right of the 3D view,
     a ``Grid`` in equal cells (``grid_columns``, else ceil(sqrt(n)) columns, filled row by row),
@@ -83,8 +86,8 @@ def view_cells(tab: str) -> list[tuple[rrb.View, np.s_]]:
     cells = []
     for k, view in enumerate(views):
         x0, y0 = left + (k % columns) * width, top + (k // columns) * height
-        cells.append((view, np.s_[round(y0 + 0.15 * height) : round(y0 + 0.85 * height),
-                                  round(x0 + 0.15 * width) : round(x0 + 0.85 * width)]))
+        cells.append((view, np.s_[round(y0 + TITLE_PX) : round(y0 + height - INSET_PX),
+                                  round(x0 + INSET_PX) : round(x0 + width - INSET_PX)]))
     return cells
 
 
