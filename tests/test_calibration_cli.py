@@ -3,11 +3,13 @@ refusals: a parameter file with a wrong unit, a bag with no release."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from pathlib import Path
 
 import pytest
 import yaml
+from origami_msgs_py.provenance import Provenance
 from origami_sim.hinges.registry import load_hinge_model
 from origami_twin.cli.calibrate import main
 
@@ -30,11 +32,14 @@ def test_cli_writes_a_loadable_hinge_set_summary_plots_and_rerun(tmp_path: Path,
     trial = doc["provenance"]["trials"][0]
     assert trial["name"] == "cup_down_01" and len(trial["sha256"]) == 64
     assert "SYNTHETIC" in doc["provenance"]["note"]
+    fields = {f.name for f in dataclasses.fields(Provenance)}
+    assert fields <= set(doc["provenance"]) and doc["provenance"]["data"] == "synthetic"
     assert doc["parameters"][0]["parameter"] == "tape_modulus_scale"
     assert doc["parameters"][0]["sigma"] is not None
     assert load_hinge_model(out / "calibrated.yaml").lab_loads is not None
     summary = json.loads((out / "calibration.json").read_text())
     cal, apri = summary["calibrated"][0], summary["uncalibrated"][0]
+    assert fields <= set(summary["provenance"])
     assert cal["theta1_rmse_deg"] < apri["theta1_rmse_deg"]
     for name in ("fit_cup_down_01.png", "residuals.png", "correlation.png", "calibration.rrd"):
         assert (out / name).stat().st_size > 1000, name

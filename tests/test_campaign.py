@@ -8,11 +8,13 @@ from __future__ import annotations
 import contextlib
 import json
 import math
+from dataclasses import fields
 from pathlib import Path
 
 import pytest
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
+from origami_msgs_py.provenance import Provenance
 from origami_msgs_py.samples import PanelPose, Pose
 from origami_sim.simulate import DivergenceError, SimOptions, Simulation
 from origami_twin import campaign
@@ -77,6 +79,7 @@ def test_campaign_prints_one_table_grouped_by_orientation(
     header = next(line for line in text.splitlines() if line.startswith("statistic"))
     assert "cup_down" in header and "cup_up" in header
     document = json.loads(out.read_text())
+    assert {f.name for f in fields(Provenance)} <= set(document["provenance"])
     by_name = {t["name"]: t for t in document["trials"]}
     up, down = by_name["synthetic_selfsim_cup_up"], by_name["synthetic_selfsim_cup_down"]
     # The published starts: cup-down more closed than cup-up (MODEL.md section 3).
