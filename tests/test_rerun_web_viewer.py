@@ -3,7 +3,7 @@ draws its data: served on 127.0.0.1 (tools/screenshot_rrd.py: the viewer hosted 
 ``rerun --web-viewer``, the file and the tab's blueprint over HTTP), each tab screenshotted in
 headless Chromium (software WebGL) once the viewer has ingested every row and the drawing has
 settled. Each view's cell of the screenshot must hold the palette colour of the series it
-plots (more pixels than a legend swatch: a drawn line), the closure-error views (automatic
+plots across the view (wider than its legend swatches: a drawn line), the closure-error views (automatic
 axis colours) coloured lines, and the text tabs rendered text. The recording is the SYNTHETIC
 trial of tests/test_compare_session.py. Screenshots are kept in $ORIGAMI_SCREENSHOT_DIR when
 set (docs/review/ holds the reviewed ones, of the demo's comparison).
@@ -38,8 +38,9 @@ TOP_PX, BOTTOM_PX = 64, 32
 """The viewer's top bar and tab bar above the tab's views, the collapsed time panel below."""
 TITLE_PX, INSET_PX = 30, 4
 """A view's title bar (and a margin), the margin kept off a cell's other sides (px)."""
-LINE_PX = 100
-"""Pixels of one colour that make a drawn series: a legend swatch has about 45."""
+LINE_SPAN_PX = 25
+"""Width (px) a colour must span in a view to be a drawn series: a legend swatch or an
+instant's marker spans about 10."""
 
 pytestmark = pytest.mark.slow
 
@@ -53,17 +54,27 @@ def _tool():
     return module
 
 
-def pixels_of(image: np.ndarray, rgb: tuple[int, int, int], tolerance: int = 30) -> int:
-    """Pixels of ``image`` (floats 0..1) within ``tolerance`` of ``rgb`` (0..255): a line's
-    anti-aliased edge included, no grey (text, grid) for any palette colour."""
-    pixels = (image[..., :3] * 255).round().astype(int)
-    return int(np.all(np.abs(pixels - np.array(rgb)) <= tolerance, axis=-1).sum())
+def mask_of(image: np.ndarray, rgb: tuple[int, int, int], tolerance: float = 30.0) -> np.ndarray:
+    """Pixels of ``image`` (floats 0..1) drawn in ``rgb`` (0..255) over the white background,
+    at least 35 % opaque: a thin line is anti-aliased into lighter shades of its colour, while
+    grey (text, grid) is off that colour's direction from white."""
+    ink = 255.0 - image[..., :3] * 255.0
+    direction = 255.0 - np.asarray(rgb, dtype=float)
+    alpha = ink @ direction / (direction @ direction)
+    off = np.linalg.norm(ink - alpha[..., None] * direction, axis=-1)
+    return (alpha > 0.35) & (off < tolerance)
 
 
-def coloured(image: np.ndarray) -> int:
-    """Saturated pixels (a plotted line in any colour; text, grid and background are grey)."""
+def saturated(image: np.ndarray) -> np.ndarray:
+    """Pixels of a line in any colour (text, grid and background are grey)."""
     rgb = image[..., :3]
-    return int(((rgb.max(axis=-1) - rgb.min(axis=-1)) > 0.25).sum())
+    return (rgb.max(axis=-1) - rgb.min(axis=-1)) > 0.25
+
+
+def span_px(mask: np.ndarray) -> int:
+    """How many pixel columns hold the colour: a plotted line runs across the view, while the
+    legend's swatches are stacked in one narrow column and an instant's marker is a dot."""
+    return int(mask.any(axis=0).sum())
 
 
 def view_cells(tab: str) -> list[tuple[rrb.View, np.s_]]:
@@ -92,11 +103,13 @@ def view_cells(tab: str) -> list[tuple[rrb.View, np.s_]]:
 
 
 def expected_colours(view: rrb.View) -> tuple[tuple[int, int, int], ...]:
-    """The palette colours a view's series are drawn in (empty: automatic colours or text)."""
+    """The palette colours a view's series are drawn in (empty: automatic colours, or text)."""
     origin = str(view.origin)
+    if origin.startswith("/hinge_states"):
+        return (palette.MEASURED, palette.A_PRIORI)
     if origin.startswith(("/residuals", "/pose_errors")):
         return (palette.RESIDUAL,)
-    if origin.startswith(("/hinge_states", "/root")):
+    if origin.startswith("/root"):
         return (palette.MEASURED,)
     if origin.startswith("/energy"):
         return (palette.A_PRIORI,)
@@ -113,13 +126,11 @@ def check_tab(tab: str, image: np.ndarray) -> None:
             assert dark > 500, f"{name}: no text rendered ({dark} dark pixels)"
         elif colours := expected_colours(view):
             for rgb in colours:
-                count = pixels_of(image[cell], rgb)
-                assert count > LINE_PX, f"{name}: no series drawn in {rgb} ({count} px)"
+                span = span_px(mask_of(image[cell], rgb))
+                assert span > LINE_SPAN_PX, f"{name}: no series drawn in {rgb} ({span} px wide)"
         else:
-            count = coloured(image[cell])
-            assert count > LINE_PX, f"{name}: no coloured series drawn ({count} px)"
-    if tab == "Hinge states":  # the prediction is drawn too, beside the measurement
-        assert pixels_of(image, palette.A_PRIORI) > LINE_PX * 3, f"{tab}: no prediction drawn"
+            span = span_px(saturated(image[cell]))
+            assert span > LINE_SPAN_PX, f"{name}: no coloured series drawn ({span} px wide)"
 
 
 @pytest.mark.skipif(
