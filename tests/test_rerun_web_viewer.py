@@ -2,11 +2,12 @@
 draws its data: served on 127.0.0.1 (tools/screenshot_rrd.py: the viewer hosted by
 ``rerun --web-viewer``, the file and the tab's blueprint over HTTP), each tab screenshotted in
 headless Chromium (software WebGL) once the viewer has ingested every row and the drawing has
-settled. Each view's cell of the screenshot must hold the palette colour of the series it
-plots across the view (wider than its legend swatches: a drawn line), the closure-error views (automatic
-axis colours) coloured lines, and the text tabs rendered text. The recording is the SYNTHETIC
-trial of tests/test_compare_session.py. Screenshots are kept in $ORIGAMI_SCREENSHOT_DIR when
-set (docs/review/ holds the reviewed ones, of the demo's comparison).
+settled. Each view's cell of the screenshot must hold a palette colour of the series it plots,
+across the view (wider than its legend swatches: a drawn line), and each of the tab's palette
+colours must be drawn in some view (a prediction equal to the measurement hides it in one);
+the closure-error views (automatic axis colours) coloured lines; the text tabs rendered text.
+The recording is the SYNTHETIC trial of tests/test_compare_session.py. Screenshots are kept in
+$ORIGAMI_SCREENSHOT_DIR when set (docs/review/ holds the ones the README shows).
 
 Opt-in (``ORIGAMI_WEB_VIEWER_TEST=1``), not part of ``make test`` even where Chromium is
 installed: each tab is a page load that takes 30-60 s on a quiet 2-core machine and several
@@ -105,32 +106,35 @@ def view_cells(tab: str) -> list[tuple[rrb.View, np.s_]]:
 def expected_colours(view: rrb.View) -> tuple[tuple[int, int, int], ...]:
     """The palette colours a view's series are drawn in (empty: automatic colours, or text)."""
     origin = str(view.origin)
-    if origin.startswith("/hinge_states"):
+    if origin.startswith(("/hinge_states", "/root")):
         return (palette.MEASURED, palette.A_PRIORI)
     if origin.startswith(("/residuals", "/pose_errors")):
         return (palette.RESIDUAL,)
-    if origin.startswith("/root"):
-        return (palette.MEASURED,)
     if origin.startswith("/energy"):
         return (palette.A_PRIORI,)
     return ()
 
 
 def check_tab(tab: str, image: np.ndarray) -> None:
-    """Every view of ``tab`` in ``image`` draws its data (see the module docstring)."""
+    """Every view of ``tab`` in ``image`` draws its data (see the module docstring): a view's
+    series in one of its palette colours at least (where the prediction equals the measurement
+    its line covers the other), and each of the tab's palette colours drawn in some view."""
     assert image.shape[:2] == (HEIGHT, WIDTH)
+    unseen = {rgb for view, _ in view_cells(tab) for rgb in expected_colours(view)}
     for view, cell in view_cells(tab):
         name = f"{tab}: view {view.name!r}"
         if isinstance(view, rrb.TextDocumentView | rrb.TextLogView):
             dark = int((image[cell][..., :3].mean(axis=-1) < 0.4).sum())
             assert dark > 500, f"{name}: no text rendered ({dark} dark pixels)"
         elif colours := expected_colours(view):
-            for rgb in colours:
-                span = span_px(mask_of(image[cell], rgb))
-                assert span > LINE_SPAN_PX, f"{name}: no series drawn in {rgb} ({span} px wide)"
+            spans = {rgb: span_px(mask_of(image[cell], rgb)) for rgb in colours}
+            drawn = {rgb for rgb, span in spans.items() if span > LINE_SPAN_PX}
+            assert drawn, f"{name}: no series drawn in {colours} (px wide: {spans})"
+            unseen -= drawn
         else:
             span = span_px(saturated(image[cell]))
             assert span > LINE_SPAN_PX, f"{name}: no coloured series drawn ({span} px wide)"
+    assert not unseen, f"{tab}: no view draws a series in {sorted(unseen)}"
 
 
 @pytest.mark.skipif(
