@@ -13,9 +13,10 @@ or a GPU (Chromium renders WebGL in software, SwiftShader). How, for rerun-sdk 0
   *file path* to ``rerun --web-viewer`` instead streams it through a gRPC proxy that, on a
   loaded machine, delivered it minutes later: the page showed the "Welcome" screen meanwhile.)
 * Waiting is on events, each with a timeout that fails loudly: the file fetched from the file
-  server; every row ingested (the viewer's own state, ``WebHandle.viewer_state()``, the Viewer
-  Control API's ``GetStateResponse``, reports the ``bag_time`` range of the recording, compared
-  with the file's last stamp); then, at the screenshot's size, the drawing settled (two
+  server; the blueprint active and every row ingested (the viewer's own state,
+  ``WebHandle.viewer_state()``, the Viewer Control API's ``GetStateResponse``, names the
+  blueprint's views and reports the ``bag_time`` range of the recording, compared with the
+  file's last stamp); then, at the screenshot's size, the drawing settled (two
   identical consecutive screenshots). The page is small while the rows arrive (software WebGL
   redraws every view as they do: a small page loads several times faster). The blueprint's
   time panel is in ``Following`` mode, so the time cursor ends on the last sample: the 3D view
@@ -411,7 +412,7 @@ def write_tab_recordings(rrd: Path, translations: list[Any], tabs: Sequence[str]
         path = folder / f"{tab_file_name(tab)}.rrd"
         rec = rr.RecordingStream(APPLICATION_ID, recording_id=store.recording_id,
                                  send_properties=False)
-        rec.set_sinks(rr.FileSink(str(path)))
+        rec.set_sinks(rr.FileSink(str(path)), default_blueprint=layout)  # before the rows
         rec.send_chunks(reader.stream(store=store))
         rec.send_blueprint(layout, make_active=True, make_default=True)
         rec.flush()
@@ -479,6 +480,8 @@ def screenshot_tabs(
 ) -> dict[str, Path]:
     """Screenshot ``rrd`` on each tab of its default blueprint, ``{tab: png path}`` (each tab a
     page load: tens of seconds in software WebGL on a 2-core machine, minutes under load)."""
+    from origami_sim.compare.rerun_log import blueprint
+
     if not rrd.is_file():
         raise FileNotFoundError(f"{rrd}: no such .rrd file")
     if not pngs:
@@ -495,6 +498,7 @@ def screenshot_tabs(
     last_ns, translations = last_stamp_ns(rrd)
     tabs = list(pngs)
     recordings = write_tab_recordings(rrd, translations, tabs, served)
+    scene = str(blueprint().root_container.contents[0].name).encode()  # the 3D view's title
     files = FileServer(served)
     browser: DevTools | None = None
     try:
@@ -507,11 +511,13 @@ def screenshot_tabs(
 
                 def ingested(page: ViewerPage = page) -> bool | None:
                     state = page.viewer_state()
-                    span = timeline_ranges(state).get("bag_time") if state else None
+                    if not state or scene not in state:  # not yet the file's blueprint
+                        return None
+                    span = timeline_ranges(state).get("bag_time")
                     return True if span is not None and span[1] >= last_ns else None
 
                 wait_for(f"tab {tab!r}: the viewer ingesting {rrd} (bag_time up to {last_ns} "
-                         "ns)", ingested, timeout_s)
+                         "ns) with its blueprint", ingested, timeout_s)
                 page.resize(width, height)
                 image = settled(page, timeout_s, f"tab {tab!r}")
                 page.close()
