@@ -28,8 +28,11 @@ import pytest
 import rerun.blueprint as rrb
 from matplotlib.image import imread
 from origami_msgs_py import palette
-from origami_sim.compare.rerun_log import TABS, blueprint
-from test_compare_session import run_session, synthetic_trial
+from origami_sim.compare.geometry import scene_geometry
+from origami_sim.compare.rerun_log import TABS, RerunLog, blueprint
+from origami_sim.compare.session import ComparisonSession
+from origami_sim.compare.summary import format_markdown
+from test_compare_session import synthetic_trial
 
 REPO = Path(__file__).resolve().parents[1]
 WIDTH, HEIGHT = 1200, 800
@@ -148,7 +151,13 @@ def check_tab(tab: str, image: np.ndarray) -> None:
 @pytest.mark.timeout(3600)
 def test_web_viewer_draws_every_view_of_every_tab(tmp_path: Path) -> None:
     rrd = tmp_path / "synthetic.rrd"
-    run_session(synthetic_trial(), rrd)
+    log = RerunLog(rrd, geometry=scene_geometry(None), recording_name="synthetic_trial")
+    session = ComparisonSession(log=log)
+    for topic, sample in synthetic_trial():
+        session.on_sample(topic, sample)
+    session.finish()
+    log.metrics_document(format_markdown(session.values()))  # as the comparator and trial do
+    log.close()
     keep = os.environ.get("ORIGAMI_SCREENSHOT_DIR")
     folder = Path(keep) if keep else tmp_path
     tool = _tool()
