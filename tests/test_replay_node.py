@@ -150,8 +150,11 @@ def test_every_message_arrives_byte_equal_in_order_with_clock_and_release(
     assert ros_graph.spin_until(summary.exists, timeout=30.0), ros_graph.log("replay")
     published = {t: c["published"] for t, c in json.loads(summary.read_text())["topics"].items()}
     # What the replay published and is still in flight arrives: wait for it, not a fixed time.
+    derived = {contract.MEASURED_HINGE_STATES.name: 99, contract.RELEASE.name: 1}  # see below
     assert ros_graph.spin_until(
-        lambda: all(len(receiver.received[t]) >= published[t] for t in TOPICS), timeout=10.0
+        lambda: all(len(receiver.received[t]) >= published[t] for t in TOPICS)
+        and all(len(receiver.received[t]) >= n for t, n in derived.items()),
+        timeout=10.0,
     ), (published, {t: len(v) for t, v in receiver.received.items()})
     with Bag(bag) as b:
         recorded = {t: [m.data for m in b.messages([t])] for t in TOPICS}

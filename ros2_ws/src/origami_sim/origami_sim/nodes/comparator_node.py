@@ -198,7 +198,7 @@ def _panel(topic: str, msgtype: str) -> str | None:
 def main(args: list[str] | None = None) -> int:
     """Console entry: ``comparator --ros-args -p name:=value ...``.
 
-    SIGINT / SIGTERM before the node is made exit at once (nothing created yet); afterwards
+    SIGINT / SIGTERM before the node is made exit at once (nothing received yet); afterwards
     they only raise a flag: the loop then takes every message already delivered (so nothing
     that reached the process is dropped), finishes the bag, the .rrd and the summary, and
     exits 0. A second signal is ignored while the outputs are being closed.
@@ -208,8 +208,11 @@ def main(args: list[str] | None = None) -> int:
 
 def _compare(signals: StopSignals) -> int:
     stop = threading.Event()
-    signals.running(stop.set)  # from here a signal never cuts the outputs short
     node = ComparatorNode()
+    # From here a signal never cuts the outputs short. Before, it exits at once: nothing was
+    # received yet (a bag begun then is finished by `vicon_bag_check --repair`), and making the
+    # node takes up to 2 s (the model, Rerun's blueprint), the whole budget of a prompt stop.
+    signals.running(stop.set)
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     failure: OutputError | None = None

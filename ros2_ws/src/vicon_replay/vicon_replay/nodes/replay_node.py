@@ -25,10 +25,10 @@ import sys  # noqa: E402
 import threading  # noqa: E402
 from typing import Any  # noqa: E402
 
-import rclpy  # noqa: E402
 from origami_msgs_py import contract, parameters  # noqa: E402
 from origami_msgs_py.bagio import BagError  # noqa: E402
 from origami_msgs_py.convert import rclpy_class  # noqa: E402
+from origami_msgs_py.node_program import NodeProgram  # noqa: E402
 from origami_msgs_py.output_files import OutputError  # noqa: E402
 from origami_msgs_py.readiness import ReadinessReporter  # noqa: E402
 from origami_sim.measured.release import Release  # noqa: E402
@@ -37,7 +37,6 @@ from rclpy.duration import Duration  # noqa: E402
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 from rclpy.parameter import Parameter  # noqa: E402
-from rclpy.signals import SignalHandlerOptions  # noqa: E402
 from rosgraph_msgs.msg import Clock  # noqa: E402
 from std_srvs.srv import SetBool, Trigger  # noqa: E402
 
@@ -45,7 +44,9 @@ from vicon_replay.replay_options import NODE_NAME, PARAMETERS, SUMMARY, ReplayOp
 from vicon_replay.replay_session import ReplaySession, RigReplayError, Route  # noqa: E402
 from vicon_replay.schedule import NS_PER_S  # noqa: E402
 
-EXIT_OK, EXIT_BAG, EXIT_PARAMETER = 0, 1, 2
+EXIT_OK, EXIT_BAG = 0, 1
+PROGRAM = NodeProgram(NODE_NAME, SUMMARY, PARAMETERS,
+                      refusals=(BagError, OutputError, RigReplayError))
 
 
 class ReplayNode(Node):
@@ -184,30 +185,19 @@ def main(args: list[str] | None = None) -> int:
     once), then the summary is printed and reliable subscribers get time to acknowledge; a
     second signal ends at once.
     """
-    argv = sys.argv[1:] if args is None else args
-    if parameters.wants_help(argv):
-        print(parameters.help_text(NODE_NAME, SUMMARY, PARAMETERS), end="")
-        return EXIT_OK
-    stop = EARLY_STOP or StopSignals(NODE_NAME).install()
-    try:
-        rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
-    except Exception as exc:  # rcl's parse errors of --ros-args come as a private RCLError
-        print(f"{NODE_NAME}: error: {exc}", file=sys.stderr)
-        return EXIT_BAG
+    return PROGRAM.main(args, EARLY_STOP, _replay)
+
+
+def _replay(signals: StopSignals) -> int:
     # Bound how long another thread (executor, measurements) can hold the GIL while a
     # deadline comes up: 0.2 ms instead of CPython's 5 ms.
     sys.setswitchinterval(2e-4)
-    try:
-        node = ReplayNode()
-    except (BagError, OutputError, RigReplayError, parameters.ParameterError) as exc:
-        print(f"{NODE_NAME}: error: {exc}", file=sys.stderr)
-        rclpy.try_shutdown()
-        return EXIT_PARAMETER if isinstance(exc, parameters.ParameterError) else EXIT_BAG
+    node = ReplayNode()
     executor = SingleThreadedExecutor()
     executor.add_node(node)
     spinner = threading.Thread(target=_spin, args=(executor,), daemon=True)
     spinner.start()
-    stop.running(node.player.stop)
+    signals.running(node.player.stop)
     node.session.raise_priority(node.get_logger().warning)
     code = EXIT_OK
     try:
@@ -219,8 +209,8 @@ def main(args: list[str] | None = None) -> int:
     try:
         summary = node.session.summary()
     except OutputError as exc:  # the summary file could not be written: say so, keep the text
-        print(f"{NODE_NAME}: error: {exc}", file=sys.stderr)
-        summary, code = node.session.summary(write=False), EXIT_BAG
+        code = PROGRAM.error(exc, EXIT_BAG)
+        summary = node.session.summary(write=False)
     print(summary, flush=True)
     node.get_logger().info(summary)
     if (reason := node.session.unmeasured_reason()) is not None:  # a failure through a rig
@@ -238,7 +228,6 @@ def _close(node: Node, executor: SingleThreadedExecutor, spinner: threading.Thre
     spinner.join(timeout=5.0)
     if not spinner.is_alive():
         node.destroy_node()
-    rclpy.try_shutdown()
 
 
 def _spin(executor: SingleThreadedExecutor) -> None:
