@@ -23,6 +23,7 @@ Synthetic data: the bags are origami_synth's (seed 20200211), labelled as such.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import subprocess
 import sys
@@ -44,14 +45,36 @@ def main() -> int:
     ap.add_argument("--coverage-trials", type=int, default=30,
                     help="campaign trials fitted for the coverage (full mode)")
     ap.add_argument("--skip-loo", action="store_true", help="skip the leave-one-out part")
-    ap.add_argument("--per-orientation", type=int, default=3,
-                    help="shipped trials per orientation used (default all 3)")
+    ap.add_argument("--per-orientation", type=int, default=None,
+                    help="shipped trials per orientation used (default all 3; --quick: 2)")
+    ap.add_argument("--max-nfev", type=int, default=None,
+                    help="residual evaluations per local run (default 30; --quick: 3)")
+    ap.add_argument("--workers", type=int, default=None,
+                    help="run the simulations on a local Dask cluster of this many processes")
+    ap.add_argument("--scheduler", help="run the simulations on an existing Dask scheduler")
     args = ap.parse_args()
+    if args.per_orientation is None:
+        args.per_orientation = 2 if args.quick else 3
+    if args.max_nfev is None:
+        args.max_nfev = 3 if args.quick else 30
+    with contextlib.ExitStack() as stack:
+        map_fn = None
+        if args.workers or args.scheduler:
+            from origami_twin.execution import ClusterSettings, open_pool
+
+            cluster = ClusterSettings(scheduler=args.scheduler, n_workers=args.workers,
+                                      progress=False, log=print)
+            map_fn = stack.enter_context(open_pool(cluster)).map
+        return _run(args, map_fn)
+
+
+def _run(args: argparse.Namespace, map_fn) -> int:
+    """The three parts (see the module docstring); ``map_fn`` None runs them in this process."""
 
     from origami_sim.simulate import SimOptions, simulate
 
     simulate("cup_down", options=SimOptions(duration=0.01))  # warm the numba cache first
-    from origami_twin.calibration.fit import FitSettings, fit
+    from origami_twin.calibration.fit import FitSettings, fit, serial_map
     from origami_twin.calibration.run import default_parameters, truth_check
     from origami_twin.calibration.trials import load_trial
     from origami_twin.calibration.uncertainty import analyse
@@ -61,14 +84,15 @@ def main() -> int:
         uncalibrated_metrics,
     )
 
+    map_fn = map_fn or serial_map
     settings = FitSettings(screen=1 if args.quick else 4, starts=1 if args.quick else 2,
-                           max_nfev=4 if args.quick else 30, margin_s=0.1 if args.quick else 0.25)
+                           max_nfev=args.max_nfev, margin_s=0.1 if args.quick else 0.25)
     bags = sorted(p for p in (ROOT / "bags").iterdir() if (p / "truth.yaml").is_file()
                   and int(p.name.rsplit("_", 1)[-1]) <= args.per_orientation)
     trials = [load_trial(b) for b in bags]
     print(f"[1] joint calibration of {len(trials)} shipped trials (synthetic, seed 20200211)")
     t0 = time.perf_counter()
-    joint = fit(trials, default_parameters(len(trials)), settings, progress=print)
+    joint = fit(trials, default_parameters(len(trials)), settings, map_fn, progress=print)
     wall = time.perf_counter() - t0
     unc = analyse(joint)
     metrics = fitted_metrics(joint)
@@ -81,7 +105,8 @@ def main() -> int:
     self_err = max(abs(m.deploy_error_ms) for m in metrics)
     print(f"  joint fit: {joint.evaluations} simulations, {wall:.1f} s wall")
     print("[2] coverage of the truth by the 2-sigma intervals")
-    rows = truth_check(joint, unc) if args.quick else _campaign_coverage(args, joint, settings)
+    rows = (truth_check(joint, unc) if args.quick
+            else _campaign_coverage(args, joint, settings, map_fn))
     judged = [r for r in rows if r["identifiable"]]
     inside = [r for r in judged if r["inside_2sigma"]]
     for r in rows:
@@ -99,8 +124,8 @@ def main() -> int:
     if not args.skip_loo:
         print("[3] leave-one-trial-out prediction")
         held = leave_one_out(trials, default_parameters(len(trials) - 1),
-                             replace(settings, max_nfev=max(4, settings.max_nfev // 2)),
-                             warm=joint, progress=print)
+                             replace(settings, max_nfev=max(2, settings.max_nfev // 2)),
+                             map_fn=map_fn, warm=joint, progress=print)
         errs = np.array([h.metrics.deploy_error_ms for h in held])
         loo_err = float(np.sqrt(np.nanmean(errs**2)))
         loo_cov = float(np.mean([h.inside_band for h in held]))
@@ -133,7 +158,7 @@ def _pooled_sd(trials, truth: dict[str, float]) -> float:
     return float(np.sqrt(ss / dof)) if dof > 0 else float("nan")
 
 
-def _campaign_coverage(args: argparse.Namespace, joint, settings) -> list[dict]:
+def _campaign_coverage(args: argparse.Namespace, joint, settings, map_fn) -> list[dict]:
     """Self-fits of the full campaign's trials with the joint fit's shared shape fixed."""
     from origami_twin.calibration.fit import fit
     from origami_twin.calibration.parameters import DEFAULT_SELF_FIT, parameter_set
@@ -155,7 +180,7 @@ def _campaign_coverage(args: argparse.Namespace, joint, settings) -> list[dict]:
     rows: list[dict] = []
     bags = sorted(p for p in folder.iterdir() if (p / "truth.yaml").is_file())
     for bag in bags[: args.coverage_trials]:
-        res = fit([load_trial(bag)], pset, replace(settings, screen=2, starts=1))
+        res = fit([load_trial(bag)], pset, replace(settings, screen=2, starts=1), map_fn)
         rows += truth_check(res, analyse(res))
         print(f"  {bag.name}: fitted ({res.evaluations} simulations)")
     if tmp is not None:

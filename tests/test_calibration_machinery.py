@@ -59,7 +59,6 @@ def _trial(name: str, orientation: str, scale: float, fold_deg: float, offset: f
 @pytest.fixture
 def trials(monkeypatch: pytest.MonkeyPatch) -> list[CalibrationTrial]:
     monkeypatch.setattr(fit_module, "simulate_trial", fake_simulate)
-    monkeypatch.setattr(validation, "simulate_trial", fake_simulate)
     rng = np.random.default_rng(7)
     scales = 1.0 + 0.06 * rng.standard_normal(6)
     return [_trial(f"{o}_{k}", o, s, 179.0 if o == "cup_down" else 177.0, 0.004, rng)

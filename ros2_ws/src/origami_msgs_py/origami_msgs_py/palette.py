@@ -18,6 +18,10 @@ CALIBRATED: RGB = (0, 158, 115)
 """A prediction with calibrated hinge coefficients: bluish green."""
 RESIDUAL: RGB = (204, 121, 167)
 """Measured minus predicted (residuals, pose errors): reddish purple."""
+SELF_FIT: RGB = (213, 94, 0)
+"""A twin fitted to the very trial it is drawn with (the calibration's own fit, not a
+prediction): vermillion. Beside the four roles, not one of them: it shares the warm side of the
+wheel with orange and is told apart by lightness (Okabe-Ito vermillion)."""
 MARKER: RGB = (230, 230, 230)
 """Raw motion-capture markers: light grey (data, not a comparison role)."""
 
@@ -34,6 +38,7 @@ COLOR_NAMES: dict[RGB, str] = {
     A_PRIORI: "orange",
     CALIBRATED: "green",
     RESIDUAL: "purple",
+    SELF_FIT: "vermillion",
 }
 
 

@@ -14,8 +14,14 @@ open them. Ctrl-C stops everything cleanly at any moment; what was received is k
 
 Usage: ``python -m origami_twin.demo --out out [--bags bags | --bag bags/<trial>] [--rate 1.0]
 [--force]`` (default trial: the first of ``./bags`` by recorded trial id).
+Then the trial beside its three twins (:mod:`origami_twin.calibration.three_twins`): the
+a-priori one, the one calibrated on the other trials (leave-one-out) and the one fitted to the
+trial itself, a console table (deployment time, theta1 RMSE, position RMSE) and ``twins.rrd``
+(one palette colour each); ``--calibration fresh`` calibrates them now, ``off`` skips them.
+
 Outputs in ``--out``: ``comparison.rrd``, ``comparison_bag/``, ``summary.json``,
-``replay_summary.json`` (what was replayed), ``logs/<process>.log``; the outputs of an earlier
+``replay_summary.json`` (what was replayed), ``twins.rrd``, ``twins.json``,
+``logs/<process>.log``; the outputs of an earlier
 run are replaced only with ``--force`` (``make demo`` passes it), and an unwritable ``--out`` is
 one line and exit 1 before anything starts.
 """
@@ -50,6 +56,9 @@ from origami_twin.graph import (
 
 BAGS = Path("bags")
 """Where trials are looked for by default: ``bags/`` of the current directory."""
+FITS = Path("fits") / "demo"
+"""Where the shipped calibrated twins are looked for: ``fits/demo/<trial>/`` of the current
+directory (:mod:`origami_twin.calibration.three_twins`)."""
 REPLAY_SUMMARY = "replay_summary.json"
 """The replay's summary file in the output folder (what was replayed, per topic)."""
 
@@ -313,7 +322,8 @@ class Demo:
         out = self.out
         check_outputs(
             out / "comparison_bag",
-            [out / "comparison.rrd", out / "summary.json", out / REPLAY_SUMMARY],
+            [out / "comparison.rrd", out / "summary.json", out / REPLAY_SUMMARY,
+             out / "twins.rrd", out / "twins.json"],
             self.force,
         )
         print(f"origami twin demo: {self.bag} at {self.rate}x, ROS_DOMAIN_ID={self.domain}")
@@ -425,6 +435,26 @@ def replayed_counts(summary_file: Path) -> dict[str, int]:
         raise DemoError(f"{summary_file}: not a vicon_replay summary ({exc})") from exc
 
 
+def show_calibrated_twins(bag: Path, bags: Path, out: Path, fits: Path, fresh: bool) -> None:
+    """Print the trial beside its a-priori, leave-one-out and self-fit twins and write
+    ``twins.rrd`` / ``twins.json`` (:mod:`origami_twin.calibration.three_twins`); a missing or
+    stale calibration is one line saying how to make it, and the replay's outputs stand."""
+    from origami_twin.calibration import three_twins
+
+    folder = fits / bag.name
+    try:
+        if fresh:
+            folder = three_twins.make(bag, bags, out / "calibration",
+                                      progress=lambda line: print(f"  {line}", flush=True))
+        table = three_twins.show(bag, folder, bags, out)
+    except (three_twins.TwinFilesError, ValueError) as exc:
+        print(f"\ncalibrated twins not shown: {exc}")
+        return
+    print("\n" + table)
+    print(f"  {out / 'twins.rrd'}   review:  rerun {out / 'twins.rrd'}\n"
+          f"  {out / 'twins.json'}   the twins' metrics and hinge sets")
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Command line (see the module docstring)."""
     parser = argparse.ArgumentParser(description="Replay a deployment bag through the twin.")
@@ -438,6 +468,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         "--viewer-url", default="", help="also stream to a viewer: rerun+http://HOST:PORT/proxy"
     )
     parser.add_argument("--force", action="store_true", help="replace an earlier run's outputs")
+    parser.add_argument(
+        "--calibration", choices=("shipped", "fresh", "off"), default="shipped",
+        help="the calibrated twins shown beside the a-priori one: the shipped files of --fits "
+        "(default), a fresh calibration on the other trials (minutes), or none",
+    )
+    parser.add_argument("--fits", type=Path, default=FITS,
+                        help="folder of the shipped calibrated twins (default: ./fits/demo)")
     args = parser.parse_args(argv)
     if not args.rate > 0.0:
         parser.error(f"--rate must be positive, got {args.rate}")
@@ -449,9 +486,13 @@ def main(argv: Sequence[str] | None = None) -> int:
         with claim_domain(args.domain_id) as domain:
             demo = Demo(bag, args.out.resolve(), args.rate, domain, args.viewer_url, args.force)
             try:
-                return demo.run()
+                code = demo.run()
             finally:
                 demo.stop_all()
+        if code == 0 and args.calibration != "off":
+            show_calibrated_twins(bag, bag.parent, args.out.resolve(), args.fits,
+                                  args.calibration == "fresh")
+        return code
     except KeyboardInterrupt:
         print("\ninterrupted: the processes were stopped cleanly; partial outputs are kept")
         if demo is not None:

@@ -21,15 +21,17 @@ import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
-from origami_msgs_py import contract
+from origami_msgs_py import contract, palette
 
 from origami_twin.calibration.fit import FitResult
 from origami_twin.calibration.twin import SimulatedTrial
 from origami_twin.calibration.uncertainty import Uncertainty
 
-COLOURS = {"measured": (31, 119, 180), "calibrated": (44, 160, 44), "apriori": (214, 39, 40),
-           "held_out": (148, 103, 189)}
-"""One colour per twin (RGB 0-255), in the PNGs and the Rerun recording."""
+COLOURS = {"measured": palette.MEASURED, "calibrated": palette.SELF_FIT,
+           "apriori": palette.A_PRIORI, "held_out": palette.CALIBRATED}
+"""One colour per twin (RGB 0-255, the suite's palette), in the PNGs and the Rerun recording:
+the fit to the trials themselves is the palette's self-fit colour, a prediction of a trial the
+fit has not seen its calibrated colour."""
 PLOTTED = ("fold_4_3/theta1", "fold_2_1/angle", "fold_1_4/angle", "fold_3_2/angle")
 
 

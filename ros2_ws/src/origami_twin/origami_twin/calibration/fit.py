@@ -44,6 +44,30 @@ def serial_map(fn: Callable[[T], R], items: Sequence[T]) -> list[R]:
 
 
 @dataclass(frozen=True)
+class SimulationJob:
+    """One independent simulation of the fit: everything a worker process needs (picklable).
+
+    Attributes:
+        trial: the trial (its stamps, release, root pose, rig gravity).
+        values: every catalogue value (SI) of the candidate for this trial.
+        law: fold 4-3 primary-moment law.
+        window_s: simulated time after the release (s).
+        engine: integration settings.
+    """
+
+    trial: CalibrationTrial
+    values: Mapping[str, float]
+    law: str
+    window_s: float
+    engine: EngineSettings
+
+
+def run_simulation_job(job: SimulationJob) -> SimulatedTrial:
+    """Run one :class:`SimulationJob` (a module-level function: a Dask worker imports it)."""
+    return simulate_trial(job.trial, job.values, job.law, job.window_s, settings=job.engine)
+
+
+@dataclass(frozen=True)
 class FitSettings:
     """How a fit runs (SI).
 
@@ -186,13 +210,9 @@ class Evaluator:
     def simulate(self, tasks: Sequence[tuple[int, np.ndarray]]) -> list[SimulatedTrial]:
         """Simulate each (trial index, unknowns SI) task."""
         pb = self.problem
-
-        def one(task: tuple[int, np.ndarray]) -> SimulatedTrial:
-            i, x = task
-            return simulate_trial(pb.trials[i], pb.values(x, i), pb.pset.law, pb.windows[i],
-                                  settings=pb.settings.engine)
-
-        sims = self.map_fn(one, list(tasks))
+        jobs = [SimulationJob(pb.trials[i], pb.values(x, i), pb.pset.law, pb.windows[i],
+                              pb.settings.engine) for i, x in tasks]
+        sims = self.map_fn(run_simulation_job, jobs)
         self.evaluations += len(tasks)
         for sim in sims:
             if sim.error:

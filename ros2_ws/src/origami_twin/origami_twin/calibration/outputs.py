@@ -4,7 +4,9 @@ The hinge-set file is a ``laws:`` coefficient file (:mod:`origami_sim.hinges.loa
 4-3 with the Kapton folds' laws (``other_folds``) and the rig's loads (``lab_loads``), so
 ``--hinge-set fits/calibrated.yaml`` (batch, campaign, report) and ``hinge_set:=...yaml`` (the
 simulator node) load it as they load any set. Its ``provenance`` (trials and their sha256,
-software version, command), ``parameters`` (value, sigma or the reason it has none, unit) and
+software version, command), ``parameters`` (value, sigma or the reason it has none, unit),
+``trial_start`` (the fold 4-3 angle at release and the release-time offset the written values
+start a trial from: the trial's own for a fit to it, the training mean for a new trial) and
 ``fit`` (metrics) are documentation the loader ignores.
 """
 
@@ -26,6 +28,8 @@ from origami_twin.calibration.twin import VARIANT, hinge_set_document
 from origami_twin.calibration.uncertainty import Uncertainty
 from origami_twin.calibration.validation import HeldOut, TrialMetrics
 
+MEASURED_START = "measured"
+"""``trial_start.initial_fold`` of a file for new trials: each starts from its measured fold."""
 SYNTHETIC_NOTE = ("fitted to SYNTHETIC trials (origami_synth, labelled in each bag); the "
                   "parameters have a known truth, see bags/README.md")
 
@@ -101,6 +105,9 @@ def write_hinge_set(
             **({"note": SYNTHETIC_NOTE} if synthetic else {}),
         },
         "parameters": parameter_table(unc),
+        "trial_start": {"initial_fold": (f"{values['initial_fold']!r} rad" if trial is not None
+                                         else MEASURED_START),
+                        "release_offset": f"{values['release_offset']!r} s"},
         "fit": {
             "cost": result.cost, "reduced_chi2": unc.reduced_chi2, "dof": unc.dof,
             "simulations": result.evaluations, "penalised_candidates": len(result.rejected),

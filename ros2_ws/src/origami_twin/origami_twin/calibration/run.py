@@ -198,11 +198,15 @@ def demo_twins(
     out_dir: str | Path,
     settings: FitSettings | None = None,
     *,
+    self_settings: FitSettings | None = None,
     map_fn: MapFn = serial_map,
     progress: Callable[[str], None] | None = None,
 ) -> DemoTwins:
     """(a) The twin calibrated leave-one-out on ``other_bags``, (b) the twin fitted to
-    ``trial_bag`` itself with the shape (peak ratio, preload, stop) of (a) held fixed."""
+    ``trial_bag`` itself with the shape (peak ratio, preload, stop) of (a) held fixed.
+
+    ``settings`` run (a); ``self_settings`` (b) (default: ``settings`` with two screened
+    candidates and one local run)."""
     out = Path(out_dir)
     settings = settings or FitSettings()
     others = [load_trial(b) for b in other_bags]
@@ -212,7 +216,7 @@ def demo_twins(
     shared = loo.result.shared_values()
     fixed = {p.name: shared[p.name] for p in loo.result.problem.pset.shared}
     own = parameter_set(DEFAULT_SELF_FIT, fixed=fixed)
-    warm = replace(settings, screen=2, starts=1)
+    warm = self_settings or replace(settings, screen=2, starts=1)
     mine = calibrate([trial_bag], own, warm, out / "self_fit", map_fn=map_fn, progress=progress,
                      command="origami_twin.calibration.run.demo_twins", plots=False)
     return DemoTwins(loo.files["hinge_set"], mine.files["hinge_set"], loo, mine)

@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 import yaml
 from origami_msgs_py import contract
-from origami_msgs_py.samples import HingeStates
+from origami_msgs_py.samples import HingeStates, PanelPose
 from origami_sim.compare.metrics import MetricSettings
 from origami_sim.model.prototype import PrototypeModel, load_model
 from scipy.spatial.transform import Rotation
@@ -56,6 +56,9 @@ class CalibrationTrial:
         offload_line_length_m: the rig's offload lines (m), None when unknown or absent.
         truth: the synthetic truth parameters when the bag carries them (to score a fit).
         deploy_threshold_rad: the deployment definition (rad).
+        panel_positions: (n, 4, 3) measured origins of the panels
+            :data:`origami_msgs_py.contract.PANELS` in world (m) on ``t``; NaN where a panel has
+            no pose (occluded, dropped frame); None when not read.
     """
 
     name: str
@@ -72,6 +75,7 @@ class CalibrationTrial:
     offload_line_length_m: float | None
     truth: dict[str, Any] = field(default_factory=dict)
     deploy_threshold_rad: float = DEPLOY_THRESHOLD_RAD
+    panel_positions: np.ndarray | None = None
 
     @property
     def deployment_time(self) -> float:
@@ -153,6 +157,12 @@ def load_trial(bag: str | Path, model: PrototypeModel | None = None) -> Calibrat
     for s in states:
         k = int(np.rint((s.stamp_ns - grid[0]) / period))
         values[k] = np.asarray(s.position, float)
+    positions = np.full((grid.size, len(contract.PANELS), 3), np.nan)
+    for _, s in measured.samples:
+        if isinstance(s, PanelPose) and s.panel in contract.PANELS:
+            k = int(np.rint((s.stamp_ns - grid[0]) / period))
+            if 0 <= k < grid.size:
+                positions[k, contract.PANELS.index(s.panel)] = s.pose.translation
     release_ns = measured.start.stamp_ns
     t = (grid - release_ns) * 1e-9
     quiet = (t < -0.02) & np.all(np.isfinite(values), axis=1)
@@ -180,4 +190,5 @@ def load_trial(bag: str | Path, model: PrototypeModel | None = None) -> Calibrat
         release_state=release_state,
         root_pose=(Rotation.from_quat(pose.quaternion).as_matrix(), np.asarray(pose.translation)),
         gravity_m_per_s2=gravity, offload_line_length_m=line, truth=truth,
+        panel_positions=positions,
     )

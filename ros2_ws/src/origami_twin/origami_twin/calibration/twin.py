@@ -25,7 +25,7 @@ from origami_sim.hinges.base import HingeModel, LabLoads
 from origami_sim.hinges.loader import COEFFICIENT_DIR, HingeFileError, model_from_laws
 from origami_sim.hinges.registry import load_hinge_model
 from origami_sim.hinges.tape_spring import TapeGeometry
-from origami_sim.model.prototype import PrototypeModel, load_model
+from origami_sim.model.prototype import BODIES, PrototypeModel, load_model
 from origami_sim.simulate import DivergenceError, SimOptions, Simulation
 
 from origami_twin.calibration.parameters import SPLINE_KNOTS_DEG
@@ -119,11 +119,15 @@ class SimulatedTrial:
             within the deployment threshold, on the measured stamps (as for the measurement), or
             None.
         error: the divergence or law-building message, or None.
+        panel_positions: (n, 4, 3) origins of the panels :data:`origami_msgs_py.contract.PANELS`
+            in world (m) at ``trial.t``, NaN where the run did not reach (held still before the
+            release); None when the candidate was rejected before it ran.
     """
 
     states: np.ndarray
     deployment_time: float | None
     error: str | None = None
+    panel_positions: np.ndarray | None = None
 
 
 @dataclass(frozen=True)
@@ -193,8 +197,14 @@ def simulate_trial(
     # Clamped still before the true release.
     before = trial.t < t_sim[0]
     states[before] = np.array([hs[name][0] for name in contract.HINGE_STATES])
+    positions = np.full((n, len(contract.PANELS), 3), np.nan)
+    for k, panel in enumerate(contract.PANELS):
+        p = traj.samples.position[:, BODIES.index(panel)]  # (the rotations are not needed)
+        for axis in range(3):
+            positions[inside, k, axis] = np.interp(trial.t[inside], t_sim, p[:, axis])
+        positions[before, k] = p[0]
     deployment = deployment_time(trial.t, states[:, 0], trial.deploy_threshold_rad)
-    return SimulatedTrial(states, deployment, error)
+    return SimulatedTrial(states, deployment, error, positions)
 
 
 APRIORI_HINGE_SET = "physical"

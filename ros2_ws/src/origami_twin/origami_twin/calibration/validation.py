@@ -17,10 +17,18 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import stats
 
-from origami_twin.calibration.fit import FitResult, FitSettings, MapFn, fit, serial_map
+from origami_twin.calibration.fit import (
+    FitResult,
+    FitSettings,
+    MapFn,
+    SimulationJob,
+    fit,
+    run_simulation_job,
+    serial_map,
+)
 from origami_twin.calibration.parameters import ParameterSet
 from origami_twin.calibration.trials import CalibrationTrial
-from origami_twin.calibration.twin import SimulatedTrial, simulate_trial
+from origami_twin.calibration.twin import SimulatedTrial
 
 
 @dataclass
@@ -35,6 +43,8 @@ class TrialMetrics:
         deploy_error_ms: predicted - measured (ms), NaN when the prediction never deploys.
         overshoot_measured_deg, overshoot_predicted_deg: the largest theta1 over the window
             (deg): positive past the flat deployed sheet, negative = stops that far short of it.
+        position_rmse_mm: RMS over the window and the four panels of the distance between the
+            predicted and the measured panel origins (mm); NaN when either has no positions.
     """
 
     trial: str
@@ -45,6 +55,7 @@ class TrialMetrics:
     deploy_error_ms: float
     overshoot_measured_deg: float
     overshoot_predicted_deg: float
+    position_rmse_mm: float = float("nan")
 
 
 def trial_metrics(trial: CalibrationTrial, sim: SimulatedTrial, window_s: float) -> TrialMetrics:
@@ -56,6 +67,13 @@ def trial_metrics(trial: CalibrationTrial, sim: SimulatedTrial, window_s: float)
     rmse = float(np.degrees(np.sqrt(np.mean(err * err)))) if ok.any() else float("nan")
     measured = trial.deployment_time
     predicted = sim.deployment_time
+    position_rmse = float("nan")
+    if trial.panel_positions is not None and sim.panel_positions is not None:
+        dist = np.linalg.norm(sim.panel_positions[inside] - trial.panel_positions[inside], axis=2)
+        dist = dist[np.isfinite(trial.panel_positions[inside, :, 0])]
+        # A sample the prediction did not reach (divergence) counts as missing, not as zero.
+        if dist.size and np.isfinite(dist).all():
+            position_rmse = float(np.sqrt(np.mean(dist**2)) * 1e3)
     return TrialMetrics(
         trial=trial.name, orientation=trial.orientation, theta1_rmse_deg=rmse,
         deploy_measured_s=measured,
@@ -64,6 +82,7 @@ def trial_metrics(trial: CalibrationTrial, sim: SimulatedTrial, window_s: float)
         overshoot_measured_deg=float(np.degrees(np.nanmax(meas))),
         overshoot_predicted_deg=float(np.degrees(np.nanmax(pred))) if np.isfinite(pred).any()
         else float("nan"),
+        position_rmse_mm=position_rmse,
     )
 
 
@@ -150,8 +169,8 @@ def predict_held_out(
         hs.append(max(abs(par_span) * step, 1e-3 if n == "release_offset" else 1e-9))
     tasks = [dict(values)] + [dict(values, **{n: values[n] + h}) for n, h in
                               zip(directions, hs, strict=True)]
-    settings = pb.settings.engine
-    sims = map_fn(lambda v: simulate_trial(trial, v, pb.pset.law, window, settings=settings), tasks)
+    jobs = [SimulationJob(trial, v, pb.pset.law, window, pb.settings.engine) for v in tasks]
+    sims = map_fn(run_simulation_job, jobs)
     centre = sims[0]
     metrics = trial_metrics(trial, centre, window)
     d0 = centre.deployment_time

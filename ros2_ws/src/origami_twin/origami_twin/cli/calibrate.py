@@ -5,17 +5,25 @@ Examples::
     origami_calibrate bags/cup_down_01 bags/cup_up_01 --out fits
     origami_calibrate bags/* --out fits --validate loo transfer --mcmc
     origami_calibrate bags/cup_down_01 --parameters my_params.yaml --window 0.8 --out fits
+    origami_calibrate bags/* --out fits --workers 2              # a local Dask cluster
+    origami_calibrate bags/* --out fits --scheduler tcp://head:8786  # an existing one
 
 Writes ``<out>/calibrated.yaml`` (a hinge set: ``origami_batch --hinge-set <out>/calibrated.yaml``,
 ``origami_sim --ros-args -p hinge_set:=<out>/calibrated.yaml``), per-trial hinge sets for a joint
 fit, ``calibration.json``, PNG diagnostics and ``calibration.rrd``; prints the parameter table
 (unidentifiable parameters named, without sigma) and the calibrated-vs-a-priori metrics.
-Exit status: 0 done, 1 refused input (named on stderr), 2 bad arguments.
+
+The fit's independent simulations (the screened multi-start candidates, the forward-difference
+Jacobian columns, the held-out bands, the emcee walkers) run in this process by default, or on a
+Dask cluster (:mod:`origami_twin.execution`) with ``--workers N`` (an embedded local cluster of
+N processes) or ``--scheduler ADDRESS``; the result is the same either way.
+Exit status: 0 done, 1 refused input or no usable cluster (named on stderr), 2 bad arguments.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import logging
 import shlex
 import sys
@@ -23,7 +31,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 
-from origami_twin.calibration.fit import FitSettings
+from origami_twin.calibration.fit import FitSettings, serial_map
 from origami_twin.calibration.outputs import format_metrics, format_parameters
 from origami_twin.calibration.parameters import (
     CATALOGUE,
@@ -33,6 +41,7 @@ from origami_twin.calibration.parameters import (
 )
 from origami_twin.calibration.run import calibrate, default_parameters
 from origami_twin.calibration.trials import TrialRefusedError
+from origami_twin.execution import ClusterSettings, ExecutionError, open_pool
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -61,6 +70,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--mcmc-steps", type=int, default=40)
     p.add_argument("--no-plots", action="store_true", help="skip the PNGs and the Rerun file")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--scheduler", help="run the simulations on an existing Dask scheduler, e.g. "
+                   "tcp://host:8786 (default: in this process)")
+    p.add_argument("--workers", type=int, default=None,
+                   help="run the simulations on a local Dask cluster of this many processes")
     p.add_argument("-q", "--quiet", action="store_true")
     return p
 
@@ -90,12 +103,22 @@ def main(argv: Sequence[str] | None = None) -> int:
     settings = replace(FitSettings(), window_s=args.window, margin_s=args.margin,
                        starts=args.starts, screen=args.screen, max_nfev=args.max_nfev,
                        loss=args.loss, seed=args.seed)
+    if args.workers is not None and args.workers < 1:
+        print(f"origami_calibrate: --workers must be at least 1, got {args.workers}",
+              file=sys.stderr)
+        return 2
     mcmc = {"steps": args.mcmc_steps, "burn": max(1, args.mcmc_steps // 4)} if args.mcmc else None
     try:
-        cal = calibrate(args.bags, pset, settings, args.out, validate=args.validate, mcmc=mcmc,
-                        progress=say, plots=not args.no_plots,
-                        command=shlex.join(["origami_calibrate", *(argv or sys.argv[1:])]))
-    except (TrialRefusedError, ParameterError, ValueError) as err:
+        with contextlib.ExitStack() as stack:
+            map_fn = serial_map
+            if args.scheduler or args.workers:
+                cluster = ClusterSettings(scheduler=args.scheduler, n_workers=args.workers,
+                                          progress=False, log=say)
+                map_fn = stack.enter_context(open_pool(cluster)).map
+            cal = calibrate(args.bags, pset, settings, args.out, validate=args.validate,
+                            mcmc=mcmc, map_fn=map_fn, progress=say, plots=not args.no_plots,
+                            command=shlex.join(["origami_calibrate", *(argv or sys.argv[1:])]))
+    except (TrialRefusedError, ParameterError, ValueError, ExecutionError) as err:
         print(f"origami_calibrate: {err}", file=sys.stderr)
         return 1
     print(format_parameters(cal.uncertainty))
