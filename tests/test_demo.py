@@ -1,7 +1,8 @@
 """The main job end to end: ``python -m origami_twin.demo`` on the shipped default bag at 5x
 starts vicon_replay, origami_sim and the comparator as three processes and leaves the
 comparison bag (counts equal to what was replayed), a verified .rrd holding every stream with
-the bag's values, and the summary in one folder."""
+the bag's values, and the summary in one folder; then the trial beside its a-priori,
+leave-one-out and self-fit twins (table, twins.rrd, twins.json)."""
 
 from __future__ import annotations
 
@@ -57,3 +58,10 @@ def test_demo_replays_the_default_bag_through_three_processes(ros_graph, tmp_pat
     summary = json.loads((out / "summary.json").read_text())
     assert summary["recorded"] == recorded
     assert recorded.get("/predicted/hinge_states", 0) > 0, "the simulator published nothing"
+    # The trial beside its three twins (shipped calibration, fits/demo/cup_down_01).
+    assert "Calibrated twins: cup_down_01" in printed, printed
+    assert f"rerun {out / 'twins.rrd'}" in printed and (out / "twins.rrd").stat().st_size > 1000
+    twins = json.loads((out / "twins.json").read_text())["twins"]
+    assert list(twins) == ["a_priori", "leave_one_out", "self_fit"]
+    rmse = [twins[k]["metrics"]["theta1_rmse_deg"] for k in twins]
+    assert rmse[2] < rmse[1] < rmse[0], rmse  # the drop in residuals the demo shows

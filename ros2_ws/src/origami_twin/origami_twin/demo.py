@@ -57,8 +57,8 @@ from origami_twin.graph import (
 BAGS = Path("bags")
 """Where trials are looked for by default: ``bags/`` of the current directory."""
 FITS = Path("fits") / "demo"
-"""Where the shipped calibrated twins are looked for: ``fits/demo/<trial>/`` of the current
-directory (:mod:`origami_twin.calibration.three_twins`)."""
+"""Where the shipped calibrated twins are looked for: ``fits/demo/<trial>/`` beside the trial's
+bags folder (:mod:`origami_twin.calibration.three_twins`)."""
 REPLAY_SUMMARY = "replay_summary.json"
 """The replay's summary file in the output folder (what was replayed, per topic)."""
 
@@ -473,8 +473,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         help="the calibrated twins shown beside the a-priori one: the shipped files of --fits "
         "(default), a fresh calibration on the other trials (minutes), or none",
     )
-    parser.add_argument("--fits", type=Path, default=FITS,
-                        help="folder of the shipped calibrated twins (default: ./fits/demo)")
+    parser.add_argument("--fits", type=Path, default=None,
+                        help="folder of the shipped calibrated twins (default: fits/demo beside "
+                        "the trial's bags folder)")
     args = parser.parse_args(argv)
     if not args.rate > 0.0:
         parser.error(f"--rate must be positive, got {args.rate}")
@@ -490,7 +491,8 @@ def main(argv: Sequence[str] | None = None) -> int:
             finally:
                 demo.stop_all()
         if code == 0 and args.calibration != "off":
-            show_calibrated_twins(bag, bag.parent, args.out.resolve(), args.fits,
+            show_calibrated_twins(bag, bag.parent, args.out.resolve(),
+                                  args.fits or bag.parent.parent / FITS,
                                   args.calibration == "fresh")
         return code
     except KeyboardInterrupt:

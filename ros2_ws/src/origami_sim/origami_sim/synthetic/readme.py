@@ -63,29 +63,52 @@ def _trial_row(path: Path, truth: dict[str, Any]) -> str:
 
 
 CALIBRATION_SECTION = [
-    "## What a calibration can recover (`origami_calibrate`)",
-    "",
+    '## What a calibration can recover (`origami_calibrate`)',
+    '',
     "The truth uses the same kinds of terms as the calibration's parameter catalogue",
-    "(`origami_twin.calibration.parameters`), so these have a truth to recover:",
-    "",
-    "| calibrated parameter | truth in `truth.yaml` `parameters` | scope |",
-    "|---|---|---|",
-    "| `tape_modulus_scale` | `tape_stiffness_scale` | per trial |",
-    "| `tape_peak_to_steady` | `tape_peak_to_steady` | campaign |",
-    "| `preload_onset`, `preload_stiffness` | `closure_preload_from_rad`, "
-    "`closure_preload_stiffness_n_m_per_rad` | campaign |",
-    "| `damping_4_3`, `damping_kapton` | `fold_4_3_damping_n_m_s_per_rad`, "
-    "`kapton_damping_n_m_s_per_rad` | per trial |",
-    "| `stop_angle`, `stop_stiffness`, `stop_damping` | `stop_angle_rad`, "
-    "`stop_stiffness_n_m_per_rad`, `stop_damping_n_m_s_per_rad` | campaign |",
-    "| `offload_line_length` (gravity on) | `offload_line_length_m`, `gravity_m_per_s2` | per trial |",
-    "| `initial_fold` | `initial_fold_rad` | per trial |",
-    "| `release_offset` | `start_stamp_ns + release_time_s` minus the detected release | per trial |",
-    "",
-    "These have NO truth: `tape_prebuckling_scale` (the truth tapes have the beam stiffness",
-    "E I / L of their scaled modulus, i.e. a scale of exactly 1) and the alternative monotone",
-    "moment law `spline_moment_<k>` (the truth is the tape law; a spline fit can only be judged",
-    "by its residuals and predictions).",
+    '(`origami_twin.calibration.parameters`), so these have a truth to recover (the benchmark',
+    '`benchmarks/calibration.py` and `truth_check` in `origami_twin.calibration.run` score them):',
+    '',
+    '| calibrated parameter | truth in `truth.yaml` `parameters` | scope of the truth |',
+    '|---|---|---|',
+    '| `tape_modulus_scale` | `tape_stiffness_scale` | per trial |',
+    '| `tape_peak_to_steady` | `tape_peak_to_steady` | campaign |',
+    '| `tape_prebuckling_scale` | no key: exactly 1 (the truth tape laws carry no '
+    '`linear_stiffness`, so their pre-buckling stiffness is the default E I / L of their '
+    'scaled modulus) | campaign |',
+    '| `preload_onset`, `preload_stiffness` | `closure_preload_from_rad`, '
+    '`closure_preload_stiffness_n_m_per_rad` | campaign |',
+    '| `damping_4_3`, `damping_kapton` | `fold_4_3_damping_n_m_s_per_rad`, '
+    '`kapton_damping_n_m_s_per_rad` (one value for the three Kapton folds) | per trial |',
+    '| `stop_angle`, `stop_stiffness`, `stop_damping` | `stop_angle_rad`, '
+    '`stop_stiffness_n_m_per_rad`, `stop_damping_n_m_s_per_rad` | campaign |',
+    '| `offload_line_length` (gravity on) | `offload_line_length_m` | per trial (the '
+    'catalogue estimates it shared unless listed per trial) |',
+    '| `initial_fold` | `initial_fold_rad` | per trial |',
+    '| `release_offset` | `start_stamp_ns + release_time_s` minus the detected release | '
+    'per trial |',
+    '',
+    'Whether a parameter with a truth is *identifiable* from a trial is another question, '
+    'which the',
+    'calibration answers per fit (it names those it cannot determine instead of giving a sigma):',
+    "the stop's stiffness and damping only act once fold 4-3 reaches the stop, the preload "
+    'only in',
+    'the first degrees of a start closer than its onset (the cup-up starts at about 177 deg are',
+    "more open than the truth's 175 deg onset only by their scatter), the offload lines "
+    'barely act',
+    'within a deployment of under a second.',
+    '',
+    'Not calibrated, and so nothing to recover: the gravity (`gravity_m_per_s2`) is the '
+    "rig's known",
+    "value, read from the trial's rig description (here `truth.yaml`) and held; a bag "
+    'without one is',
+    'fitted free-floating. The rig position and heading are not parameters either: every '
+    'trial starts',
+    "from P4's measured pose at the release.",
+    '',
+    'These have NO truth: the alternative monotone moment law `spline_moment_<k>` (the '
+    'truth is the',
+    'tape law; a spline fit can only be judged by its residuals and predictions).',
     "",
 ]
 """The README section that says which calibrated parameters have a truth (bags/README.md)."""

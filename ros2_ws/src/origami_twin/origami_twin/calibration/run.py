@@ -80,6 +80,8 @@ def truth_check(result: FitResult, unc: Uncertainty) -> list[dict[str, Any]]:
                 continue
             if e.name == "release_offset":  # both since the first stamp (= start_stamp_ns)
                 truth = float(t.truth["release_time_s"]) - t.release_s
+            elif e.name == "tape_prebuckling_scale" and "tape_stiffness_scale" in t.truth:
+                truth = 1.0  # the truth tapes' pre-buckling stiffness is the default E I / L
             elif e.name in names and names[e.name] in t.truth:
                 truth = float(t.truth[names[e.name]])
             else:

@@ -1,0 +1,107 @@
+"""The demo's calibrated twins (``fits/demo/cup_down_01``): shipped with provenance of the shipped
+bags, loadable as hinge sets, refused when stale, shown as a table and a Rerun recording in which
+the self-fit twin tracks the trial better than the leave-one-out one, and that better than the
+a-priori one; and the shipped files are what their documented command makes now (slow)."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+from origami_sim.hinges.registry import load_hinge_model
+from origami_twin.calibration import three_twins
+from origami_twin.calibration.trials import load_trial
+
+ROOT = Path(__file__).resolve().parents[1]
+BAGS = ROOT / "bags"
+TRIAL = BAGS / "cup_down_01"
+SHIPPED = ROOT / "fits" / "demo" / "cup_down_01"
+
+pytestmark = pytest.mark.timeout(900)
+
+
+def _doc(key: str, folder: Path = SHIPPED) -> dict:
+    return yaml.safe_load((folder / key / three_twins.FILE).read_text())
+
+
+def test_the_shipped_twins_carry_the_provenance_of_the_shipped_bags() -> None:
+    for key in ("leave_one_out", "self_fit"):
+        path = SHIPPED / key / three_twins.FILE
+        doc = _doc(key)
+        three_twins.check_provenance(path, doc, BAGS)  # every trial present, same sha256
+        assert "SYNTHETIC" in doc["provenance"]["note"]
+        assert doc["provenance"]["software"] and doc["provenance"]["created_utc"]
+        assert load_hinge_model(path).lab_loads is not None  # a hinge set every tool loads
+    names = [t["name"] for t in _doc("leave_one_out")["provenance"]["trials"]]
+    assert sorted(names) == sorted(p.name for p in three_twins.other_trials(TRIAL, BAGS))
+    assert "cup_down_01" not in names
+    assert [t["name"] for t in _doc("self_fit")["provenance"]["trials"]] == ["cup_down_01"]
+    assert "python -m origami_twin.calibration.three_twins" in (
+        three_twins.__doc__ or "")  # the documented command that makes them
+
+
+def test_a_stale_or_dishonest_twin_file_is_refused(tmp_path: Path) -> None:
+    trial = load_trial(TRIAL)
+    folder = tmp_path / "twins"
+    shutil.copytree(SHIPPED, folder)
+    path = folder / "leave_one_out" / three_twins.FILE
+    doc = _doc("leave_one_out", folder)
+    doc["provenance"]["trials"][0]["sha256"] = "0" * 64
+    path.write_text(yaml.safe_dump(doc))
+    with pytest.raises(three_twins.TwinFilesError, match="sha256 differs"):
+        three_twins.load_twins(trial, folder, BAGS)
+    shutil.copy(SHIPPED / "self_fit" / three_twins.FILE, path)  # a "held-out" twin fitted to it
+    with pytest.raises(three_twins.TwinFilesError, match="cannot be fitted to"):
+        three_twins.load_twins(trial, folder, BAGS)
+    shutil.rmtree(folder / "self_fit")
+    with pytest.raises(three_twins.TwinFilesError, match="make it with"):
+        three_twins.load_twins(trial, folder, BAGS)
+
+
+def test_the_three_twins_table_and_recording(tmp_path: Path) -> None:
+    import rerun as rr
+
+    table = three_twins.show(TRIAL, SHIPPED, BAGS, tmp_path)
+    lines = table.splitlines()
+    assert "a-priori" in lines[1] and "leave-one-out" in lines[1] and "self-fit" in lines[1]
+    assert [line.split("  ")[0] for line in lines[2:]] == [
+        "deployment time (s)", "theta1 RMSE (deg)", "position RMSE (mm)"]
+    summary = json.loads((tmp_path / "twins.json").read_text())
+    m = {k: v["metrics"] for k, v in summary["twins"].items()}
+    assert list(m) == ["a_priori", "leave_one_out", "self_fit"]
+    for metric in ("theta1_rmse_deg", "position_rmse_mm"):
+        assert m["self_fit"][metric] < m["leave_one_out"][metric] < m["a_priori"][metric], metric
+    measured = m["self_fit"]["deploy_measured_s"]
+    errors = [abs(m[k]["deploy_predicted_s"] - measured) for k in ("self_fit", "leave_one_out")]
+    assert errors[0] < 0.01 and errors[1] < 0.1  # the a-priori twin: 0.3 s late or never
+    # The self-fit reproduces the theta1 RMSE its file records (the same simulation).
+    recorded = _doc("self_fit")["fit"]["trials"][0]["theta1_rmse_deg"]
+    assert m["self_fit"]["theta1_rmse_deg"] == pytest.approx(recorded, rel=1e-6)
+    recording = rr.dataframe.load_recording(str(tmp_path / "twins.rrd"))
+    entities = {str(e) for e in recording.schema().entity_paths()}
+    for twin in ("measured", "a_priori", "leave_one_out", "self_fit"):
+        assert f"/twins/fold_4_3/theta1/{twin}" in entities, entities
+    view = recording.view(index="time_since_release", contents="/twins/fold_4_3/theta1/**")
+    table_rr = view.select().read_all()
+    assert table_rr.num_rows > 50
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(3600)  # a joint fit of five trials with today's engine: minutes to tens
+def test_the_shipped_twins_are_what_the_documented_command_makes_now(tmp_path: Path) -> None:
+    out = tmp_path / "cup_down_01"
+    assert three_twins.main(["--trial", str(TRIAL), "--bags", str(BAGS), "--out", str(out),
+                             "--workers", "2"]) == 0
+    for key in ("leave_one_out", "self_fit"):
+        made, shipped = _doc(key, out), _doc(key)
+        for part in ("laws", "other_folds", "lab_loads", "trial_start"):
+            assert made[part] == shipped[part], (key, part)
+        for a, b in zip(made["parameters"], shipped["parameters"], strict=True):
+            assert a["parameter"] == b["parameter"]
+            np.testing.assert_allclose(a["value"], b["value"], rtol=1e-9)
+        assert [(t["name"], t["sha256"]) for t in made["provenance"]["trials"]] == [
+            (t["name"], t["sha256"]) for t in shipped["provenance"]["trials"]]
