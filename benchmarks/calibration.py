@@ -1,6 +1,13 @@
 """Calibration benchmark: fit to itself, coverage of the truth, leave-one-out prediction, wall time.
 
-Run: ``.venv/bin/python benchmarks/calibration.py [--quick] [--campaign DIR] [--coverage-trials N]``
+Run: ``.venv/bin/python benchmarks/calibration.py [--quick] [--workers N | --scheduler ADDR]
+[--campaign DIR] [--coverage-trials N] [--per-orientation K] [--max-nfev N] [--skip-loo]``
+
+``--quick`` (what runs in tens of minutes with today's engine on a loaded 2-core machine): two
+shipped trials per orientation, one local run of 3 evaluations (leave-one-out: 2) from the
+a-priori start, a 0.1 s margin, coverage from the joint fit's own pairs; its figures are those
+of an unconverged fit and its ``wall_s`` is for 4 trials, not the target's 6. ``--workers N``
+runs the independent simulations on a local Dask cluster (:mod:`origami_twin.execution`).
 
 1. Joint calibration of the 6 shipped trials (shared hinge shape: peak ratio, fold-closure
    preload, stop; per trial: tape stiffness, damping of fold 4-3 and of the Kapton folds,
@@ -140,6 +147,9 @@ def _run(args: argparse.Namespace, map_fn) -> int:
         print(f"  predicted mean deployment: cup-down {down:.4f} s, cup-up {up:.4f} s -> "
               f"{'cup-down faster (as the truth)' if down < up else 'cup-down NOT faster'}")
     print(f"  truth scatter of the deployment time (pooled within orientation): {scatter:.1f} ms")
+    print(f"mode: {'quick' if args.quick else 'full'}, {len(trials)} shipped trials, "
+          f"max_nfev {settings.max_nfev}, "
+          f"{'serial' if map_fn is serial_map else 'through the Dask execution layer'}")
     print(f"load average: {os.getloadavg()[0]:.2f} (timings inflated by other load)")
     print(f"calibration: self_theta1_rmse_deg={self_rmse:.3f} self_deploy_err_ms={self_err:.2f} "
           f"coverage_2sigma={coverage:.3f} loo_deploy_err_ms={loo_err:.2f} "

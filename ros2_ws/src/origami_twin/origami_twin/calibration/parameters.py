@@ -101,9 +101,13 @@ def _catalogue() -> dict[str, Parameter]:
                   "shared", "damping", "viscous damping of each Kapton fold (2-1, 3-2, 1-4)"),
         Parameter("stop_angle", "angle", "deg", 1.0 * DEG, 0.05 * DEG, 5.0 * DEG, 1.0 * DEG,
                   "shared", "stop", "deployed stop: fold angle at which the chamfered edges meet"),
-        Parameter("stop_stiffness", "rotational_stiffness", "N*m/rad", 5000.0, 200.0, 50000.0, None,
+        # The stop's upper bounds are what the residual model's fixed step (EngineSettings:
+        # 0.25 ms RK4) integrates stably at the fastest arrival the other bounds allow: a stop
+        # damping of 8 N·m·s/rad (stiffness 20000 N·m/rad) already breaks the engine's
+        # work-energy guard at the impact, so a fit could wander into candidates that all diverge.
+        Parameter("stop_stiffness", "rotational_stiffness", "N*m/rad", 5000.0, 200.0, 10000.0, None,
                   "shared", "stop", "stiffness of the deployed-stop contact"),
-        Parameter("stop_damping", "rotational_damping", "N*m*s/rad", 2.5, 0.0, 20.0, None,
+        Parameter("stop_damping", "rotational_damping", "N*m*s/rad", 2.5, 0.0, 5.0, None,
                   "shared", "stop", "damping of the deployed-stop contact"),
         Parameter("offload_line_length", "length", "m", 1.83, 0.5, 5.0, 0.2, "shared", "lab",
                   "length of the counterweighted gravity-offload lines (with gravity on)"),

@@ -53,7 +53,7 @@ from origami_twin.calibration.twin import SimulatedTrial, apriori_trial, simulat
 from origami_twin.calibration.validation import TrialMetrics, trial_metrics
 from origami_twin.execution import ClusterSettings, ExecutionError, open_pool
 
-DEMO_SETTINGS = FitSettings(screen=1, starts=1, max_nfev=4, margin_s=0.25)
+DEMO_SETTINGS = FitSettings(screen=1, starts=1, max_nfev=5, margin_s=0.25)
 """The leave-one-out fit of the shipped demo calibration: one local run from the a-priori
 start, a few evaluations (a fresh joint fit stays minutes with today's engine)."""
 DEMO_SELF_SETTINGS = FitSettings(screen=2, starts=1, max_nfev=15, margin_s=0.25)
