@@ -63,7 +63,7 @@ def test_a_stale_or_dishonest_twin_file_is_refused(tmp_path: Path) -> None:
 
 
 def test_the_three_twins_table_and_recording(tmp_path: Path) -> None:
-    import rerun as rr
+    from rerun.chunk import RrdReader
 
     table = three_twins.show(TRIAL, SHIPPED, BAGS, tmp_path)
     lines = table.splitlines()
@@ -81,13 +81,14 @@ def test_the_three_twins_table_and_recording(tmp_path: Path) -> None:
     # The self-fit reproduces the theta1 RMSE its file records (the same simulation).
     recorded = _doc("self_fit")["fit"]["trials"][0]["theta1_rmse_deg"]
     assert m["self_fit"]["theta1_rmse_deg"] == pytest.approx(recorded, rel=1e-6)
-    recording = rr.dataframe.load_recording(str(tmp_path / "twins.rrd"))
-    entities = {str(e) for e in recording.schema().entity_paths()}
+    rows: dict[str, int] = {}
+    for chunk in RrdReader(tmp_path / "twins.rrd").stream():
+        batch = chunk.to_record_batch()
+        if not chunk.is_static and "time_since_release" in batch.schema.names:
+            rows[chunk.entity_path] = rows.get(chunk.entity_path, 0) + batch.num_rows
     for twin in ("measured", "a_priori", "leave_one_out", "self_fit"):
-        assert f"/twins/fold_4_3/theta1/{twin}" in entities, entities
-    view = recording.view(index="time_since_release", contents="/twins/fold_4_3/theta1/**")
-    table_rr = view.select().read_all()
-    assert table_rr.num_rows > 50
+        assert rows.get(f"/twins/fold_4_3/theta1/{twin}", 0) > 50, rows
+    assert {f"/twins/position_error/{k}" for k in m} <= set(rows)
 
 
 @pytest.mark.slow
