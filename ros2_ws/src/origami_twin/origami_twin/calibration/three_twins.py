@@ -55,7 +55,9 @@ from origami_twin.execution import ClusterSettings, ExecutionError, open_pool
 
 DEMO_SETTINGS = FitSettings(screen=1, starts=1, max_nfev=5, margin_s=0.25)
 """The leave-one-out fit of the shipped demo calibration: one local run from the a-priori
-start, a few evaluations (a fresh joint fit stays minutes with today's engine)."""
+start, stopped after a few evaluations so that a fresh joint fit of five trials stays minutes
+with today's engine. It is NOT converged: it shows the drop from the a-priori residuals, not the
+calibration's best (``benchmarks/calibration.py`` measures that)."""
 DEMO_SELF_SETTINGS = FitSettings(screen=2, starts=1, max_nfev=15, margin_s=0.25)
 """The self-fit of the demo (five unknowns of one trial: each evaluation is cheap)."""
 TWINS: dict[str, tuple[str, palette.RGB]] = {
