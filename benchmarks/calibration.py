@@ -142,8 +142,10 @@ def _run(args: argparse.Namespace, map_fn) -> int:
                   f"predicted {h.metrics.deploy_predicted_s:.4f} s, 95 % band "
                   f"[{h.deploy_band_s[0]:.4f}, {h.deploy_band_s[1]:.4f}] "
                   f"{'in' if h.inside_band else 'OUT'}, theta1 RMSE {h.metrics.theta1_rmse_deg:.2f} deg")
-        down = np.mean([h.metrics.deploy_predicted_s for h in held if "down" in h.metrics.trial])
-        up = np.mean([h.metrics.deploy_predicted_s for h in held if "up" in h.metrics.trial])
+        down = np.mean([h.metrics.deploy_predicted_s for h in held
+                        if h.metrics.orientation == "cup_down"])
+        up = np.mean([h.metrics.deploy_predicted_s for h in held
+                      if h.metrics.orientation == "cup_up"])  # ("up" is in every "cup_...")
         print(f"  predicted mean deployment: cup-down {down:.4f} s, cup-up {up:.4f} s -> "
               f"{'cup-down faster (as the truth)' if down < up else 'cup-down NOT faster'}")
     print(f"  truth scatter of the deployment time (pooled within orientation): {scatter:.1f} ms")

@@ -57,6 +57,7 @@ def test_a_stale_or_dishonest_twin_file_is_refused(tmp_path: Path) -> None:
     shutil.copy(SHIPPED / "self_fit" / three_twins.FILE, path)  # a "held-out" twin fitted to it
     with pytest.raises(three_twins.TwinFilesError, match="cannot be fitted to"):
         three_twins.load_twins(trial, folder, BAGS)
+    shutil.copy(SHIPPED / "leave_one_out" / three_twins.FILE, path)
     shutil.rmtree(folder / "self_fit")
     with pytest.raises(three_twins.TwinFilesError, match="make it with"):
         three_twins.load_twins(trial, folder, BAGS)
@@ -77,7 +78,9 @@ def test_the_three_twins_table_and_recording(tmp_path: Path) -> None:
         assert m["self_fit"][metric] < m["leave_one_out"][metric] < m["a_priori"][metric], metric
     measured = m["self_fit"]["deploy_measured_s"]
     errors = [abs(m[k]["deploy_predicted_s"] - measured) for k in ("self_fit", "leave_one_out")]
-    assert errors[0] < errors[1]  # the a-priori twin deploys 0.3 s late: outside the window
+    assert max(errors) < 0.05  # both calibrated twins deploy within 50 ms of the measurement
+    late = m["a_priori"]["deploy_predicted_s"]  # 0.3 s late: null when outside the window
+    assert late is None or abs(late - measured) > max(errors)
     # The self-fit reproduces the theta1 RMSE its file records (the same simulation).
     recorded = _doc("self_fit")["fit"]["trials"][0]["theta1_rmse_deg"]
     assert m["self_fit"]["theta1_rmse_deg"] == pytest.approx(recorded, rel=1e-6)
