@@ -159,8 +159,10 @@ def calibrate(
                                   mcmc=cal.posterior.summary() if cal.posterior else None)
     if out_dir is not None:
         out = Path(out_dir)
-        cal.files["hinge_set"] = outputs.write_hinge_set(out / "calibrated.yaml", result, unc,
-                                                         metrics, command=command)
+        # A fit to one trial writes that trial's own values (its fitted start included).
+        cal.files["hinge_set"] = outputs.write_hinge_set(
+            out / "calibrated.yaml", result, unc, metrics, command=command,
+            trial=0 if len(trials) == 1 else None)
         if len(trials) > 1 and pset.per_trial:
             for i, t in enumerate(trials):
                 cal.files[f"hinge_set_{t.name}"] = outputs.write_hinge_set(
