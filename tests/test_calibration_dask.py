@@ -11,6 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import psutil
 import pytest
 from origami_twin.calibration.fit import FitSettings, fit
 from origami_twin.calibration.parameters import parameter_set
@@ -33,6 +34,9 @@ def test_a_two_worker_local_cluster_fit_equals_the_serial_fit() -> None:
     with open_pool(ClusterSettings(n_workers=2, progress=False, log=lines.append)) as pool:
         parallel = fit([trial], pset, settings, map_fn=pool.map)
         band_parallel = predict_held_out(parallel, held, window_s=1.2, map_fn=pool.map)
+    # The cluster's worker processes are told to exit on close; wait (bounded) until they have,
+    # so the session's no-process-left check does not meet one half-way through its exit.
+    psutil.wait_procs(psutil.Process().children(recursive=True), timeout=60)
     assert any("2 workers" in line for line in lines), lines
     assert parallel.evaluations == serial.evaluations > 4  # screening + Jacobian columns ran
     np.testing.assert_array_equal(parallel.x, serial.x)
