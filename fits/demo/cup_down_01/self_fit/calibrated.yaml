@@ -1,6 +1,6 @@
 # Calibrated hinge set written by origami_calibrate: load it with --hinge-set <this file> or hinge_set:=<this file>.
 name: calibrated
-description: calibrated twin (tape_spring, 4dof) from cup_down_01, per-trial parameters at their mean
+description: calibrated twin (tape_spring, 4dof) from cup_down_01, values of cup_down_01
 laws:
 - law: tape_spring
   sign_map:
@@ -51,7 +51,7 @@ lab_loads:
 provenance:
   generator: origami_calibrate (origami_twin.calibration)
   software: origami_twin 0.1.0, origami_sim 0.1.0
-  created_utc: '2026-12-17T09:13:15+00:00'
+  created_utc: '2026-12-17T09:29:28+00:00'
   command: origami_twin.calibration.run.demo_twins
   variant: 4dof
   law: tape_spring
@@ -99,7 +99,7 @@ parameters:
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: measured
+  initial_fold: 3.1196867528076915 rad
   release_offset: -0.010905902967506743 s
 fit:
   cost: 48717.32477576478
@@ -107,7 +107,7 @@ fit:
   dof: 323
   simulations: 32
   penalised_candidates: 0
-  wall_s: 203.6361298540014
+  wall_s: 24.79196092499842
   trials:
   - trial: cup_down_01
     orientation: cup_down
