@@ -253,6 +253,7 @@ def show(trial_bag: Path, folder: Path, bags_dir: Path, out: Path) -> str:
     ``out``; return the console table."""
     trial = load_trial(trial_bag)
     twins = load_twins(trial, folder, bags_dir)
+    out.mkdir(parents=True, exist_ok=True)
     record_rerun(out / "twins.rrd", trial, twins)
     write_json(out / "twins.json", summary(trial, twins))
     return format_table(trial, twins)
