@@ -181,15 +181,19 @@ def load_twins(trial: CalibrationTrial, folder: Path, bags_dir: Path) -> list[Tw
 def format_table(trial: CalibrationTrial, twins: Sequence[Twin]) -> str:
     """Console table: the three metrics (rows) measured and for each twin (columns)."""
     m = [t.metrics for t in twins]
+    window = float(trial.deployment_time + DEMO_SETTINGS.margin_s)
     width = max(14, *(len(t.label) + 2 for t in twins))
+
+    def deployed(x: TrialMetrics) -> str:  # a twin still folded at the window's end
+        return f"{x.deploy_predicted_s:.3f}" if np.isfinite(x.deploy_predicted_s) else (
+            f"> {window:.3f}")
+
     head = f"{'':<26}{'measured':>{width}}" + "".join(f"{t.label:>{width}}" for t in twins)
     rows = [
-        ("deployment time (s)", f"{m[0].deploy_measured_s:.3f}",
-         [f"{x.deploy_predicted_s:.3f}" for x in m]),
+        ("deployment time (s)", f"{m[0].deploy_measured_s:.3f}", [deployed(x) for x in m]),
         ("theta1 RMSE (deg)", "", [f"{x.theta1_rmse_deg:.2f}" for x in m]),
         ("position RMSE (mm)", "", [f"{x.position_rmse_mm:.1f}" for x in m]),
     ]
-    window = float(trial.deployment_time + DEMO_SETTINGS.margin_s)
     lines = [f"Calibrated twins: {trial.name} (release to {window:.3f} s; the twins' colours in "
              f"Rerun: " + ", ".join(f"{t.label} {palette.COLOR_NAMES[t.color]}" for t in twins)
              + f", measured {palette.COLOR_NAMES[palette.MEASURED]})", head]
