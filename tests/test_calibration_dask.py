@@ -37,6 +37,11 @@ def test_a_two_worker_local_cluster_fit_equals_the_serial_fit() -> None:
     # The cluster's worker processes are told to exit on close; wait (bounded) until they have,
     # so the session's no-process-left check does not meet one half-way through its exit.
     psutil.wait_procs(psutil.Process().children(recursive=True), timeout=60)
+    # LocalCluster's process workers start multiprocessing's resource tracker in this process;
+    # it would live until pytest exits, so stop it (private API: the stdlib has no public one).
+    from multiprocessing import resource_tracker
+
+    resource_tracker._resource_tracker._stop()
     assert any("2 workers" in line for line in lines), lines
     assert parallel.evaluations == serial.evaluations > 4  # screening + Jacobian columns ran
     np.testing.assert_array_equal(parallel.x, serial.x)
