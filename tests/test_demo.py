@@ -1,7 +1,8 @@
 """The main job end to end: ``python -m origami_twin.demo`` on the shipped default bag at 5x
 starts vicon_replay, origami_sim and the comparator as three processes and leaves the
 comparison bag (counts equal to what was replayed), a verified .rrd holding every stream with
-the bag's values, and the summary in one folder, each naming the trial it was made from."""
+the bag's values, and the summary in one folder, each naming the trial it was made from; then
+the trial beside its a-priori, leave-one-out and self-fit twins (table, twins.rrd, twins.json)."""
 
 from __future__ import annotations
 
@@ -64,3 +65,10 @@ def test_demo_replays_the_default_bag_through_three_processes(ros_graph, tmp_pat
     assert (stated.source, stated.data) == (str(trial), SYNTHETIC)
     assert stated.source_sha256 == sha256_of(trial)
     assert Provenance.from_metadata(custom_data(out / "comparison_bag")) == stated
+    # The trial beside its three twins (shipped calibration, fits/demo/cup_down_01).
+    assert "Calibrated twins: cup_down_01" in printed, printed
+    assert f"rerun {out / 'twins.rrd'}" in printed and (out / "twins.rrd").stat().st_size > 1000
+    twins = json.loads((out / "twins.json").read_text())["twins"]
+    assert list(twins) == ["a_priori", "leave_one_out", "self_fit"]
+    rmse = [twins[k]["metrics"]["theta1_rmse_deg"] for k in twins]
+    assert rmse[2] < rmse[1] < rmse[0], rmse  # the drop in residuals the demo shows

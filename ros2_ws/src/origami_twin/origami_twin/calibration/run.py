@@ -80,6 +80,8 @@ def truth_check(result: FitResult, unc: Uncertainty) -> list[dict[str, Any]]:
                 continue
             if e.name == "release_offset":  # both since the first stamp (= start_stamp_ns)
                 truth = float(t.truth["release_time_s"]) - t.release_s
+            elif e.name == "tape_prebuckling_scale" and "tape_stiffness_scale" in t.truth:
+                truth = 1.0  # the truth tapes' pre-buckling stiffness is the default E I / L
             elif e.name in names and names[e.name] in t.truth:
                 truth = float(t.truth[names[e.name]])
             else:
@@ -158,8 +160,10 @@ def calibrate(
                                   command=command)
     if out_dir is not None:
         out = Path(out_dir)
-        cal.files["hinge_set"] = outputs.write_hinge_set(out / "calibrated.yaml", result, unc,
-                                                         metrics, command=command)
+        # A fit to one trial writes that trial's own values (its fitted start included).
+        cal.files["hinge_set"] = outputs.write_hinge_set(
+            out / "calibrated.yaml", result, unc, metrics, command=command,
+            trial=0 if len(trials) == 1 else None)
         if len(trials) > 1 and pset.per_trial:
             for i, t in enumerate(trials):
                 cal.files[f"hinge_set_{t.name}"] = outputs.write_hinge_set(
@@ -199,11 +203,15 @@ def demo_twins(
     out_dir: str | Path,
     settings: FitSettings | None = None,
     *,
+    self_settings: FitSettings | None = None,
     map_fn: MapFn = serial_map,
     progress: Callable[[str], None] | None = None,
 ) -> DemoTwins:
     """(a) The twin calibrated leave-one-out on ``other_bags``, (b) the twin fitted to
-    ``trial_bag`` itself with the shape (peak ratio, preload, stop) of (a) held fixed."""
+    ``trial_bag`` itself with the shape (peak ratio, preload, stop) of (a) held fixed.
+
+    ``settings`` run (a); ``self_settings`` (b) (default: ``settings`` with two screened
+    candidates and one local run)."""
     out = Path(out_dir)
     settings = settings or FitSettings()
     others = [load_trial(b) for b in other_bags]
@@ -213,7 +221,7 @@ def demo_twins(
     shared = loo.result.shared_values()
     fixed = {p.name: shared[p.name] for p in loo.result.problem.pset.shared}
     own = parameter_set(DEFAULT_SELF_FIT, fixed=fixed)
-    warm = replace(settings, screen=2, starts=1)
+    warm = self_settings or replace(settings, screen=2, starts=1)
     mine = calibrate([trial_bag], own, warm, out / "self_fit", map_fn=map_fn, progress=progress,
                      command="origami_twin.calibration.run.demo_twins", plots=False)
     return DemoTwins(loo.files["hinge_set"], mine.files["hinge_set"], loo, mine)
