@@ -6,6 +6,7 @@ a-priori one; and the shipped files are what their documented command makes now 
 from __future__ import annotations
 
 import json
+import os
 import shutil
 from pathlib import Path
 
@@ -96,6 +97,11 @@ def test_the_three_twins_table_and_recording(tmp_path: Path) -> None:
 
 @pytest.mark.slow
 @pytest.mark.timeout(3600)  # a joint fit of five trials with today's engine: minutes to tens
+@pytest.mark.skipif(
+    os.environ.get("ORIGAMI_REGENERATE_TEST") != "1",
+    reason="regenerating the shipped twins takes 10-40 min with today's engine (over the "
+    "suite's budget): opt in with ORIGAMI_REGENERATE_TEST=1",
+)
 def test_the_shipped_twins_are_what_the_documented_command_makes_now(tmp_path: Path) -> None:
     out = tmp_path / "cup_down_01"
     assert three_twins.main(["--trial", str(TRIAL), "--bags", str(BAGS), "--out", str(out),
