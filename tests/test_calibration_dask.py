@@ -36,7 +36,9 @@ def test_a_two_worker_local_cluster_fit_equals_the_serial_fit() -> None:
         band_parallel = predict_held_out(parallel, held, window_s=1.2, map_fn=pool.map)
     # The cluster's worker processes are told to exit on close; wait (bounded) until they have,
     # so the session's no-process-left check does not meet one half-way through its exit.
-    psutil.wait_procs(psutil.Process().children(recursive=True), timeout=60)
+    workers = [p for p in psutil.Process().children(recursive=True)
+               if "resource_tracker" not in " ".join(p.cmdline())]  # it stays: stopped below
+    psutil.wait_procs(workers, timeout=60)
     # LocalCluster's process workers start multiprocessing's resource tracker in this process;
     # it would live until pytest exits, so stop it (private API: the stdlib has no public one).
     from multiprocessing import resource_tracker
