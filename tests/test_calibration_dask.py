@@ -24,6 +24,13 @@ ROOT = Path(__file__).resolve().parents[1]
 pytestmark = [pytest.mark.slow, pytest.mark.timeout(1200)]  # real engine, real processes
 
 
+def _is_resource_tracker(process: psutil.Process) -> bool:
+    try:
+        return "resource_tracker" in " ".join(process.cmdline())
+    except psutil.Error:  # already gone
+        return False
+
+
 def test_a_two_worker_local_cluster_fit_equals_the_serial_fit() -> None:
     trial = load_trial(ROOT / "bags" / "cup_down_01")
     held = load_trial(ROOT / "bags" / "cup_down_02")
@@ -36,9 +43,8 @@ def test_a_two_worker_local_cluster_fit_equals_the_serial_fit() -> None:
         band_parallel = predict_held_out(parallel, held, window_s=1.2, map_fn=pool.map)
     # The cluster's worker processes are told to exit on close; wait (bounded) until they have,
     # so the session's no-process-left check does not meet one half-way through its exit.
-    workers = [p for p in psutil.Process().children(recursive=True)
-               if "resource_tracker" not in " ".join(p.cmdline())]  # it stays: stopped below
-    psutil.wait_procs(workers, timeout=60)
+    psutil.wait_procs([p for p in psutil.Process().children(recursive=True)
+                       if not _is_resource_tracker(p)], timeout=60)  # the tracker: stopped below
     # LocalCluster's process workers start multiprocessing's resource tracker in this process;
     # it would live until pytest exits, so stop it (private API: the stdlib has no public one).
     from multiprocessing import resource_tracker

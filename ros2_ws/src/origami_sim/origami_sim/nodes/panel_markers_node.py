@@ -63,7 +63,7 @@ class PanelMarkersNode(Node):
         }
         self.published = {source: 0 for source in self.frames}
         marker_class = rclpy_class(contract.MEASURED_PANEL_MESHES.msgtype)
-        self._publishers = {
+        self.mesh_publishers = {
             source: self.create_publisher(
                 marker_class, contract.panel_mesh_topic(source).name, spec.qos.to_rclpy()
             )
@@ -73,7 +73,7 @@ class PanelMarkersNode(Node):
             )
         }
         pose_class = rclpy_class("geometry_msgs/msg/TransformStamped")
-        self._subscriptions = [
+        self.pose_subscriptions = [
             self.create_subscription(
                 pose_class,
                 spec.name,
@@ -102,7 +102,7 @@ class PanelMarkersNode(Node):
             except InvalidSampleError as exc:
                 self.get_logger().warning(f"panel meshes not published ({exc})", once=True)
                 continue
-            self._publishers[source].publish(data)
+            self.mesh_publishers[source].publish(data)
             self.published[source] += 1
 
     def finish(self) -> None:
