@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
+from helpers.rig_trials import KIND, VARIANTS  # the recording variants, one definition
 from origami_msgs_py.bag import ContractBagWriter, read_samples
 from origami_msgs_py.bagio import Bag
 from origami_msgs_py.samples import PanelPose
@@ -32,21 +33,12 @@ from origami_sim.measured.release import ReleaseDetector, relative_coordinates
 from origami_sim.model.hinge_states import hinge_states_from_panel_poses
 from origami_sim.model.prototype import PANELS
 from origami_sim.synthetic.generator import generate_trial
-from origami_sim.synthetic.rigs import RigVariant
 from origami_sim.synthetic.trials import CampaignDesign, sample_trial
 from scipy.spatial.transform import Rotation
 from vicon_replay.cli.register import main as register_main
 from vicon_replay.registration import RegistrationError, register_segments
 from vicon_replay.rig import Rig, TopicMapError, load_rig, rig_from_dict
 from vicon_replay.rig_bag import convert_to_contract, read_segment_tracks
-
-VARIANTS = {
-    "tracker": RigVariant(subjects="per_panel", segment_frames="centroid"),
-    "mirror_tf": RigVariant(subjects="per_panel", segment_frames="centroid", mirror=True,
-                            message="tf"),
-    "sector_pose": RigVariant(segment_frames="centroid", sector_angle_deg=55.0, message="pose"),
-}
-KIND = {"transform": "TransformStamped", "tf": "tf", "pose": "PoseStamped"}
 
 pytestmark = pytest.mark.slow  # three truth simulations of 1.7 s each
 
