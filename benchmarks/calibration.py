@@ -30,7 +30,6 @@ Synthetic data: the bags are origami_synth's (seed 20200211), labelled as such.
 from __future__ import annotations
 
 import argparse
-import contextlib
 import os
 import subprocess
 import sys
@@ -64,19 +63,17 @@ def main() -> int:
         args.per_orientation = 2 if args.quick else 3
     if args.max_nfev is None:
         args.max_nfev = 3 if args.quick else 30
-    with contextlib.ExitStack() as stack:
-        map_fn = None
-        if args.workers or args.scheduler:
-            from origami_twin.execution import ClusterSettings, open_pool
+    from origami_twin.calibration.fit import simulation_map
+    from origami_twin.execution import ClusterSettings
 
-            cluster = ClusterSettings(scheduler=args.scheduler, n_workers=args.workers,
-                                      progress=False, log=print)
-            map_fn = stack.enter_context(open_pool(cluster)).map
+    cluster = (ClusterSettings(scheduler=args.scheduler, n_workers=args.workers, progress=False,
+                               log=print) if args.workers or args.scheduler else None)
+    with simulation_map(cluster) as map_fn:
         return _run(args, map_fn)
 
 
 def _run(args: argparse.Namespace, map_fn) -> int:
-    """The three parts (see the module docstring); ``map_fn`` None runs them in this process."""
+    """The three parts (see the module docstring), their simulations through ``map_fn``."""
 
     from origami_sim.simulate import SimOptions, simulate
 
@@ -91,7 +88,6 @@ def _run(args: argparse.Namespace, map_fn) -> int:
         uncalibrated_metrics,
     )
 
-    map_fn = map_fn or serial_map
     settings = FitSettings(screen=1 if args.quick else 4, starts=1 if args.quick else 2,
                            max_nfev=args.max_nfev, margin_s=0.1 if args.quick else 0.25)
     bags = sorted(p for p in (ROOT / "bags").iterdir() if (p / "truth.yaml").is_file()

@@ -18,11 +18,12 @@ it did not reach (``divergence_penalty`` sigmas), is logged, and never stops the
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Any, TypeVar
 
 import numpy as np
 from origami_msgs_py import contract
@@ -31,6 +32,9 @@ from scipy.optimize import least_squares
 from origami_twin.calibration.parameters import Parameter, ParameterSet
 from origami_twin.calibration.trials import CalibrationTrial
 from origami_twin.calibration.twin import EngineSettings, SimulatedTrial, simulate_trial
+
+if TYPE_CHECKING:
+    from origami_twin.execution import ClusterSettings
 
 LOG = logging.getLogger("origami_twin.calibration")
 T = TypeVar("T")
@@ -41,6 +45,19 @@ MapFn = Callable[[Callable[[T], R], Sequence[T]], list[R]]
 def serial_map(fn: Callable[[T], R], items: Sequence[T]) -> list[R]:
     """The default ``map_fn``: one item after the other in this process."""
     return [fn(item) for item in items]
+
+
+@contextlib.contextmanager
+def simulation_map(cluster: ClusterSettings | None) -> Iterator[MapFn]:
+    """The ``map_fn`` of a calibration: :func:`serial_map` when ``cluster`` is None, else the map
+    of a Dask pool on that cluster, open while the block runs."""
+    if cluster is None:
+        yield serial_map
+        return
+    from origami_twin.execution import open_pool  # distributed only when a cluster is asked for
+
+    with open_pool(cluster) as pool:
+        yield pool.map
 
 
 @dataclass(frozen=True)

@@ -31,7 +31,6 @@ stale calibration silently. Synthetic bags make synthetic calibrations, labelled
 from __future__ import annotations
 
 import argparse
-import contextlib
 import json
 import shutil
 import sys
@@ -46,12 +45,12 @@ import yaml
 from origami_msgs_py import contract, palette
 from origami_sim.hinges.units import UnitError, parse_quantity
 
-from origami_twin.calibration.fit import FitSettings, MapFn, serial_map
+from origami_twin.calibration.fit import FitSettings, MapFn, serial_map, simulation_map
 from origami_twin.calibration.outputs import MEASURED_START, metrics_rows, write_json
 from origami_twin.calibration.trials import CalibrationTrial, bag_checksum, load_trial
 from origami_twin.calibration.twin import SimulatedTrial, apriori_trial, simulate_trial
 from origami_twin.calibration.validation import TrialMetrics, trial_metrics
-from origami_twin.execution import ClusterSettings, ExecutionError, open_pool
+from origami_twin.execution import ClusterSettings, ExecutionError
 
 DEMO_SETTINGS = FitSettings(screen=1, starts=1, max_nfev=5, margin_s=0.25)
 """The leave-one-out fit of the shipped demo calibration: one local run from the a-priori
@@ -280,11 +279,8 @@ def main(argv: Sequence[str] | None = None) -> int:
               file=sys.stderr)
         return 1
     try:
-        with contextlib.ExitStack() as stack:
-            map_fn = serial_map
-            if args.workers:
-                settings = ClusterSettings(n_workers=args.workers, progress=False)
-                map_fn = stack.enter_context(open_pool(settings)).map
+        cluster = ClusterSettings(n_workers=args.workers, progress=False) if args.workers else None
+        with simulation_map(cluster) as map_fn:
             if args.out.exists():
                 shutil.rmtree(args.out)
             make(args.trial, args.bags, args.out, map_fn=map_fn,

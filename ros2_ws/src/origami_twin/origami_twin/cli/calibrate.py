@@ -23,7 +23,6 @@ Exit status: 0 done, 1 refused input or no usable cluster (named on stderr), 2 b
 from __future__ import annotations
 
 import argparse
-import contextlib
 import logging
 import shlex
 import sys
@@ -31,7 +30,7 @@ from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 
-from origami_twin.calibration.fit import FitSettings, serial_map
+from origami_twin.calibration.fit import FitSettings, simulation_map
 from origami_twin.calibration.outputs import format_metrics, format_parameters
 from origami_twin.calibration.parameters import (
     CATALOGUE,
@@ -41,7 +40,7 @@ from origami_twin.calibration.parameters import (
 )
 from origami_twin.calibration.run import calibrate, default_parameters
 from origami_twin.calibration.trials import TrialRefusedError
-from origami_twin.execution import ClusterSettings, ExecutionError, open_pool
+from origami_twin.execution import ClusterSettings, ExecutionError
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -109,12 +108,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     mcmc = {"steps": args.mcmc_steps, "burn": max(1, args.mcmc_steps // 4)} if args.mcmc else None
     try:
-        with contextlib.ExitStack() as stack:
-            map_fn = serial_map
-            if args.scheduler or args.workers:
-                cluster = ClusterSettings(scheduler=args.scheduler, n_workers=args.workers,
-                                          progress=False, log=say)
-                map_fn = stack.enter_context(open_pool(cluster)).map
+        cluster = (ClusterSettings(scheduler=args.scheduler, n_workers=args.workers,
+                                   progress=False, log=say)
+                   if args.scheduler or args.workers else None)
+        with simulation_map(cluster) as map_fn:
             cal = calibrate(args.bags, pset, settings, args.out, validate=args.validate,
                             mcmc=mcmc, map_fn=map_fn, progress=say, plots=not args.no_plots,
                             command=shlex.join(["origami_calibrate", *(argv or sys.argv[1:])]))
