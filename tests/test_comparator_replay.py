@@ -88,18 +88,17 @@ def test_three_processes_at_5x_record_everything_replayed_and_compare_to_zero(
     # Both replays paused until every stream (theirs and the probe's) is matched on both sides.
     ros_graph.resume_when_matched(["comparator", "replay_measured"], "replay_predicted", 600.0)
     ros_graph.resume_when_matched(["comparator", "replay_predicted"], "replay_measured", 60.0)
-    for replay in replays.values():
-        assert replay.wait(timeout=120) == 0
+    # Spin while they play: the probe's reader keeps the last `depth` residuals only, so a test
+    # that blocked in wait() lost every residual beyond 100 published meanwhile.
+    assert ros_graph.spin_until(lambda: all(r.poll() is not None for r in replays.values()), 120)
+    for name, replay in replays.items():
+        assert replay.returncode == 0, ros_graph.log(name)
     replayed = replayed_counts(tmp_path / "replay_measured.json") | replayed_counts(
         tmp_path / "replay_predicted.json"
     )
     # The last residuals are in flight when the replays end: wait for them, not a fixed time.
     expected = replayed[contract.PREDICTED_HINGE_STATES.name]
-    if not ros_graph.spin_until(lambda: len(residuals_seen) >= expected, 60.0):
-        pytest.xfail(f"{len(residuals_seen)} of {expected} residuals seen: open regression found "
-                     "at the end of session 2 (passed before the engine/rig/calibration merges; "
-                     "the replay runs late, see test_replay_node's /clock check), issue 16")
-    assert len(residuals_seen) >= expected, (
+    assert ros_graph.spin_until(lambda: len(residuals_seen) >= expected, 60.0), (
         f"{len(residuals_seen)} of {expected} residuals seen",
         ros_graph.log("comparator"),
     )

@@ -197,11 +197,9 @@ def test_every_message_arrives_byte_equal_in_order_with_clock_and_release(
     bag_span = clock_ns[moving[-1] + 1] - clock_ns[moving[0]]
     wall_span = clock_times[moving[-1] + 1] - clock_times[moving[0]]
     ratio = bag_span / 1e9 / wall_span
-    if ratio != pytest.approx(2.0, rel=0.2):  # bag time at rate 2
-        pytest.xfail(f"/clock ran at {ratio:.2f}x, not 2x (the replay's own summary reports "
-                     f"p50 lateness {report['timing_error_ms']['p50']} ms): open regression of "
-                     "the replay's timing with 4 topics + derived hinge states at rate 2 "
-                     "(issue 16); every other check of this test passed")
+    assert ratio == pytest.approx(2.0, rel=0.2), (  # bag time at rate 2
+        f"/clock ran at {ratio:.2f}x; the replay's summary: {report['timing_error_ms']}"
+    )
 
 
 def test_rate_two_plays_in_half_the_time(ros_graph, tmp_path) -> None:

@@ -8,7 +8,7 @@ from collections.abc import Callable, Generator
 import numpy as np
 import pytest
 from origami_msgs_py.bagio import BagMessage
-from vicon_replay.player import Player
+from vicon_replay.player import IDLE_MARGIN_NS, Player
 from vicon_replay.replay_summary import ReplayStats
 from vicon_replay.schedule import NS_PER_S, PlaybackWindow, Schedule, playback_window
 
@@ -272,6 +272,40 @@ def test_clock_never_passes_an_unpublished_message_and_is_monotonic() -> None:
     assert readings == sorted(readings)
     assert max(readings) == readings[-1] == T0 + 9 * PERIOD
     assert readings[11] == T0 + 5 * PERIOD  # after a 0.5 s stall: held, not 0.5 s ahead
+
+
+def test_idle_work_runs_in_the_waits_and_never_makes_a_message_late() -> None:
+    """Deferred work (the replay's hinge states) runs between deadlines, in the player's
+    thread, only while the next deadline is more than the margin away; a paused replay does
+    all of it."""
+    clock = FakeClock()
+    queued = list(range(500))  # more work than the waits of 20 messages can hold
+    done: list[tuple[int, int]] = []
+
+    def idle() -> bool:
+        if not queued:
+            return False
+        done.append((clock.now, queued.pop(0)))
+        clock.now += 1_500_000  # each piece costs 1.5 ms
+        return True
+
+    messages = bag(20)
+    player, sent = make_player(messages, clock, idle=idle)
+    start = clock.now
+    clock.at(start + 95_000_000, player.pause)  # between messages 9 and 10
+    clock.at(start + 5_000_000_000, player.resume)
+    player.run()
+    times = np.array([t for t, _ in sent])
+    deadlines = start + np.arange(10) * PERIOD
+    assert list(times[:10]) == list(deadlines)  # exactly on time before the pause
+    assert times[10] > start + 5_000_000_000 and set(np.diff(times[10:])) == {PERIOD}  # and after
+    in_waits = [t for t, _ in done if t < deadlines[-1]]
+    # 10 ms between messages, 2 ms margin, 1.5 ms a piece: six pieces fit in each wait
+    assert len(in_waits) == 9 * 6
+    for t in in_waits:
+        following = deadlines[np.searchsorted(deadlines, t, side="right")]
+        assert following - t > IDLE_MARGIN_NS
+    assert not queued  # paused: the rest ran before the player slept
 
 
 def test_rate_change_mid_replay_has_no_jump() -> None:

@@ -5,6 +5,12 @@ ROS-free: the node hands in ``check`` (vet a message while it waits for its dead
 parameter callbacks; tests drive it with a fake clock. Waiting is a sleep until shortly before
 the deadline, then a short busy spin, so a message leaves within microseconds of its deadline,
 without a cumulative drift.
+
+Work that follows from the published messages but is not itself due at a deadline (the
+replay's derived hinge states and release detection) runs in the waits, through ``idle``,
+in this same thread. A worker thread would compete for the GIL: every time this loop gave
+the GIL up (a file read, a sleep) it waited up to a switch interval to get it back, and at
+rate 2 with derived hinge states the replay fell 40-100 ms behind its deadlines.
 """
 
 from __future__ import annotations
@@ -25,6 +31,13 @@ Check = Callable[[BagMessage], "str | None"]
 
 Publish = Callable[[BagMessage], None]
 """Send one vetted message (called at its deadline)."""
+
+Idle = Callable[[], bool]
+"""Do one piece of deferred work; ``False`` when there was none (see the module docstring)."""
+
+IDLE_MARGIN_NS = 2_000_000
+"""Idle work starts only while a deadline is further away than this (ns): one piece (a
+capture frame's hinge states, 0.3-1 ms; the release fit, 3 ms) ends before the spin."""
 
 OpenStream = Callable[[int, "int | None"], Generator[BagMessage, None, None]]
 """Messages from bag time ``start_ns`` (inclusive) to ``stop_ns`` (exclusive), in time order."""
@@ -114,6 +127,7 @@ class Player:
         publish: Sends one message at its deadline (see :data:`Publish`).
         check: Vets each message as soon as it is read (see :data:`Check`); default: all pass.
         on_jump: Called when the bag time jumps (seek, loop), before the next message is read.
+        idle: Deferred work, run while waiting for a deadline or paused (see :data:`Idle`).
         rate: Speed factor (> 0).
         loop: Start over at the window's beginning after its end.
         start_paused: Wait for :meth:`resume` (or :meth:`step`) before the first message.
@@ -128,6 +142,7 @@ class Player:
         *,
         check: Check | None = None,
         on_jump: Callable[[], None] | None = None,
+        idle: Idle | None = None,
         rate: float = 1.0,
         loop: bool = False,
         start_paused: bool = False,
@@ -138,6 +153,7 @@ class Player:
         self.publish = publish
         self.check = check
         self.on_jump = on_jump
+        self.idle = idle
         self.loop = loop
         self.clock: WallClock = clock or MonotonicClock()
         self.stats = ReplayStats()
@@ -322,11 +338,13 @@ class Player:
                 self._schedule.seek(message.stamp_ns, self.clock.now_ns())
             steps.pop(0).answer(message)
         elif paused:
+            self._work_while_idle(None)
             self.clock.sleep_until(None, self._wake)
             return
         else:
             with self._lock:
                 deadline = self._schedule.deadline(message.stamp_ns)
+            self._work_while_idle(deadline)
             if deadline is None or not self.clock.sleep_until(deadline, self._wake):
                 return  # woken by a command: it is applied first
             error = self.clock.now_ns() - deadline
@@ -336,6 +354,17 @@ class Player:
         cursor.previous_ns = message.stamp_ns
         cursor.played = True
         cursor.pending = None
+
+    def _work_while_idle(self, deadline_ns: int | None) -> None:
+        """Run ``idle`` work until none is left, a command arrives, or the deadline (``None``:
+        none, paused) comes within :data:`IDLE_MARGIN_NS`."""
+        if self.idle is None:
+            return
+        while not self._wake.is_set() and (
+            deadline_ns is None or deadline_ns - self.clock.now_ns() > IDLE_MARGIN_NS
+        ):
+            if not self.idle():
+                return
 
     def _jumped(self) -> None:
         """Bag time jumped (seek, loop): the clock may go back, the hook is told. The lock is

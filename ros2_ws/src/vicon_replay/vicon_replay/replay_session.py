@@ -5,8 +5,9 @@ The node (:mod:`vicon_replay.nodes.replay_node`) only makes publishers for the
 :class:`ReplaySession` opens the bag through :class:`origami_msgs_py.bagio.Bag`, selects and
 routes the topics, vets panel poses while they wait for their deadline (no decoding on the
 critical path), and runs the measured path (:mod:`origami_sim.measured.measurement`: capture
-frames, derived hinge states, the release and the state then) in a worker thread so it never
-delays a deadline. Times: ns of bag time unless named otherwise.
+frames, derived hinge states, the release and the state then) in the player's waits
+(:data:`vicon_replay.player.Idle`) so it never delays a deadline. Times: ns of bag time unless
+named otherwise.
 
 With a rig description (``rig`` parameter, :mod:`vicon_replay.rig`) the lab's topics are read
 through it: the rig is checked against the bag (:meth:`Rig.check_topics
@@ -26,8 +27,7 @@ from __future__ import annotations
 
 import json
 import os
-import queue
-import threading
+from collections import deque
 from collections.abc import Callable, Generator
 from dataclasses import dataclass
 from pathlib import Path
@@ -55,8 +55,9 @@ from vicon_replay.schedule import NS_PER_S, playback_window
 POSE_TYPE = "geometry_msgs/msg/TransformStamped"
 MEASUREMENT_BACKLOG = 1000
 """Frames (10 s at 100 Hz) that may wait for hinge states and release detection; beyond that
-(replaying far faster than they can be computed) frames are dropped from the measurement and
-counted, so memory stays bounded."""
+(replaying faster than they can be computed in the player's waits) the oldest is measured at
+once, before the next message: the replay runs late (its timing error says by how much) but
+no frame is lost and memory stays bounded."""
 
 
 class RigReplayError(ValueError):
@@ -147,8 +148,7 @@ class ReplaySession:
         self._complete_frames = 0
         self.refusal: str | None = None  # a release state refused as implausible
         self._last_pose_stamp: dict[str, int] = {}
-        self._measurements: queue.Queue[Any] = queue.Queue(maxsize=MEASUREMENT_BACKLOG)
-        self._measurer: threading.Thread | None = None
+        self._measurements: deque[bytes | tuple[int, dict[str, Pose]]] = deque()
 
     # Plan.
 
@@ -268,7 +268,7 @@ class ReplaySession:
         publish_hinge_states: Callable[[bytes], None] | None,
         announce: Callable[[Release, bytes], None] | None,
     ) -> Player:
-        """Make the player and start the measurement worker; returns the player (not run)."""
+        """Make the player; returns it (not run)."""
         self._publish_route = publish
         self._publish_hinge_states = publish_hinge_states
         self._announce = announce
@@ -278,13 +278,12 @@ class ReplaySession:
             self._deliver,
             check=self._check,
             on_jump=self._on_jump,
+            idle=self.measure_next,
             rate=self.options.rate,
             loop=self.options.loop,
             start_paused=self.options.start_paused,
         )
         self._warm_up()
-        self._measurer = threading.Thread(target=self._measure, name="measure", daemon=True)
-        self._measurer.start()
         return self.player
 
     def _open_stream(self, start_ns: int, stop_ns: int | None) -> Generator[BagMessage]:
@@ -396,42 +395,49 @@ class ReplaySession:
             self._complete_frames += 1
             self._queue_measurement((pose.stamp_ns, frame))
 
-    def _queue_measurement(self, item: Any) -> None:
-        assert self.player is not None
-        try:
-            self._measurements.put_nowait(item)
-        except queue.Full:
-            self.player.stats.skipped(contract.MEASURED_HINGE_STATES.name, "measurement backlog")
+    def _queue_measurement(self, item: bytes | tuple[int, dict[str, Pose]]) -> None:
+        self._measurements.append(item)
+        if len(self._measurements) > MEASUREMENT_BACKLOG:
+            self.measure_next()  # see MEASUREMENT_BACKLOG
 
-    def _measure(self) -> None:
-        """Worker thread: hinge states and release detection, off the replay's critical path."""
+    def measure_next(self) -> bool:
+        """Measure the oldest queued item (recorded hinge states, or a capture frame: hinge
+        states and release detection); ``False`` when none is queued. The player's idle work."""
+        if not self._measurements:
+            return False
         assert self.player is not None
-        msgtype = contract.MEASURED_HINGE_STATES.msgtype
+        item = self._measurements.popleft()
+        if isinstance(item, bytes):  # recorded hinge states
+            msgtype = contract.MEASURED_HINGE_STATES.msgtype
+            states = from_message(deserialize(item, msgtype), msgtype)
+            assert isinstance(states, HingeStates)
+            self.measurement.remember(states)
+            return True
+        result = self.measurement.on_frame(*item)
         name = contract.MEASURED_HINGE_STATES.name
-        while (item := self._measurements.get()) is not None:
-            if isinstance(item, bytes):  # recorded hinge states
-                states = from_message(deserialize(item, msgtype), msgtype)
-                assert isinstance(states, HingeStates)
-                self.measurement.remember(states)
-                continue
-            result = self.measurement.on_frame(*item)
-            if result.hinge_states is not None and self._publish_hinge_states is not None:
-                self._publish_hinge_states(serialize(result.hinge_states))
-                self.player.stats.published(name, None)
-            elif result.failure is not None:
-                self.player.stats.skipped(name, result.failure)
-            if result.release is not None and result.release_state is not None:
-                implausible = self._implausible(result.release, result.release_state)
-                if implausible is not None:
-                    self.warn(implausible)
-                    if self.rig is not None:
-                        self.refusal = implausible
-                        self.player.stats.event("implausible_release_refused")
-                        continue
-                self.release, self.release_state = result.release, result.release_state
-                self.player.stats.event("release")
-                if self._announce is not None:
-                    self._announce(result.release, serialize(result.release_state))
+        if result.hinge_states is not None and self._publish_hinge_states is not None:
+            self._publish_hinge_states(serialize(result.hinge_states))
+            self.player.stats.published(name, None)
+        elif result.failure is not None:
+            self.player.stats.skipped(name, result.failure)
+        if result.release is not None and result.release_state is not None:
+            self._on_release(result.release, result.release_state)
+        return True
+
+    def _on_release(self, release: Release, state: HingeStates) -> None:
+        """Announce a detected release, unless its state is implausible through a rig."""
+        assert self.player is not None
+        implausible = self._implausible(release, state)
+        if implausible is not None:
+            self.warn(implausible)
+            if self.rig is not None:
+                self.refusal = implausible
+                self.player.stats.event("implausible_release_refused")
+                return
+        self.release, self.release_state = release, state
+        self.player.stats.event("release")
+        if self._announce is not None:
+            self._announce(release, serialize(state))
 
     def _implausible(self, release: Release, state: HingeStates) -> str | None:
         """Why the measured state at ``release`` is refused (``None``: plausible, or nothing
@@ -474,11 +480,9 @@ class ReplaySession:
         )
 
     def finish_measurements(self) -> None:
-        """Let the worker handle every queued frame, then stop it."""
-        if self._measurer is not None:
-            self._measurements.put(None)
-            self._measurer.join()
-            self._measurer = None
+        """Measure every frame still queued (after the player stopped)."""
+        while self.measure_next():
+            pass
 
     # Texts.
 

@@ -1,8 +1,8 @@
 """Unit-quaternion helpers for the comparison, ``[x, y, z, w]`` (the ROS order).
 
-Plain numpy on single quaternions: the comparator evaluates these hundreds of times per
-second of bag time, where building ``scipy.spatial.transform.Rotation`` objects costs ten times
-more than the arithmetic.
+Plain numpy on single quaternions: the comparator and the replay's measurement evaluate these
+hundreds of times per second of bag time, where building ``scipy.spatial.transform.Rotation``
+objects costs ten to fifty times more than the arithmetic.
 """
 
 from __future__ import annotations
@@ -37,6 +37,27 @@ def conjugate(q: FloatArray) -> FloatArray:
 def relative(a: FloatArray, b: FloatArray) -> FloatArray:
     """``a^-1 * b``: the rotation from frame a to frame b, expressed in a."""
     return multiply(conjugate(a), b)
+
+
+def to_matrix(q: FloatArray) -> FloatArray:
+    """Rotation matrix (3x3) of ``q / |q|``; raises ``ValueError`` for a zero or non-finite q."""
+    n2 = float(q[0] ** 2 + q[1] ** 2 + q[2] ** 2 + q[3] ** 2)
+    if not (math.isfinite(n2) and n2 > 0.0):
+        raise ValueError(f"quaternion {list(q)} has no rotation (zero or non-finite norm)")
+    x, y, z, w = (float(c) for c in q)
+    s = 2.0 / n2
+    return np.array(
+        [
+            [1.0 - s * (y * y + z * z), s * (x * y - z * w), s * (x * z + y * w)],
+            [s * (x * y + z * w), 1.0 - s * (x * x + z * z), s * (y * z - x * w)],
+            [s * (x * z - y * w), s * (y * z + x * w), 1.0 - s * (x * x + y * y)],
+        ]
+    )
+
+
+def normalized(q: FloatArray) -> FloatArray:
+    """``q / |q|``."""
+    return np.asarray(q, dtype=np.float64) / math.sqrt(float(np.dot(q, q)))
 
 
 def rotvec(q: FloatArray) -> FloatArray:

@@ -20,6 +20,8 @@ import numpy as np
 from origami_msgs_py.contract import HINGE_STATES
 from origami_msgs_py.samples import HingeStates, Pose
 
+from origami_sim.compare import quaternion
+
 
 class HingeDerivationUnavailableError(RuntimeError):
     """The simulator's model package or the model file cannot provide the hinge frames."""
@@ -34,11 +36,12 @@ class HingeStateDeriver:
     """
 
     def __init__(self, model: Any, variant: str = "4dof") -> None:
-        from origami_sim.model.hinge_states import hinge_states_from_panel_poses
+        from origami_sim.model.hinge_states import hinge_frames, hinge_states_from_panel_poses
 
         self.model = model
         self.variant = variant
         self._derive = hinge_states_from_panel_poses
+        self._frames = hinge_frames(model, variant)  # constants: computed once, not per frame
 
     @classmethod
     def from_model_file(cls, path: str | None = None, variant: str = "4dof") -> HingeStateDeriver:
@@ -62,10 +65,11 @@ class HingeStateDeriver:
         Raises:
             ValueError: A pose is missing or not a rigid transform.
         """
-        from scipy.spatial.transform import Rotation  # lazily: 0.5 s of start-up otherwise
+        # Plain arithmetic, not scipy's Rotation (50 µs a pose): the replay derives 200-400
+        # frames/s in a thread that shares the GIL with the publishing loop.
         frames = {
-            panel: (Rotation.from_quat(pose.quaternion).as_matrix(), pose.translation)
+            panel: (quaternion.to_matrix(pose.quaternion), pose.translation)
             for panel, pose in poses.items()
         }
-        values = self._derive(self.model, frames, self.variant)
+        values = self._derive(self.model, frames, self.variant, self._frames)
         return HingeStates(stamp_ns, np.array([values[name] for name in HINGE_STATES]))

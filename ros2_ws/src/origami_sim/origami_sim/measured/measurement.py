@@ -189,7 +189,8 @@ def measured_start(
     rates = {}
     if len(source.velocity) == len(source.names):
         rates = {
-            n: float(v) for n, v in zip(source.names, source.velocity, strict=True)
+            n: float(v)
+            for n, v in zip(source.names, source.velocity, strict=True)
             if math.isfinite(v)
         }
     root = nearest(root_history, release.stamp_ns)

@@ -39,6 +39,8 @@ import numpy as np
 from numpy.typing import NDArray
 from origami_msgs_py.samples import Pose
 
+from origami_sim.compare import quaternion
+
 FloatArray = NDArray[np.float64]
 
 
@@ -142,10 +144,13 @@ class ReleaseDetector:
         if stamp_ns - self._above_since < cfg.persist_s * 1e9:
             return None
         assert self._reference_end_ns is not None and self._excursion_start is not None
-        onset = self._fitted_onset(coordinates, max(self._first_ns, self._excursion_start
-                                                    - cfg.onset_window_s * 1e9))
+        onset = self._fitted_onset(
+            coordinates, max(self._first_ns, self._excursion_start - cfg.onset_window_s * 1e9)
+        )
         if onset < self._reference_end_ns:
-            period = (self._reference_end_ns - self._first_ns) / max(cfg.min_reference_samples - 1, 1)
+            period = (self._reference_end_ns - self._first_ns) / max(
+                cfg.min_reference_samples - 1, 1
+            )
             self.refusal = (
                 f"the structure moved {(onset - self._first_ns) * 1e-6:.0f} ms after the first "
                 f"sample, within the first {cfg.min_reference_samples} samples "
@@ -187,16 +192,18 @@ class ReleaseDetector:
         stamps, signal = stamps[keep], signal[keep]
         latest = float(self._excursion_start if self._excursion_start is not None else stamps[-1])
 
-        def misfit(t0: float) -> float:
-            tau = np.clip(stamps - t0, 0.0, None) * 1e-9  # s
-            basis = np.column_stack([tau**2, tau**3])
-            coef, *_ = np.linalg.lstsq(basis, signal, rcond=None)
-            return float(np.sum((signal - basis @ coef) ** 2))
+        def misfits(t0: FloatArray) -> FloatArray:
+            """Least-squares misfit at each candidate ``t0`` (one batched solve, not a loop of
+            ``lstsq``: the replay runs this in the thread that publishes)."""
+            tau = np.clip(stamps[None, :] - t0[:, None], 0.0, None) * 1e-9  # s
+            basis = np.stack([tau**2, tau**3], axis=-1)  # (candidates, samples, 2)
+            coef = np.linalg.pinv(basis, rtol=None) @ signal  # (candidates, 2); lstsq's rcond
+            return np.sum((signal - np.einsum("csk,ck->cs", basis, coef)) ** 2, axis=1)
 
         coarse = np.arange(earliest, latest + 1.0, 1e6)
-        best = float(coarse[int(np.argmin([misfit(t) for t in coarse]))])
+        best = float(coarse[int(np.argmin(misfits(coarse)))])
         fine = np.arange(max(earliest, best - 1e6), min(latest, best + 1e6) + 1.0, 2e4)
-        return float(fine[int(np.argmin([misfit(t) for t in fine]))])
+        return float(fine[int(np.argmin(misfits(fine)))])
 
 
 def relative_coordinates(poses: Mapping[str, Pose], root: str) -> FloatArray:
@@ -204,12 +211,14 @@ def relative_coordinates(poses: Mapping[str, Pose], root: str) -> FloatArray:
 
     Returns translation (m) then rotation vector (rad) per panel, panels in name order.
     """
-    from scipy.spatial.transform import Rotation  # lazily: 0.5 s of start-up for pose-free bags
     base = poses[root]
-    base_rotation = Rotation.from_quat(base.quaternion)
+    base_q = quaternion.normalized(base.quaternion)
+    to_base = quaternion.to_matrix(base_q).T
     parts = []
     for name in sorted(p for p in poses if p != root):
         pose = poses[name]
-        parts.append(base_rotation.inv().apply(pose.translation - base.translation))
-        parts.append((base_rotation.inv() * Rotation.from_quat(pose.quaternion)).as_rotvec())
+        parts.append(to_base @ (pose.translation - base.translation))
+        parts.append(
+            quaternion.rotvec(quaternion.relative(base_q, quaternion.normalized(pose.quaternion)))
+        )
     return np.concatenate(parts)
