@@ -1,20 +1,20 @@
 """The demo with ``--rig`` on a recording from another rig (SYNTHETIC, tests/helpers/rig_trials.py).
 
-One variant end to end through the three processes: the 55 deg build recorded as
-``PoseStamped`` (vrpn_mocap) with centroid segment frames, whose rig description holds the
-measured sector angle but no registration: the replay registers from the motion, the simulator
-and the comparator get the rig's model (written to ``rig_model.yaml``), and the comparison
-finds the segment transforms, theta1 at release, the release instant and the measured
-deployment time within the Done-when tolerances. (The campaign test covers every variant; the
-demo shares its reading through the rig with ``vicon_replay``, tested on ``/tf`` in
-test_rig_replay.) A topic map that does not match stops the demo before anything starts, with
-exit 1 and the expected and found topics.
+Every recording variant end to end through the three processes (one subject per panel with
+centroid segment frames; the mirror build on ``/tf``; the 55 deg build recorded as
+``PoseStamped``), each from a rig description that holds the topics and the model's sector
+angle but no registration: the replay registers from the motion, the simulator and the
+comparator get the rig's model (written to ``rig_model.yaml``), and the comparison finds the
+segment transforms, theta1 at release, the release instant and the measured deployment time
+within the Done-when tolerances. A topic map that does not match stops the demo before
+anything starts, with exit 1 and the expected and found topics.
 """
 
 from __future__ import annotations
 
 import importlib.util
 import json
+import math
 import sys
 from pathlib import Path
 
@@ -23,12 +23,13 @@ import yaml
 from helpers.rig_trials import (
     INSTANT_TOLERANCE_S,
     THETA1_TOLERANCE_RAD,
+    VARIANTS,
     assert_segments_match,
     make_trial,
 )
 from origami_sim.model.prototype import PANELS, load_model
 from origami_twin.demo import REPLAY_SUMMARY, RIG_MODEL, main
-from vicon_replay.rig import rig_from_dict
+from vicon_replay.rig import load_rig, rig_from_dict
 
 pytestmark = [pytest.mark.ros, pytest.mark.slow]
 
@@ -38,12 +39,19 @@ def sector_pose(tmp_path_factory: pytest.TempPathFactory):
     return make_trial("sector_pose", tmp_path_factory.mktemp("sector_pose"))
 
 
+@pytest.fixture(scope="module", params=sorted(VARIANTS))
+def variant_trial(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory):
+    if request.param == "sector_pose":
+        return request.param, request.getfixturevalue("sector_pose")
+    return request.param, make_trial(request.param, tmp_path_factory.mktemp(request.param))
+
+
 @pytest.mark.timeout(900)  # a cold simulator compiles its kernels first (minutes)
 @pytest.mark.skipif(
     importlib.util.find_spec("origami_sim.nodes.sim_node") is None, reason="no simulator node"
 )
-def test_the_demo_runs_from_the_rig_description(ros_graph, sector_pose, tmp_path: Path) -> None:
-    path, doc, rig = sector_pose
+def test_the_demo_runs_from_the_rig_description(ros_graph, variant_trial, tmp_path: Path) -> None:
+    name, (path, doc, rig) = variant_trial
     out = tmp_path / "out"
     demo = ros_graph.start(
         [sys.executable, "-m", "origami_twin.demo", "--out", out, "--bag", path, "--rig", rig,
@@ -52,10 +60,15 @@ def test_the_demo_runs_from_the_rig_description(ros_graph, sector_pose, tmp_path
     )
     assert demo.wait(timeout=800) == 0, ros_graph.log("demo")
     printed = ros_graph.log("demo")
-    assert "rig 'sector_pose' expects /vrpn_mocap/origami_P1/pose (PoseStamped)" in printed
-    assert "; found /vrpn_mocap/origami_P1/pose" in printed
-    alpha = yaml.safe_load((out / RIG_MODEL).read_text())["geometry"]["sector_angle_alpha_deg"]
-    assert alpha == 55.0 and load_model(out / RIG_MODEL).alpha == pytest.approx(0.9599, abs=1e-4)
+    assert f"rig '{name}' expects {load_rig(rig).panels['P1'].describe()}" in printed
+    assert f"; found {doc['rig_variant']['topics']['P1']}" in printed  # the rig's P1 topic
+    angle = VARIANTS[name].sector_angle_deg
+    if angle is None:  # the model file's own geometry: no rig model is written
+        assert not (out / RIG_MODEL).exists()
+    else:
+        alpha = yaml.safe_load((out / RIG_MODEL).read_text())["geometry"]
+        assert alpha["sector_angle_alpha_deg"] == angle
+        assert load_model(out / RIG_MODEL).alpha == pytest.approx(math.radians(angle), abs=1e-9)
     replay = json.loads((out / REPLAY_SUMMARY).read_text())
     assert_segments_match(replay["rig"]["segments"], doc)
     derived = doc["derived"]

@@ -269,8 +269,8 @@ def map_jobs(
         for k, item in enumerate(items)
     }
     weight = list(weights) if weights is not None else [1] * len(items)
-    bar = tqdm(total=sum(weight), unit=unit, desc=description or None, disable=not progress,
-               file=sys.stderr, dynamic_ncols=True)
+    bar = tqdm(total=sum(weight), unit=unit, desc=description or None, file=sys.stderr,
+               disable=None if progress else True, dynamic_ncols=True)  # None: on a terminal
     try:
         for future in as_completed(futures, loop=client.loop):
             k = futures[future]

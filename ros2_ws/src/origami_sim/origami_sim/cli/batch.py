@@ -284,7 +284,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     with tqdm(
         total=round(opts.duration, 6),
         unit="sim s",
-        disable=args.no_progress,
+        disable=True if args.no_progress else None,  # None: only on a terminal
         file=sys.stderr,
         bar_format="{l_bar}{bar}| {n:.2f}/{total:.2f} sim s [{elapsed}<{remaining}]",
     ) as bar:

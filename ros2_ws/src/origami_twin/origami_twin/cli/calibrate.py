@@ -23,14 +23,18 @@ Exit status: 0 done, 1 refused input or no usable cluster (named on stderr), 2 b
 from __future__ import annotations
 
 import argparse
+import contextlib
 import logging
 import shlex
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import replace
 from pathlib import Path
+from typing import TypeVar
 
-from origami_twin.calibration.fit import FitSettings, simulation_map
+from tqdm import tqdm
+
+from origami_twin.calibration.fit import FitSettings, MapFn, simulation_map
 from origami_twin.calibration.outputs import format_metrics, format_parameters
 from origami_twin.calibration.parameters import (
     CATALOGUE,
@@ -77,6 +81,25 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+T = TypeVar("T")
+R = TypeVar("R")
+
+
+@contextlib.contextmanager
+def _counted(map_fn: MapFn, quiet: bool) -> Iterator[MapFn]:
+    """``map_fn`` with a tqdm bar on stderr counting the simulations run (a fit's length is
+    not known in advance: the bar shows the count and the rate; only on a terminal)."""
+    with tqdm(desc="origami_calibrate", unit="sim", file=sys.stderr,
+              disable=True if quiet else None) as bar:
+
+        def counted(fn: Callable[[T], R], items: Sequence[T]) -> list[R]:
+            results = map_fn(fn, items)
+            bar.update(len(items))
+            return results
+
+        yield counted
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of ``origami_calibrate``."""
     args = _parser().parse_args(argv)
@@ -111,9 +134,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         cluster = (ClusterSettings(scheduler=args.scheduler, n_workers=args.workers,
                                    progress=False, log=say)
                    if args.scheduler or args.workers else None)
-        with simulation_map(cluster) as map_fn:
+        with simulation_map(cluster) as map_fn, _counted(map_fn, args.quiet) as counted_map:
             cal = calibrate(args.bags, pset, settings, args.out, validate=args.validate,
-                            mcmc=mcmc, map_fn=map_fn, progress=say, plots=not args.no_plots,
+                            mcmc=mcmc, map_fn=counted_map, progress=say, plots=not args.no_plots,
                             command=shlex.join(["origami_calibrate", *(argv or sys.argv[1:])]))
     except (TrialRefusedError, ParameterError, ValueError, ExecutionError) as err:
         print(f"origami_calibrate: {err}", file=sys.stderr)
