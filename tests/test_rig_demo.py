@@ -61,7 +61,8 @@ def test_the_demo_runs_from_the_rig_description(ros_graph, variant_trial, tmp_pa
     assert demo.wait(timeout=800) == 0, ros_graph.log("demo")
     printed = ros_graph.log("demo")
     assert f"rig '{name}' expects {load_rig(rig).panels['P1'].describe()}" in printed
-    assert f"; found {doc['rig_variant']['topics']['P1']}" in printed  # the rig's P1 topic
+    (line,) = [text for text in printed.splitlines() if " expects " in text]
+    assert all(topic in line.split("; found ")[1] for topic in doc["rig_variant"]["topics"].values())
     angle = VARIANTS[name].sector_angle_deg
     if angle is None:  # the model file's own geometry: no rig model is written
         assert not (out / RIG_MODEL).exists()
@@ -82,6 +83,7 @@ def test_the_demo_runs_from_the_rig_description(ros_graph, variant_trial, tmp_pa
         derived["deployment_time_interpolated_s"], abs=INSTANT_TOLERANCE_S
     )
     assert metrics["predicted/deployment_time_s"] is not None
+    assert "calibrated twins not shown: they read trials in the contract's layout" in printed
 
 
 def test_a_topic_map_that_does_not_match_stops_the_demo_before_it_starts(

@@ -601,7 +601,11 @@ def main(argv: Sequence[str] | None = None) -> int:
                 code = demo.run()
             finally:
                 demo.stop_all()
-        if code == 0 and args.calibration != "off":
+        if code == 0 and args.calibration != "off" and args.rig is not None:
+            print("\ncalibrated twins not shown: they read trials in the contract's layout; for a "
+                  "recording through a rig, write that trial first (vicon_register <bag> --rig <rig> "
+                  "--write-bag <dir>) and run the demo on it")
+        elif code == 0 and args.calibration != "off":
             show_calibrated_twins(bag, bag.parent, args.out.resolve(),
                                   args.fits or bag.parent.parent / FITS,
                                   args.calibration == "fresh")
