@@ -32,6 +32,10 @@ def test_ensemble_runs_equal_independent_simulations() -> None:
             np.max(traj.samples.closure_gap), abs=1e-15)
         theta = res.hinge_states(i)["fold_4_3/theta1"]
         np.testing.assert_allclose(theta, traj.hinge_states()["fold_4_3/theta1"], atol=1e-12)
+        # the run's own law decides its loads and energies, not the template's (k = 0.5)
+        run = res.trajectory(i).samples
+        np.testing.assert_allclose(run.hinge_load, traj.samples.hinge_load, rtol=0, atol=1e-9)
+        np.testing.assert_allclose(run.hinge_potential, traj.samples.hinge_potential, atol=1e-12)
     # a stiffer spring deploys sooner
     dep = res.metrics["deployment_time_s"]
     assert np.all(np.isfinite(dep)) and dep[0] > dep[1] > dep[2]

@@ -57,6 +57,8 @@ class EnsembleResult:
     """Per run: "" when it ran its span (or stopped at deployment as asked), else why not."""
     states: np.ndarray | None
     """``[n_runs, n_out + 1, ny]`` integrator states on the grid (NaN after a failure), or None."""
+    law_params: np.ndarray
+    """``[n_runs, len(system.law_params)]`` each run's packed hinge-law parameters (SI)."""
     template: Simulation
     """The template simulation (system, variant, joint names, options)."""
 
@@ -69,16 +71,18 @@ class EnsembleResult:
         return int(self.status.shape[0])
 
     def trajectory(self, run: int) -> Trajectory:
-        """Run ``run`` as a :class:`Trajectory` (needs ``keep_trajectories``)."""
+        """Run ``run`` as a :class:`Trajectory` (needs ``keep_trajectories``); its samples'
+        hinge energy and loads come from that run's own law parameters."""
         if self.states is None:
             raise ValueError("run the ensemble with keep_trajectories=True to get trajectories")
         states = self.states[run]
         good = np.all(np.isfinite(states), axis=1)
         sim = self.template
+        system = sim.system._replace(law_params=self.law_params[run])
         dep = float(self.metrics["deployment_time_s"][run])
         return Trajectory(
             t=self.t[good],
-            samples=sample_outputs(sim.system, states[good]),
+            samples=sample_outputs(system, states[good]),
             states=states[good],
             variant=sim.variant,
             joint_names=joint_names(sim.system),
@@ -236,6 +240,7 @@ class Ensemble:
             status=status,
             reasons=reasons,
             states=states if keep_trajectories else None,
+            law_params=params,
             template=sim,
         )
 

@@ -201,10 +201,7 @@ def _run_batch(batch: list[_Pending]) -> list[tuple[dict[str, float], str, str, 
     out = []
     for i, pending in enumerate(batch):
         if result.ok[i]:
-            # The run's own simulation as the template: its law parameters decide the hinge
-            # energy and loads of the trajectory's samples.
-            traj = dataclasses.replace(result, template=pending.sim).trajectory(i)
-            out.append((_metrics(traj, pending.sim), "ok", "", share))
+            out.append((_metrics(result.trajectory(i), pending.sim), "ok", "", share))
         else:  # alone, for the engine's reason (time and state)
             metrics, status, reason, wall_s = _run_alone(pending.sim)
             out.append((metrics, status, reason, share + wall_s))
