@@ -15,8 +15,10 @@ does: bag time when the comparator follows ``/clock``. Before the first ``/clock
 reads zero; the message's header stamp is used then. Log times never decrease (a late message
 is logged at the latest time already written), so the bag replays in receipt order.
 
-Durable: a chunk is closed and ``metadata.yaml`` refreshed every ``flush_period_s`` (s wall) and
-on :meth:`ComparisonBag.flush`, so a SIGKILL loses at most that period, and
+Durable: :meth:`ComparisonBag.flush` closes a chunk and refreshes ``metadata.yaml`` (else a
+chunk closes at 1 MiB); the comparator calls it through :meth:`ComparisonRecord.flush` every
+``flush_period_s`` of wall time, one clock for the three outputs, so a SIGKILL loses at most
+that period, and
 ``vicon_bag_check --repair`` rebuilds the footer. A full disk stops the bag with one
 :class:`~origami_msgs_py.output_files.OutputError`; the file keeps its complete chunks.
 """
@@ -45,9 +47,6 @@ from origami_sim.compare.summary import (
     format_table,
     write_json,
 )
-
-FLUSH_PERIOD_S = 0.5
-"""Wall time between chunk closes (s): a SIGKILL loses at most this much of the recording."""
 
 
 def check_outputs(bag: Path, files: list[Path], overwrite: bool) -> None:
@@ -78,7 +77,6 @@ class ComparisonBag:
         overwrite: Replace an existing bag at ``path`` (else refuse, naming it).
         provenance: Written to ``custom_data`` (default: this process's version and command
             line, source unknown).
-        flush_period_s: Close a chunk at least this often (s wall; see the module docstring).
 
     Raises:
         OutputError: the bag exists (and not ``overwrite``) or cannot be created.
@@ -90,7 +88,6 @@ class ComparisonBag:
         subject: str = contract.SUBJECT,
         overwrite: bool = False,
         provenance: Provenance | None = None,
-        flush_period_s: float = FLUSH_PERIOD_S,
     ) -> None:
         self.path = Path(path)
         check_replaceable(self.path, overwrite, directory=True)
@@ -101,9 +98,7 @@ class ComparisonBag:
         except OSError as exc:
             raise OutputError(self.path, f"cannot create its folder ({exc.strerror})") from exc
         self.provenance = provenance or Provenance.of_process()
-        self._writer = ContractBagWriter(
-            self.path, subject, self.provenance.as_metadata(), flush_period_s=flush_period_s
-        )
+        self._writer = ContractBagWriter(self.path, subject, self.provenance.as_metadata())
         self._writer.__enter__()
         self._last_log_ns = 0
         self.closed = False

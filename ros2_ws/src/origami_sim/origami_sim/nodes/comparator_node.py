@@ -91,7 +91,7 @@ class ComparatorNode(Node):
         provenance = provenance_from(values)
         name = recording_name(values, bag_path)
         bag = ComparisonBag(bag_path, self.subject, overwrite=values["overwrite"],
-                            provenance=provenance, flush_period_s=values["flush_period_s"])
+                            provenance=provenance)
         log = RerunLog(
             rrd_path,
             viewer_url=values["viewer_url"] or None,
