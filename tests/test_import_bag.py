@@ -22,6 +22,7 @@ from vicon_replay.cli.import_mocap import main as import_main
 from vicon_replay.importers import read_recording
 from vicon_replay.importers.article import Panel, TestArticle, article_from_frame, save_article
 from vicon_replay.importers.to_bag import PROVENANCE_FILE
+from vicon_replay.rig import rig_from_dict
 
 VICON = "mocap/pyomeca__ezc3d-testFiles/e40a8f8/Vicon.c3d"
 START_S = 1_700_000_000
@@ -265,11 +266,13 @@ def _write_trc(path: Path, labels: list[str], positions_mm: np.ndarray, rate_hz:
     path.write_text("\n".join(lines) + "\n")
 
 
-def test_synthetic_trc_gives_the_true_panel_poses(tmp_path: Path) -> None:
+@pytest.mark.parametrize("description", ["--article", "--rig"])
+def test_synthetic_trc_gives_the_true_panel_poses(tmp_path: Path, description: str) -> None:
     """SYNTHETIC (seed 21, made here): four panels P1..P4 with 4 markers each swing about
     their own axes; markers get 0.2 mm noise and are written to a TRC. The imported bag's
     /vicon/origami/P* poses match the truth to within the noise; P2 loses 2 markers for 3
-    frames and gets no pose there."""
+    frames and gets no pose there. The marker positions come from a test-article description
+    or from a rig description's marker panels (the same positions, in the panel frames)."""
     rng = np.random.default_rng(21)
     sigma_mm, frames, rate = 0.2, 50, 100.0
     panels = {}
@@ -298,8 +301,13 @@ def test_synthetic_trc_gives_the_true_panel_poses(tmp_path: Path) -> None:
         {p: Panel(p, tuple(labels[4 * k : 4 * k + 4]), panels[p]) for k, p in enumerate(panels)},
     )
     save_article(article, tmp_path / "origami.yaml")
+    rig_from_dict({"rig": "synthetic_markers", "panels": {
+        p: {"type": "markers", "topic": contract.MARKERS.name,
+            "markers": dict(zip(article.panels[p].labels, panels[p].tolist(), strict=True))}
+        for p in panels}}).save(tmp_path / "rig.yaml")
     bag = tmp_path / "bag"
-    argv = [str(trc), "-o", str(bag), "--article", str(tmp_path / "origami.yaml")]
+    described = tmp_path / ("origami.yaml" if description == "--article" else "rig.yaml")
+    argv = [str(trc), "-o", str(bag), description, str(described)]
     assert import_main([*argv, "--start-time", "0"]) == 0
 
     with AnyReader([bag], default_typestore=typestore()) as reader:

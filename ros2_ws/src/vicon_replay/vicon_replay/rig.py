@@ -21,7 +21,8 @@ One YAML file per rig, written once and reused for every trial of that rig (see
 
 :meth:`Rig.map_message` turns one recorded message into ``(panel, stamp_ns, pose)`` tuples of
 the MODEL panel frames in world (the stored transforms applied); :meth:`Rig.check_topics`
-refuses a recording whose topics do not match, naming what it expected and what it found.
+refuses a recording whose topics do not match, naming what it expected and what it found;
+:meth:`Rig.marker_article` gives ``vicon_import`` the marker panels to fit in a C3D/CSV/TRC file.
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import yaml
@@ -47,6 +48,9 @@ from origami_sim.model.rigid_fit import FitRefusedError, fit_rigid
 from scipy.spatial.transform import Rotation
 
 from vicon_replay.registration import Registration, SegmentTransform, apply
+
+if TYPE_CHECKING:
+    from vicon_replay.importers.article import TestArticle
 
 FloatArray = NDArray[np.float64]
 
@@ -164,6 +168,28 @@ class Rig:
             raise RigFileError(f"{self._where()}: cannot write the rig's model to {target}: "
                                f"{exc}") from None
         return out
+
+    def marker_article(self, subject: str) -> TestArticle | None:
+        """The rig's marker panels as a test-article description, for ``vicon_import``: their
+        marker positions are in the MODEL panel frames, so the poses fitted to a file's labelled
+        markers are the contract's panel poses. ``None`` when no panel is given by markers (a
+        file's segments are imported as recorded and read through the rig at replay).
+
+        Raises:
+            ArticleError: the marker panels cannot be fitted (fewer than 3 markers, collinear).
+        """
+        from vicon_replay.importers.article import Panel, TestArticle  # lazily: not every replay
+
+        panels = {
+            name: Panel(name, s.marker_labels, s.marker_positions, axes="model panel frame")
+            for name, s in self.panels.items()
+            if s.kind == "markers" and s.marker_positions is not None
+        }
+        if not panels:
+            return None
+        article = TestArticle(subject, panels, created_from={"rig": self._where()})
+        article.validate(self._where())
+        return article
 
     @property
     def needs_registration(self) -> bool:

@@ -4,8 +4,9 @@ Example::
 
     vicon_import trial.c3d -o bags/trial --article article.yaml --max-residual-mm 2
 
-writes labelled markers on ``/vicon/markers`` and, with a test-article description, the panel
-poses on ``/vicon/<subject>/<panel>``; a Nexus CSV export's segment channels (RX..TZ, Vicon's
+writes labelled markers on ``/vicon/markers`` and, with a test-article description (or a rig
+description's marker panels, ``--rig``: positions in the model panel frames), the panel poses
+on ``/vicon/<subject>/<panel>``; a Nexus CSV export's segment channels (RX..TZ, Vicon's
 own segment poses) go to ``/vicon/<subject>/<segment>``. It then prints what it read and wrote.
 While writing, a progress bar (recording seconds written) goes to stderr when it is a terminal
 (``--no-progress``: none).
@@ -25,6 +26,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import TypeVar
 
+from origami_msgs_py import contract
 from origami_msgs_py.output_files import OutputError, check_writable, output_error, remove_bag
 from tqdm import tqdm
 
@@ -37,6 +39,7 @@ from vicon_replay.importers import (
 )
 from vicon_replay.importers.article import ArticleError, load_article
 from vicon_replay.importers.to_bag import DEFAULT_MAX_RESIDUAL_M, TIMINGS, recording_to_bag
+from vicon_replay.rig import RigError, load_rig
 
 C = TypeVar("C", MarkerRecording, SegmentRecording)
 
@@ -100,8 +103,14 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument(
         "--format", choices=["auto", *READERS], default="auto", help="file format (default auto)"
     )
-    parser.add_argument(
+    described = parser.add_mutually_exclusive_group()
+    described.add_argument(
         "--article", type=Path, help="test-article description (YAML); adds panel poses"
+    )
+    described.add_argument(
+        "--rig", type=Path,
+        help="rig description (YAML): its marker panels give the model panel poses; its "
+        "segment panels are read through it at replay (vicon_replay rig:=, --rig)",
     )
     parser.add_argument(
         "--markers",
@@ -194,6 +203,12 @@ def main(argv: Sequence[str] | None = None) -> int:
             if args.subject:
                 article.subject = args.subject
                 article.validate(args.article)
+        elif args.rig:
+            article = load_rig(args.rig).marker_article(args.subject or contract.SUBJECT)
+            if article is None:
+                print(f"vicon_import: rig {args.rig} gives no panel by markers: the file's "
+                      "segments are imported as recorded; replay the bag through the rig",
+                      file=sys.stderr)
         start = args.start_time
         if start is None:
             start = os.stat(args.file).st_mtime_ns
@@ -222,7 +237,7 @@ def main(argv: Sequence[str] | None = None) -> int:
                 timing=args.timing,
                 progress=progress,
             )
-    except (MocapImportError, ArticleError, ValueError, OutputError) as error:
+    except (MocapImportError, ArticleError, RigError, ValueError, OutputError) as error:
         print(f"vicon_import: error: {error}", file=sys.stderr)
         return 1
     except OSError as error:  # a full disk while writing the bag: one line
