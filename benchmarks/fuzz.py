@@ -14,9 +14,11 @@ Prints the outcome counts per target and the headline
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import resource
+import select
 import signal
 import sys
 import tempfile
@@ -42,6 +44,7 @@ def _in_child(target: Target, seed: Path, case_seed: int, workdir: Path, timeout
     read_end, write_end = os.pipe()
     pid = os.fork()
     if pid == 0:  # child
+        os.setpgid(0, 0)  # its own group: what it starts (the C3D parser) is killed with it
         os.close(read_end)
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, 1)
@@ -59,11 +62,23 @@ def _in_child(target: Target, seed: Path, case_seed: int, workdir: Path, timeout
         os.write(write_end, json.dumps(result).encode())
         os._exit(0)
     os.close(write_end)
+    with contextlib.suppress(PermissionError, ProcessLookupError):  # the child may be first
+        os.setpgid(pid, pid)
     chunks = []
-    while chunk := os.read(read_end, 65536):
+    while True:  # until the child exits: a grandchild may hold the pipe open after that
+        if select.select([read_end], [], [], 0.2)[0]:
+            if not (chunk := os.read(read_end, 65536)):
+                _, status = os.waitpid(pid, 0)  # end of file: the child is done writing
+                break
+            chunks.append(chunk)
+        done, status = os.waitpid(pid, os.WNOHANG)
+        if done:
+            break
+    with contextlib.suppress(ProcessLookupError):
+        os.killpg(pid, signal.SIGKILL)  # anything the case left running
+    while select.select([read_end], [], [], 0)[0] and (chunk := os.read(read_end, 65536)):
         chunks.append(chunk)
     os.close(read_end)
-    _, status = os.waitpid(pid, 0)
     if os.WIFSIGNALED(status):
         sig = os.WTERMSIG(status)
         return ("hang", "time limit") if sig == signal.SIGALRM else ("crash", signal.Signals(sig).name)

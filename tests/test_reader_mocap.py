@@ -111,6 +111,29 @@ def test_a_hang_inside_ezc3d_is_a_typed_error(small_c3d: Path, monkeypatch: pyte
         c3d_reader.read_c3d(small_c3d)
 
 
+def test_a_fuzzed_c3d_that_keeps_ezc3d_busy_is_refused_in_seconds(
+    external_data_dir: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys
+) -> None:
+    """Was a hang: fuzz case 16000788 of vicon_import:c3d (benchmarks/fuzz.py, seed 16), a
+    3964-byte mutation of ezc3d's FP_Type3.c3d, kept ezc3d's parser busy for more than 18
+    minutes, and the parser outlived the killed tool. Now it is refused at the size-scaled limit
+    (shortened here), in one line."""
+    from random import Random
+
+    from helpers.fuzz_targets import TARGETS
+
+    target = TARGETS["vicon_import:c3d"]
+    (seed,) = [p for p in target.seeds(tmp_path) if p.name == "FP_Type3.c3d"]
+    case = target.make_case(seed, Random(16000788), tmp_path / "case")
+    assert case.input.stat().st_size == 3964  # the same mutation as in the fuzz run
+    monkeypatch.setattr(c3d_reader, "C3D_PARSE_TIMEOUT_S", 2.0)
+    started = time.monotonic()
+    assert import_mocap.main(target.argv(case)) == 1
+    assert time.monotonic() - started < 15.0
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert "ezc3d did not finish within 2 s (a corrupt file?)" in line
+
+
 def test_the_tool_survives_a_crash(small_c3d: Path, tmp_path: Path, monkeypatch, capsys) -> None:
     monkeypatch.setattr(c3d_reader.ezc3d, "c3d", _segfault)
     assert import_mocap.main([str(small_c3d), "-o", str(tmp_path / "bag")]) == 1

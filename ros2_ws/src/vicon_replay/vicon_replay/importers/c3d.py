@@ -20,13 +20,16 @@ but no points is refused).
 ezc3d is C++ and trusts the file: a corrupt parameter section can make it abort, segfault or
 allocate gigabytes. So the header is checked here first (:func:`check_header`: signature, counts
 and the memory the declared points would take, at most :data:`MAX_C3D_ALLOCATION_BYTES`), and
-ezc3d then parses in a forked child process limited to that much more address space and
-:data:`C3D_PARSE_TIMEOUT_S`; a crash, a memory fault or a hang of the child is a
-:class:`MocapImportError`, never the end of the tool.
+ezc3d then parses in a forked child process limited to that much more address space and to
+:func:`parse_time_limit_s` (seconds growing with the file's size); a crash, a memory fault or a
+hang of the child is a :class:`MocapImportError`, never the end of the tool, and the child dies
+with the tool (a killed ``vicon_import`` leaves no parser spinning: a 4 KiB corrupt file kept
+ezc3d busy for more than 18 minutes).
 """
 
 from __future__ import annotations
 
+import ctypes
 import faulthandler
 import multiprocessing
 import os
@@ -52,8 +55,12 @@ NON_POSITION_TYPES = ("ANGLES", "FORCES", "MOMENTS", "POWERS", "SCALARS", "REACT
 MAX_C3D_ALLOCATION_BYTES = 4 * 2**30
 """Most memory (bytes) the declared 3-D points and analog samples of one C3D may take in ezc3d,
 and the extra address space its parsing child may map."""
-C3D_PARSE_TIMEOUT_S = 120.0
-"""Longest the ezc3d child may parse before it is killed (s)."""
+C3D_PARSE_TIMEOUT_S = 10.0
+"""Time the ezc3d child may parse any file before it is killed (s); see :func:`parse_time_limit_s`."""
+C3D_PARSE_S_PER_MIB = 1.0
+"""Extra parse time per MiB of file (s): ezc3d parsed the 2.2 MiB Vicon test file in 0.5 s on
+this 2-core machine at load 3, so this leaves a wide margin."""
+_PR_SET_PDEATHSIG = 1  # linux/prctl.h
 _BLOCK = 512
 _PROCESSORS = {84: "<", 85: "<", 86: ">"}
 """Parameter-section processor byte: Intel, DEC (little-endian words), MIPS (big-endian)."""
@@ -97,9 +104,16 @@ def check_header(path: Path) -> None:
         )
 
 
+def parse_time_limit_s(size_bytes: int) -> float:
+    """How long ezc3d may parse a file of ``size_bytes`` (s)."""
+    return C3D_PARSE_TIMEOUT_S + C3D_PARSE_S_PER_MIB * size_bytes / 2**20
+
+
 def _parse(path: str, send: Any) -> None:
     """Child: parse with ezc3d under an address-space limit and send back what is imported."""
     faulthandler.disable()  # a crash here is reported by the parent, in one line
+    # Die with the parent: a SIGKILLed vicon_import must not leave ezc3d spinning on a bad file.
+    ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
     with open("/proc/self/statm") as statm:
         mapped = int(statm.read().split()[0]) * os.sysconf("SC_PAGE_SIZE")
     limit = mapped + MAX_C3D_ALLOCATION_BYTES
@@ -143,9 +157,11 @@ def parse_isolated(path: Path) -> dict[str, Any]:
     child = context.Process(target=_parse, args=(str(path), send), daemon=True)
     child.start()
     send.close()
+    limit_s = parse_time_limit_s(path.stat().st_size)
     try:
-        if not receive.poll(C3D_PARSE_TIMEOUT_S):
-            raise MocapImportError(path, f"ezc3d did not finish within {C3D_PARSE_TIMEOUT_S:g} s")
+        if not receive.poll(limit_s):
+            raise MocapImportError(path, f"ezc3d did not finish within {limit_s:.3g} s "
+                                   "(a corrupt file?)")
         result = receive.recv()
     except EOFError:
         child.join(5.0)
