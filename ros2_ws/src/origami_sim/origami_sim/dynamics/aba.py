@@ -14,7 +14,12 @@ the spatial force on the root (root coordinates). Names follow FDfb.m; ``lambda(
 """
 
 from origami_sim.dynamics.linalg import cholesky_solve_to, cholesky_to, spd_inverse_to
-from origami_sim.dynamics.spatial import crf_mv_into
+from origami_sim.dynamics.spatial import (
+    crf_mv_into,
+    xform_force_transpose_into,
+    xform_inertia_into,
+    xform_motion_into,
+)
 from origami_sim.dynamics.system import System
 from origami_sim.dynamics.workspace import Workspace
 from origami_sim.numba_cache import kernel
@@ -44,7 +49,8 @@ def articulated_inertias_into(sys: System, ws: Workspace) -> None:
     """Pass 2, inertia part, tips to root: ``IA``, ``U``, ``Dinv``, ``Ia``; ``L0 = chol(IA_0)``.
 
     ``IA_i = I_i + sum_children``; ``U_i = IA_i S_i``; ``D_i = S_i^T U_i``;
-    ``Ia_i = IA_i - U_i D_i^-1 U_i^T``; ``IA_lambda(i) += Xup_i^T Ia_i Xup_i``.
+    ``Ia_i = IA_i - U_i D_i^-1 U_i^T``; ``IA_lambda(i) += Xup_i^T Ia_i Xup_i``, the last with
+    ``Xup_i`` as ``(E, r)`` (:func:`~origami_sim.dynamics.spatial.xform_inertia_into`).
     """
     nb = sys.parent.shape[0]
     for i in range(nb):
@@ -87,20 +93,11 @@ def articulated_inertias_into(sys: System, ws: Workspace) -> None:
                 for k in range(n):
                     acc -= UD[a, k] * U[b, k]
                 Ia[a, b] = acc
-        X = ws.Xup[i]
-        for a in range(6):  # T = Ia_i Xup_i
-            for b in range(6):
-                acc = 0.0
-                for m in range(6):
-                    acc += Ia[a, m] * X[m, b]
-                T[a, b] = acc
+        xform_inertia_into(ws.Xup_E[i], ws.Xup_r[i], Ia, D, T)  # T = Xup_i^T Ia_i Xup_i (D: scratch)
         IAp = ws.IA[sys.parent[i]]
-        for a in range(6):  # IA_lambda(i) += Xup_i^T T
+        for a in range(6):  # IA_lambda(i) += T
             for b in range(6):
-                acc = 0.0
-                for m in range(6):
-                    acc += X[m, a] * T[m, b]
-                IAp[a, b] += acc
+                IAp[a, b] += T[a, b]
     cholesky_to(ws.IA[0], 6, ws.L0)
 
 
@@ -115,7 +112,8 @@ def aba_sweep_into(sys: System, ws: Workspace, first_col: int, last_col: int) ->
     Tips to root: ``u_i = tau_i - S_i^T pA_i``;
     ``pa = pA_i + Ia_i c_i + U_i D_i^-1 u_i``; ``pA_lambda(i) += Xup_i^T pa``.
     Root: ``a_0 = IA_0^-1 (tau_0 - pA_0)``. Root to tips: ``a' = Xup_i a_lambda(i) + c_i``;
-    ``qdd_i = D_i^-1 (u_i - U_i^T a')``; ``a_i = a' + S_i qdd_i``.
+    ``qdd_i = D_i^-1 (u_i - U_i^T a')``; ``a_i = a' + S_i qdd_i``. ``Xup_i`` is applied as
+    ``(E, r)`` (``ws.Xup_E``, ``ws.Xup_r``), never as a dense 6x6.
     """
     nb = sys.parent.shape[0]
     for i in range(nb):
@@ -125,13 +123,15 @@ def aba_sweep_into(sys: System, ws: Workspace, first_col: int, last_col: int) ->
     pa = ws.s6[2]
     w = ws.s6[3]
     Iac = ws.s6[4]
+    g = ws.s6[5]
     for i in range(nb - 1, 0, -1):
         n = sys.dof_count[i]
         s = sys.dof_start[i]
         S = ws.S[i]
         U = ws.U[i]
         Dinv = ws.Dinv[i]
-        X = ws.Xup[i]
+        E = ws.Xup_E[i]
+        r = ws.Xup_r[i]
         pAp = ws.pA[sys.parent[i]]
         if first_col == 0:
             Ia = ws.Ia[i]
@@ -157,11 +157,9 @@ def aba_sweep_into(sys: System, ws: Workspace, first_col: int, last_col: int) ->
                 for k in range(n):
                     acc += U[a, k] * w[k]
                 pa[a] = acc
-            for a in range(6):  # pA_lambda(i) += Xup_i^T pa
-                acc = 0.0
-                for b in range(6):
-                    acc += X[b, a] * pa[b]
-                pAp[a, col] += acc
+            xform_force_transpose_into(E, r, pa, g)  # pA_lambda(i) += Xup_i^T pa
+            for a in range(6):
+                pAp[a, col] += g[a]
     for col in range(first_col, last_col):  # a_0 = IA_0^-1 (tau_0 - pA_0)
         for a in range(6):
             w[a] = ws.rhs[a, col] - ws.pA[0, a, col]
@@ -175,14 +173,16 @@ def aba_sweep_into(sys: System, ws: Workspace, first_col: int, last_col: int) ->
         S = ws.S[i]
         U = ws.U[i]
         Dinv = ws.Dinv[i]
-        X = ws.Xup[i]
+        E = ws.Xup_E[i]
+        r = ws.Xup_r[i]
         ap = ws.acc[sys.parent[i]]
         for col in range(first_col, last_col):
-            for a in range(6):  # a' = Xup_i a_lambda(i) + c_i
-                acc = ws.c[i, a] if col == 0 else 0.0
-                for b in range(6):
-                    acc += X[a, b] * ap[b, col]
-                pa[a] = acc
+            for a in range(6):  # a_lambda(i) of this column
+                g[a] = ap[a, col]
+            xform_motion_into(E, r, g, pa)  # a' = Xup_i a_lambda(i) + c_i
+            if col == 0:
+                for a in range(6):
+                    pa[a] += ws.c[i, a]
             for k in range(n):  # w = u_i - U_i^T a'
                 acc = ws.u[i, k, col]
                 for b in range(6):

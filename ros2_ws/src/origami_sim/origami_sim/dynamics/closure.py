@@ -20,7 +20,13 @@ the bottom are plain-Python conveniences (model assembly, analysis, tests).
 
 import numpy as np
 
-from origami_sim.dynamics.spatial import crm_mv_into, rot_axis_into, rotation_vector_into
+from origami_sim.dynamics.spatial import (
+    crm_mv_into,
+    rot_axis_into,
+    rotation_vector_into,
+    xform_compose_into,
+    xform_motion_into,
+)
 from origami_sim.dynamics.system import System
 from origami_sim.dynamics.workspace import NC, Workspace, make_workspace
 from origami_sim.numba_cache import kernel
@@ -28,8 +34,9 @@ from origami_sim.numba_cache import kernel
 
 @kernel
 def cut_pose_into(sys: System, ws: Workspace) -> None:
-    """World poses of F_a, F_b (``ws.cut_R``, ``ws.cut_p``), ``FaX_a``, ``FaX_b`` (``ws.Xcut``),
-    the pose of F_b in F_a (``ws.R_rel``, ``ws.p_rel``) and ``phi`` (``ws.phi``).
+    """World poses of F_a, F_b (``ws.cut_R``, ``ws.cut_p``), ``FaX_a``, ``FaX_b`` (``ws.Xcut``,
+    and as ``(E, r)``: ``ws.Xcut_E``, ``ws.Xcut_r``), the pose of F_b in F_a (``ws.R_rel``,
+    ``ws.p_rel``) and ``phi`` (``ws.phi``).
 
     Needs :func:`~origami_sim.dynamics.kinematics.kinematics_into`.
     """
@@ -80,6 +87,11 @@ def cut_pose_into(sys: System, ws: Workspace) -> None:
             X[3, b] = r[1] * E[2, b] - r[2] * E[1, b]
             X[4, b] = r[2] * E[0, b] - r[0] * E[2, b]
             X[5, b] = r[0] * E[1, b] - r[1] * E[0, b]
+        # the same as (E, -E^T r): [r×] E = -E [(E^T r)×]; -E^T r is F_a's origin in the body
+        for a in range(3):
+            for b in range(3):
+                ws.Xcut_E[k, a, b] = E[a, b]
+            ws.Xcut_r[k, a] = -(E[0, a] * r[0] + E[1, a] * r[1] + E[2, a] * r[2])
     L = sys.cut_length
     ws.phi[0] = -ws.R_rel[2, 0]
     ws.phi[1] = ws.R_rel[1, 0]
@@ -108,43 +120,41 @@ def closure_jacobian_into(sys: System, ws: Workspace) -> None:
 
     Walks from each cut body to the root: with ``T = FaX_body`` and ``T <- T Xup_k`` at each
     step up, body k's columns get ``± T S_k`` (``v_body = sum_k bodyX_k S_k qd_k``). Cost is the
-    depth of the two cut bodies, not the size of the tree.
+    depth of the two cut bodies, not the size of the tree. ``T`` is kept as its ``(E, r)`` pair
+    (composed by :func:`~origami_sim.dynamics.spatial.xform_compose_into`), never as a 6x6.
     """
     nv = ws.G.shape[1]
     Gf = ws.Gfull
     for r in range(6):
         for k in range(nv):
             Gf[r, k] = 0.0
-    T = ws.s66[1]
-    T2 = ws.s66[2]
+    col_S = ws.s6[0]
+    col_G = ws.s6[1]
     for side in range(2):
         sign = 1.0 if side == 1 else -1.0
-        X = ws.Xcut[side]
-        for a in range(6):
-            for b in range(6):
-                T[a, b] = X[a, b]
+        TE = ws.s33[0]  # T = FaX_body as (E, r); TE2, Tr2 receive each product
+        Tr = ws.s3[0]
+        TE2 = ws.s33[1]
+        Tr2 = ws.s3[1]
+        for a in range(3):
+            for b in range(3):
+                TE[a, b] = ws.Xcut_E[side, a, b]
+            Tr[a] = ws.Xcut_r[side, a]
         k = sys.cut_bodies[side]
         while k >= 0:
             S = ws.S[k]
             s = sys.dof_start[k]
-            for col in range(sys.dof_count[k]):
+            for col in range(sys.dof_count[k]):  # G_full[:, s + col] ±= T S_k[:, col]
                 for a in range(6):
-                    acc = 0.0
-                    for b in range(6):
-                        acc += T[a, b] * S[b, col]
-                    Gf[a, s + col] += sign * acc
+                    col_S[a] = S[a, col]
+                xform_motion_into(TE, Tr, col_S, col_G)
+                for a in range(6):
+                    Gf[a, s + col] += sign * col_G[a]
             j = sys.parent[k]
             if j >= 0:  # T <- T Xup_k
-                Xk = ws.Xup[k]
-                for a in range(6):
-                    for b in range(6):
-                        acc = 0.0
-                        for m in range(6):
-                            acc += T[a, m] * Xk[m, b]
-                        T2[a, b] = acc
-                for a in range(6):
-                    for b in range(6):
-                        T[a, b] = T2[a, b]
+                xform_compose_into(TE, Tr, ws.Xup_E[k], ws.Xup_r[k], TE2, Tr2)
+                TE, TE2 = TE2, TE
+                Tr, Tr2 = Tr2, Tr
             k = j
     inv_L = 1.0 / sys.cut_length
     for r in range(NC):

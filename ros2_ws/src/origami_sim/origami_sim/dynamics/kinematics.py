@@ -17,6 +17,7 @@ from origami_sim.dynamics.spatial import (
     crm_mv_into,
     mrp_rate_into,
     mrp_to_rot_into,
+    xform_motion_into,
     xform_pose_into,
 )
 from origami_sim.dynamics.system import System
@@ -26,7 +27,8 @@ from origami_sim.numba_cache import kernel
 
 @kernel
 def kinematics_into(sys: System, ws: Workspace, q: np.ndarray) -> None:
-    """Poses ``ws.R, ws.p`` (world), joint transforms ``ws.Xup`` and subspaces ``ws.S``; ``ws.q6``.
+    """Poses ``ws.R, ws.p`` (world), joint transforms ``ws.Xup`` (and as ``(E, r)``:
+    ``ws.Xup_E``, ``ws.Xup_r``), subspaces ``ws.S``; ``ws.q6``.
 
     Root: ``R_0 = R(sigma)``, ``p_0 = r``, ``Xup_0 = 0X_world``, ``S_0 = 1``. Body i with parent
     j = lambda(i): the child pose in the parent is ``T_pred T_joint(q6) T_succ^-1``, i.e.
@@ -39,6 +41,7 @@ def kinematics_into(sys: System, ws: Workspace, q: np.ndarray) -> None:
     for k in range(3):
         ws.p[0, k] = q[3 + k]
     xform_pose_into(ws.R[0], ws.p[0], ws.Xup[0])
+    _store_pose_pair(ws.R[0], ws.p[0], ws.Xup_E[0], ws.Xup_r[0])
     S0 = ws.S[0]
     for a in range(6):
         for b in range(6):
@@ -79,6 +82,7 @@ def kinematics_into(sys: System, ws: Workspace, q: np.ndarray) -> None:
                 ws.R[i, a, b] = Rj[a, 0] * Rpc[0, b] + Rj[a, 1] * Rpc[1, b] + Rj[a, 2] * Rpc[2, b]
             ws.p[i, a] = ws.p[j, a] + Rj[a, 0] * ppc[0] + Rj[a, 1] * ppc[1] + Rj[a, 2] * ppc[2]
         xform_pose_into(Rpc, ppc, ws.Xup[i])
+        _store_pose_pair(Rpc, ppc, ws.Xup_E[i], ws.Xup_r[i])
         # S_i = X_succ S_J: X_succ = [[R_s, 0], [[p_s×] R_s, R_s]] applied to the free columns
         motion_subspace_into(ws.R2[i], ws.R3[i], RJ, SJ)
         Si = ws.S[i]
@@ -97,6 +101,15 @@ def kinematics_into(sys: System, ws: Workspace, q: np.ndarray) -> None:
             Si[3, k] += ps[1] * w2 - ps[2] * w1
             Si[4, k] += ps[2] * w0 - ps[0] * w2
             Si[5, k] += ps[0] * w1 - ps[1] * w0
+
+
+@kernel
+def _store_pose_pair(R: np.ndarray, p: np.ndarray, E: np.ndarray, r: np.ndarray) -> None:
+    """``(E, r) = (R^T, p)``: the ``(E, r)`` pair of ``BX_A`` for the pose ``(R, p)`` of B in A."""
+    for a in range(3):
+        for b in range(3):
+            E[a, b] = R[b, a]
+        r[a] = p[a]
 
 
 @kernel
@@ -129,19 +142,14 @@ def velocities_into(sys: System, ws: Workspace, v: np.ndarray) -> None:
             for k in range(n):
                 acc += Si[a, k] * v[s + k]
             vJ[a] = acc
-        X = ws.Xup[i]
+        E = ws.Xup_E[i]
+        r = ws.Xup_r[i]
         j = sys.parent[i]
         vbi = ws.vb[i]
-        vbj = ws.vb[j]
-        a0j = ws.a0[j]
+        xform_motion_into(E, r, ws.vb[j], vbi)  # v_i = Xup_i v_lambda(i) + v_J
         for a in range(6):
-            acc = vJ[a]
-            acc0 = 0.0
-            for b in range(6):
-                acc += X[a, b] * vbj[b]
-                acc0 += X[a, b] * a0j[b]
-            vbi[a] = acc
-            ws.a0[i, a] = acc0
+            vbi[a] += vJ[a]
+        xform_motion_into(E, r, ws.a0[j], ws.a0[i])  # a0_i = Xup_i a0_lambda(i) (+ c_i below)
         joint_bias_into(ws.R2[i], ws.R3[i], ws.RJ[i], qd6, cJ)
         Rs = sys.succ_rot[i]
         ps = sys.succ_pos[i]

@@ -195,6 +195,92 @@ def xform_inverse_pose_into(R: np.ndarray, p: np.ndarray, X: np.ndarray) -> None
 
 
 @kernel
+def xform_motion_into(E: np.ndarray, r: np.ndarray, m: np.ndarray, out: np.ndarray) -> None:
+    """``out[:] = X m`` for ``X = [[E, 0], [-E [r×], E]]`` given as ``(E, r)`` (no 6x6 formed).
+
+    ``X [w; v] = [E w; E (v - r × w)]``: 24 multiply-adds instead of the dense product's 36.
+    """
+    w0, w1, w2 = m[0], m[1], m[2]
+    t0 = m[3] - (r[1] * w2 - r[2] * w1)  # v - r × w
+    t1 = m[4] - (r[2] * w0 - r[0] * w2)
+    t2 = m[5] - (r[0] * w1 - r[1] * w0)
+    for a in range(3):
+        out[a] = E[a, 0] * w0 + E[a, 1] * w1 + E[a, 2] * w2
+        out[3 + a] = E[a, 0] * t0 + E[a, 1] * t1 + E[a, 2] * t2
+
+
+@kernel
+def xform_force_transpose_into(E: np.ndarray, r: np.ndarray, f: np.ndarray, out: np.ndarray) -> None:
+    """``out[:] = X^T f`` for ``X = (E, r)``: a B-coordinates force carried to A-coordinates.
+
+    ``X^T = [[E^T, [r×] E^T], [0, E^T]]``, so ``X^T [n; f] = [E^T n + r × E^T f; E^T f]``.
+    """
+    for a in range(3):
+        out[a] = E[0, a] * f[0] + E[1, a] * f[1] + E[2, a] * f[2]
+        out[3 + a] = E[0, a] * f[3] + E[1, a] * f[4] + E[2, a] * f[5]
+    g0, g1, g2 = out[3], out[4], out[5]
+    out[0] += r[1] * g2 - r[2] * g1
+    out[1] += r[2] * g0 - r[0] * g2
+    out[2] += r[0] * g1 - r[1] * g0
+
+
+@kernel
+def xform_compose_into(E1: np.ndarray, r1: np.ndarray, E2: np.ndarray, r2: np.ndarray,
+                       E: np.ndarray, r: np.ndarray) -> None:
+    """``(E, r)`` of the product ``X1 X2`` of two motion transforms given as ``(E, r)`` pairs.
+
+    ``X1 X2 = [[E1 E2, 0], [-E1 E2 [(r2 + E2^T r1)×], E1 E2]]``, so ``E = E1 E2`` and
+    ``r = r2 + E2^T r1``. ``E``, ``r`` must not overlap the operands.
+    """
+    for a in range(3):
+        for b in range(3):
+            E[a, b] = E1[a, 0] * E2[0, b] + E1[a, 1] * E2[1, b] + E1[a, 2] * E2[2, b]
+        r[a] = r2[a] + E2[0, a] * r1[0] + E2[1, a] * r1[1] + E2[2, a] * r1[2]
+
+
+@kernel
+def xform_inertia_into(E: np.ndarray, r: np.ndarray, inertia: np.ndarray, W: np.ndarray,
+                       out: np.ndarray) -> None:
+    """``out[:] = X^T I X`` for a symmetric 6x6 inertia ``I`` and ``X = (E, r)`` (``W`` scratch).
+
+    An inertia in B-coordinates carried to A-coordinates without forming ``X``: with
+    ``X = diag(E, E) T``, ``T = [[1, 0], [-[r×], 1]]``, first the rotation
+    ``diag(E, E)^T I diag(E, E) = [[A', B'], [B'^T, C']]`` (``A' = E^T A E`` etc.), then the
+    shift ``T^T (.) T = [[A' + [r×] B'^T - Z [r×], Z], [Z^T, C']]`` with ``Z = B' + [r×] C'``.
+    About 250 multiply-adds instead of the dense product's 432.
+    """
+    for a in range(6):  # W = I diag(E, E)
+        for b0 in range(0, 6, 3):
+            for b in range(3):
+                W[a, b0 + b] = (inertia[a, b0] * E[0, b] + inertia[a, b0 + 1] * E[1, b]
+                                + inertia[a, b0 + 2] * E[2, b])
+    for a in range(3):  # A', B', C' = blocks of diag(E, E)^T W
+        for b in range(6):
+            out[a, b] = E[0, a] * W[0, b] + E[1, a] * W[1, b] + E[2, a] * W[2, b]
+        for b in range(3, 6):
+            out[3 + a, b] = E[0, a] * W[3, b] + E[1, a] * W[4, b] + E[2, a] * W[5, b]
+    r0, r1, r2 = r[0], r[1], r[2]
+    for b in range(3):  # W[:3, b] = column b of [r×] B'^T = r × (row b of B')
+        z0, z1, z2 = out[b, 3], out[b, 4], out[b, 5]
+        W[0, b] = r1 * z2 - r2 * z1
+        W[1, b] = r2 * z0 - r0 * z2
+        W[2, b] = r0 * z1 - r1 * z0
+    for b in range(3):  # Z = B' + [r×] C', column by column
+        c0, c1, c2 = out[3, 3 + b], out[4, 3 + b], out[5, 3 + b]
+        out[0, 3 + b] += r1 * c2 - r2 * c1
+        out[1, 3 + b] += r2 * c0 - r0 * c2
+        out[2, 3 + b] += r0 * c1 - r1 * c0
+    for a in range(3):  # A' + [r×] B'^T - Z [r×] (row a of Z [r×] is (row a of Z) × r); Z^T
+        z0, z1, z2 = out[a, 3], out[a, 4], out[a, 5]
+        out[a, 0] += W[a, 0] - (z1 * r2 - z2 * r1)
+        out[a, 1] += W[a, 1] - (z2 * r0 - z0 * r2)
+        out[a, 2] += W[a, 2] - (z0 * r1 - z1 * r0)
+        out[3, a] = z0
+        out[4, a] = z1
+        out[5, a] = z2
+
+
+@kernel
 def crm_mv_into(v: np.ndarray, m: np.ndarray, out: np.ndarray) -> None:
     """``out[:] = v × m`` (spatial motion cross product, Featherstone's ``crm(v) m``)."""
     w0, w1, w2, l0, l1, l2 = v[0], v[1], v[2], v[3], v[4], v[5]

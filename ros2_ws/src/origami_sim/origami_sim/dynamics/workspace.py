@@ -48,6 +48,12 @@ class Workspace(NamedTuple):
     """[nb, 3] body origins in world (m)."""
     Xup: np.ndarray
     """[nb, 6, 6] motion transform body i <- parent (root: <- world)."""
+    Xup_E: np.ndarray
+    """[nb, 3, 3] its rotation ``E`` (parent coordinates -> body i coordinates)."""
+    Xup_r: np.ndarray
+    """[nb, 3] its translation ``r``: body i's origin in parent coordinates (m).
+    ``Xup_i = [[E, 0], [-E [r×], E]]``; the ABA passes apply it as ``(E, r)`` (spatial_v2's
+    ``plux``), never as a dense 6x6."""
     S: np.ndarray
     """[nb, 6, 6] motion subspace in body coordinates (first dof_count[i] columns)."""
     # --- velocity_pass ---
@@ -64,6 +70,10 @@ class Workspace(NamedTuple):
     """[2, 3] world origins of F_a, F_b (m)."""
     Xcut: np.ndarray
     """[2, 6, 6] FaX_a and FaX_b: body a / body b coordinates -> F_a coordinates."""
+    Xcut_E: np.ndarray
+    """[2, 3, 3] their rotations ``E`` (body -> F_a coordinates)."""
+    Xcut_r: np.ndarray
+    """[2, 3] their translations ``r``: F_a's origin in body a / body b coordinates (m)."""
     R_rel: np.ndarray
     """[3, 3] axes of F_b in F_a."""
     p_rel: np.ndarray
@@ -159,6 +169,8 @@ def make_workspace(sys: System) -> Workspace:
         R=np.zeros((nb, 3, 3)),
         p=np.zeros((nb, 3)),
         Xup=np.zeros((nb, 6, 6)),
+        Xup_E=np.zeros((nb, 3, 3)),
+        Xup_r=np.zeros((nb, 3)),
         S=np.zeros((nb, 6, 6)),
         vb=np.zeros((nb, 6)),
         c=np.zeros((nb, 6)),
@@ -166,6 +178,8 @@ def make_workspace(sys: System) -> Workspace:
         cut_R=np.zeros((2, 3, 3)),
         cut_p=np.zeros((2, 3)),
         Xcut=np.zeros((2, 6, 6)),
+        Xcut_E=np.zeros((2, 3, 3)),
+        Xcut_r=np.zeros((2, 3)),
         R_rel=np.zeros((3, 3)),
         p_rel=np.zeros(3),
         v_rel=np.zeros(6),
