@@ -50,6 +50,9 @@ def test_non_utf8_hinge_csv_is_refused(tmp_path: Path, capsys) -> None:
         ("theta1 [deg],M01 [N*mm]\n10,1.5\n20\n", "data row 3 has 1 values"),
         ("theta1 [deg],M01 [N*mm]\n10,1.5\x00\n", "non-numeric|NUL|not a CSV"),
         ("theta1 [deg],M01 [N*mm]\n10,1e999\n", "non-finite"),
+        ("theta1 [deg],M01 [N*mm]\n10,-1e308\n",
+         r"column 'M01', row 2: -1e\+308 N\*mm is beyond the plausible 1e\+06 N\*mm"),
+        ("theta1 [rad],M01 [N*m]\n13,1.5\n", "13 rad is beyond the plausible 12.5664 rad"),
     ],
 )
 def test_malformed_hinge_csv_rows(tmp_path: Path, text: str, reason: str) -> None:
@@ -155,15 +158,35 @@ def test_malformed_hinge_files_are_refused(tmp_path: Path, text: str) -> None:
     assert str(caught.value).strip()
 
 
-def test_a_fit_that_fails_numerically_is_a_one_line_error(tmp_path: Path, capsys) -> None:
-    """Was a LinAlgError traceback (SVD did not converge): fuzz case 16000099 of
-    ``benchmarks/fuzz.py``, one theta1 of the SYNTHETIC seed CSV replaced by -1e308 deg."""
+@pytest.mark.parametrize(
+    ("column", "reason"),
+    [(0, "-1e+308 deg is beyond the plausible 720 deg"),
+     (1, "-1e+308 N*mm is beyond the plausible 1e+06 N*mm")],
+    ids=["theta1", "moment"],
+)
+def test_an_overflowing_value_is_a_one_line_error(
+    tmp_path: Path, capsys, column: int, reason: str
+) -> None:
+    """Were a LinAlgError traceback (SVD did not converge; fuzz case 16000099 of
+    ``benchmarks/fuzz.py``: one theta1 of the SYNTHETIC seed CSV replaced by -1e308 deg) and
+    exit 0 with non-finite coefficients in fitted-hinge.yaml (cases 16000168/178/235: one
+    moment replaced by -1e308 N*mm)."""
     from helpers.fuzz_targets import synthetic_hinge_csv
 
     lines = synthetic_hinge_csv(tmp_path).read_text().splitlines()
-    lines[28] = "-1e308," + lines[28].split(",")[1]
+    values = lines[28].split(",")
+    values[column] = "-1e308"
+    lines[28] = ",".join(values)
     path = tmp_path / "overflow.csv"
     path.write_text("\n".join(lines) + "\n")
-    with np.errstate(all="ignore"):
-        assert fit.main([str(path), "--out", str(tmp_path / "out"), "--no-plots"]) == 2
-    assert "the fit failed on these data" in _one_line(capsys.readouterr().err)
+    assert fit.main([str(path), "--out", str(tmp_path / "out"), "--no-plots"]) == 2
+    assert reason in _one_line(capsys.readouterr().err)
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_fit_that_overflows_is_refused_not_written() -> None:
+    """Finite data whose sums overflow give no coefficients, never NaN ones."""
+    from origami_sim.fitting.linear_fit import FitError, fit_linear
+
+    with np.errstate(all="ignore"), pytest.raises(FitError, match="the fit is not finite"):
+        fit_linear(np.ones((45, 1)), np.full(45, 1.7e308), ("c0",), label="M01")

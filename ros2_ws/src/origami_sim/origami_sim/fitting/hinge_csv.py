@@ -8,6 +8,7 @@ read like the paper's. All angle columns must share one unit, likewise lengths, 
 """
 
 import csv
+import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -22,6 +23,11 @@ _HEADER = re.compile(r"^\s*([A-Za-z0-9_]+)\s*\[\s*([^\]]+?)\s*\]\s*$")
 
 MAX_TABLE_BYTES = 64 * 2**20
 """Largest hinge CSV read (bytes): about a million rows, far beyond any test campaign."""
+
+PLAUSIBLE_MAGNITUDE_SI = {"angle": 4 * math.pi, "length": 1.0, "moment": 1e3, "force": 1e5}
+"""Largest magnitude of a value per quantity (rad, m, N·m, N): two turns, a metre, 1 kN·m, 100 kN,
+far beyond any tape-spring hinge; a value past it is a corrupt table, not data (a 1e308 N·mm
+moment made the fit overflow into non-finite coefficients)."""
 
 
 class HingeDataError(ValueError):
@@ -120,6 +126,17 @@ def read_hinge_csv(path: str | Path) -> HingeTable:
     if bad.any():
         row, col = np.argwhere(bad)[0]
         raise HingeDataError(f"{path}: non-finite value in column {names[col]!r}, row {row + 2}")
+    for col, (name, unit) in enumerate(columns):
+        if name == "weight":
+            continue
+        quantity = quantity_of(name)
+        limit = PLAUSIBLE_MAGNITUDE_SI[quantity] / si_factor(quantity, unit)
+        if (far := np.flatnonzero(np.abs(data[:, col]) > limit)).size:
+            row = int(far[0])
+            raise HingeDataError(
+                f"{path}: column {name!r}, row {row + 2}: {data[row, col]:.6g} {unit} is beyond "
+                f"the plausible {limit:.6g} {unit} of a hinge {quantity}"
+            )
     states = np.zeros((data.shape[0], 6))
     present = tuple(s for s in STATE_NAMES if s in names)
     for s in present:

@@ -65,7 +65,8 @@ def fit_linear(
         label: what is being fitted, for messages.
 
     Raises:
-        FitError: fewer points than coefficients, or a singular design.
+        FitError: fewer points than coefficients, a singular design, or a fit that is not
+            finite (values out of range).
     """
     n, p = design.shape
     if loss not in LOSSES:
@@ -96,6 +97,9 @@ def fit_linear(
                             method="trf", x_scale="jac")
         c_s = res.x
     coef = c_s / scale
+    if not np.all(np.isfinite(coef)):  # an overflow: never a coefficient file of NaN
+        raise FitError(f"{label}: the fit is not finite (data up to |y| = {np.max(np.abs(y)):.3g}"
+                       f" and a design up to {np.max(np.abs(design)):.3g}: values out of range?)")
     fitted = design @ coef
     resid = y - fitted
     dof = max(n - p, 1)
