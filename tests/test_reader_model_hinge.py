@@ -190,3 +190,27 @@ def test_a_fit_that_overflows_is_refused_not_written() -> None:
 
     with np.errstate(all="ignore"), pytest.raises(FitError, match="the fit is not finite"):
         fit_linear(np.ones((45, 1)), np.full(45, 1.7e308), ("c0",), label="M01")
+
+
+@pytest.mark.parametrize(
+    ("key", "value", "reason"),
+    [("radius", "0 mm", "tape radius must be a positive number"),
+     ("thickness", "-0.1 mm", "tape thickness must be a positive number"),
+     ("poisson_ratio", 0.7, "poisson_ratio must be in"),
+     ("arc_length", "200 mm", "a full circle or more")],
+)
+def test_a_tape_no_one_can_make_is_refused_in_one_line(
+    tmp_path: Path, capsys, key: str, value: object, reason: str
+) -> None:
+    """Was a ZeroDivisionError traceback from origami_batch (fuzz case 16000284 of
+    ``benchmarks/fuzz.py``: the shipped tape-spring hinge file with its radius mutated to 0)."""
+    from helpers.fuzz_targets import COEFFICIENTS
+
+    document = yaml.safe_load((COEFFICIENTS / "tape_spring_prototype.yaml").read_text())
+    document[key] = value
+    path = tmp_path / "tape.yaml"
+    path.write_text(yaml.safe_dump(document))
+    code = batch.main(["--hinge-set", str(path), "--duration", "0.02", "--out",
+                       str(tmp_path / "run"), "--no-progress"])
+    assert code == 2
+    assert reason in _one_line(capsys.readouterr().err)

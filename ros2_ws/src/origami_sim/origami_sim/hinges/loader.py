@@ -150,14 +150,19 @@ def _eq4(spec: Mapping[str, Any], where: str) -> HingeLaw:
 
 
 def _tape(spec: Mapping[str, Any], where: str) -> HingeLaw:
-    geometry = TapeGeometry(
-        youngs_modulus=_quantity(spec, "youngs_modulus", "pressure", where),
-        poisson_ratio=float(_need(spec, "poisson_ratio", where)),
-        thickness=_quantity(spec, "thickness", "length", where),
-        radius=_quantity(spec, "radius", "length", where),
-        arc_length=_quantity(spec, "arc_length", "length", where),
-        length=_quantity(spec, "length", "length", where),
-    )
+    try:
+        geometry = TapeGeometry(
+            youngs_modulus=_quantity(spec, "youngs_modulus", "pressure", where),
+            poisson_ratio=float(_need(spec, "poisson_ratio", where)),
+            thickness=_quantity(spec, "thickness", "length", where),
+            radius=_quantity(spec, "radius", "length", where),
+            arc_length=_quantity(spec, "arc_length", "length", where),
+            length=_quantity(spec, "length", "length", where),
+        )
+    except HingeFileError:
+        raise
+    except (ValueError, TypeError) as err:  # a geometry no tape has (TapeGeometry says why)
+        raise HingeFileError(f"{where}: {err}") from err
     k = spec.get("linear_stiffness")
     return TapeSpringLaw(
         geometry,

@@ -39,6 +39,18 @@ class TapeGeometry:
     arc_length: float = 29.21e-3
     length: float = 150e-3
 
+    def __post_init__(self) -> None:
+        """Refuse a geometry no tape has (a zero radius divided by zero deep in the law)."""
+        for name in ("youngs_modulus", "thickness", "radius", "arc_length", "length"):
+            value = getattr(self, name)
+            if not (np.isfinite(value) and value > 0.0):
+                raise ValueError(f"tape {name} must be a positive number (SI), got {value!r}")
+        if not -1.0 < self.poisson_ratio < 0.5:
+            raise ValueError(f"tape poisson_ratio must be in (-1, 0.5), got {self.poisson_ratio!r}")
+        if self.arc_length >= 2.0 * np.pi * self.radius:
+            raise ValueError(f"tape arc_length {self.arc_length!r} m is a full circle or more "
+                             f"of its radius {self.radius!r} m")
+
     @property
     def bending_stiffness(self) -> float:
         """Plate bending stiffness ``D = E t^3 / 12 (1 - nu^2)`` (N·m)."""
