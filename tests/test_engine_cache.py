@@ -73,3 +73,13 @@ def test_a_compile_is_announced_at_once_on_stderr(tmp_path: Path) -> None:
     assert out.stdout.strip() == "4"
     notice = [line for line in out.stderr.splitlines() if "compiling" in line]
     assert len(notice) == 1 and "s of CPU" in notice[0], out.stderr
+
+
+def test_other_compile_options_do_not_load_the_cached_code(monkeypatch) -> None:
+    """The cache key covers the kernels' options: code compiled with NRT off must not be
+    loaded for kernels declared otherwise (it would run without the reference counting)."""
+    from origami_sim import numba_cache
+
+    before = numba_cache.source_digest()
+    monkeypatch.setitem(numba_cache.KERNEL_OPTIONS, "_nrt", True)
+    assert numba_cache.source_digest() != before

@@ -56,13 +56,14 @@ def inline_kernel(fn: Callable[..., Any]) -> Any:
 
 
 def source_digest() -> str:
-    """Hex digest of the compiled subpackages' sources and the numba/llvmlite/Python versions."""
+    """Hex digest of the compiled subpackages' sources, the kernels' compile options and the
+    numba/llvmlite/Python versions (other options must not load code compiled without them)."""
     import llvmlite
     import numba
 
     digest = hashlib.sha256()
     digest.update(f"numba {numba.__version__} llvmlite {llvmlite.__version__} "
-                  f"python {sys.version_info[:3]}".encode())
+                  f"python {sys.version_info[:3]} options {sorted(KERNEL_OPTIONS.items())}".encode())
     for sub in COMPILED_SUBPACKAGES:
         for path in sorted((PACKAGE_ROOT / sub).glob("*.py")):
             digest.update(f"{sub}/{path.name}".encode())
