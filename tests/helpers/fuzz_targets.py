@@ -20,14 +20,17 @@ from __future__ import annotations
 
 import contextlib
 import io
+import math
 import re
 import shutil
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from random import Random
+from typing import Any
 
 import numpy as np
+import yaml
 
 REPO = Path(__file__).resolve().parents[2]
 SHIPPED_BAG = REPO / "bags" / "cup_down_01"
@@ -312,11 +315,19 @@ def fit_oracle(case: Case, out: str) -> str | None:
     if not files:
         return "exit 0 without a coefficient file"
     for path in files:
-        text = path.read_text()
-        if re.search(r"\b(nan|inf)\b", text, re.IGNORECASE):
+        if _non_finite(yaml.safe_load(path.read_text())):  # numbers only: text may say "nan"
             return f"exit 0 with a non-finite coefficient in {path.name}"
         load_hinge_file(path)
     return None
+
+
+def _non_finite(node: Any) -> bool:
+    """Some number in a parsed YAML document is NaN or infinite."""
+    if isinstance(node, dict):
+        return any(_non_finite(v) for v in node.values())
+    if isinstance(node, list):
+        return any(_non_finite(v) for v in node)
+    return isinstance(node, float) and not math.isfinite(node)
 
 
 def batch_oracle(case: Case, out: str) -> str | None:
