@@ -23,6 +23,7 @@ design that varies only the initial state builds them once.
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import functools
 import hashlib
@@ -54,6 +55,13 @@ Overrides = tuple[tuple[str, Value], ...]
 
 @functools.lru_cache(maxsize=8)
 def _model_doc(path: str) -> dict[str, Any]:
+    """A fresh copy of the parsed model file: parsed once per process (0.1 s of pure-Python
+    YAML that every row of a sweep varying the model paid again)."""
+    return copy.deepcopy(_parsed_model_file(path))
+
+
+@functools.lru_cache(maxsize=8)
+def _parsed_model_file(path: str) -> dict[str, Any]:
     return yaml.safe_load(Path(path).read_text())
 
 
