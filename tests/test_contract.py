@@ -188,7 +188,7 @@ def test_two_processes_round_trip_every_topic(ros_graph) -> None:
     node = ros_graph.node("contract_probe")
     pairs = one_of_each()
     received: dict[str, object] = {}
-    publishers = {}
+    publishers, subscriptions = {}, []
     for topic, _ in pairs:
         spec = contract.topic_by_name(topic)
         cls = rclpy_class(spec.msgtype)
@@ -197,10 +197,14 @@ def test_two_processes_round_trip_every_topic(ros_graph) -> None:
         def keep(msg: object, topic: str = topic, msgtype: str = spec.msgtype) -> None:
             received[topic] = from_message(msg, msgtype, panel=_panel(topic))
 
-        node.create_subscription(cls, "/echo" + topic, keep, spec.qos.to_rclpy())
+        subscriptions.append(
+            node.create_subscription(cls, "/echo" + topic, keep, spec.qos.to_rclpy())
+        )
 
-    def all_matched() -> bool:
-        return all(p.get_subscription_count() > 0 for p in publishers.values())
+    def all_matched() -> bool:  # both ways: what the echo sends back must find our readers
+        return all(p.get_subscription_count() > 0 for p in publishers.values()) and all(
+            s.get_publisher_count() > 0 for s in subscriptions
+        )
 
     assert ros_graph.spin_until(all_matched, timeout=30.0), ros_graph.log("echo")
     for topic, sample in pairs:
