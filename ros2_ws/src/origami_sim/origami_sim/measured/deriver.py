@@ -66,7 +66,7 @@ class HingeStateDeriver:
             ValueError: A pose is missing or not a rigid transform.
         """
         # Plain arithmetic, not scipy's Rotation (50 µs a pose): the replay derives 200-400
-        # frames/s in a thread that shares the GIL with the publishing loop.
+        # frames/s in the waits of its publishing loop.
         frames = {
             panel: (quaternion.to_matrix(pose.quaternion), pose.translation)
             for panel, pose in poses.items()

@@ -79,20 +79,14 @@ def hinge_frames(model: PrototypeModel, variant: str = "4dof") -> dict[str, Fram
 
 
 def fold_hinge_state(
-    model: PrototypeModel,
-    fold: str,
-    poses: Mapping[str, PoseLike],
-    variant: str = "4dof",
-    frame: Frame | None = None,
+    model: PrototypeModel, fold: str, poses: Mapping[str, PoseLike], variant: str = "4dof"
 ) -> np.ndarray:
     """Full hinge state [theta1..3 rad, delta1..3 m] of A1 relative to A0 for one fold.
 
     Angles are 1-2-3 Euler angles in (-pi, pi] (theta2 in [-pi/2, pi/2]); delta in A0 (m).
-    ``frame`` is the fold's A0 frame when the caller has it (else it is computed).
     """
     a, b = FOLD_PANELS[fold]
-    frame = frame if frame is not None else model.hinge_frame(fold, variant)
-    return _relative_state(frame, _pose(poses[a], a), _pose(poses[b], b))
+    return _relative_state(model.hinge_frame(fold, variant), _pose(poses[a], a), _pose(poses[b], b))
 
 
 def hinge_states_from_panel_poses(
