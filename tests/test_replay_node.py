@@ -23,6 +23,7 @@ from origami_msgs_py.bagio import Bag
 from origami_msgs_py.convert import deserialize, rclpy_class, serialize, typestore
 from origami_msgs_py.samples import PanelPose, Pose
 from scipy.spatial.transform import Rotation
+from scipy.stats import theilslopes
 
 pytestmark = pytest.mark.ros
 
@@ -122,6 +123,15 @@ def pose_specs() -> dict[str, Any]:
     return {t: contract.topic_by_name(t) for t in TOPICS}
 
 
+def playback_rate(receive_s: np.ndarray, bag_ns: np.ndarray) -> float:
+    """Bag seconds played per wall second: the inverse Theil-Sen slope of receive time against
+    bag time. The median of pairwise slopes ignores a few messages received late (a garbage
+    collection in this long-lived test process, a busy machine) that a first-to-last span
+    would count as a slow replay."""
+    slope = theilslopes(np.asarray(receive_s), np.asarray(bag_ns) / 1e9).slope
+    return float(1.0 / slope)
+
+
 def stamps(
     items: list[tuple[float, bytes]], msgtype: str = "geometry_msgs/msg/TransformStamped"
 ) -> list[int]:
@@ -194,9 +204,8 @@ def test_every_message_arrives_byte_equal_in_order_with_clock_and_release(
     assert T0 + 98 * PERIOD <= clock_ns[-1] <= T0 + 99 * PERIOD
     clock_times = np.array([t for t, _ in receiver.received[contract.CLOCK.name]])
     moving = np.flatnonzero(np.diff(clock_ns) > 0)  # the stretch while the bag time runs
-    bag_span = clock_ns[moving[-1] + 1] - clock_ns[moving[0]]
-    wall_span = clock_times[moving[-1] + 1] - clock_times[moving[0]]
-    ratio = bag_span / 1e9 / wall_span
+    stretch = slice(moving[0], moving[-1] + 2)
+    ratio = playback_rate(clock_times[stretch], clock_ns[stretch])
     assert ratio == pytest.approx(2.0, rel=0.2), (  # bag time at rate 2
         f"/clock ran at {ratio:.2f}x; the replay's summary: {report['timing_error_ms']}"
     )
@@ -210,8 +219,8 @@ def test_rate_two_plays_in_half_the_time(ros_graph, tmp_path) -> None:
     receiver.call(ros_graph, "resume")
     got = receiver.received[TOPICS[0]]
     assert ros_graph.spin_until(lambda: len(got) == 101, timeout=30.0), ros_graph.log("replay")
-    span = got[-1][0] - got[0][0]
-    assert span == pytest.approx(0.5, abs=0.05)  # 1 s of bag time at rate 2
+    rate = playback_rate(np.array([t for t, _ in got]), np.array(stamps(got)))
+    assert rate == pytest.approx(2.0, rel=0.1)  # 1 s of bag time in half a second
 
 
 def test_step_seek_pause_resume_by_services(ros_graph, tmp_path) -> None:
