@@ -53,6 +53,7 @@ from origami_sim.dynamics.outputs import Samples, sample_outputs
 from origami_sim.dynamics.spatial import rot_to_mrp, rot_to_quat
 from origami_sim.dynamics.system import System
 from origami_sim.hinges.base import HingeModel
+from origami_sim.hinges.energy_budget import energy_budget
 from origami_sim.hinges.registry import default_hinge_set, hinge_sets, load_hinge_model
 from origami_sim.model.assembly import (
     InitialState,
@@ -66,10 +67,24 @@ from origami_sim.model.prototype import BODIES, HINGES, PrototypeModel, load_mod
 
 STANDARD_GRAVITY = 9.80665
 """m/s²."""
+INTEGRABLE_RATIO = 1e3
+"""Fold 4-3's law may release at most this many times the tapes' capacity (energy budget,
+:mod:`origami_sim.hinges.energy_budget`) from the start to its resting point. Between the
+plausible laws (ratio <= 1.5) and the published rad readings (5-7), which run, and the deg
+readings (6e10: moments of 1e11 N·m, rates past any finite step) lie ten decades; past this
+bound the run is refused before its first step unless told to try."""
+MAX_REFINEMENTS = 4
+"""Times a run whose work-energy balance breaks is integrated again finer (see
+:meth:`Simulation.advance_to`): RK4's step down to 1/16, the adaptive tolerances to 1e-4 x."""
 
 
 class HingeSetMismatchError(ValueError):
     """A registered hinge set was asked for on a variant it is not meant for."""
+
+
+class ImplausibleHingeLawError(ValueError):
+    """Fold 4-3's law releases far more energy than any step could integrate (see
+    :data:`INTEGRABLE_RATIO`)."""
 
 
 class DivergenceError(RuntimeError):
@@ -103,6 +118,9 @@ class SimOptions:
     energy_guard: float = 0.01
     allow_hinge_set_mismatch: bool = False
     """Run a registered hinge set on a variant it is not meant for (else HingeSetMismatchError)."""
+    allow_implausible_law: bool = False
+    """Try a fold 4-3 law past the energy budget's integrable bound (else
+    ImplausibleHingeLawError before the first step)."""
 
     def validate(self) -> None:
         """Raise ValueError naming the first bad option."""
@@ -339,7 +357,9 @@ class Simulation:
         self.event_index = coordinate_index(self.system, "fold_4_3/theta1")
         self.t = 0.0
         self.y = initial.y0.copy()
+        self._check_law_integrable()
         self._h = self.options.step
+        self._refinements = 0
         self._states = [self.y.copy()]
         self._times = [0.0]
         self.deployment_time: float | None = None
@@ -424,6 +444,23 @@ class Simulation:
             )
         return system
 
+    def _check_law_integrable(self) -> None:
+        """Raise ImplausibleHingeLawError when fold 4-3's law, from this start to its resting
+        point, releases more than INTEGRABLE_RATIO times the tapes' capacity."""
+        law = self.hinge_laws.get("fold_4_3")
+        if law is None or self.options.allow_implausible_law:
+            return
+        theta1 = float(self.y[self.event_index])
+        budget = energy_budget(law, start_deg=float(np.degrees(abs(theta1))),
+                               fold_sign=-1.0 if theta1 <= 0 else 1.0, samples=1000)
+        if budget.ratio > INTEGRABLE_RATIO:
+            raise ImplausibleHingeLawError(
+                f"hinge law {law.name} releases {budget.released_j:.3g} J from "
+                f"{budget.start_deg:.1f} deg to rest ({budget.ratio:.3g} x the tapes' capacity, "
+                f"moment at start {budget.moment_at_start_nm:.3g} N·m): past any step a run "
+                "could take, so not integrated (set SimOptions.allow_implausible_law to try)"
+            )
+
     # ------------------------------------------------------------------ stepping
     def _check(self, status: int, t: float, y: np.ndarray, reason: str = "") -> None:
         names = joint_names(self.system)
@@ -452,23 +489,57 @@ class Simulation:
     def advance_to(self, t_target: float) -> Trajectory:
         """Integrate to the last output time <= ``t_target`` (s); return the new samples.
 
+        Where the work-energy balance breaks (a law stiffer than the step resolves) the
+        samples from that one on are integrated again from the last good one, finer: RK4's
+        step halved, or the adaptive tolerances / 10, up to :data:`MAX_REFINEMENTS` times for
+        the rest of the run, each time with a note; past that, :class:`DivergenceError`.
         After the deployment event with ``stop_at_deployment`` the simulation is
         :attr:`stopped` and further calls return no samples.
         """
+        first = len(self._states)
+        while True:
+            start = len(self._states)
+            before = (self._h, self.deployment_time)
+            self._integrate_to(t_target)
+            broken = self._energy_break(start)
+            if broken is None:
+                return self._trajectory(first)
+            k, t_bad, reason = broken
+            if self._refinements == MAX_REFINEMENTS:
+                self._check(integrators.STATUS_ENERGY, t_bad, self._states[k], reason)
+            del self._states[k:], self._times[k:]  # sample k - 1 was good: go on from there
+            self.t, self.y = self._times[-1], self._states[-1].copy()
+            self._h, self.deployment_time = before
+            self.stopped = False
+            self._refinements += 1
+            rk4 = self.options.integrator == "rk4"
+            finer = (f"RK4 step {self._loop_tolerances()[0]:.3g} s" if rk4 else
+                     f"rtol {self._loop_tolerances()[1]:.3g}, atol {self._loop_tolerances()[2]:.3g}")
+            self.notes.append(f"at t = {t_bad:.4f} s {reason.split(':')[0]}: integrated again "
+                              f"from t = {self.t:.4f} s with {finer}")
+
+    def _loop_tolerances(self) -> tuple[float, float, float]:
+        """RK4 step (s), rtol and atol after the refinements so far (see :meth:`advance_to`)."""
+        opts = self.options
+        r = self._refinements
+        return opts.step / 2**r, opts.rtol / 10**r, opts.atol / 10**r
+
+    def _integrate_to(self, t_target: float) -> None:
+        """One compiled pass to the last output time <= ``t_target``, its samples appended."""
         opts = self.options
         dt = 1.0 / opts.output_rate
         n_out = int(np.floor((t_target - self.t) / dt + 1e-9))
-        first = len(self._states)
         if n_out <= 0 or self.stopped:
-            return self._trajectory(first)
+            return
         method = integrators.RK4 if opts.integrator == "rk4" else integrators.DOPRI5
         baum = opts.constraint == "baumgarte"
         watch = self.event_index if self.deployment_time is None else -1
+        step, rtol, atol = self._loop_tolerances()
         loop = integrators.LoopOptions(
             method=method,
-            h=opts.step if method == integrators.RK4 else self._h,
-            rtol=opts.rtol,
-            atol=opts.atol,
+            h=step if method == integrators.RK4 else self._h,
+            rtol=rtol,
+            atol=atol,
             alpha=opts.baumgarte_alpha if baum else 0.0,
             beta=opts.baumgarte_beta if baum else 0.0,
             projection=not baum,
@@ -495,25 +566,28 @@ class Simulation:
             self.stopped = True
         self.t = self._times[-1]
         self.y = self._states[-1]
-        new = self._trajectory(first)
-        self._check_energy_balance(new)
-        return new
 
-    def _check_energy_balance(self, new: Trajectory) -> None:
-        """Raise DivergenceError where the work-energy balance breaks (numerical instability)."""
-        if not len(new):
-            return
-        s = new.samples
-        s0 = self._reference
-        balance = (s.kinetic + s.field_potential - s.hinge_work) - s0
-        scale = s.kinetic + np.abs(s.hinge_work - self._w0)
-        self._scale = max(self._scale, float(np.max(scale)))
-        bad = np.nonzero(np.abs(balance) > self.options.energy_guard * self._scale)[0]
-        if bad.size:
-            k = int(bad[0])
-            self._check(integrators.STATUS_ENERGY, float(new.t[k]), new.states[k],
-                        f"the work-energy balance broke by {balance[k]:.3g} J (scale {self._scale:.3g} J): "
-                        "unstable integration, reduce the step or tighten the tolerance")
+    def _energy_break(self, start: int) -> tuple[int, float, str] | None:
+        """The first sample from ``start`` on where the work-energy balance breaks (its index,
+        time and the reason), or None; each sample is judged against the energy scale reached
+        up to it, which is kept only for good samples."""
+        if start >= len(self._states):
+            return None
+        s = self._trajectory(start).samples
+        balance = (s.kinetic + s.field_potential - s.hinge_work) - self._reference
+        scale = np.maximum.accumulate(
+            np.maximum(s.kinetic + np.abs(s.hinge_work - self._w0), self._scale)
+        )
+        bad = np.nonzero(np.abs(balance) > self.options.energy_guard * scale)[0]
+        if not bad.size:
+            self._scale = float(scale[-1])
+            return None
+        k = int(bad[0])
+        if k:
+            self._scale = float(scale[k - 1])
+        return (start + k, self._times[start + k],
+                f"the work-energy balance broke by {balance[k]:.3g} J (scale {scale[k]:.3g} J): "
+                "unstable integration, reduce the step or tighten the tolerance")
 
     def run(self) -> Trajectory:
         """Integrate to ``options.duration`` (or the deployment event) and return everything."""

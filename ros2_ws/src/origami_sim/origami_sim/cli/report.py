@@ -6,7 +6,8 @@ default), predict the first deployment of the models the set is meant for from t
 initial states (1-DOF: idealised; 4-DOF: cup-up and cup-down), and print one table row per run:
 first-deployment time (s) or "did not deploy within T s", the hinge law's energy-budget verdict
 from that start (:mod:`origami_sim.hinges.energy_budget`), and the peak closure error until
-deployment (or T). A run that diverges says where.
+deployment (or T). A run that diverges says where; a law past the simulator's integrable
+bound (:data:`origami_sim.simulate.INTEGRABLE_RATIO`) is "not integrated", with its figures.
 
 Examples::
 
@@ -26,7 +27,7 @@ import sys
 import time
 from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -41,7 +42,7 @@ from origami_sim.hinges.registry import (
     hinge_sets,
     load_hinge_model,
 )
-from origami_sim.simulate import DivergenceError, SimOptions, Simulation
+from origami_sim.simulate import DivergenceError, ImplausibleHingeLawError, SimOptions, Simulation
 
 RUNS: dict[str, tuple[str, ...]] = {"1dof": ("idealised",), "4dof": ("cup_up", "cup_down")}
 """Published initial states of each model variant (MODEL.md section 3)."""
@@ -59,7 +60,8 @@ class Row:
     """|theta1| of fold 4-3 at the assembled start (deg)."""
     deployment_time_s: float | None
     outcome: str
-    """``deployed``, ``not deployed`` or ``diverged``."""
+    """``deployed``, ``not deployed``, ``diverged`` or ``not integrated`` (refused: the law
+    is past the simulator's integrable bound)."""
     detail: str
     simulated_s: float
     energy_released_j: float
@@ -107,12 +109,18 @@ def run_one(name: str, variant: str, state: str, options: SimOptions) -> Row:
     """Simulate one row (to the first deployment or the horizon) and check the energy budget."""
     t_wall = time.perf_counter()
     info = hinge_sets()[name]
-    sim = Simulation.from_preset(state, name, variant, options)
+    refused = ""
+    try:
+        sim = Simulation.from_preset(state, name, variant, options)
+    except ImplausibleHingeLawError as exc:  # the row says so; the start is still reported
+        refused = str(exc)
+        sim = Simulation.from_preset(state, name, variant,
+                                     replace(options, allow_implausible_law=True))
     i = sim.event_index
     start_deg = float(np.degrees(abs(sim.y[i])))
     budget = energy_budget(load_hinge_model(name), start_deg=start_deg)
-    detail = ""
-    n = round(options.duration * options.output_rate)
+    detail = refused
+    n = 0 if refused else round(options.duration * options.output_rate)
     try:
         # sample by sample, so that a failure inside the engine is located in time
         for k in range(1, n + 1):
@@ -128,6 +136,8 @@ def run_one(name: str, variant: str, state: str, options: SimOptions) -> Row:
     deploy = sim.deployment_time
     if deploy is not None:
         outcome = "deployed"
+    elif refused:
+        outcome = "not integrated"
     elif detail:
         outcome = "diverged"
     else:
@@ -162,9 +172,9 @@ def table(rows: Sequence[Row]) -> str:
     for r in rows:
         if r.outcome == "deployed":
             deployed = f"{r.deployment_time_s:.4f} s"
-        elif r.outcome == "diverged":
+        elif r.outcome in ("diverged", "not integrated"):
             notes.append(f"[{len(notes) + 1}] {r.hinge_set} {r.variant} {r.initial_state}: {r.detail}")
-            deployed = f"diverged [{len(notes)}]"
+            deployed = f"{r.outcome} [{len(notes)}]"
         else:
             deployed = r.detail
         verdict = "plausible" if r.energy_verdict == "plausible" else "IMPLAUSIBLE"

@@ -45,6 +45,12 @@ from origami_sim.numba_cache import inline_kernel, kernel
 
 RANK_TOL = 1e-10
 """Relative pivot threshold of ``G M^-1 G^T`` below which a closure direction is redundant."""
+STALLED_TOL_FACTOR = 1e3
+"""A projection still above ``tol`` after its last iteration is accepted within this factor of
+it. Near the flat state the loop loses rank (the vertex's bifurcation, MODEL.md): the residual
+left is second order in the dropped directions, which a Gauss-Newton step cannot reduce, so the
+iteration stalls at 1-5 x ``tol`` for a few microseconds of a deployment crossing flat at
+1000 deg/s. Far from it Gauss-Newton converges quadratically and never reaches this."""
 
 
 @inline_kernel
@@ -219,7 +225,9 @@ def project_into(sys: System, ws: Workspace, y: np.ndarray, tol: float, max_iter
     """Project ``y`` in place onto the position and velocity closure manifolds (tree: no-op).
 
     ``tol`` bounds the dimensionless residual ``max|phi|`` (rad, or m per m of fold length).
-    Returns whether the position iteration converged within ``max_iter`` Gauss-Newton steps.
+    Returns whether the position iteration converged within ``max_iter`` Gauss-Newton steps
+    (or stalled within :data:`STALLED_TOL_FACTOR` of ``tol``). The velocity is projected with
+    the operators of the final configuration.
     """
     if sys.cut_bodies[0] < 0:
         return True
@@ -228,7 +236,7 @@ def project_into(sys: System, ws: Workspace, y: np.ndarray, tol: float, max_iter
     v = y[nv : 2 * nv]
     dv = ws.sv[0]
     ok = False
-    for _ in range(max_iter + 1):
+    for iteration in range(max_iter + 1):
         closure_operators_into(sys, ws, q)
         worst = 0.0
         for r in range(NC):
@@ -237,6 +245,9 @@ def project_into(sys: System, ws: Workspace, y: np.ndarray, tol: float, max_iter
             ok = True
             break
         if not np.isfinite(worst):
+            break
+        if iteration == max_iter:  # stalled: accepted only just above tol (a rank drop)
+            ok = worst <= STALLED_TOL_FACTOR * tol
             break
         _constraint_solve_into(ws, ws.phi, ws.lam)  # lambda = K^+ phi
         for k in range(nv):  # dv = -M^-1 G^T lambda
