@@ -78,27 +78,30 @@ def test_bad_input_is_a_clear_error(tmp_path: Path, capsys: pytest.CaptureFixtur
 def test_divergence_names_time_and_state_and_keeps_the_samples(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    # Table A1's barrier (~1e6 N·m/rad near 0.2 deg) with a 5 ms RK4 step cannot be integrated
-    rc = main(
-        [
-            "--preset",
-            "idealised",
-            "--hinge-set",
-            "published-A1-rad",
-            "--step",
-            "5e-3",
-            "--duration",
-            "1.0",
-            "--out",
-            str(tmp_path / "d"),
-            "--no-progress",
-        ]
-    )
-    assert rc == 2
+    # Table A1 read in degrees (moments of 1e11 N·m) is refused; told to try, it diverges at once
+    args = ["--preset", "idealised", "--hinge-set", "published-A1-deg", "--duration", "0.2",
+            "--out", str(tmp_path / "d"), "--no-progress"]
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert "error: hinge law published-A1-deg releases" in err and "--allow-implausible-law" in err
+    assert not (tmp_path / "d.npz").exists()  # refused before anything was computed
+    assert main([*args, "--allow-implausible-law"]) == 2
     err = capsys.readouterr().err
     assert "diverged at t =" in err and "fold_4_3/theta1=" in err
     data = np.load(tmp_path / "d.npz")
     assert len(data["t"]) >= 1 and np.all(np.isfinite(data["states"]))
+
+
+def test_a_stiff_law_at_a_coarse_step_is_integrated_again_finer_and_says_so(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # Table A1's barrier (~1e6 N·m/rad near 0.2 deg) with a 5 ms RK4 step breaks the balance
+    rc = main(["--preset", "idealised", "--hinge-set", "published-A1-rad", "--step", "5e-3",
+               "--duration", "1.0", "--out", str(tmp_path / "d"), "--no-progress"])
+    assert rc == 0
+    out = capsys.readouterr().out
+    assert "work-energy balance broke" in out and "integrated again from t =" in out
+    assert "deployment" in out
 
 
 def test_state_values_take_units_and_stay_in_the_physical_range(

@@ -458,7 +458,8 @@ class Simulation:
                 f"hinge law {law.name} releases {budget.released_j:.3g} J from "
                 f"{budget.start_deg:.1f} deg to rest ({budget.ratio:.3g} x the tapes' capacity, "
                 f"moment at start {budget.moment_at_start_nm:.3g} N·m): past any step a run "
-                "could take, so not integrated (set SimOptions.allow_implausible_law to try)"
+                "could take, so not integrated (to try anyway: SimOptions.allow_implausible_law, "
+                "origami_batch --allow-implausible-law)"
             )
 
     # ------------------------------------------------------------------ stepping

@@ -7,9 +7,10 @@ Examples::
         --step 1e-5 --stop-at-deployment
     origami_batch --state fold_4_3/theta1=-178deg --variant 1dof --integrator adaptive --rtol 1e-9
 
-Prints the assembly notes, the first-deployment time and a closure-error summary; a diverging
-run writes what it has, names the time and state and exits with status 2; Ctrl-C writes what
-it has and exits with status 130.
+Prints the assembly notes (and any stretch integrated again finer), the first-deployment time
+and a closure-error summary; a diverging run writes what it has, names the time and state and
+exits with status 2; a law past the integrable bound (the deg readings) is refused before the
+first step with its energy figures (status 2); Ctrl-C writes what it has and exits with 130.
 """
 
 from __future__ import annotations
@@ -186,6 +187,12 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--output-rate", type=float, default=100.0, help="output sample rate (Hz)")
     p.add_argument(
+        "--allow-implausible-law",
+        action="store_true",
+        help="try a fold 4-3 law past the integrable energy bound (the deg readings), which "
+        "is otherwise refused before the first step",
+    )
+    p.add_argument(
         "--out",
         type=Path,
         default=Path("origami_run"),
@@ -214,6 +221,7 @@ def _options(args: argparse.Namespace) -> SimOptions:
         stop_at_deployment=args.stop_at_deployment,
         deploy_threshold=float(np.radians(args.deploy_threshold_deg)),
         output_rate=args.output_rate,
+        allow_implausible_law=args.allow_implausible_law,
     )
 
 
@@ -279,6 +287,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     for note in sim.notes:
         print(f"note: {note}")
+    printed = len(sim.notes)
     chunk = 0.05
     status = 0
     with tqdm(
@@ -304,6 +313,8 @@ def main(argv: Sequence[str] | None = None) -> int:
                 file=sys.stderr,
             )
             status = 130
+    for note in sim.notes[printed:]:  # refinements made on the way
+        print(f"note: {note}")
     traj = sim.trajectory()
     provenance = Provenance.of_process(
         source="initial state " + (", ".join(f"{n}={v:.6g}" for n, v in args.state))
