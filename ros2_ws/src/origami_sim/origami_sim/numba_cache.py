@@ -2,7 +2,7 @@
 content, and compile notices.
 
 :func:`kernel` is how every compiled function of ``origami_sim.dynamics`` and
-``origami_sim.hinges`` is declared: ``njit(cache=True, _nrt=False)``. ``_nrt=False`` turns off
+``origami_sim.hinges`` is declared: ``njit(cache=True, **KERNEL_OPTIONS)``. ``_nrt=False`` turns off
 numba's reference counting: kernels never allocate (the workspace and the outputs are allocated
 in Python), so the atomic incref/decref numba emits for every NamedTuple field and array view
 read (thousands per evaluation, more than half of its time) are pure cost.
@@ -16,6 +16,7 @@ engine makes numba's untyped passes explode).
 from __future__ import annotations
 
 import hashlib
+import json
 import os
 import signal
 import sys
@@ -38,12 +39,23 @@ project machine at load 3.5, ``python -m origami_sim.dynamics`` on an empty cach
 _installed = False
 _notified = False
 
-KERNEL_OPTIONS: dict[str, Any] = {"_nrt": False}
+KERNEL_OPTIONS: dict[str, Any] = {
+    "_nrt": False,
+    "fastmath": {"reassoc", "contract", "nsz", "arcp"},
+    "error_model": "numpy",
+}
 """numba options of every engine kernel besides ``cache`` (see the module docstring)."""
+# fastmath without nnan/ninf/afn: reassociation and contraction let LLVM split the dependency
+# chain of every small dot product (``acc += a * b``, one FMA latency each otherwise) and fuse
+# it; the guards still see NaN and inf, which the finite-math flags would assume away. numpy's
+# error model makes a division by zero inf/NaN (caught by the step's health check and retried)
+# instead of a Python exception from nopython code. Measured on this machine (quiet, pinned):
+# state_derivative 25.7 -> 18.0 us, projection 12.3 -> 9.9 us, 4-DOF RK4 16.5 -> 13.5 ms per
+# simulated s; every physics test holds its tolerance.
 
 
 def kernel(fn: Callable[..., Any]) -> Any:
-    """Declare an engine kernel: ``njit(cache=True, _nrt=False)``.
+    """Declare an engine kernel: ``njit(cache=True, **KERNEL_OPTIONS)``.
 
     A kernel must not allocate (no NRT): it writes into arrays its caller passes.
     """
@@ -51,7 +63,7 @@ def kernel(fn: Callable[..., Any]) -> Any:
 
 
 def inline_kernel(fn: Callable[..., Any]) -> Any:
-    """A thin kernel inlined into its callers: ``njit(cache=True, inline="always", _nrt=False)``."""
+    """A thin kernel inlined into its callers: ``njit(cache=True, inline="always", **KERNEL_OPTIONS)``."""
     return njit(cache=True, inline="always", **KERNEL_OPTIONS)(fn)
 
 
@@ -63,12 +75,18 @@ def source_digest() -> str:
 
     digest = hashlib.sha256()
     digest.update(f"numba {numba.__version__} llvmlite {llvmlite.__version__} "
-                  f"python {sys.version_info[:3]} options {sorted(KERNEL_OPTIONS.items())}".encode())
+                  f"python {sys.version_info[:3]} options {_canonical(KERNEL_OPTIONS)}".encode())
     for sub in COMPILED_SUBPACKAGES:
         for path in sorted((PACKAGE_ROOT / sub).glob("*.py")):
             digest.update(f"{sub}/{path.name}".encode())
             digest.update(path.read_bytes())
     return digest.hexdigest()[:20]
+
+
+def _canonical(options: dict[str, Any]) -> str:
+    """The options as text independent of the process: sets (fastmath's flags) sorted, since
+    their order follows the string hash seed, which differs from process to process."""
+    return json.dumps(options, sort_keys=True, default=sorted)
 
 
 def cache_root() -> Path:
