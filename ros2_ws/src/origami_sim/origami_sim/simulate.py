@@ -451,8 +451,10 @@ class Simulation:
         if law is None or self.options.allow_implausible_law:
             return
         theta1 = float(self.y[self.event_index])
+        # 200 points give the ratio to a few per cent (about 1.5 ms): ample against a bound ten
+        # decades wide, and cheap beside the run it guards
         budget = energy_budget(law, start_deg=float(np.degrees(abs(theta1))),
-                               fold_sign=-1.0 if theta1 <= 0 else 1.0, samples=1000)
+                               fold_sign=-1.0 if theta1 <= 0 else 1.0, samples=200)
         if budget.ratio > INTEGRABLE_RATIO:
             raise ImplausibleHingeLawError(
                 f"hinge law {law.name} releases {budget.released_j:.3g} J from "
