@@ -206,33 +206,16 @@ class Ensemble:
         )
         private = self.system._replace(law_params=self.system.law_params.copy())
 
-        def kernel(rows: slice) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-            return run_ensemble_kernel(
-                private, y0s[rows], params[rows], n_out, dt, loop, int(sim.event_index),
-                keep_trajectories, float(opts.energy_guard),
-            )
-
-        singular: set[int] = set()
-        try:
-            metrics, status, states = kernel(slice(0, n))
-        except ZeroDivisionError:  # a singular state in some run: find it, keep the others
-            metrics = np.full((n, len(METRICS)), np.nan)
-            status = np.full(n, integrators.STATUS_NONFINITE, np.int64)
-            states = np.full((n if keep_trajectories else 0, n_out + 1, y0s.shape[1]), np.nan)
-            for i in range(n):
-                try:
-                    m, s, st = kernel(slice(i, i + 1))
-                except ZeroDivisionError:
-                    singular.add(i)
-                    continue
-                metrics[i], status[i] = m[0], s[0]
-                if keep_trajectories:
-                    states[i] = st[0]
+        # numpy's error model (numba_cache.KERNEL_OPTIONS): a singular state in some run is
+        # inf/NaN in that run alone, which its status reports; the others are unaffected
+        metrics, status, states = run_ensemble_kernel(
+            private, y0s, params, n_out, dt, loop, int(sim.event_index),
+            keep_trajectories, float(opts.energy_guard),
+        )
         ended_as_asked = {integrators.STATUS_DONE, integrators.STATUS_EVENT}
         reasons = [
-            "division by zero in the engine (singular configuration)" if i in singular
-            else "" if int(s) in ended_as_asked else integrators.STATUS_NAMES[int(s)]
-            for i, s in enumerate(status)
+            "" if int(s) in ended_as_asked else integrators.STATUS_NAMES[int(s)]
+            for s in status
         ]
         return EnsembleResult(
             t=np.arange(n_out + 1) * dt,

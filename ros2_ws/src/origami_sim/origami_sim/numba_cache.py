@@ -41,17 +41,15 @@ _notified = False
 
 KERNEL_OPTIONS: dict[str, Any] = {
     "_nrt": False,
-    "fastmath": {"reassoc", "contract", "nsz", "arcp"},
     "error_model": "numpy",
 }
 """numba options of every engine kernel besides ``cache`` (see the module docstring)."""
-# fastmath without nnan/ninf/afn: reassociation and contraction let LLVM split the dependency
-# chain of every small dot product (``acc += a * b``, one FMA latency each otherwise) and fuse
-# it; the guards still see NaN and inf, which the finite-math flags would assume away. numpy's
-# error model makes a division by zero inf/NaN (caught by the step's health check and retried)
-# instead of a Python exception from nopython code. Measured on this machine (quiet, pinned):
-# state_derivative 25.7 -> 18.0 us, projection 12.3 -> 9.9 us, 4-DOF RK4 16.5 -> 13.5 ms per
-# simulated s; every physics test holds its tolerance.
+# numpy's error model: a division by zero gives inf/NaN (caught by the step's health check
+# and retried) instead of a Python exception raised from nopython code, so no division carries
+# a zero test and a raise path. Measured (quiet, pinned): state_derivative 25.7 -> 12.1 us,
+# projection 12.3 -> 9.4 us. No fastmath flag: contraction and reassociation round differently
+# in each inlining context (the ensemble kernel against the single run's loop, a serial fit
+# against its Dask workers), and the suite relies on those agreeing bit for bit.
 
 
 def kernel(fn: Callable[..., Any]) -> Any:

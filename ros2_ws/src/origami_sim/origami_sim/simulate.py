@@ -555,7 +555,7 @@ class Simulation:
             ys, n_done, status, t_end, t_event, y_end, h_next, _ = self._integrate(
                 self.system, self.y, self.t, n_out, dt, loop
             )
-        except ZeroDivisionError:  # a singular state inside the compiled loop
+        except ZeroDivisionError:  # a singular state, interpreted backend (compiled: inf/NaN)
             self._check(integrators.STATUS_NONFINITE, self.t, self.y)
             raise
         for k in range(1, n_done + 1):
