@@ -24,7 +24,9 @@ demo: $(STAMP)
 test: $(STAMP)
 	@# Compile (or load from numba's cache) every engine kernel once, before tests fan out.
 	$(PY) -m origami_sim.dynamics
-	$(PY) -m pytest tests
+	@# Two workers, each taking whole test files (their module fixtures run once): the CI
+	@# machine's two cores. One file alone: .venv/bin/python -m pytest tests/test_x.py
+	$(PY) -m pytest -n 2 --dist loadfile tests
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .
