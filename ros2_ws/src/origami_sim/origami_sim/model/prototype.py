@@ -232,7 +232,9 @@ def load_model(path: str | Path | None = None, **overrides: float) -> PrototypeM
     try:
         if (size := source.stat().st_size) > MAX_MODEL_FILE_BYTES:
             raise ModelFileError(f"{source}: {size} bytes; the limit is {MAX_MODEL_FILE_BYTES}")
-        doc = yaml.safe_load(source.read_text(encoding="utf-8"))
+        # libyaml's parser (the same safe constructor): 10x pure Python's, which was most of a
+        # sweep row's set-up when every row varies the model
+        doc = yaml.load(source.read_text(encoding="utf-8"), Loader=yaml.CSafeLoader)
     except (OSError, UnicodeDecodeError, yaml.YAMLError, RecursionError) as exc:
         reason = " ".join(str(exc).split()) or type(exc).__name__
         raise ModelFileError(f"{source}: cannot read model file: {reason}") from exc

@@ -62,7 +62,7 @@ def _model_doc(path: str) -> dict[str, Any]:
 
 @functools.lru_cache(maxsize=8)
 def _parsed_model_file(path: str) -> dict[str, Any]:
-    return yaml.safe_load(Path(path).read_text())
+    return yaml.load(Path(path).read_text(), Loader=yaml.CSafeLoader)
 
 
 @functools.lru_cache(maxsize=64)
@@ -74,7 +74,7 @@ def build_model(path: str | None, overrides: Overrides) -> PrototypeModel:
     doc = _model_doc(source)
     for key, value in overrides:
         doc = assign(doc, key, value)
-    text = yaml.safe_dump(doc, sort_keys=False)
+    text = yaml.dump(doc, Dumper=yaml.CSafeDumper, sort_keys=False)
     folder = Path(tempfile.gettempdir()) / "origami_sweep_models"
     folder.mkdir(exist_ok=True)
     target = folder / f"{hashlib.sha256(text.encode()).hexdigest()[:16]}.yaml"
