@@ -14,7 +14,10 @@ Prints, on one pinned core (``os.sched_setaffinity``), with the load average of 
 4. the cost of one evaluation on synthetic closed-loop chains and binary trees of 4, 16 and 64
    bodies (:mod:`origami_sim.dynamics.testbeds`), per body: it should stay flat (linear cost);
 5. the throughput entry point (:mod:`origami_sim.ensemble`): 1,000 independent 1.5 s 4-DOF runs
-   (RK4 5 ms) with the tape law's moments scaled by 0.9..1.1;
+   with the tape law's moments scaled by 0.9..1.1, at RK4 5 ms and adaptive rtol 1e-8 (the
+   sweep's options); ``runs_per_s`` counts the runs that ended as asked (adaptive), and
+   ``rk4_runs_ok`` how many did at RK4 5 ms (the default law's deployed stop is too stiff for
+   it: the work-energy guard fails them);
 6. the MuJoCo cross-check (``benchmarks/engine_mujoco.py``): the same unit in MuJoCo, the same
    RK4 step: wall ratio and fold-angle agreement (skipped with a message without ``mujoco``).
 
@@ -227,11 +230,39 @@ def scaling() -> list[str]:
     return lines
 
 
-def ensemble(n_runs: int = 1000, duration: float = 1.5) -> tuple[list[str], float]:
-    """1,000 independent 4-DOF runs through :mod:`origami_sim.ensemble`; runs per second."""
-    ens = Ensemble.from_preset("cup_down", default_hinge_set(),
-                               options=SimOptions(duration=duration, step=H_RK4))
-    sys_ = ens.system
+def ensemble(n_runs: int = 1000, duration: float = 1.5) -> tuple[list[str], float, int]:
+    """1,000 independent 4-DOF runs through :mod:`origami_sim.ensemble`, twice: at RK4 5 ms
+    (the issue's step) and adaptive rtol 1e-8 (the sweep's options). Returns the lines, the
+    runs per second that ended as asked (adaptive) and the number of RK4 runs that did."""
+    lines = []
+    figures = {}
+    for label, opts in (
+        (f"RK4 {H_RK4:g} s", SimOptions(duration=duration, step=H_RK4)),
+        ("adaptive rtol 1e-8", SimOptions(duration=duration, integrator="adaptive", rtol=1e-8)),
+    ):
+        ens = Ensemble.from_preset("cup_down", default_hinge_set(), options=opts)
+        params = _scaled_tape_params(ens.system, n_runs)
+        ens.run(law_params=params[:2])  # compile / load
+        t, c = time.perf_counter(), time.thread_time()
+        res = ens.run(law_params=params)
+        wall, cpu = time.perf_counter() - t, time.thread_time() - c
+        ok = int(np.sum(res.ok))
+        dep = res.metrics["deployment_time_s"]
+        spread = (f"deployment {np.nanmin(dep):.3f}..{np.nanmax(dep):.3f} s" if ok
+                  else f"every run: {sorted(set(res.reasons))}")
+        lines.append(f"  {n_runs} runs x {duration:g} s ({label}, projection): {wall:.2f} s wall "
+                     f"({cpu:.2f} s cpu); {ok} ended as asked, {ok / wall:.1f} of them per s; "
+                     f"{spread} over tape moments x0.9..1.1")
+        figures[label] = (ok, ok / wall)
+    rk4_ok = figures[f"RK4 {H_RK4:g} s"][0]
+    if rk4_ok < n_runs:
+        lines.append("  (at RK4 5 ms the default law's deployed stop, a stiff contact, breaks the "
+                     "1 % work-energy guard: those runs count for nothing)")
+    return lines, figures["adaptive rtol 1e-8"][1], rk4_ok
+
+
+def _scaled_tape_params(sys_, n_runs: int) -> np.ndarray:
+    """Law parameters of ``n_runs`` runs: the tape law's stiffness and steady moments x0.9..1.1."""
     h = HINGES.index("fold_4_3")
     k0 = sys_.hinge_kinds[h][0]
     o0 = sys_.hinge_offsets[h][0]
@@ -242,15 +273,7 @@ def ensemble(n_runs: int = 1000, duration: float = 1.5) -> tuple[list[str], floa
     params = np.repeat(sys_.law_params[None, :], n_runs, axis=0)
     for k in (1, 3, 5):  # stiffness and the steady moments of the tape law
         params[:, base + k] *= scale
-    ens.run(law_params=params[:2])  # compile / load
-    t, c = time.perf_counter(), time.thread_time()
-    res = ens.run(law_params=params)
-    wall, cpu = time.perf_counter() - t, time.thread_time() - c
-    dep = res.metrics["deployment_time_s"]
-    lines = [f"  {n_runs} runs x {duration:g} s (RK4 {H_RK4:g} s, projection): {wall:.2f} s wall "
-             f"({cpu:.2f} s cpu), {n_runs / wall:.0f} runs/s; {int(np.sum(res.ok))} ok; deployment "
-             f"{np.nanmin(dep):.3f}..{np.nanmax(dep):.3f} s over tape moments x0.9..1.1"]
-    return lines, n_runs / wall
+    return params
 
 
 def mujoco_check(duration: float) -> tuple[list[str], float]:
@@ -378,7 +401,7 @@ def main() -> None:
     print("\n".join(scaling()))
 
     print("\nthroughput entry point (origami_sim.ensemble):")
-    ens_lines, runs_per_s = ensemble(args.runs)
+    ens_lines, runs_per_s, rk4_runs_ok = ensemble(args.runs)
     print("\n".join(ens_lines))
 
     print("\nMuJoCo cross-check (benchmarks/engine_mujoco.py):")
@@ -403,7 +426,8 @@ def main() -> None:
     print(f"sim_speed: 4dof_wall_per_sim_s={per_s:.4g} ratio_vs_numpy={ratio:.4g} "
           f"ratio_vs_mujoco={ratio_mujoco:.4g} derivative_us={derivative_us:.4g} "
           f"projection_us={projection_us:.4g} allocations_per_step={alloc_per_step:.4g} "
-          f"runs_per_s={runs_per_s:.4g} 4dof_adaptive_wall_per_sim_s={adaptive_s:.4g} "
+          f"runs_per_s={runs_per_s:.4g} rk4_runs_ok={rk4_runs_ok}/{args.runs} "
+          f"4dof_adaptive_wall_per_sim_s={adaptive_s:.4g} "
           f"1dof_wall_per_sim_s={one_dof_s:.4g} 1dof_adaptive_wall_per_sim_s={one_dof_adaptive_s:.4g} "
           f"cold_compile_cpu_s={cold_cpu:.4g} load_average={os.getloadavg()[0]:.2f}")
 
