@@ -46,8 +46,10 @@ KERNEL_OPTIONS: dict[str, Any] = {
 """numba options of every engine kernel besides ``cache`` (see the module docstring)."""
 # numpy's error model: a division by zero gives inf/NaN (caught by the step's health check
 # and retried) instead of a Python exception raised from nopython code, so no division carries
-# a zero test and a raise path. Measured (quiet, pinned): state_derivative 25.7 -> 12.1 us,
-# projection 12.3 -> 9.4 us. No fastmath flag: contraction and reassociation round differently
+# a zero test and a raise path: a singular step is retried smaller, an ensemble's singular run
+# is reported by its status alone. (No measurable speed change: interleaved A/B runs of
+# sim_speed agree within this machine's noise.) No fastmath flag: contraction and reassociation
+# round differently
 # in each inlining context (the ensemble kernel against the single run's loop, a serial fit
 # against its Dask workers), and the suite relies on those agreeing bit for bit.
 
