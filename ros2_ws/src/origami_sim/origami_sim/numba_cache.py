@@ -49,9 +49,9 @@ KERNEL_OPTIONS: dict[str, Any] = {
 # a zero test and a raise path: a singular step is retried smaller, an ensemble's singular run
 # is reported by its status alone. (No measurable speed change: interleaved A/B runs of
 # sim_speed agree within this machine's noise.) No fastmath flag: contraction and reassociation
-# round differently
-# in each inlining context (the ensemble kernel against the single run's loop, a serial fit
-# against its Dask workers), and the suite relies on those agreeing bit for bit.
+# round differently in each inlining context (the ensemble kernel against the single run's
+# loop, a serial fit against its Dask workers), and the suite relies on those agreeing bit for
+# bit.
 
 
 def kernel(fn: Callable[..., Any]) -> Any:
