@@ -79,6 +79,10 @@ def test_a_stiff_law_breaking_the_energy_balance_is_integrated_again_finer(
     balance = s.kinetic + s.field_potential - s.hinge_work
     scale = np.maximum.accumulate(s.kinetic + np.abs(s.hinge_work - s.hinge_work[0]))
     assert np.all(np.abs(balance - balance[0]) <= opts.energy_guard * np.maximum(scale, 1e-12))
+    # the same deployment as a run at the refined step from the start
+    fine = Simulation.from_preset("idealised", "published-A1-rad",
+                                  options=SimOptions(duration=DURATION_S, step=5e-5)).run()
+    assert traj.deployment_time == pytest.approx(fine.deployment_time, abs=1e-3)
     # the refinement is what carries it: with none allowed the same run is a DivergenceError
     monkeypatch.setattr(simulate, "MAX_REFINEMENTS", 0)
     strict = Simulation.from_preset("idealised", "published-A1-rad", options=opts)

@@ -512,8 +512,10 @@ class Simulation:
                 self._check(integrators.STATUS_ENERGY, t_bad, self._states[k], reason)
             del self._states[k:], self._times[k:]  # sample k - 1 was good: go on from there
             self.t, self.y = self._times[-1], self._states[-1].copy()
-            self._h, self.deployment_time = before
-            self.stopped = False
+            self._h = before[0]
+            if self.deployment_time is not None and self.deployment_time > self.t:
+                self.deployment_time = before[1]  # found in the discarded stretch: look again
+            self.stopped = False  # a stop at the event ends the pass after its last sample
             self._refinements += 1
             rk4 = self.options.integrator == "rk4"
             finer = (f"RK4 step {self._loop_tolerances()[0]:.3g} s" if rk4 else
