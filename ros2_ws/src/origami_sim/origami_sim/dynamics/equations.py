@@ -49,8 +49,9 @@ STALLED_TOL_FACTOR = 1e3
 """A projection still above ``tol`` after its last iteration is accepted within this factor of
 it. Near the flat state the loop loses rank (the vertex's bifurcation, MODEL.md): the residual
 left is second order in the dropped directions, which a Gauss-Newton step cannot reduce, so the
-iteration stalls at 1-5 x ``tol`` for a few microseconds of a deployment crossing flat at
-1000 deg/s. Far from it Gauss-Newton converges quadratically and never reaches this."""
+iteration stalls at 1-5 x ``tol`` within about 1e-4 deg of flat (a few tenths of a microsecond
+of a deployment crossing it at 1000 deg/s). Far from it Gauss-Newton converges quadratically
+and never reaches this."""
 
 
 @inline_kernel
