@@ -502,24 +502,25 @@ class Simulation:
         first = len(self._states)
         while True:
             start = len(self._states)
-            before = (self._h, self.deployment_time)
+            h_before, deployment_before = self._h, self.deployment_time
             self._integrate_to(t_target)
-            broken = self._energy_break(start)
+            new = self._trajectory(start)
+            broken = self._energy_break(new)
             if broken is None:
-                return self._trajectory(first)
+                return new if start == first else self._trajectory(first)
             k, t_bad, reason = broken
             if self._refinements == MAX_REFINEMENTS:
-                self._check(integrators.STATUS_ENERGY, t_bad, self._states[k], reason)
-            del self._states[k:], self._times[k:]  # sample k - 1 was good: go on from there
+                self._check(integrators.STATUS_ENERGY, t_bad, new.states[k], reason)
+            del self._states[start + k:], self._times[start + k:]  # k - 1 was good: go on there
             self.t, self.y = self._times[-1], self._states[-1].copy()
-            self._h = before[0]
+            self._h = h_before
             if self.deployment_time is not None and self.deployment_time > self.t:
-                self.deployment_time = before[1]  # found in the discarded stretch: look again
+                self.deployment_time = deployment_before  # found in the discarded stretch
             self.stopped = False  # a stop at the event ends the pass after its last sample
             self._refinements += 1
-            rk4 = self.options.integrator == "rk4"
-            finer = (f"RK4 step {self._loop_tolerances()[0]:.3g} s" if rk4 else
-                     f"rtol {self._loop_tolerances()[1]:.3g}, atol {self._loop_tolerances()[2]:.3g}")
+            step, rtol, atol = self._loop_tolerances()
+            finer = (f"RK4 step {step:.3g} s" if self.options.integrator == "rk4"
+                     else f"rtol {rtol:.3g}, atol {atol:.3g}")
             self.notes.append(f"at t = {t_bad:.4f} s {reason.split(':')[0]}: integrated again "
                               f"from t = {self.t:.4f} s with {finer}")
 
@@ -572,13 +573,13 @@ class Simulation:
         self.t = self._times[-1]
         self.y = self._states[-1]
 
-    def _energy_break(self, start: int) -> tuple[int, float, str] | None:
-        """The first sample from ``start`` on where the work-energy balance breaks (its index,
-        time and the reason), or None; each sample is judged against the energy scale reached
-        up to it, which is kept only for good samples."""
-        if start >= len(self._states):
+    def _energy_break(self, new: Trajectory) -> tuple[int, float, str] | None:
+        """The first of the ``new`` samples where the work-energy balance breaks (its index in
+        ``new``, time and the reason), or None; each sample is judged against the energy scale
+        reached up to it, which is kept only for good samples."""
+        if not len(new):
             return None
-        s = self._trajectory(start).samples
+        s = new.samples
         balance = (s.kinetic + s.field_potential - s.hinge_work) - self._reference
         scale = np.maximum.accumulate(
             np.maximum(s.kinetic + np.abs(s.hinge_work - self._w0), self._scale)
@@ -590,7 +591,7 @@ class Simulation:
         k = int(bad[0])
         if k:
             self._scale = float(scale[k - 1])
-        return (start + k, self._times[start + k],
+        return (k, float(new.t[k]),
                 f"the work-energy balance broke by {balance[k]:.3g} J (scale {scale[k]:.3g} J): "
                 "unstable integration, reduce the step or tighten the tolerance")
 
