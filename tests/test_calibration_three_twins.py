@@ -6,8 +6,9 @@ a-priori one; and the shipped files are what their documented command makes now 
 from __future__ import annotations
 
 import json
-import os
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -35,7 +36,7 @@ def test_the_shipped_twins_carry_the_provenance_of_the_shipped_bags() -> None:
         doc = _doc(key)
         three_twins.check_provenance(path, doc, BAGS)  # every trial present, same sha256
         assert "SYNTHETIC" in doc["provenance"]["note"]
-        assert doc["provenance"]["software"] and doc["provenance"]["created_utc"]
+        assert doc["provenance"]["software_version"] and doc["provenance"]["created_utc"]
         assert load_hinge_model(path).lab_loads is not None  # a hinge set every tool loads
     names = [t["name"] for t in _doc("leave_one_out")["provenance"]["trials"]]
     assert sorted(names) == sorted(p.name for p in three_twins.other_trials(TRIAL, BAGS))
@@ -96,16 +97,15 @@ def test_the_three_twins_table_and_recording(tmp_path: Path) -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.timeout(3600)  # a joint fit of five trials with today's engine: minutes to tens
-@pytest.mark.skipif(
-    os.environ.get("ORIGAMI_REGENERATE_TEST") != "1",
-    reason="regenerating the shipped twins takes 10-40 min with today's engine (over the "
-    "suite's budget): opt in with ORIGAMI_REGENERATE_TEST=1",
-)
+@pytest.mark.timeout(900)  # about 70 s on two Dask workers (a joint fit of five trials)
 def test_the_shipped_twins_are_what_the_documented_command_makes_now(tmp_path: Path) -> None:
     out = tmp_path / "cup_down_01"
-    assert three_twins.main(["--trial", str(TRIAL), "--bags", str(BAGS), "--out", str(out),
-                             "--workers", "2"]) == 0
+    # The documented command in its own process (its Dask cluster's processes end with it).
+    done = subprocess.run([sys.executable, "-m", "origami_twin.calibration.three_twins",
+                           "--trial", str(TRIAL), "--bags", str(BAGS), "--out", str(out),
+                           "--workers", "2"], capture_output=True, text=True, timeout=850,
+                          check=False)
+    assert done.returncode == 0, done.stderr[-2000:]
     for key in ("leave_one_out", "self_fit"):
         made, shipped = _doc(key, out), _doc(key)
         for part in ("laws", "other_folds", "lab_loads", "trial_start"):

@@ -16,6 +16,7 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Mapping, Sequence
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
@@ -113,7 +114,8 @@ def write_hinge_set(
         "fit": {
             "cost": result.cost, "reduced_chi2": unc.reduced_chi2, "dof": unc.dof,
             "simulations": result.evaluations, "penalised_candidates": len(result.rejected),
-            "wall_s": result.wall_s, "trials": metrics_rows(metrics),
+            "wall_s": result.wall_s, "engine": asdict(pb.settings.engine),
+            "trials": metrics_rows(metrics),
         },
     }
     path = Path(path)
@@ -145,6 +147,7 @@ def summary(
                         "matrix": np.round(unc.correlation, 4).tolist()},
         "fit": {"cost": result.cost, "reduced_chi2": unc.reduced_chi2,
                 "simulations": result.evaluations, "wall_s": result.wall_s,
+                "engine": asdict(result.problem.settings.engine),
                 "penalised_candidates": result.rejected[:20]},
         "calibrated": metrics_rows(metrics),
         "uncalibrated": metrics_rows(apriori),

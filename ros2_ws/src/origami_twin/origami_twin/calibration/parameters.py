@@ -101,8 +101,8 @@ def _catalogue() -> dict[str, Parameter]:
                   "shared", "damping", "viscous damping of each Kapton fold (2-1, 3-2, 1-4)"),
         Parameter("stop_angle", "angle", "deg", 1.0 * DEG, 0.05 * DEG, 5.0 * DEG, 1.0 * DEG,
                   "shared", "stop", "deployed stop: fold angle at which the chamfered edges meet"),
-        # The stop's upper bounds are what the residual model's fixed step (EngineSettings:
-        # 0.25 ms RK4) integrates stably at the fastest arrival the other bounds allow: a stop
+        # The stop's upper bounds are what the residual model's RK4 option (EngineSettings:
+        # 0.25 ms) integrates stably at the fastest arrival the other bounds allow: a stop
         # damping of 8 N·m·s/rad (stiffness 20000 N·m/rad) already breaks the engine's
         # work-energy guard at the impact, so a fit could wander into candidates that all diverge.
         Parameter("stop_stiffness", "rotational_stiffness", "N*m/rad", 5000.0, 200.0, 10000.0, None,

@@ -17,8 +17,9 @@ its hinge-set file over the fitted window (measured deployment + ``margin_s``) a
 position RMSE (mm). :func:`format_table` prints them, :func:`record_rerun` writes
 ``twins.rrd`` (one palette colour per twin), :func:`write_json` ``twins.json``.
 
-The two calibrated files are shipped for the default trial (a fresh joint fit is minutes with
-today's engine), in ``fits/demo/<trial>/{leave_one_out,self_fit}/calibrated.yaml``, made by::
+The two calibrated files are shipped for the default trial, in
+``fits/demo/<trial>/{leave_one_out,self_fit}/calibrated.yaml`` (about 70 s on two Dask workers;
+the suite checks that they are what this command makes now), made by::
 
     python -m origami_twin.calibration.three_twins --trial bags/cup_down_01 --bags bags \\
         --out fits/demo/cup_down_01 --force
@@ -54,8 +55,8 @@ from origami_twin.execution import ClusterSettings, ExecutionError
 
 DEMO_SETTINGS = FitSettings(screen=1, starts=1, max_nfev=5, margin_s=0.25)
 """The leave-one-out fit of the shipped demo calibration: one local run from the a-priori
-start, stopped after a few evaluations so that a fresh joint fit of five trials stays minutes
-with today's engine. It is NOT converged: it shows the drop from the a-priori residuals, not the
+start, stopped after a few evaluations so that a fresh joint fit of five trials stays about a
+minute. It is NOT converged: it shows the drop from the a-priori residuals, not the
 calibration's best (``benchmarks/calibration.py`` measures that)."""
 DEMO_SELF_SETTINGS = FitSettings(screen=2, starts=1, max_nfev=15, margin_s=0.25)
 """The self-fit of the demo (five unknowns of one trial: each evaluation is cheap)."""

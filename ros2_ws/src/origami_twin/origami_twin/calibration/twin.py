@@ -135,13 +135,21 @@ class EngineSettings:
     """Integration settings of the residual model (SI).
 
     Attributes:
-        step: fixed RK4 step (s); 0.5 ms breaks the engine's work-energy guard at a stiff
-            (5000 N·m/rad) deployed stop, 0.25 ms keeps it.
+        integrator: ``"adaptive"`` (Dormand-Prince 5(4) at ``rtol``) or ``"rk4"`` (fixed
+            ``step``). Adaptive by default: on a shipped trial (cup_down_01, 0.77 s) it runs in
+            133 ms against RK4 0.25 ms's 366 ms, and is the more accurate of the two. Against
+            adaptive rtol 1e-10, rtol 1e-8 is within 2e-4 deg of fold 4-3's theta1 everywhere;
+            RK4 0.25 ms is 1.8 deg off during the bounce on the deployed stop (0.125 ms: 0.08).
+        rtol: relative tolerance of the adaptive integrator (its atol is the simulator's).
+        step: fixed RK4 step (s), with ``integrator="rk4"``; 0.5 ms breaks the engine's
+            work-energy guard at a stiff (5000 N·m/rad) deployed stop, 0.25 ms keeps it.
         output_rate: output grid of the engine (Hz); the states are interpolated linearly from it
             onto the measured stamps (finer than the 100 Hz capture so the release offset acts
             continuously).
     """
 
+    integrator: str = "adaptive"
+    rtol: float = 1e-8
     step: float = 2.5e-4
     output_rate: float = 500.0
 
@@ -169,7 +177,8 @@ def simulate_trial(
     offset = values["release_offset"]
     states = np.full((n, len(contract.HINGE_STATES)), np.nan)
     gravity = trial.gravity_m_per_s2
-    options = SimOptions(integrator="rk4", step=settings.step, output_rate=settings.output_rate,
+    options = SimOptions(integrator=settings.integrator, step=settings.step, rtol=settings.rtol,
+                         output_rate=settings.output_rate,
                          duration=max(0.0, window_s - offset) + 2.0 / settings.output_rate)
     error = None
     try:
