@@ -15,9 +15,10 @@ from origami_sim.dynamics.spatial import (
     rot_about,
     skew,
     xform_compose_into,
-    xform_force_transpose_into,
+    xform_force_transpose_cols_into,
     xform_from_pose,
     xform_inertia_into,
+    xform_motion_cols_into,
     xform_motion_into,
 )
 from origami_sim.dynamics.testbeds import synthetic_system
@@ -47,8 +48,15 @@ def test_structured_transforms_equal_the_dense_products(seed: int) -> None:
     out = np.empty(6)
     xform_motion_into(E, r, m, out)
     np.testing.assert_allclose(out, X @ m, rtol=1e-13, atol=1e-13)
-    xform_force_transpose_into(E, r, m, out)
-    np.testing.assert_allclose(out, X.T @ m, rtol=1e-13, atol=1e-13)
+    F = rng.normal(size=(6, 6))
+    cols = np.full((6, 6), np.nan)  # columns 1..4 written, the others untouched
+    xform_force_transpose_cols_into(E, r, F, 1, 5, cols)
+    np.testing.assert_allclose(cols[:, 1:5], X.T @ F[:, 1:5], rtol=1e-13, atol=1e-13)
+    assert np.isnan(cols[:, [0, 5]]).all()
+    xform_motion_cols_into(E, r, F, 0, 6, cols)
+    np.testing.assert_allclose(cols, X @ F, rtol=1e-13, atol=1e-13)
+    xform_motion_into(E, r, F[:, 2].copy(), out)
+    assert np.array_equal(out, cols[:, 2])  # the same arithmetic, column by column
     A = rng.normal(size=(6, 6))
     inertia = A @ A.T
     res = np.empty((6, 6))

@@ -219,3 +219,35 @@ def test_interpreted_backend_runs_the_same_simulation() -> None:
     numpy_run = simulate("cup_down", hinge_set=SPRINGS, options=SimOptions(backend="interpreted", **base))
     # same equations; only summation order differs (loops vs BLAS, LAPACK eigh)
     np.testing.assert_allclose(numpy_run.states, compiled.states, rtol=0, atol=1e-10)
+
+
+def test_adaptive_output_times_come_from_the_dense_output_not_from_shorter_steps() -> None:
+    """Dormand-Prince fills output times inside a step from its continuous extension: the
+    steps, and so the solution, are the same at a 1000 Hz and a 20 Hz grid (it clipped every
+    step at the grid before: 2.4x the steps at 1000 Hz); the interpolated samples are as
+    accurate as the steps (against a rtol 1e-12 run) and stay on the closure manifold."""
+    from origami_sim.simulate import Simulation
+
+    sim = Simulation.from_preset("cup_down")
+
+    def run(rate: float, rtol: float) -> tuple[np.ndarray, int]:
+        opts = integrators.LoopOptions(integrators.DOPRI5, 1e-4, rtol, 1e-10, 0.0, 0.0, True,
+                                       1e-12, -1, 0.0, False)
+        n_out = round(rate)  # over 1 s
+        ys, n, status, *_, n_steps = integrators.integrate(sim.system, sim.y, 0.0, n_out,
+                                                           1.0 / rate, opts)
+        assert status == integrators.STATUS_DONE and n == n_out
+        return ys, n_steps
+
+    fine, steps_fine = run(1000.0, 1e-8)
+    coarse, steps_coarse = run(20.0, 1e-8)
+    ref, _ = run(1000.0, 1e-12)
+    print(f"\naccepted steps: {steps_fine} at 1000 Hz, {steps_coarse} at 20 Hz")
+    assert steps_fine == steps_coarse
+    np.testing.assert_allclose(fine[::50], coarse, rtol=1e-12, atol=1e-12)
+    err = float(np.max(np.abs(fine[:, 6:12] - ref[:, 6:12])))  # joint coordinates (rad, m)
+    print(f"dense-output samples vs rtol 1e-12: max joint-coordinate error {err:.2e}")
+    assert err < 1e-5
+    gap = sample_outputs(sim.system, fine).closure_gap
+    print(f"closure gap of the interpolated samples: max {np.max(gap):.2e} m")
+    assert np.max(gap) < 1e-9

@@ -16,9 +16,9 @@ the spatial force on the root (root coordinates). Names follow FDfb.m; ``lambda(
 from origami_sim.dynamics.linalg import cholesky_solve_to, cholesky_to, spd_inverse_to
 from origami_sim.dynamics.spatial import (
     crf_mv_into,
-    xform_force_transpose_into,
+    xform_force_transpose_cols_into,
     xform_inertia_into,
-    xform_motion_into,
+    xform_motion_cols_into,
 )
 from origami_sim.dynamics.system import System
 from origami_sim.dynamics.workspace import Workspace
@@ -113,17 +113,21 @@ def aba_sweep_into(sys: System, ws: Workspace, first_col: int, last_col: int) ->
     ``pa = pA_i + Ia_i c_i + U_i D_i^-1 u_i``; ``pA_lambda(i) += Xup_i^T pa``.
     Root: ``a_0 = IA_0^-1 (tau_0 - pA_0)``. Root to tips: ``a' = Xup_i a_lambda(i) + c_i``;
     ``qdd_i = D_i^-1 (u_i - U_i^T a')``; ``a_i = a' + S_i qdd_i``. ``Xup_i`` is applied as
-    ``(E, r)`` (``ws.Xup_E``, ``ws.Xup_r``), never as a dense 6x6.
+    ``(E, r)`` (``ws.Xup_E``, ``ws.Xup_r``), never as a dense 6x6. The column loop is the
+    innermost everywhere (``W``, ``P``, ``G``: ``ws.sweep`` blocks of one 6-vector per column),
+    so the compiler vectorises across the right-hand sides; each column's arithmetic is the same
+    sequence as one column alone (bit for bit).
     """
     nb = sys.parent.shape[0]
+    c0, c1 = first_col, last_col
     for i in range(nb):
         for a in range(6):
-            for col in range(max(first_col, 1), last_col):
+            for col in range(max(c0, 1), c1):
                 ws.pA[i, a, col] = 0.0
-    pa = ws.s6[2]
+    W = ws.sweep[0]
+    P = ws.sweep[1]
+    G = ws.sweep[2]
     w = ws.s6[3]
-    Iac = ws.s6[4]
-    g = ws.s6[5]
     for i in range(nb - 1, 0, -1):
         n = sys.dof_count[i]
         s = sys.dof_start[i]
@@ -132,35 +136,44 @@ def aba_sweep_into(sys: System, ws: Workspace, first_col: int, last_col: int) ->
         Dinv = ws.Dinv[i]
         E = ws.Xup_E[i]
         r = ws.Xup_r[i]
+        pA = ws.pA[i]
+        u = ws.u[i]
         pAp = ws.pA[sys.parent[i]]
-        if first_col == 0:
+        for k in range(n):  # u_i = tau_i - S_i^T pA_i
+            for col in range(c0, c1):
+                u[k, col] = ws.rhs[s + k, col]
+            for b in range(6):
+                Sbk = S[b, k]
+                for col in range(c0, c1):
+                    u[k, col] -= Sbk * pA[b, col]
+        for k in range(n):  # W = D_i^-1 u_i
+            for col in range(c0, c1):
+                W[k, col] = 0.0
+            for m in range(n):
+                d = Dinv[k, m]
+                for col in range(c0, c1):
+                    W[k, col] += d * u[m, col]
+        for a in range(6):  # P = pA_i (+ Ia_i c_i in column 0) + U_i W
+            for col in range(c0, c1):
+                P[a, col] = pA[a, col]
+        if c0 == 0:
             Ia = ws.Ia[i]
             c = ws.c[i]
-            for a in range(6):  # Ia_i c_i (column 0 only)
+            for a in range(6):
                 acc = 0.0
                 for b in range(6):
                     acc += Ia[a, b] * c[b]
-                Iac[a] = acc
-        for col in range(first_col, last_col):
-            for k in range(n):  # u_i = tau_i - S_i^T pA_i
-                acc = ws.rhs[s + k, col]
-                for b in range(6):
-                    acc -= S[b, k] * ws.pA[i, b, col]
-                ws.u[i, k, col] = acc
-            for k in range(n):  # w = D_i^-1 u_i
-                acc = 0.0
-                for m in range(n):
-                    acc += Dinv[k, m] * ws.u[i, m, col]
-                w[k] = acc
-            for a in range(6):  # pa = pA_i + U_i w (+ Ia_i c_i)
-                acc = ws.pA[i, a, col] + (Iac[a] if col == 0 else 0.0)
-                for k in range(n):
-                    acc += U[a, k] * w[k]
-                pa[a] = acc
-            xform_force_transpose_into(E, r, pa, g)  # pA_lambda(i) += Xup_i^T pa
-            for a in range(6):
-                pAp[a, col] += g[a]
-    for col in range(first_col, last_col):  # a_0 = IA_0^-1 (tau_0 - pA_0)
+                P[a, 0] += acc
+        for a in range(6):
+            for k in range(n):
+                Uak = U[a, k]
+                for col in range(c0, c1):
+                    P[a, col] += Uak * W[k, col]
+        xform_force_transpose_cols_into(E, r, P, c0, c1, G)  # G = Xup_i^T P
+        for a in range(6):  # pA_lambda(i) += G
+            for col in range(c0, c1):
+                pAp[a, col] += G[a, col]
+    for col in range(c0, c1):  # a_0 = IA_0^-1 (tau_0 - pA_0)
         for a in range(6):
             w[a] = ws.rhs[a, col] - ws.pA[0, a, col]
         cholesky_solve_to(ws.L0, 6, w)
@@ -176,25 +189,30 @@ def aba_sweep_into(sys: System, ws: Workspace, first_col: int, last_col: int) ->
         E = ws.Xup_E[i]
         r = ws.Xup_r[i]
         ap = ws.acc[sys.parent[i]]
-        for col in range(first_col, last_col):
-            for a in range(6):  # a_lambda(i) of this column
-                g[a] = ap[a, col]
-            xform_motion_into(E, r, g, pa)  # a' = Xup_i a_lambda(i) + c_i
-            if col == 0:
-                for a in range(6):
-                    pa[a] += ws.c[i, a]
-            for k in range(n):  # w = u_i - U_i^T a'
-                acc = ws.u[i, k, col]
-                for b in range(6):
-                    acc -= U[b, k] * pa[b]
-                w[k] = acc
-            for k in range(n):  # qdd_i = D_i^-1 w
-                acc = 0.0
-                for m in range(n):
-                    acc += Dinv[k, m] * w[m]
-                ws.vd[s + k, col] = acc
-            for a in range(6):  # a_i = a' + S_i qdd_i
-                acc = pa[a]
-                for k in range(n):
-                    acc += S[a, k] * ws.vd[s + k, col]
-                ws.acc[i, a, col] = acc
+        u = ws.u[i]
+        acc_i = ws.acc[i]
+        xform_motion_cols_into(E, r, ap, c0, c1, P)  # P = a' = Xup_i a_lambda(i)
+        if c0 == 0:  # + c_i (column 0 only)
+            for a in range(6):
+                P[a, 0] += ws.c[i, a]
+        for k in range(n):  # W = u_i - U_i^T a'
+            for col in range(c0, c1):
+                W[k, col] = u[k, col]
+            for b in range(6):
+                Ubk = U[b, k]
+                for col in range(c0, c1):
+                    W[k, col] -= Ubk * P[b, col]
+        for k in range(n):  # qdd_i = D_i^-1 W
+            for col in range(c0, c1):
+                ws.vd[s + k, col] = 0.0
+            for m in range(n):
+                d = Dinv[k, m]
+                for col in range(c0, c1):
+                    ws.vd[s + k, col] += d * W[m, col]
+        for a in range(6):  # a_i = a' + S_i qdd_i
+            for col in range(c0, c1):
+                acc_i[a, col] = P[a, col]
+            for k in range(n):
+                Sak = S[a, k]
+                for col in range(c0, c1):
+                    acc_i[a, col] += Sak * ws.vd[s + k, col]

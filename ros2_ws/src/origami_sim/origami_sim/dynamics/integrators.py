@@ -1,9 +1,13 @@
 """Time integration: fixed-step RK4, adaptive Dormand-Prince 5(4), sampling, events, guards.
 
 :func:`integrate` is the whole step loop, compiled: it advances ``y`` from ``t0`` over ``n_out``
-output intervals of ``dt_out`` seconds and returns the state at every output time (exactly on
-the grid: RK4 uses ``dt_out / ceil(dt_out / h)``; Dormand-Prince clips its step at the next
-output time). After every step the root MRP switches to its shadow set when ``|sigma| > 1``
+output intervals of ``dt_out`` seconds and returns the state at every output time. RK4 lands
+on the grid (``dt_out / ceil(dt_out / h)``). Dormand-Prince steps across output times and
+fills them from its continuous extension (the 4th-order dense output of Dormand & Prince /
+Shampine, scipy's ``RK45`` coefficients); only the step to the last output time is clipped,
+so the call ends on a true state. Clipping at every output time instead cost 54 % more steps
+at a 500 Hz grid on a 1.5 s deployment (1189 against 770 accepted steps at 2 Hz), 10 % at
+100 Hz. After every step the root MRP switches to its shadow set when ``|sigma| > 1``
 and, with ``projection`` on, the state is projected onto the closure manifolds
 (:func:`origami_sim.dynamics.equations.project_into`). A step whose projection does not
 converge (or that leaves the finite range) is retried: RK4 halves its step (down to 1/64 of
@@ -105,6 +109,19 @@ _A = np.array(
 )
 _B5 = np.array([35 / 384, 0.0, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84, 0.0])
 _E = _B5 - np.array([5179 / 57600, 0.0, 7571 / 16695, 393 / 640, -92097 / 339200, 187 / 2100, 1 / 40])
+# Dense output of Dormand-Prince 5(4): y(t + s h) = y + h sum_i k_i sum_j _P[i, j] s^(j+1)
+# (Shampine's 4th-order continuous extension; scipy.integrate.RK45's P).
+_P = np.array(
+    [
+        [1.0, -8048581381 / 2820520608, 8663915743 / 2820520608, -12715105075 / 11282082432],
+        [0.0, 0.0, 0.0, 0.0],
+        [0.0, 131558114200 / 32700410799, -68118460800 / 10900136933, 87487479700 / 32700410799],
+        [0.0, -1754552775 / 470086768, 14199869525 / 1410260304, -10690763975 / 1880347072],
+        [0.0, 127303824393 / 49829197408, -318862633887 / 49829197408, 701980252875 / 199316789632],
+        [0.0, -282668133 / 205662961, 2019193451 / 616988883, -1453857185 / 822651844],
+        [0.0, 40617522 / 29380423, -110615467 / 29380423, 69997945 / 29380423],
+    ]
+)
 
 
 @inline_kernel
@@ -120,6 +137,26 @@ def _stage_state(y: np.ndarray, k: np.ndarray, coef: np.ndarray, n_terms: int, h
             kj = k[j]
             for i in range(n):
                 out[i] += f * kj[i]
+
+
+@inline_kernel
+def _dense_output_into(ws: Workspace, y: np.ndarray, h: float, s: float, out: np.ndarray) -> None:
+    """``out`` = the state at ``t + s h`` (``0 < s <= 1``) of the accepted Dormand-Prince step
+    of size ``h`` from ``y`` (its stages in ``ws.k``), with the step's projection and shadow-set
+    correction ``ws.y_dense`` blended in linearly (``s = 1``: the step's final state)."""
+    n = y.shape[0]
+    for i in range(n):
+        out[i] = y[i]
+    for j in range(7):
+        p = _P[j]
+        b = h * s * (p[0] + s * (p[1] + s * (p[2] + s * p[3])))
+        if b != 0.0:
+            kj = ws.k[j]
+            for i in range(n):
+                out[i] += b * kj[i]
+    mrp_shadow_into(out[0:3])
+    for i in range(n):
+        out[i] += s * ws.y_dense[i]
 
 
 @inline_kernel
@@ -193,6 +230,19 @@ def _hermite_root(q0: float, d0: float, q1: float, d1: float, h: float, threshol
     return 0.5 * (lo + hi)
 
 
+@inline_kernel
+def _event_in_step(opts: LoopOptions, nv: int, y: np.ndarray, y_new: np.ndarray, t: float,
+                   h: float) -> float:
+    """Time (s) in the step ``t -> t + h`` where the watched joint coordinate reaches the event
+    threshold (cubic Hermite interpolant of it and its rate), or NaN if it does not."""
+    ev = opts.event_index
+    q_new = y_new[ev]
+    if abs(q_new) <= opts.event_threshold or q_new * y[ev] < 0.0:
+        s = _hermite_root(y[ev], y[nv + ev], q_new, y_new[nv + ev], h, opts.event_threshold)
+        return t + s * h
+    return np.nan
+
+
 @kernel
 def run_into(
     sys: System,
@@ -211,100 +261,142 @@ def run_into(
     the loop ended, the time reached (``y`` is the last good state there), the event time (NaN
     if none), the step to continue with, the number of accepted steps.
     """
+    for i in range(y.shape[0]):
+        ys[0, i] = y[i]
+    if opts.method == RK4:
+        return _run_fixed_into(sys, ws, y, ys, t0, n_out, dt_out, opts)
+    return _run_adaptive_into(sys, ws, y, ys, t0, n_out, dt_out, opts)
+
+
+@kernel
+def _run_fixed_into(
+    sys: System, ws: Workspace, y: np.ndarray, ys: np.ndarray, t0: float, n_out: int,
+    dt_out: float, opts: LoopOptions,
+) -> tuple[int, int, float, float, float, int]:
+    """:func:`run_into` for RK4: ``ceil(dt_out / h)`` equal steps per output interval; a failed
+    step is retried at half its size (down to ``h / 2^MAX_HALVINGS``) for the rest of it."""
     nv = (y.shape[0] - 1) // 2
     ny = y.shape[0]
-    for i in range(ny):
-        ys[0, i] = y[i]
-    rk4 = opts.method == RK4
-    n_stages = 4 if rk4 else 7
-    A = _A_RK4 if rk4 else _A
-    B = _B_RK4 if rk4 else _B5
-    E = _E_RK4 if rk4 else _E
     t = t0
     t_event = np.nan
     n_steps = 0
-    ev = opts.event_index
-    h_next = opts.h
-    watching = ev >= 0 and abs(y[ev]) > opts.event_threshold
+    watching = opts.event_index >= 0 and abs(y[opts.event_index]) > opts.event_threshold
+    nsub = int(np.ceil(dt_out / opts.h - 1e-9))
+    hs = dt_out / nsub
     for k in range(n_out):
         t_target = t0 + (k + 1) * dt_out
-        if rk4:
-            nsub = int(np.ceil(dt_out / opts.h - 1e-9))
-            hs = dt_out / nsub
-        else:
-            nsub = 1 << 60
-            hs = h_next
-        sub = 0  # RK4: sub-intervals of length hs done; a failed step is retried at hs / 2^halved
-        frac = 0.0  # RK4: fraction of the current sub-interval done
+        sub = 0  # sub-intervals of length hs done; a failed step is retried at hs / 2^halved
+        frac = 0.0  # fraction of the current sub-interval done
         halved = 0
         while sub < nsub:
-            if rk4:
-                h_try = hs / (1 << halved)
-            else:
-                remaining = t_target - t
-                if remaining <= 1e-12 * max(1.0, abs(t_target)):
-                    break
-                h_try = min(hs, remaining)
-            _rk_step_into(sys, ws, y, h_try, n_stages, A, B, E, opts.alpha, opts.beta)
-            enorm = 0.0  # RK4: no error estimate, every step is a candidate
-            factor = 1.0
-            if not rk4:
-                acc = 0.0
-                for i in range(ny):
-                    sc = opts.atol + opts.rtol * max(abs(y[i]), abs(ws.y_new[i]))
-                    e = ws.y_err[i] / sc
-                    acc += e * e
-                enorm = np.sqrt(acc / ny)
-                if not np.isfinite(enorm):
-                    enorm = 1e10
-                factor = min(5.0, max(0.2, 0.9 * enorm ** (-0.2))) if enorm > 0 else 5.0
-            accepted = enorm <= 1.0 and _finish_step(sys, ws, opts)
-            if rk4:
-                if not accepted:
-                    if halved < MAX_HALVINGS:
-                        halved += 1
-                        continue
-                    status = STATUS_NONFINITE if not _healthy(ws.y_new) else STATUS_PROJECTION_FAILED
-                    return k, status, t, t_event, hs, n_steps
-                frac += 1.0 / (1 << halved)
-                if frac >= 1.0 - 1e-12:
-                    sub += 1
-                    frac = 0.0
-                    halved = 0
-            else:
-                if not accepted:
-                    hs = h_try * (factor if enorm > 1.0 else 0.25)
-                    if hs < 1e-14 * max(1.0, abs(t)):
-                        status = STATUS_STEP_UNDERFLOW
-                        if enorm <= 1.0:
-                            status = STATUS_NONFINITE if not _healthy(ws.y_new) else STATUS_PROJECTION_FAILED
-                        return k, status, t, t_event, hs, n_steps
+            h_try = hs / (1 << halved)
+            _rk_step_into(sys, ws, y, h_try, 4, _A_RK4, _B_RK4, _E_RK4, opts.alpha, opts.beta)
+            if not _finish_step(sys, ws, opts):
+                if halved < MAX_HALVINGS:
+                    halved += 1
                     continue
-                if h_try == hs or factor < 1.0:
-                    hs = h_try * factor
-                # a step clipped by the output grid keeps its unclipped proposal
-            h_used = h_try
-            y_new = ws.y_new
+                status = STATUS_NONFINITE if not _healthy(ws.y_new) else STATUS_PROJECTION_FAILED
+                return k, status, t, t_event, hs, n_steps
+            frac += 1.0 / (1 << halved)
+            if frac >= 1.0 - 1e-12:
+                sub += 1
+                frac = 0.0
+                halved = 0
             n_steps += 1
             if watching:
-                q_new = y_new[ev]
-                if abs(q_new) <= opts.event_threshold or q_new * y[ev] < 0.0:
-                    s = _hermite_root(y[ev], y[nv + ev], q_new, y_new[nv + ev], h_used,
-                                      opts.event_threshold)
-                    t_event = t + s * h_used
+                t_event = _event_in_step(opts, nv, y, ws.y_new, t, h_try)
+                if np.isfinite(t_event):
                     watching = False
                     if opts.stop_at_event:
                         for i in range(ny):
-                            y[i] = y_new[i]
-                        return k, STATUS_EVENT, t + h_used, t_event, hs, n_steps
+                            y[i] = ws.y_new[i]
+                        return k, STATUS_EVENT, t + h_try, t_event, hs, n_steps
             for i in range(ny):
-                y[i] = y_new[i]
-            t = t + h_used
+                y[i] = ws.y_new[i]
+            t = t + h_try
         t = t_target
         for i in range(ny):
             ys[k + 1, i] = y[i]
-        h_next = hs
-    return n_out, STATUS_DONE, t, t_event, h_next, n_steps
+    return n_out, STATUS_DONE, t, t_event, hs, n_steps
+
+
+@kernel
+def _run_adaptive_into(
+    sys: System, ws: Workspace, y: np.ndarray, ys: np.ndarray, t0: float, n_out: int,
+    dt_out: float, opts: LoopOptions,
+) -> tuple[int, int, float, float, float, int]:
+    """:func:`run_into` for Dormand-Prince 5(4): steps chosen by the error estimate (RMS norm,
+    ``atol + rtol |y|``), output times inside a step filled by :func:`_dense_output_into`, the
+    step to the last output time clipped; a step whose projection fails is rejected (h / 4)."""
+    nv = (y.shape[0] - 1) // 2
+    ny = y.shape[0]
+    t = t0
+    t_event = np.nan
+    n_steps = 0
+    n_done = 0
+    watching = opts.event_index >= 0 and abs(y[opts.event_index]) > opts.event_threshold
+    t_last = t0 + n_out * dt_out
+    hs = opts.h
+    while n_done < n_out:
+        remaining = t_last - t
+        if remaining <= 1e-12 * max(1.0, abs(t_last)):
+            break
+        h_try = min(hs, remaining)
+        _rk_step_into(sys, ws, y, h_try, 7, _A, _B5, _E, opts.alpha, opts.beta)
+        acc = 0.0
+        for i in range(ny):
+            sc = opts.atol + opts.rtol * max(abs(y[i]), abs(ws.y_new[i]))
+            e = ws.y_err[i] / sc
+            acc += e * e
+        enorm = np.sqrt(acc / ny)
+        if not np.isfinite(enorm):
+            enorm = 1e10
+        factor = min(5.0, max(0.2, 0.9 * enorm ** (-0.2))) if enorm > 0 else 5.0
+        accepted = False
+        if enorm <= 1.0:
+            for i in range(ny):  # the candidate, in the set the finish switches it to
+                ws.y_dense[i] = ws.y_new[i]
+            mrp_shadow_into(ws.y_dense[0:3])
+            accepted = _finish_step(sys, ws, opts)
+        if not accepted:
+            hs = h_try * (factor if enorm > 1.0 else 0.25)
+            if hs < 1e-14 * max(1.0, abs(t)):
+                status = STATUS_STEP_UNDERFLOW
+                if enorm <= 1.0:
+                    status = STATUS_NONFINITE if not _healthy(ws.y_new) else STATUS_PROJECTION_FAILED
+                return n_done, status, t, t_event, hs, n_steps
+            continue
+        if h_try == hs or factor < 1.0:
+            hs = h_try * factor
+        # a step clipped at the last output time keeps its unclipped proposal
+        for i in range(ny):  # the projection's correction, blended into the dense output
+            ws.y_dense[i] = ws.y_new[i] - ws.y_dense[i]
+        n_steps += 1
+        t_new = t + h_try
+        if n_done + 1 == n_out and h_try == remaining:
+            t_new = t_last  # the clipped last step lands on the grid exactly
+        stop = False
+        if watching:
+            t_event = _event_in_step(opts, nv, y, ws.y_new, t, h_try)
+            if np.isfinite(t_event):
+                watching = False
+                stop = opts.stop_at_event
+        while n_done < n_out:
+            t_out = t0 + (n_done + 1) * dt_out
+            if t_out > t_new + 1e-12 * max(1.0, abs(t_out)):
+                break
+            if n_done + 1 == n_out or t_out >= t_new:
+                for i in range(ny):
+                    ys[n_done + 1, i] = ws.y_new[i]
+            else:
+                _dense_output_into(ws, y, h_try, (t_out - t) / h_try, ys[n_done + 1])
+            n_done += 1
+        for i in range(ny):
+            y[i] = ws.y_new[i]
+        t = t_new
+        if stop:
+            return n_done, STATUS_EVENT, t, t_event, hs, n_steps
+    return n_done, STATUS_DONE, t, t_event, hs, n_steps
 
 
 def integrate(

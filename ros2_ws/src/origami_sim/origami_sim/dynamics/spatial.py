@@ -210,18 +210,37 @@ def xform_motion_into(E: np.ndarray, r: np.ndarray, m: np.ndarray, out: np.ndarr
 
 
 @kernel
-def xform_force_transpose_into(E: np.ndarray, r: np.ndarray, f: np.ndarray, out: np.ndarray) -> None:
-    """``out[:] = X^T f`` for ``X = (E, r)``: a B-coordinates force carried to A-coordinates.
+def xform_force_transpose_cols_into(E: np.ndarray, r: np.ndarray, F: np.ndarray, c0: int, c1: int,
+                                    out: np.ndarray) -> None:
+    """``out[:, c] = X^T F[:, c]`` for columns ``c0 <= c < c1`` and ``X = (E, r)``: B-coordinates
+    forces carried to A-coordinates, the column loop innermost (it vectorises across them).
 
     ``X^T = [[E^T, [r×] E^T], [0, E^T]]``, so ``X^T [n; f] = [E^T n + r × E^T f; E^T f]``.
     """
     for a in range(3):
-        out[a] = E[0, a] * f[0] + E[1, a] * f[1] + E[2, a] * f[2]
-        out[3 + a] = E[0, a] * f[3] + E[1, a] * f[4] + E[2, a] * f[5]
-    g0, g1, g2 = out[3], out[4], out[5]
-    out[0] += r[1] * g2 - r[2] * g1
-    out[1] += r[2] * g0 - r[0] * g2
-    out[2] += r[0] * g1 - r[1] * g0
+        for c in range(c0, c1):
+            out[a, c] = E[0, a] * F[0, c] + E[1, a] * F[1, c] + E[2, a] * F[2, c]
+            out[3 + a, c] = E[0, a] * F[3, c] + E[1, a] * F[4, c] + E[2, a] * F[5, c]
+    for c in range(c0, c1):
+        g0, g1, g2 = out[3, c], out[4, c], out[5, c]
+        out[0, c] += r[1] * g2 - r[2] * g1
+        out[1, c] += r[2] * g0 - r[0] * g2
+        out[2, c] += r[0] * g1 - r[1] * g0
+
+
+@kernel
+def xform_motion_cols_into(E: np.ndarray, r: np.ndarray, M: np.ndarray, c0: int, c1: int,
+                           out: np.ndarray) -> None:
+    """``out[:, c] = X M[:, c]`` for columns ``c0 <= c < c1`` (:func:`xform_motion_into` on each;
+    ``X [w; v] = [E w; E (v - r × w)]``)."""
+    for c in range(c0, c1):
+        w0, w1, w2 = M[0, c], M[1, c], M[2, c]
+        t0 = M[3, c] - (r[1] * w2 - r[2] * w1)  # v - r × w
+        t1 = M[4, c] - (r[2] * w0 - r[0] * w2)
+        t2 = M[5, c] - (r[0] * w1 - r[1] * w0)
+        for a in range(3):
+            out[a, c] = E[a, 0] * w0 + E[a, 1] * w1 + E[a, 2] * w2
+            out[3 + a, c] = E[a, 0] * t0 + E[a, 1] * t1 + E[a, 2] * t2
 
 
 @kernel

@@ -140,6 +140,8 @@ class Workspace(NamedTuple):
     """[4, 6, 6] 6x6 scratch."""
     sv: np.ndarray
     """[2, nv] velocity-space scratch."""
+    sweep: np.ndarray
+    """[3, 6, NCOL] the ABA force sweep's per-column 6-vectors (its ``W``, ``P``, ``G``)."""
     # --- integrator ---
     k: np.ndarray
     """[N_STAGES, ny] stage derivatives."""
@@ -149,6 +151,9 @@ class Workspace(NamedTuple):
     """[ny] candidate state of a step."""
     y_err: np.ndarray
     """[ny] local error estimate of a step."""
+    y_dense: np.ndarray
+    """[ny] Dormand-Prince: the accepted step's projection (and shadow-set) correction, which
+    its dense output blends in."""
 
 
 def make_workspace(sys: System) -> Workspace:
@@ -211,8 +216,10 @@ def make_workspace(sys: System) -> Workspace:
         s6=np.zeros((8, 6)),
         s66=np.zeros((4, 6, 6)),
         sv=np.zeros((2, nv)),
+        sweep=np.zeros((3, 6, NCOL)),
         k=np.zeros((N_STAGES, ny)),
         y_stage=np.zeros(ny),
         y_new=np.zeros(ny),
         y_err=np.zeros(ny),
+        y_dense=np.zeros(ny),
     )
