@@ -7,45 +7,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 216307744289.29538 Pa
+  youngs_modulus: 216309465464.7188 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.2156467559806524 N*m
-  peak_moment_opposite: 0.40048683253549733 N*m
-  linear_stiffness: 11.920400299946387 N*m/rad
+  peak_moment_equal: 0.21565749736698955 N*m
+  peak_moment_opposite: 0.40050678082440916 N*m
+  linear_stiffness: 11.920495151381786 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 4199.072578080815 N*m/rad
-  damping: 2.9284353236879115 N*m*s/rad
+  stiffness: 4198.541806240073 N*m/rad
+  damping: 2.9284806621657955 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.0023887674614818796 N*m*s/rad
+    theta1: 0.002388804992963712 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.05892658705726 rad
-  stiffness: 36.45401506118942 N*m/rad
+  stop: -3.0589329711537325 rad
+  stiffness: 36.45421691604172 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 0.0007131742291533572 N*m*s/rad
+      theta1: 0.0007132860412538377 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 0.0007131742291533572 N*m*s/rad
+      theta1: 0.0007132860412538377 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 0.0007131742291533572 N*m*s/rad
+      theta1: 0.0007132860412538377 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -60,7 +60,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-17T17:32:39+00:00'
+  created_utc: '2026-12-17T17:56:44+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -90,224 +90,224 @@ provenance:
 parameters:
 - parameter: tape_peak_to_steady
   unit: '1'
-  value: 3.54323434592754
-  sigma: 0.22610035504643156
+  value: 3.543382639845782
+  sigma: 0.22859638703000815
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_onset
   unit: deg
-  value: 175.2635832787382
-  sigma: 0.01967050100197841
+  value: 175.26394906052207
+  sigma: 0.01783795841622852
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_stiffness
   unit: N*m/rad
-  value: 36.45401506118942
-  sigma: 1.7136171812022105
+  value: 36.45421691604172
+  sigma: 1.6649215054303474
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_stiffness
   unit: N*m/rad
-  value: 4199.072578080815
-  sigma: 901.3492164119757
+  value: 4198.541806240073
+  sigma: 904.3278069312671
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_damping
   unit: N*m*s/rad
-  value: 2.9284353236879115
-  sigma: 0.36086039937116327
+  value: 2.9284806621657955
+  sigma: 0.35977522074608326
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_02]
   unit: '1'
-  value: 1.087743914651504
-  sigma: 0.024669393453756423
+  value: 1.087823498172356
+  sigma: 0.02543401238135286
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_02]
   unit: N*mm*s/rad
-  value: 2.2671039549924044
-  sigma: 0.6335044895029406
+  value: 2.268171103578677
+  sigma: 0.6319819765933703
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_02]
   unit: N*mm*s/rad
-  value: 0.6605579799419039
-  sigma: 0.28823563913572325
+  value: 0.6608517397020742
+  sigma: 0.2900367675213498
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_02]
   unit: deg
-  value: 178.80836040363354
-  sigma: 0.07385685925823661
+  value: 178.80839903233982
+  sigma: 0.07278165704732877
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_02]
   unit: ms
-  value: -5.791547328269097
-  sigma: 1.3053326393988844
+  value: -5.793281718440675
+  sigma: 1.2832596446800348
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_03]
   unit: '1'
-  value: 1.0058556154745122
-  sigma: 0.022406997237296077
+  value: 1.0058433633989514
+  sigma: 0.022874221645770975
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_03]
   unit: N*mm*s/rad
-  value: 2.164348834993653
-  sigma: 0.6315860916726204
+  value: 2.164804875478959
+  sigma: 0.6317026312030014
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_03]
   unit: N*mm*s/rad
-  value: 0.564985770555529
-  sigma: 0.282199779386674
+  value: 0.5651251706083823
+  sigma: 0.28340913447083776
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_03]
   unit: deg
-  value: 178.63965257993956
-  sigma: 0.07255589594140081
+  value: 178.63957716578562
+  sigma: 0.0713852270013059
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_03]
   unit: ms
-  value: -0.8347571345117994
-  sigma: 1.3405214031885164
+  value: -0.834139845613327
+  sigma: 1.31980125967136
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_01]
   unit: '1'
-  value: 1.081538721446477
-  sigma: 0.03733032305586487
+  value: 1.081547327323594
+  sigma: 0.03879399923771125
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_01]
   unit: N*mm*s/rad
-  value: 2.3887674614818795
-  sigma: 0.6235217952287812
+  value: 2.388804992963712
+  sigma: 0.6293771312443835
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_01]
   unit: N*mm*s/rad
-  value: 0.7131742291533572
-  sigma: 0.41343488846259585
+  value: 0.7132860412538378
+  sigma: 0.42493219824375716
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_01]
   unit: deg
-  value: 175.8344165617257
-  sigma: 0.04247448844483277
+  value: 175.83441334657485
+  sigma: 0.04327373383118598
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_01]
   unit: ms
-  value: -4.254473994958808
-  sigma: 2.7268349765246254
+  value: -4.257092333768042
+  sigma: 2.702198041852379
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_02]
   unit: '1'
-  value: 1.0165486398907475
-  sigma: 0.02250872110540052
+  value: 1.01656236116969
+  sigma: 0.024388627376016384
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_02]
   unit: N*mm*s/rad
-  value: 2.1937950972308977
-  sigma: 0.49039155960776026
+  value: 2.1936884479917333
+  sigma: 0.5005921938510592
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_02]
   unit: N*mm*s/rad
-  value: 0.5733363719506106
-  sigma: 0.2394872650709491
+  value: 0.573318743246798
+  sigma: 0.2564228702818009
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_02]
   unit: deg
-  value: 176.5203302280918
-  sigma: 0.03612482565167374
+  value: 176.52037730537648
+  sigma: 0.03595482818809196
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_02]
   unit: ms
-  value: -1.1870061312568951
-  sigma: 1.6967870660530695
+  value: -1.188098859629564
+  sigma: 1.6695399740809558
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_03]
   unit: '1'
-  value: 1.0652641016242668
-  sigma: 0.026201461721750127
+  value: 1.065267144932303
+  sigma: 0.027089807905193032
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_03]
   unit: N*mm*s/rad
-  value: 2.290125398852948
-  sigma: 0.5331051955931703
+  value: 2.2896886194568786
+  sigma: 0.5332854782051788
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_03]
   unit: N*mm*s/rad
-  value: 0.6490646917686812
-  sigma: 0.2761591098681082
+  value: 0.6489423156595289
+  sigma: 0.28003491762167526
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_03]
   unit: deg
-  value: 177.686511894101
-  sigma: 0.052977843351082514
+  value: 177.68654665734726
+  sigma: 0.052288132717004936
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_03]
   unit: ms
-  value: -4.439204353680753
-  sigma: 1.3849478177236487
+  value: -4.440663478095474
+  sigma: 1.3673651918749692
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.068889507325361 rad
-  release_offset: -0.004254473994958808 s
+  initial_fold: 3.0688894512103926 rad
+  release_offset: -0.0042570923337680415 s
 fit:
-  cost: 1575720.9448847643
-  reduced_chi2: 744.6837581895536
+  cost: 1574699.1081666583
+  reduced_chi2: 744.5927046419489
   dof: 1858
   simulations: 235
   penalised_candidates: 0
-  wall_s: 30.842115133003972
+  wall_s: 28.79198350400111
   engine:
     integrator: adaptive
     rtol: 1.0e-08
@@ -316,46 +316,46 @@ fit:
   trials:
   - trial: cup_down_02
     orientation: cup_down
-    theta1_rmse_deg: 16.600637412296976
+    theta1_rmse_deg: 16.59587212624393
     deploy_measured_s: 0.5589658504416521
-    deploy_predicted_s: 0.4889103387358223
-    deploy_error_ms: -70.05551170582986
+    deploy_predicted_s: 0.48893490639396137
+    deploy_error_ms: -70.03094404769078
     overshoot_measured_deg: -0.5567705936055839
-    overshoot_predicted_deg: -0.9950563082327912
-    position_rmse_mm: 16.597257835771945
+    overshoot_predicted_deg: -0.9950670921733988
+    position_rmse_mm: 16.592756374350795
   - trial: cup_down_03
     orientation: cup_down
-    theta1_rmse_deg: 9.669605326266478
+    theta1_rmse_deg: 9.660029759128921
     deploy_measured_s: 0.5538335969031639
-    deploy_predicted_s: 0.5112099804315705
-    deploy_error_ms: -42.62361647159341
+    deploy_predicted_s: 0.5112503699265104
+    deploy_error_ms: -42.583226976653506
     overshoot_measured_deg: -0.79089349059062
-    overshoot_predicted_deg: -0.9954979583837502
-    position_rmse_mm: 9.863244583743851
+    overshoot_predicted_deg: -0.9954975043912255
+    position_rmse_mm: 9.853915802055969
   - trial: cup_up_01
     orientation: cup_up
-    theta1_rmse_deg: 5.262577449782893
+    theta1_rmse_deg: 5.255605142056338
     deploy_measured_s: 0.7866302799341899
-    deploy_predicted_s: 0.758211889482177
-    deploy_error_ms: -28.418390452012886
+    deploy_predicted_s: 0.7582349513335032
+    deploy_error_ms: -28.39532860068672
     overshoot_measured_deg: -0.7349327537304359
-    overshoot_predicted_deg: -0.8725707951568913
-    position_rmse_mm: 5.4438657077554256
+    overshoot_predicted_deg: -0.8600587035521641
+    position_rmse_mm: 5.436690423135065
   - trial: cup_up_02
     orientation: cup_up
-    theta1_rmse_deg: 9.561775998177174
+    theta1_rmse_deg: 9.554391143322832
     deploy_measured_s: 0.7426159938282626
-    deploy_predicted_s: 0.6944431441434322
-    deploy_error_ms: -48.172849684830375
+    deploy_predicted_s: 0.6944719423261225
+    deploy_error_ms: -48.14405150214007
     overshoot_measured_deg: -0.5327362139902726
-    overshoot_predicted_deg: -0.9481216726329759
-    position_rmse_mm: 9.757277151861295
+    overshoot_predicted_deg: -0.9707503094610559
+    position_rmse_mm: 9.750064245029252
   - trial: cup_up_03
     orientation: cup_up
-    theta1_rmse_deg: 9.442327480323426
+    theta1_rmse_deg: 9.437024113077927
     deploy_measured_s: 0.6097686236663526
-    deploy_predicted_s: 0.5721760291415626
-    deploy_error_ms: -37.59259452479002
+    deploy_predicted_s: 0.5722252683220379
+    deploy_error_ms: -37.54335534431475
     overshoot_measured_deg: -0.949696976401849
-    overshoot_predicted_deg: -0.9765687543671878
-    position_rmse_mm: 9.547403420726893
+    overshoot_predicted_deg: -0.9765275679170152
+    position_rmse_mm: 9.542328379209602

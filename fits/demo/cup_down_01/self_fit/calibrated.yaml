@@ -6,45 +6,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 143536572305.05457 Pa
+  youngs_modulus: 145967863688.8276 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.143097956496508 N*m
-  peak_moment_opposite: 0.2657533477792292 N*m
-  linear_stiffness: 7.910088495352698 N*m/rad
+  peak_moment_equal: 0.14552790887587314 N*m
+  peak_moment_opposite: 0.2702661164837644 N*m
+  linear_stiffness: 8.044073372480463 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 4199.072578080815 N*m/rad
-  damping: 2.9284353236879115 N*m*s/rad
+  stiffness: 4198.541806240073 N*m/rad
+  damping: 2.9284806621657955 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.001917142441292892 N*m*s/rad
+    theta1: 0.001502842710415634 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.05892658705726 rad
-  stiffness: 36.45401506118942 N*m/rad
+  stop: -3.0589329711537325 rad
+  stiffness: 36.45421691604172 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 3.7591625496070096e-06 N*m*s/rad
+      theta1: 0.00017828776232764367 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 3.7591625496070096e-06 N*m*s/rad
+      theta1: 0.00017828776232764367 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 3.7591625496070096e-06 N*m*s/rad
+      theta1: 0.00017828776232764367 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -56,7 +56,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-17T17:32:52+00:00'
+  created_utc: '2026-12-17T17:57:00+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -70,49 +70,49 @@ provenance:
 parameters:
 - parameter: tape_modulus_scale
   unit: '1'
-  value: 0.7176828615252728
-  sigma: 0.004341249110302593
+  value: 0.729839318444138
+  sigma: 0.004296661370382845
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3
   unit: N*mm*s/rad
-  value: 1.917142441292892
-  sigma: 0.224500344642624
+  value: 1.5028427104156339
+  sigma: 0.21815522802205
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton
   unit: N*mm*s/rad
-  value: 0.0037591625496070096
-  sigma: 0.09767349435095776
+  value: 0.17828776232764368
+  sigma: 0.09404448001952335
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_01]
   unit: deg
-  value: 178.99742707619018
-  sigma: 0.016503512611317255
+  value: 179.0103793368842
+  sigma: 0.015762026124722342
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_01]
   unit: ms
-  value: 1.8929536825909379
-  sigma: 0.34775537448715693
+  value: 2.002620581924873
+  sigma: 0.3333994256466287
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.1240944550779655 rad
-  release_offset: 0.001892953682590938 s
+  initial_fold: 3.124320514672653 rad
+  release_offset: 0.002002620581924873 s
 fit:
-  cost: 13681.664407026205
-  reduced_chi2: 166.8067392167909
+  cost: 13899.372190028873
+  reduced_chi2: 169.4836422359531
   dof: 323
   simulations: 83
   penalised_candidates: 0
-  wall_s: 11.816507941002783
+  wall_s: 14.472672177005734
   engine:
     integrator: adaptive
     rtol: 1.0e-08
@@ -121,10 +121,10 @@ fit:
   trials:
   - trial: cup_down_01
     orientation: cup_down
-    theta1_rmse_deg: 0.78930563835177
+    theta1_rmse_deg: 0.774688495755914
     deploy_measured_s: 0.5166453505531322
-    deploy_predicted_s: 0.5159987375702509
-    deploy_error_ms: -0.6466129828812672
+    deploy_predicted_s: 0.5157648503319895
+    deploy_error_ms: -0.8805002211427215
     overshoot_measured_deg: -0.4406183447360336
-    overshoot_predicted_deg: -0.9967896435966406
-    position_rmse_mm: 0.8558383560093592
+    overshoot_predicted_deg: -0.994318643421265
+    position_rmse_mm: 0.8391907926860596

@@ -14,6 +14,7 @@ faster entry point replaces its body, nothing else.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -130,6 +131,13 @@ class SimulatedTrial:
     panel_positions: np.ndarray | None = None
 
 
+@functools.cache
+def shipped_model() -> PrototypeModel:
+    """The shipped model file, parsed once per process: every residual evaluation of a fit
+    simulates with it (parsing and validating it took 11 ms of a 110 ms simulation)."""
+    return load_model()
+
+
 @dataclass(frozen=True)
 class EngineSettings:
     """Integration settings of the residual model (SI).
@@ -189,15 +197,15 @@ def simulate_trial(
         # As the truth of a clamped start: the fold angle; the closure gives the other states.
         start = {"fold_4_3/theta1": -values["initial_fold"]}
         sim = Simulation.from_hinge_states(start, variant=VARIANT, hinge_set=fold,
-                                           options=options, model=model or load_model(),
+                                           options=options, model=model or shipped_model(),
                                            root_pose=trial.root_pose)
     except (HingeFileError, ValueError, DivergenceError) as exc:
         return SimulatedTrial(states, None, f"{trial.name}: candidate rejected: {exc}")
     try:
-        sim.run()
+        traj = sim.run()
     except DivergenceError as exc:
         error = f"{trial.name}: {exc}"
-    traj = sim.trajectory()
+        traj = sim.trajectory()  # what was integrated before the divergence
     hs = traj.hinge_states()
     t_sim = traj.t + offset  # since the detected release
     inside = (trial.t >= t_sim[0]) & (trial.t <= t_sim[-1])
