@@ -7,45 +7,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 216309465464.7188 Pa
+  youngs_modulus: 216215428475.4818 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.21565749736698955 N*m
-  peak_moment_opposite: 0.40050678082440916 N*m
-  linear_stiffness: 11.920495151381786 N*m/rad
+  peak_moment_equal: 0.2152081480294576 N*m
+  peak_moment_opposite: 0.39967227491184987 N*m
+  linear_stiffness: 11.915312911798132 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 4198.541806240073 N*m/rad
-  damping: 2.9284806621657955 N*m*s/rad
+  stiffness: 4195.7532687721105 N*m/rad
+  damping: 2.9300767229895364 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.002388804992963712 N*m*s/rad
+    theta1: 0.0023993409960711577 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.0589329711537325 rad
-  stiffness: 36.45421691604172 N*m/rad
+  stop: -3.0586251280424044 rad
+  stiffness: 36.43392282295937 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 0.0007132860412538377 N*m*s/rad
+      theta1: 0.0007212056832301512 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 0.0007132860412538377 N*m*s/rad
+      theta1: 0.0007212056832301512 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 0.0007132860412538377 N*m*s/rad
+      theta1: 0.0007212056832301512 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -60,7 +60,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-17T17:56:44+00:00'
+  created_utc: '2026-12-17T18:13:44+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -90,224 +90,224 @@ provenance:
 parameters:
 - parameter: tape_peak_to_steady
   unit: '1'
-  value: 3.543382639845782
-  sigma: 0.22859638703000815
+  value: 3.5375374457795408
+  sigma: 0.29128936682628837
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_onset
   unit: deg
-  value: 175.26394906052207
-  sigma: 0.01783795841622852
+  value: 175.24631094949078
+  sigma: 0.10325256195020559
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_stiffness
   unit: N*m/rad
-  value: 36.45421691604172
-  sigma: 1.6649215054303474
+  value: 36.43392282295937
+  sigma: 3.108062852096003
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_stiffness
   unit: N*m/rad
-  value: 4198.541806240073
-  sigma: 904.3278069312671
+  value: 4195.7532687721105
+  sigma: 429.78725410182403
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_damping
   unit: N*m*s/rad
-  value: 2.9284806621657955
-  sigma: 0.35977522074608326
+  value: 2.9300767229895364
+  sigma: 0.20533135976006978
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_02]
   unit: '1'
-  value: 1.087823498172356
-  sigma: 0.02543401238135286
+  value: 1.0875329980890922
+  sigma: 0.033728628806512485
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_02]
   unit: N*mm*s/rad
-  value: 2.268171103578677
-  sigma: 0.6319819765933703
+  value: 2.2794868909224113
+  sigma: 0.6370645312361013
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_02]
   unit: N*mm*s/rad
-  value: 0.6608517397020742
-  sigma: 0.2900367675213498
+  value: 0.6667046515520647
+  sigma: 0.3012547149583859
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_02]
   unit: deg
-  value: 178.80839903233982
-  sigma: 0.07278165704732877
+  value: 178.80713860410714
+  sigma: 0.08065261885064257
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_02]
   unit: ms
-  value: -5.793281718440675
-  sigma: 1.2832596446800348
+  value: -5.7530069262097525
+  sigma: 1.5490990477133848
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_03]
   unit: '1'
-  value: 1.0058433633989514
-  sigma: 0.022874221645770975
+  value: 1.0057796154968281
+  sigma: 0.03200411029064
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_03]
   unit: N*mm*s/rad
-  value: 2.164804875478959
-  sigma: 0.6317026312030014
+  value: 2.168988564065044
+  sigma: 0.644236872697524
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_03]
   unit: N*mm*s/rad
-  value: 0.5651251706083823
-  sigma: 0.28340913447083776
+  value: 0.567017071437968
+  sigma: 0.30714309151759067
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_03]
   unit: deg
-  value: 178.63957716578562
-  sigma: 0.0713852270013059
+  value: 178.6386167312665
+  sigma: 0.07781376371757416
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_03]
   unit: ms
-  value: -0.834139845613327
-  sigma: 1.31980125967136
+  value: -0.8217508624160063
+  sigma: 1.5769861706935084
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_01]
   unit: '1'
-  value: 1.081547327323594
-  sigma: 0.03879399923771125
+  value: 1.081077142377409
+  sigma: 0.05574555227306674
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_01]
   unit: N*mm*s/rad
-  value: 2.388804992963712
-  sigma: 0.6293771312443835
+  value: 2.3993409960711576
+  sigma: 0.6802929878899299
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_01]
   unit: N*mm*s/rad
-  value: 0.7132860412538378
-  sigma: 0.42493219824375716
+  value: 0.7212056832301512
+  sigma: 0.5547978528227802
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_01]
   unit: deg
-  value: 175.83441334657485
-  sigma: 0.04327373383118598
+  value: 175.8312845093792
+  sigma: 0.06864543495758696
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_01]
   unit: ms
-  value: -4.257092333768042
-  sigma: 2.702198041852379
+  value: -4.1973118369088045
+  sigma: 4.478411022651886
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_02]
   unit: '1'
-  value: 1.01656236116969
-  sigma: 0.024388627376016384
+  value: 1.0165717062037198
+  sigma: 0.04481327537881238
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_02]
   unit: N*mm*s/rad
-  value: 2.1936884479917333
-  sigma: 0.5005921938510592
+  value: 2.205808427317953
+  sigma: 0.5765734570488266
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_02]
   unit: N*mm*s/rad
-  value: 0.573318743246798
-  sigma: 0.2564228702818009
+  value: 0.5753091694437067
+  sigma: 0.4224760095197789
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_02]
   unit: deg
-  value: 176.52037730537648
-  sigma: 0.03595482818809196
+  value: 176.5260763517249
+  sigma: 0.057017865707308484
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_02]
   unit: ms
-  value: -1.188098859629564
-  sigma: 1.6695399740809558
+  value: -1.210688038010447
+  sigma: 1.9703965163629282
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_03]
   unit: '1'
-  value: 1.065267144932303
-  sigma: 0.027089807905193032
+  value: 1.0650740413586557
+  sigma: 0.039663605648834345
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_03]
   unit: N*mm*s/rad
-  value: 2.2896886194568786
-  sigma: 0.5332854782051788
+  value: 2.3045713161316552
+  sigma: 0.5286370912674794
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_03]
   unit: N*mm*s/rad
-  value: 0.6489423156595289
-  sigma: 0.28003491762167526
+  value: 0.6550603680366764
+  sigma: 0.32343182512883384
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_03]
   unit: deg
-  value: 177.68654665734726
-  sigma: 0.052288132717004936
+  value: 177.68486325211262
+  sigma: 0.05624759035960193
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_03]
   unit: ms
-  value: -4.440663478095474
-  sigma: 1.3673651918749692
+  value: -4.411868461095127
+  sigma: 1.4706841706676292
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.0688894512103926 rad
-  release_offset: -0.0042570923337680415 s
+  initial_fold: 3.0688348426995695 rad
+  release_offset: -0.004197311836908805 s
 fit:
-  cost: 1574699.1081666583
-  reduced_chi2: 744.5927046419489
+  cost: 1626589.5724850148
+  reduced_chi2: 750.887885712803
   dof: 1858
   simulations: 235
   penalised_candidates: 0
-  wall_s: 28.79198350400111
+  wall_s: 35.566631237001275
   engine:
     integrator: adaptive
     rtol: 1.0e-08
@@ -316,46 +316,46 @@ fit:
   trials:
   - trial: cup_down_02
     orientation: cup_down
-    theta1_rmse_deg: 16.59587212624393
+    theta1_rmse_deg: 16.78784385018493
     deploy_measured_s: 0.5589658504416521
-    deploy_predicted_s: 0.48893490639396137
-    deploy_error_ms: -70.03094404769078
+    deploy_predicted_s: 0.48792058355590084
+    deploy_error_ms: -71.0452668857513
     overshoot_measured_deg: -0.5567705936055839
-    overshoot_predicted_deg: -0.9950670921733988
-    position_rmse_mm: 16.592756374350795
+    overshoot_predicted_deg: -0.9951373484088486
+    position_rmse_mm: 16.774100731839336
   - trial: cup_down_03
     orientation: cup_down
-    theta1_rmse_deg: 9.660029759128921
+    theta1_rmse_deg: 9.937133598045662
     deploy_measured_s: 0.5538335969031639
-    deploy_predicted_s: 0.5112503699265104
-    deploy_error_ms: -42.583226976653506
+    deploy_predicted_s: 0.5101878876041791
+    deploy_error_ms: -43.64570929898481
     overshoot_measured_deg: -0.79089349059062
-    overshoot_predicted_deg: -0.9954975043912255
-    position_rmse_mm: 9.853915802055969
+    overshoot_predicted_deg: -0.9192471459800142
+    position_rmse_mm: 10.123895551768957
   - trial: cup_up_01
     orientation: cup_up
-    theta1_rmse_deg: 5.255605142056338
+    theta1_rmse_deg: 5.478704729956446
     deploy_measured_s: 0.7866302799341899
-    deploy_predicted_s: 0.7582349513335032
-    deploy_error_ms: -28.39532860068672
+    deploy_predicted_s: 0.7574070277441541
+    deploy_error_ms: -29.223252190035744
     overshoot_measured_deg: -0.7349327537304359
-    overshoot_predicted_deg: -0.8600587035521641
-    position_rmse_mm: 5.436690423135065
+    overshoot_predicted_deg: -0.9951660967754944
+    position_rmse_mm: 5.6669723141080945
   - trial: cup_up_02
     orientation: cup_up
-    theta1_rmse_deg: 9.554391143322832
+    theta1_rmse_deg: 10.096548515255524
     deploy_measured_s: 0.7426159938282626
-    deploy_predicted_s: 0.6944719423261225
-    deploy_error_ms: -48.14405150214007
+    deploy_predicted_s: 0.6929446561095598
+    deploy_error_ms: -49.6713377187028
     overshoot_measured_deg: -0.5327362139902726
-    overshoot_predicted_deg: -0.9707503094610559
-    position_rmse_mm: 9.750064245029252
+    overshoot_predicted_deg: -0.990426010787491
+    position_rmse_mm: 10.27274552552005
   - trial: cup_up_03
     orientation: cup_up
-    theta1_rmse_deg: 9.437024113077927
+    theta1_rmse_deg: 9.711327467133316
     deploy_measured_s: 0.6097686236663526
-    deploy_predicted_s: 0.5722252683220379
-    deploy_error_ms: -37.54335534431475
+    deploy_predicted_s: 0.5707413362184188
+    deploy_error_ms: -39.02728744793382
     overshoot_measured_deg: -0.949696976401849
-    overshoot_predicted_deg: -0.9765275679170152
-    position_rmse_mm: 9.542328379209602
+    overshoot_predicted_deg: -0.9922346166099313
+    position_rmse_mm: 9.806780859862533

@@ -58,6 +58,11 @@ PROJECTION_ITERATIONS = 20
 """Gauss-Newton iterations of the closure projection after a step."""
 MAX_HALVINGS = 6
 """RK4 retries a failed step at h/2, h/4, ... down to h/2^MAX_HALVINGS."""
+PI_BETA = 0.04
+"""Dormand-Prince step control: the weight of the previous step's error (Hairer, Norsett and
+Wanner, Solving ODEs I, IV.2 / their dopri5's default; 0 is the plain controller). At the
+deployed stop the steps sit at the explicit method's stability limit, where the plain
+controller oscillated: 316 of 1083 attempted steps were rejected on a 1.5 s deployment."""
 
 
 class LoopOptions(NamedTuple):
@@ -326,8 +331,9 @@ def _run_adaptive_into(
     dt_out: float, opts: LoopOptions,
 ) -> tuple[int, int, float, float, float, int]:
     """:func:`run_into` for Dormand-Prince 5(4): steps chosen by the error estimate (RMS norm,
-    ``atol + rtol |y|``), output times inside a step filled by :func:`_dense_output_into`, the
-    step to the last output time clipped; a step whose projection fails is rejected (h / 4)."""
+    ``atol + rtol |y|``) with Hairer's PI controller (:data:`PI_BETA`), output times inside a
+    step filled by :func:`_dense_output_into`, the step to the last output time clipped; a
+    step whose projection fails is rejected (h / 4)."""
     nv = (y.shape[0] - 1) // 2
     ny = y.shape[0]
     t = t0
@@ -337,6 +343,8 @@ def _run_adaptive_into(
     watching = opts.event_index >= 0 and abs(y[opts.event_index]) > opts.event_threshold
     t_last = t0 + n_out * dt_out
     hs = opts.h
+    err_old = 1e-4  # PI controller memory (Hairer's dopri5 start)
+    rejected_last = False
     while n_done < n_out:
         remaining = t_last - t
         if remaining <= 1e-12 * max(1.0, abs(t_last)):
@@ -351,23 +359,32 @@ def _run_adaptive_into(
         enorm = np.sqrt(acc / ny)
         if not np.isfinite(enorm):
             enorm = 1e10
-        factor = min(5.0, max(0.2, 0.9 * enorm ** (-0.2))) if enorm > 0 else 5.0
+        fac11 = enorm ** (0.2 - 0.75 * PI_BETA)
         accepted = False
         if enorm <= 1.0:
             for i in range(ny):  # the candidate, in the set the finish switches it to
                 ws.y_dense[i] = ws.y_new[i]
             mrp_shadow_into(ws.y_dense[0:3])
             accepted = _finish_step(sys, ws, opts)
-        if not accepted:
-            hs = h_try * (factor if enorm > 1.0 else 0.25)
+        if not accepted:  # error too large: shrink by the error (at most 5x); projection: 4x
+            hs = h_try / min(5.0, fac11 / 0.9) if enorm > 1.0 else h_try * 0.25
+            rejected_last = True
             if hs < 1e-14 * max(1.0, abs(t)):
                 status = STATUS_STEP_UNDERFLOW
                 if enorm <= 1.0:
                     status = STATUS_NONFINITE if not _healthy(ws.y_new) else STATUS_PROJECTION_FAILED
                 return n_done, status, t, t_event, hs, n_steps
             continue
-        if h_try == hs or factor < 1.0:
-            hs = h_try * factor
+        # PI control: h_new = h / fac, fac = 0.9^-1 err^(0.2 - 0.75 beta) / err_old^beta,
+        # within [1/10, 5]; no growth right after a rejection
+        fac = min(5.0, max(0.1, fac11 / err_old**PI_BETA / 0.9))
+        h_new = h_try / fac
+        if rejected_last:
+            h_new = min(h_new, h_try)
+        err_old = max(enorm, 1e-4)
+        rejected_last = False
+        if h_try == hs or h_new < hs:
+            hs = h_new
         # a step clipped at the last output time keeps its unclipped proposal
         for i in range(ny):  # the projection's correction, blended into the dense output
             ws.y_dense[i] = ws.y_new[i] - ws.y_dense[i]
