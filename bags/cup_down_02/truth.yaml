@@ -34,8 +34,8 @@ parameters:
 truth_model:
   name: origami_sim engine, truth configuration
   description: The suite's own multibody engine (origami_sim.simulate, variant 4dof,
-    drift-free closure projection, fixed-step RK4 at 0.1 ms, output every 1 ms) run
-    in a configuration that is NOT the twin's default.
+    drift-free closure projection, adaptive Dormand-Prince at rtol 1e-10, output every
+    1 ms) run in a configuration that is NOT the twin's default.
   settings:
     fold 4-3: Seffen-Pellegrino tape law of two tapes (modulus scaled per trial, peak
       2.5 x steady) + deployed stop + fold-closure preload + viscous damping

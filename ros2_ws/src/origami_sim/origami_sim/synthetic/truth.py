@@ -66,8 +66,12 @@ TRUTH_VARIANT = "4dof"
 """Multibody variant of the truth (fold 4-3 with theta1, theta2, delta2, delta3)."""
 TRUTH_OUTPUT_RATE_HZ = 1000.0
 """Output grid of the truth integration; the release instant is a multiple of its period."""
-TRUTH_STEP_S = 1.0e-4
-"""Fixed RK4 step of the truth integration (s)."""
+TRUTH_RTOL = 1e-10
+"""Relative tolerance of the truth integration (adaptive Dormand-Prince; its atol is the
+simulator's default / 100). The truth must be the model's converged solution: fixed-step RK4
+at 0.1 ms (the earlier truth) was 1.1 deg of fold 4-3 off it during the rebound on the
+deployed stop (cup_down_01; RK4 at 0.025 ms and Dormand-Prince at 1e-10 agree within 0.06 deg),
+25 times the measurement noise, which biased every calibrated estimate against its truth."""
 KAPTON_FOLDS = ("fold_1_4", "fold_2_1", "fold_3_2")
 
 
@@ -163,8 +167,9 @@ class EngineTruth:
     ) -> Simulation:
         laws = _hinge_models(truth)
         options = SimOptions(
-            integrator="rk4",
-            step=TRUTH_STEP_S,
+            integrator="adaptive",
+            rtol=TRUTH_RTOL,
+            atol=SimOptions().atol / 100,
             gravity=(0.0, 0.0, -truth.gravity_m_per_s2),
             offload_line_length=truth.offload_line_length_m,
             duration=duration_s,
@@ -223,8 +228,8 @@ class EngineTruth:
             "name": "origami_sim engine, truth configuration",
             "description": (
                 "The suite's own multibody engine (origami_sim.simulate, variant "
-                f"{TRUTH_VARIANT}, drift-free closure projection, fixed-step RK4 at "
-                f"{TRUTH_STEP_S * 1e3:g} ms, output every {1e3 / TRUTH_OUTPUT_RATE_HZ:g} ms) "
+                f"{TRUTH_VARIANT}, drift-free closure projection, adaptive Dormand-Prince at "
+                f"rtol {TRUTH_RTOL:g}, output every {1e3 / TRUTH_OUTPUT_RATE_HZ:g} ms) "
                 "run in a configuration that is NOT the twin's default."
             ),
             "settings": {
