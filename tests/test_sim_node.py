@@ -107,39 +107,49 @@ def expected_stamps(t0_ns: int, n: int) -> list[int]:
     return [t0_ns + k * PERIOD_NS for k in range(n)]
 
 
+ADAPTIVE_ATOL = 1e-8
+"""rad, m, and their rates' scale: how far the node's adaptive trajectory may be from the
+reference's. The node integrates in clock-paced chunks, each ending on a sample (the adaptive
+loop clips its last step there), the reference in one call whose steps cross the samples
+(dense output): the same ODE to the same tolerance (rtol 1e-8) on different steps. Measured:
+2.3e-10 rad over 0.3 s of cup_down."""
+
+
 def assert_matches(rec: Recorder, traj: Any, n: int) -> None:
     """Every predicted topic holds the trajectory's first n samples (values and order)."""
     hinge = rec.hinge()
     assert len(hinge) == n
     for name_index, name in enumerate(contract.HINGE_STATES):
         got = np.array([h.position[name_index] for h in hinge])
-        np.testing.assert_allclose(got, traj.hinge_states()[name][:n], rtol=0, atol=1e-12,
-                                   err_msg=name)
-        # The node integrates in clock-paced chunks in its own process, the reference in one
-        # call here: the same steps, but not bit-identical arithmetic (a few 1e-12 relative).
+        np.testing.assert_allclose(got, traj.hinge_states()[name][:n], rtol=0,
+                                   atol=ADAPTIVE_ATOL, err_msg=name)
         rate = np.array([h.velocity[name_index] for h in hinge])
-        np.testing.assert_allclose(rate, traj.hinge_rates()[name][:n], rtol=1e-10, atol=1e-12)
+        np.testing.assert_allclose(rate, traj.hinge_rates()[name][:n], rtol=1e-6,
+                                   atol=ADAPTIVE_ATOL, err_msg=name)
         load = np.array([h.effort[name_index] for h in hinge])
-        np.testing.assert_allclose(load, traj.hinge_loads()[name][:n], rtol=1e-10, atol=1e-12)
+        np.testing.assert_allclose(load, traj.hinge_loads()[name][:n], rtol=1e-6,
+                                   atol=ADAPTIVE_ATOL, err_msg=name)
     for panel in contract.PANELS:
         topic = contract.panel_pose_topic(panel, source=contract.PREDICTED_SOURCE).name
         poses = rec.received[topic]
         assert len(poses) == n
         position, quaternion = traj.panel_pose(panel)
-        np.testing.assert_allclose([p.pose.translation for p in poses], position[:n], atol=1e-12)
-        np.testing.assert_allclose([p.pose.quaternion for p in poses], quaternion[:n], atol=1e-12)
+        np.testing.assert_allclose([p.pose.translation for p in poses], position[:n],
+                                   atol=ADAPTIVE_ATOL)
+        np.testing.assert_allclose([p.pose.quaternion for p in poses], quaternion[:n],
+                                   atol=ADAPTIVE_ATOL)
     closure = rec.received[contract.PREDICTED_CONSTRAINT_VIOLATION.name]
     np.testing.assert_allclose([np.r_[c.linear, c.angular] for c in closure],
-                               traj.samples.closure_pos[:n], atol=1e-12)  # round-off level
+                               traj.samples.closure_pos[:n], atol=1e-12)  # both at round-off
     energy = rec.received[contract.PREDICTED_ENERGY.name]
     np.testing.assert_allclose([e.kinetic for e in energy], traj.samples.kinetic[:n],
-                               rtol=1e-12, atol=1e-15)
+                               rtol=1e-6, atol=1e-12)
     np.testing.assert_allclose([e.strain for e in energy], traj.hinge_energy[:n],
-                               rtol=1e-12, atol=1e-15)
+                               rtol=1e-6, atol=1e-12)
     nv = (traj.states.shape[1] - 1) // 2
     root = rec.received[contract.PREDICTED_ROOT_TWIST.name]
     np.testing.assert_allclose([np.r_[r.angular, r.linear] for r in root],
-                               traj.states[:n, nv : nv + 6], atol=1e-12)
+                               traj.states[:n, nv : nv + 6], atol=ADAPTIVE_ATOL)
 
 
 def test_publishes_every_predicted_topic_at_100hz_equal_to_simulate(ros_graph: Any) -> None:

@@ -225,7 +225,8 @@ def test_adaptive_output_times_come_from_the_dense_output_not_from_shorter_steps
     """Dormand-Prince fills output times inside a step from its continuous extension: the
     steps, and so the solution, are the same at a 1000 Hz and a 20 Hz grid (it clipped every
     step at the grid before: 2.4x the steps at 1000 Hz); the interpolated samples are as
-    accurate as the steps (against a rtol 1e-12 run) and stay on the closure manifold."""
+    accurate as the steps (against a rtol 1e-12 run) and are projected onto the closure
+    manifold like the steps' ends."""
     from origami_sim.simulate import Simulation
 
     sim = Simulation.from_preset("cup_down")
@@ -250,4 +251,4 @@ def test_adaptive_output_times_come_from_the_dense_output_not_from_shorter_steps
     assert err < 1e-5
     gap = sample_outputs(sim.system, fine).closure_gap
     print(f"closure gap of the interpolated samples: max {np.max(gap):.2e} m")
-    assert np.max(gap) < 1e-9
+    assert np.max(gap) < 1e-12  # projected like the steps' ends (unprojected: up to 3e-10 m)

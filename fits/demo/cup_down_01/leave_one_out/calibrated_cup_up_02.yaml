@@ -7,45 +7,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 197579989900.2782 Pa
+  youngs_modulus: 197580093157.29855 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.21217609308305072 N*m
-  peak_moment_opposite: 0.39404131572566564 N*m
-  linear_stiffness: 10.888341416573295 N*m/rad
+  peak_moment_equal: 0.2121758516264123 N*m
+  peak_moment_opposite: 0.39404086730619436 N*m
+  linear_stiffness: 10.888347106915175 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 3784.8079516689227 N*m/rad
-  damping: 3.1476348757680404 N*m*s/rad
+  stiffness: 3784.855225989411 N*m/rad
+  damping: 3.147629464194428 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.0021933461064408133 N*m*s/rad
+    theta1: 0.0021931779506966344 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.061863497008988 rad
-  stiffness: 40.77879013418057 N*m/rad
+  stop: -3.061863578184603 rad
+  stiffness: 40.77871262791513 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 0.0005385453540542204 N*m*s/rad
+      theta1: 0.000538507726692698 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 0.0005385453540542204 N*m*s/rad
+      theta1: 0.000538507726692698 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 0.0005385453540542204 N*m*s/rad
+      theta1: 0.000538507726692698 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -60,7 +60,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-17T18:20:36+00:00'
+  created_utc: '2026-12-17T18:44:58+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -90,224 +90,224 @@ provenance:
 parameters:
 - parameter: tape_peak_to_steady
   unit: '1'
-  value: 3.816651494119533
-  sigma: 0.22393635081478655
+  value: 3.8166451561537977
+  sigma: 0.22390327190419074
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_onset
   unit: deg
-  value: 175.43185582378217
-  sigma: 0.0461721074219709
+  value: 175.4318604748023
+  sigma: 0.04620920950428808
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_stiffness
   unit: N*m/rad
-  value: 40.77879013418057
-  sigma: 2.72891676235996
+  value: 40.77871262791513
+  sigma: 2.7285100727944225
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_stiffness
   unit: N*m/rad
-  value: 3784.8079516689227
-  sigma: 621.1577559478739
+  value: 3784.855225989411
+  sigma: 625.1852600259148
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_damping
   unit: N*m*s/rad
-  value: 3.1476348757680404
-  sigma: 0.30740374280032184
+  value: 3.147629464194428
+  sigma: 0.3094838379786141
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_02]
   unit: '1'
-  value: 1.116124020407256
-  sigma: 0.05716974510117592
+  value: 1.1161610885288475
+  sigma: 0.056838709886964864
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_02]
   unit: N*mm*s/rad
-  value: 3.0008588667906215
-  sigma: 0.6604042510378915
+  value: 3.0017006164280198
+  sigma: 0.6604992937518268
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_02]
   unit: N*mm*s/rad
-  value: 1.0501212509306912
-  sigma: 0.39095302453718944
+  value: 1.050296725075284
+  sigma: 0.38923496399334434
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_02]
   unit: deg
-  value: 178.75347114224178
-  sigma: 0.08212393871850172
+  value: 178.75364532628922
+  sigma: 0.08212679242387096
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_02]
   unit: ms
-  value: -7.697388607171323
-  sigma: 1.494051316999563
+  value: -7.697536944443414
+  sigma: 1.4936768501456112
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_03]
   unit: '1'
-  value: 1.001705024379669
-  sigma: 0.04801573048934433
+  value: 1.0016992124952409
+  sigma: 0.048019176575334825
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_03]
   unit: N*mm*s/rad
-  value: 2.4819512623754587
-  sigma: 0.6801782895258075
+  value: 2.4831097915197073
+  sigma: 0.6800740485820402
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_03]
   unit: N*mm*s/rad
-  value: 0.692239470674938
-  sigma: 0.3765072672207303
+  value: 0.6922748721298242
+  sigma: 0.3766293181535465
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_03]
   unit: deg
-  value: 178.57399699952288
-  sigma: 0.07825389631978093
+  value: 178.57398892443064
+  sigma: 0.07828291352492865
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_03]
   unit: ms
-  value: -0.4379763616294309
-  sigma: 1.5700996097604365
+  value: -0.43804591042450114
+  sigma: 1.5700026190902907
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_01]
   unit: '1'
-  value: 1.1473795255670416
-  sigma: 0.04111233970150725
+  value: 1.1473839726681319
+  sigma: 0.04120950256769678
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_01]
   unit: N*mm*s/rad
-  value: 3.247370793623366
-  sigma: 0.5095608738677136
+  value: 3.2465820740592233
+  sigma: 0.511497916749365
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_01]
   unit: N*mm*s/rad
-  value: 0.7584787281921066
-  sigma: 0.37825071139885946
+  value: 0.7587707210591385
+  sigma: 0.37967315013224906
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_01]
   unit: deg
-  value: 175.88094091017425
-  sigma: 0.06440627135561833
+  value: 175.88093955862308
+  sigma: 0.06438721155252213
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_01]
   unit: ms
-  value: -9.851876032783938
-  sigma: 3.226077927608277
+  value: -9.851852422280357
+  sigma: 3.2248599250418284
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_02]
   unit: '1'
-  value: 0.9878999495013909
-  sigma: 0.04727919411238787
+  value: 0.9879004657864928
+  sigma: 0.04747615252197821
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_02]
   unit: N*mm*s/rad
-  value: 2.193346106440813
-  sigma: 0.5801814622477862
+  value: 2.1931779506966342
+  sigma: 0.5806089431103242
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_02]
   unit: N*mm*s/rad
-  value: 0.5385453540542203
-  sigma: 0.44795707899049897
+  value: 0.538507726692698
+  sigma: 0.4495018913043164
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_02]
   unit: deg
-  value: 176.4556599913597
-  sigma: 0.04897090115995568
+  value: 176.455659098449
+  sigma: 0.04908822190030739
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_02]
   unit: ms
-  value: 0.01971421848839458
-  sigma: 2.030310698904226
+  value: 0.01972463841168684
+  sigma: 2.0296843341344246
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_03]
   unit: '1'
-  value: 1.0612659474780064
-  sigma: 0.052572097308790686
+  value: 1.0612784379624451
+  sigma: 0.052479249794278385
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_03]
   unit: N*mm*s/rad
-  value: 2.853266727495107
-  sigma: 0.5434123733414761
+  value: 2.8539184244737976
+  sigma: 0.5434120602386886
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_03]
   unit: N*mm*s/rad
-  value: 0.8976645356019843
-  sigma: 0.4014458402267231
+  value: 0.8977589997307001
+  sigma: 0.4008638597715312
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_03]
   unit: deg
-  value: 177.6202868646954
-  sigma: 0.05503322927308039
+  value: 177.62023267256993
+  sigma: 0.05503497304812634
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_03]
   unit: ms
-  value: -3.6362612590446624
-  sigma: 1.5324789958082945
+  value: -3.6363687833815272
+  sigma: 1.5321103069405697
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.079732250628856 rad
-  release_offset: 1.971421848839458e-05 s
+  initial_fold: 3.0797322350446237 rad
+  release_offset: 1.972463841168684e-05 s
 fit:
-  cost: 1293856.2663393002
-  reduced_chi2: 770.8489873465122
+  cost: 1293800.2291657468
+  reduced_chi2: 770.8319780689001
   dof: 1858
   simulations: 235
   penalised_candidates: 0
-  wall_s: 23.154136817000108
+  wall_s: 18.86736787499831
   engine:
     integrator: adaptive
     rtol: 1.0e-08
@@ -316,46 +316,46 @@ fit:
   trials:
   - trial: cup_down_02
     orientation: cup_down
-    theta1_rmse_deg: 15.177673149871815
+    theta1_rmse_deg: 15.179700916353465
     deploy_measured_s: 0.5589657044781837
-    deploy_predicted_s: 0.49776968059076254
-    deploy_error_ms: -61.19602388742118
+    deploy_predicted_s: 0.4977590871881813
+    deploy_error_ms: -61.20661729000243
     overshoot_measured_deg: -0.556476109670727
-    overshoot_predicted_deg: -0.9659697809690541
-    position_rmse_mm: 15.215759662015174
+    overshoot_predicted_deg: -0.9657044609561592
+    position_rmse_mm: 15.217680155453017
   - trial: cup_down_03
     orientation: cup_down
-    theta1_rmse_deg: 8.065497602464966
+    theta1_rmse_deg: 8.06358135583449
     deploy_measured_s: 0.5538336291864032
-    deploy_predicted_s: 0.5202652673892265
-    deploy_error_ms: -33.568361797176706
+    deploy_predicted_s: 0.5202755617596089
+    deploy_error_ms: -33.558067426794345
     overshoot_measured_deg: -0.8012380735788553
-    overshoot_predicted_deg: -0.9947293593736235
-    position_rmse_mm: 8.32689852360408
+    overshoot_predicted_deg: -0.9947290782190161
+    position_rmse_mm: 8.324985237469143
   - trial: cup_up_01
     orientation: cup_up
-    theta1_rmse_deg: 6.939857254622806
+    theta1_rmse_deg: 6.939096244133573
     deploy_measured_s: 0.7866284638343642
-    deploy_predicted_s: 0.7495861253692441
-    deploy_error_ms: -37.042338465120174
+    deploy_predicted_s: 0.7495893649200772
+    deploy_error_ms: -37.039098914287024
     overshoot_measured_deg: -0.7310814309194362
-    overshoot_predicted_deg: -0.9941901391425637
-    position_rmse_mm: 7.1518448431249135
+    overshoot_predicted_deg: -0.994190191518474
+    position_rmse_mm: 7.151081760317413
   - trial: cup_up_02
     orientation: cup_up
-    theta1_rmse_deg: 4.317014979843701
+    theta1_rmse_deg: 4.317217718993488
     deploy_measured_s: 0.7426215794346371
-    deploy_predicted_s: 0.7236350902978481
-    deploy_error_ms: -18.986489136789018
+    deploy_predicted_s: 0.7236338298514161
+    deploy_error_ms: -18.987749583221024
     overshoot_measured_deg: -0.5436702662828753
-    overshoot_predicted_deg: -0.8572141983947908
-    position_rmse_mm: 4.518204072615499
+    overshoot_predicted_deg: -0.8571895951443629
+    position_rmse_mm: 4.518414678129642
   - trial: cup_up_03
     orientation: cup_up
-    theta1_rmse_deg: 5.345557974230834
+    theta1_rmse_deg: 5.3438484503417065
     deploy_measured_s: 0.6097686339193608
-    deploy_predicted_s: 0.5941165278263513
-    deploy_error_ms: -15.652106093009488
+    deploy_predicted_s: 0.5941286757006252
+    deploy_error_ms: -15.63995821873554
     overshoot_measured_deg: -0.9341262532049552
-    overshoot_predicted_deg: -0.9896874303234652
-    position_rmse_mm: 5.5838954859328105
+    overshoot_predicted_deg: -0.9896630265560866
+    position_rmse_mm: 5.58223911883953

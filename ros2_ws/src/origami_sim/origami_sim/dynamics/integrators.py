@@ -145,10 +145,13 @@ def _stage_state(y: np.ndarray, k: np.ndarray, coef: np.ndarray, n_terms: int, h
 
 
 @inline_kernel
-def _dense_output_into(ws: Workspace, y: np.ndarray, h: float, s: float, out: np.ndarray) -> None:
+def _dense_output_into(sys: System, ws: Workspace, opts: LoopOptions, y: np.ndarray, h: float,
+                       s: float, out: np.ndarray) -> None:
     """``out`` = the state at ``t + s h`` (``0 < s <= 1``) of the accepted Dormand-Prince step
     of size ``h`` from ``y`` (its stages in ``ws.k``), with the step's projection and shadow-set
-    correction ``ws.y_dense`` blended in linearly (``s = 1``: the step's final state)."""
+    correction ``ws.y_dense`` blended in linearly (``s = 1``: the step's final state), then, with
+    the projection on, projected onto the closure manifolds like a step's end (the interpolant
+    alone is up to 3e-10 m off them). Uses the workspace's closure arrays, not the stages."""
     n = y.shape[0]
     for i in range(n):
         out[i] = y[i]
@@ -162,6 +165,8 @@ def _dense_output_into(ws: Workspace, y: np.ndarray, h: float, s: float, out: np
     mrp_shadow_into(out[0:3])
     for i in range(n):
         out[i] += s * ws.y_dense[i]
+    if opts.projection:
+        project_into(sys, ws, out, opts.projection_tol, PROJECTION_ITERATIONS)
 
 
 @inline_kernel
@@ -406,7 +411,8 @@ def _run_adaptive_into(
                 for i in range(ny):
                     ys[n_done + 1, i] = ws.y_new[i]
             else:
-                _dense_output_into(ws, y, h_try, (t_out - t) / h_try, ys[n_done + 1])
+                _dense_output_into(sys, ws, opts, y, h_try, (t_out - t) / h_try,
+                                   ys[n_done + 1])
             n_done += 1
         for i in range(ny):
             y[i] = ws.y_new[i]
