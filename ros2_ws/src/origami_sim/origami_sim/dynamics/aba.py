@@ -13,7 +13,13 @@ Equation solved: ``M(q) v_dot + C(q, v) = tau + J^T f_ext``, with the root's gen
 the spatial force on the root (root coordinates). Names follow FDfb.m; ``lambda(i)`` = parent.
 """
 
-from origami_sim.dynamics.linalg import cholesky_solve_to, cholesky_to, spd_inverse_to
+from origami_sim.dynamics.linalg import (
+    cholesky_solve_to,
+    cholesky_to,
+    mm_cols_add_to,
+    spd_inverse_to,
+    tmm_cols_sub_to,
+)
 from origami_sim.dynamics.spatial import (
     crf_mv_into,
     xform_force_transpose_cols_into,
@@ -142,17 +148,11 @@ def aba_sweep_into(sys: System, ws: Workspace, first_col: int, last_col: int) ->
         for k in range(n):  # u_i = tau_i - S_i^T pA_i
             for col in range(c0, c1):
                 u[k, col] = ws.rhs[s + k, col]
-            for b in range(6):
-                Sbk = S[b, k]
-                for col in range(c0, c1):
-                    u[k, col] -= Sbk * pA[b, col]
+        tmm_cols_sub_to(S, 6, n, pA, c0, c1, u)
         for k in range(n):  # W = D_i^-1 u_i
             for col in range(c0, c1):
                 W[k, col] = 0.0
-            for m in range(n):
-                d = Dinv[k, m]
-                for col in range(c0, c1):
-                    W[k, col] += d * u[m, col]
+        mm_cols_add_to(Dinv, n, n, u, c0, c1, W)
         for a in range(6):  # P = pA_i (+ Ia_i c_i in column 0) + U_i W
             for col in range(c0, c1):
                 P[a, col] = pA[a, col]
@@ -164,11 +164,7 @@ def aba_sweep_into(sys: System, ws: Workspace, first_col: int, last_col: int) ->
                 for b in range(6):
                     acc += Ia[a, b] * c[b]
                 P[a, 0] += acc
-        for a in range(6):
-            for k in range(n):
-                Uak = U[a, k]
-                for col in range(c0, c1):
-                    P[a, col] += Uak * W[k, col]
+        mm_cols_add_to(U, 6, n, W, c0, c1, P)
         xform_force_transpose_cols_into(E, r, P, c0, c1, G)  # G = Xup_i^T P
         for a in range(6):  # pA_lambda(i) += G
             for col in range(c0, c1):
@@ -198,21 +194,13 @@ def aba_sweep_into(sys: System, ws: Workspace, first_col: int, last_col: int) ->
         for k in range(n):  # W = u_i - U_i^T a'
             for col in range(c0, c1):
                 W[k, col] = u[k, col]
-            for b in range(6):
-                Ubk = U[b, k]
-                for col in range(c0, c1):
-                    W[k, col] -= Ubk * P[b, col]
+        tmm_cols_sub_to(U, 6, n, P, c0, c1, W)
+        qdd = ws.vd[s : s + n]
         for k in range(n):  # qdd_i = D_i^-1 W
             for col in range(c0, c1):
-                ws.vd[s + k, col] = 0.0
-            for m in range(n):
-                d = Dinv[k, m]
-                for col in range(c0, c1):
-                    ws.vd[s + k, col] += d * W[m, col]
+                qdd[k, col] = 0.0
+        mm_cols_add_to(Dinv, n, n, W, c0, c1, qdd)
         for a in range(6):  # a_i = a' + S_i qdd_i
             for col in range(c0, c1):
                 acc_i[a, col] = P[a, col]
-            for k in range(n):
-                Sak = S[a, k]
-                for col in range(c0, c1):
-                    acc_i[a, col] += Sak * ws.vd[s + k, col]
+        mm_cols_add_to(S, 6, n, qdd, c0, c1, acc_i)

@@ -63,6 +63,30 @@ def tmv_to(A: np.ndarray, x: np.ndarray, y: np.ndarray) -> None:
 
 
 @kernel
+def mm_cols_add_to(A: np.ndarray, m: int, n: int, X: np.ndarray, c0: int, c1: int,
+                   out: np.ndarray) -> None:
+    """``out[:m, c] += A[:m, :n] @ X[:n, c]`` for columns ``c0 <= c < c1``, the column loop
+    innermost (it vectorises across right-hand sides); each column sums in ``k`` order."""
+    for a in range(m):
+        for k in range(n):
+            Aak = A[a, k]
+            for c in range(c0, c1):
+                out[a, c] += Aak * X[k, c]
+
+
+@kernel
+def tmm_cols_sub_to(A: np.ndarray, m: int, n: int, X: np.ndarray, c0: int, c1: int,
+                    out: np.ndarray) -> None:
+    """``out[:n, c] -= A[:m, :n].T @ X[:m, c]`` for columns ``c0 <= c < c1``, the column loop
+    innermost; each column subtracts in row order of ``A``."""
+    for k in range(n):
+        for b in range(m):
+            Abk = A[b, k]
+            for c in range(c0, c1):
+                out[k, c] -= Abk * X[b, c]
+
+
+@kernel
 def dot(x: np.ndarray, y: np.ndarray) -> float:
     """``x @ y`` for vectors."""
     s = 0.0
@@ -131,4 +155,8 @@ numpy_equivalent(mm_to, lambda A, B, C: np.matmul(A, B, out=C))
 numpy_equivalent(tmm_to, lambda A, B, C: np.matmul(A.T, B, out=C))
 numpy_equivalent(mv_to, lambda A, x, y: np.matmul(A, x, out=y))
 numpy_equivalent(tmv_to, lambda A, x, y: np.matmul(A.T, x, out=y))
+numpy_equivalent(mm_cols_add_to, lambda A, m, n, X, c0, c1, out:
+                 out[:m, c0:c1].__iadd__(A[:m, :n] @ X[:n, c0:c1]))
+numpy_equivalent(tmm_cols_sub_to, lambda A, m, n, X, c0, c1, out:
+                 out[:n, c0:c1].__isub__(A[:m, :n].T @ X[:m, c0:c1]))
 numpy_equivalent(dot, np.dot)
