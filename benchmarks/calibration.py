@@ -17,7 +17,9 @@ runs the independent simulations on a local Dask cluster (:mod:`origami_twin.exe
 2. Coverage: the truth inside the reported 2-sigma interval over the (identifiable parameter,
    trial) pairs. Full mode: every trial of the 15 + 15 campaign (``origami_synth --full`` into a
    temporary folder unless ``--campaign`` names one) fitted to itself with the shared shape of
-   step 1 held fixed. ``--quick``: the pairs of step 1's joint fit.
+   step 1 held fixed, its sigmas widened by the shape's uncertainty in step 1 (two-stage
+   covariance, :func:`origami_twin.calibration.uncertainty.propagate_fixed`). ``--quick``: the
+   pairs of step 1's joint fit.
 3. Leave-one-out on the shipped trials: each predicted by a joint fit of the other five, with
    its 95 % band; ``loo_scatter_ms`` is the truth's trial-to-trial scatter of the deployment
    time (pooled within-orientation sd, from ``truth.yaml``), ``loo_deploy_err_ms`` the RMS
@@ -109,7 +111,7 @@ def _run(args: argparse.Namespace, map_fn) -> int:
     print(f"  joint fit: {joint.evaluations} simulations, {wall:.1f} s wall")
     print("[2] coverage of the truth by the 2-sigma intervals")
     rows = (truth_check(joint, unc) if args.quick
-            else _campaign_coverage(args, joint, settings, map_fn))
+            else _campaign_coverage(args, joint, unc, settings, map_fn))
     judged = [r for r in rows if r["identifiable"]]
     inside = [r for r in judged if r["inside_2sigma"]]
     for r in rows:
@@ -166,13 +168,15 @@ def _pooled_sd(trials, truth: dict[str, float]) -> float:
     return float(np.sqrt(ss / dof)) if dof > 0 else float("nan")
 
 
-def _campaign_coverage(args: argparse.Namespace, joint, settings, map_fn) -> list[dict]:
-    """Self-fits of the full campaign's trials with the joint fit's shared shape fixed."""
+def _campaign_coverage(args: argparse.Namespace, joint, joint_unc, settings, map_fn
+                       ) -> list[dict]:
+    """Self-fits of the full campaign's trials with the joint fit's shared shape fixed; their
+    sigmas carry the shape's uncertainty from the joint fit (two-stage covariance)."""
     from origami_twin.calibration.fit import fit
     from origami_twin.calibration.parameters import DEFAULT_SELF_FIT, parameter_set
     from origami_twin.calibration.run import truth_check
     from origami_twin.calibration.trials import load_trial
-    from origami_twin.calibration.uncertainty import analyse
+    from origami_twin.calibration.uncertainty import analyse, propagate_fixed
 
     folder = args.campaign
     tmp = None
@@ -189,7 +193,7 @@ def _campaign_coverage(args: argparse.Namespace, joint, settings, map_fn) -> lis
     bags = sorted(p for p in folder.iterdir() if (p / "truth.yaml").is_file())
     for bag in bags[: args.coverage_trials]:
         res = fit([load_trial(bag)], pset, replace(settings, screen=2, starts=1), map_fn)
-        rows += truth_check(res, analyse(res))
+        rows += truth_check(res, propagate_fixed(res, analyse(res), joint_unc, map_fn))
         print(f"  {bag.name}: fitted ({res.evaluations} simulations)")
     if tmp is not None:
         tmp.cleanup()

@@ -29,7 +29,7 @@ import numpy as np
 from origami_msgs_py import contract
 from scipy.optimize import least_squares
 
-from origami_twin.calibration.parameters import Parameter, ParameterSet
+from origami_twin.calibration.parameters import CATALOGUE, Parameter, ParameterSet
 from origami_twin.calibration.trials import CalibrationTrial
 from origami_twin.calibration.twin import EngineSettings, SimulatedTrial, simulate_trial
 
@@ -308,6 +308,43 @@ class FitResult:
         pb = self.problem
         own = {p.name: float(v) for (p, i), v in zip(pb.columns, self.x, strict=True) if i is None}
         return pb.pset.values(own)
+
+
+def fixed_jacobian(result: FitResult, names: Sequence[str], map_fn: MapFn = serial_map
+                   ) -> np.ndarray:
+    """Jacobian of ``result``'s residuals with respect to parameters it held fixed (unit box).
+
+    Column ``k`` is the forward difference of the normalised residuals (trials, then the prior
+    rows, which do not depend on a fixed parameter) when fixed parameter ``names[k]`` moves by
+    ``diff_step`` of its catalogue bound range, every trial re-simulated at the estimate. It is
+    what :func:`origami_twin.calibration.uncertainty.propagate_fixed` needs to carry the
+    uncertainty of values a previous fit handed over (``n_fixed x n_trials`` simulations).
+    """
+    pb = result.problem
+    h = pb.settings.diff_step
+    sizes = [int(m.sum()) for m in pb.masks]
+    offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
+    jobs, where, steps = [], [], []
+    for k, name in enumerate(names):
+        if name not in pb.pset.fixed:
+            raise ValueError(f"{name}: not a parameter the fit held fixed "
+                             f"(fixed: {', '.join(sorted(pb.pset.fixed)) or 'none'})")
+        p = CATALOGUE[name]
+        span = p.upper - p.lower
+        step = h if pb.pset.fixed[name] + h * span <= p.upper else -h
+        steps.append(step)
+        for i in range(len(pb.trials)):
+            values = dict(result.values(i), **{name: result.values(i)[name] + step * span})
+            jobs.append(SimulationJob(pb.trials[i], values, pb.pset.law, pb.windows[i],
+                                      pb.settings.engine))
+            where.append((k, i))
+    sims = map_fn(run_simulation_job, jobs)
+    J = np.zeros((result.residuals.size, len(names)))
+    for (k, i), sim in zip(where, sims, strict=True):
+        r = trial_residuals(pb, i, sim)
+        rows = slice(offsets[i], offsets[i + 1])
+        J[rows, k] = (r - result.residuals[rows]) / steps[k]
+    return J
 
 
 def _screen_points(problem: Problem, settings: FitSettings) -> np.ndarray:

@@ -5,7 +5,8 @@ The hinge-set file is a ``laws:`` coefficient file (:mod:`origami_sim.hinges.loa
 ``--hinge-set fits/calibrated.yaml`` (batch, campaign, report) and ``hinge_set:=...yaml`` (the
 simulator node) load it as they load any set. Its ``provenance`` (the suite's
 :class:`~origami_msgs_py.provenance.Provenance` fields, plus each trial with its sha256),
-``parameters`` (value, sigma or the reason it has none, unit), ``trial_start`` (the fold 4-3
+``parameters`` (value, sigma or the reason it has none, unit; ``fit.sigma_includes_fixed``
+names the held values whose previous fit's uncertainty the sigmas carry), ``trial_start`` (the fold 4-3
 angle at release and the release-time offset the written values start a trial from: the
 trial's own for a fit to it, the training mean for a new trial) and ``fit`` (metrics) are
 documentation the loader ignores. ``calibration.json`` carries the same ``provenance`` object.
@@ -113,6 +114,7 @@ def write_hinge_set(
                         "release_offset": f"{values['release_offset']!r} s"},
         "fit": {
             "cost": result.cost, "reduced_chi2": unc.reduced_chi2, "dof": unc.dof,
+            "sigma_includes_fixed": list(unc.propagated),
             "simulations": result.evaluations, "penalised_candidates": len(result.rejected),
             "wall_s": result.wall_s, "engine": asdict(pb.settings.engine),
             "trials": metrics_rows(metrics),
@@ -146,6 +148,7 @@ def summary(
         "correlation": {"labels": [e.label for e in unc.estimates],
                         "matrix": np.round(unc.correlation, 4).tolist()},
         "fit": {"cost": result.cost, "reduced_chi2": unc.reduced_chi2,
+                "sigma_includes_fixed": list(unc.propagated),
                 "simulations": result.evaluations, "wall_s": result.wall_s,
                 "engine": asdict(result.problem.settings.engine),
                 "penalised_candidates": result.rejected[:20]},

@@ -28,7 +28,7 @@ from origami_twin.calibration.parameters import (
 )
 from origami_twin.calibration.trials import CalibrationTrial, load_trial
 from origami_twin.calibration.twin import apriori_trial
-from origami_twin.calibration.uncertainty import Uncertainty, analyse
+from origami_twin.calibration.uncertainty import Uncertainty, analyse, propagate_fixed
 from origami_twin.calibration.validation import (
     HeldOut,
     TrialMetrics,
@@ -108,6 +108,7 @@ def calibrate(
     progress: Callable[[str], None] | None = None,
     command: str = "",
     plots: bool = True,
+    upstream: Uncertainty | None = None,
 ) -> Calibration:
     """Calibrate on ``bags`` and write the outputs to ``out_dir`` (see the module docstring).
 
@@ -122,6 +123,9 @@ def calibrate(
         progress: one line per stage.
         command: the command line, for the provenance.
         plots: write the PNGs and the Rerun recording.
+        upstream: the uncertainty of the fit whose estimates ``pset`` holds fixed (a joint
+            calibration's shared shape): the reported sigmas then include what those values
+            are unsure of (:func:`.uncertainty.propagate_fixed`), not only this fit's share.
     """
     say = progress or (lambda _line: None)
     trials = [b if isinstance(b, CalibrationTrial) else load_trial(b) for b in bags]
@@ -131,6 +135,9 @@ def calibrate(
         f"{len(trials)} trial(s): {', '.join(t.name for t in trials)}")
     result = fit(trials, pset, settings, map_fn, say)
     unc = analyse(result)
+    if upstream is not None:
+        unc = propagate_fixed(result, unc, upstream, map_fn)
+        say(f"sigmas include the handed-over uncertainty of {', '.join(unc.propagated) or 'none'}")
     metrics = fitted_metrics(result)
     apri_sims = [apriori_trial(t, w, settings.engine) for t, w in zip(trials, result.problem.windows,
                                                                         strict=True)]
@@ -223,5 +230,6 @@ def demo_twins(
     own = parameter_set(DEFAULT_SELF_FIT, fixed=fixed)
     warm = self_settings or replace(settings, screen=2, starts=1)
     mine = calibrate([trial_bag], own, warm, out / "self_fit", map_fn=map_fn, progress=progress,
-                     command="origami_twin.calibration.run.demo_twins", plots=False)
+                     command="origami_twin.calibration.run.demo_twins", plots=False,
+                     upstream=loo.uncertainty)
     return DemoTwins(loo.files["hinge_set"], mine.files["hinge_set"], loo, mine)

@@ -11,15 +11,23 @@ direction of the data-only information ``J_d^T J_d`` (prior rows removed; eigenv
 alone give it a marginal standard deviation larger than ``prior_fraction`` of its prior sd (the
 estimate is the prior's) or, with a flat prior, larger than ``range_fraction`` of its bound range.
 The reason says which.
+
+A fit that holds parameters fixed at a previous fit's estimates (a trial fitted to itself with
+the shared shape of a joint calibration) is conditional on them: its ``C`` alone is too narrow
+by what the handed-over values are unsure of. :func:`propagate_fixed` adds that part to first
+order, ``C = C_cond + S C_f S^T`` with ``S = dx/df = -(J^T J)^-1 J^T J_f`` the sensitivity of
+the estimate to the fixed values ``f`` (``J_f`` from :func:`.fit.fixed_jacobian`) and ``C_f``
+their covariance in the previous fit (the two-stage, or Murphy-Topel, covariance).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
-from origami_twin.calibration.fit import FitResult
+from origami_twin.calibration.fit import FitResult, MapFn, fixed_jacobian, serial_map
+from origami_twin.calibration.parameters import CATALOGUE
 
 
 @dataclass
@@ -59,6 +67,8 @@ class Uncertainty:
     correlation: np.ndarray
     reduced_chi2: float
     dof: int
+    propagated: tuple[str, ...] = ()
+    """Fixed parameters whose previous fit's uncertainty is included (:func:`propagate_fixed`)."""
 
     def by_label(self) -> dict[str, ParameterEstimate]:
         """Estimates keyed by label."""
@@ -116,3 +126,43 @@ def analyse(result: FitResult, *, prior_fraction: float = 0.7, range_fraction: f
             identifiable=ok, reason="; ".join(reasons),
             at_bound=bool(z[j] < 1e-6 or z[j] > 1 - 1e-6)))
     return Uncertainty(estimates, cov, corr, chi2, dof)
+
+
+def fixed_sensitivity(result: FitResult, names: list[str], map_fn: MapFn = serial_map
+                      ) -> np.ndarray:
+    """``S = dx/df`` (SI per SI, ``n_unknowns x len(names)``): how ``result``'s estimate moves
+    with the values of the fixed parameters ``names``, to first order at the estimate (the
+    Gauss-Newton normal equations, ``-(J^T J)^-1 J^T J_f``, in the unit boxes, then SI)."""
+    pb = result.problem
+    J = result.jacobian
+    J_f = fixed_jacobian(result, names, map_fn)
+    S_z = -np.linalg.pinv(J.T @ J, rcond=1e-12, hermitian=True) @ (J.T @ J_f)
+    span_f = np.array([CATALOGUE[n].upper - CATALOGUE[n].lower for n in names])
+    return (pb.upper - pb.lower)[:, None] * S_z / span_f[None, :]
+
+
+def propagate_fixed(result: FitResult, unc: Uncertainty, upstream: Uncertainty,
+                    map_fn: MapFn = serial_map) -> Uncertainty:
+    """``unc`` with the uncertainty of the values ``result`` held fixed at ``upstream``'s
+    estimates (see the module docstring); identifiability is kept as ``unc`` judged it.
+
+    The fixed parameters carried are those ``upstream`` estimated as shared (label = name) at
+    the value ``result`` held (within 1e-12 relative: the same hand-over); the others (a
+    constant of the rig, a nominal value) are exact by definition and carry nothing.
+    """
+    held = result.problem.pset.fixed
+    up = {e.label: k for k, e in enumerate(upstream.estimates) if e.trial is None}
+    names = [n for n in held if n in up
+             and abs(upstream.estimates[up[n]].value - held[n]) <= 1e-12 * max(1.0, abs(held[n]))]
+    if not names:
+        return unc
+    S = fixed_sensitivity(result, names, map_fn)
+    idx = [up[n] for n in names]
+    cov = unc.covariance + S @ upstream.covariance[np.ix_(idx, idx)] @ S.T
+    sd = np.sqrt(np.clip(np.diag(cov), 0.0, None))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        corr = np.nan_to_num(cov / np.outer(sd, sd))
+    estimates = [replace(e, sigma=float(sd[j]) if e.identifiable else None)
+                 for j, e in enumerate(unc.estimates)]
+    return Uncertainty(estimates, cov, corr, unc.reduced_chi2, unc.dof,
+                       tuple(unc.propagated) + tuple(names))
