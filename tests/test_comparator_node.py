@@ -91,7 +91,7 @@ def test_comparator_records_what_it_received_publishes_residuals_and_summarises(
         rclpy_class(contract.RESIDUALS.msgtype),
         contract.RESIDUALS.name,
         residuals.append,
-        contract.RESIDUALS.qos.to_rclpy(),
+        contract.RESIDUALS.qos.for_reader().to_rclpy(),
         raw=True,
     )
     publisher.wait_for_subscribers()  # the listener's stream included

@@ -73,7 +73,7 @@ def test_three_processes_at_5x_record_everything_replayed_and_compare_to_zero(
         rclpy_class(contract.RESIDUALS.msgtype),
         contract.RESIDUALS.name,
         lambda _msg: residuals_seen.append(1),
-        contract.RESIDUALS.qos.to_rclpy(),
+        contract.RESIDUALS.qos.for_reader().to_rclpy(),
         raw=True,
     )
     replays = {}

@@ -345,8 +345,7 @@ def test_imported_c3d_replays_through_vicon_replay(
     bag = _import(external_data_dir, tmp_path)
     node = ros_graph.node("import_replay_probe")
     received: dict[str, list[bytes]] = {"markers": [], "poses": []}
-    qos = contract.MARKERS.qos.to_rclpy()
-    qos.depth = 1000  # a deeper reader queue rides out scheduling stalls on a loaded machine
+    qos = contract.MARKERS.qos.for_reader().to_rclpy()  # rides out stalls of a loaded machine
     # Raw CDR subscriptions: a Python callback must keep up with 2 x 400 messages/s.
     node.create_subscription(
         MarkerArray, contract.MARKERS.name, received["markers"].append, qos, raw=True

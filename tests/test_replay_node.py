@@ -91,7 +91,7 @@ class Receiver:
 
             self.subscriptions.append(
                 self.node.create_subscription(
-                    rclpy_class(spec.msgtype), topic, keep, spec.qos.to_rclpy(), raw=True
+                    rclpy_class(spec.msgtype), topic, keep, spec.qos.for_reader().to_rclpy(), raw=True
                 )
             )
 

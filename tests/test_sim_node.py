@@ -49,7 +49,7 @@ class Recorder:
             self.received[spec.name] = []
             self.raw[spec.name] = []
             self.node.create_subscription(
-                rclpy_class(spec.msgtype), spec.name, self._callback(spec), spec.qos.to_rclpy(),
+                rclpy_class(spec.msgtype), spec.name, self._callback(spec), spec.qos.for_reader().to_rclpy(),
                 raw=True,
             )
 

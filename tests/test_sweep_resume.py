@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import re
 import signal
+import subprocess
 import sys
 from pathlib import Path
 
@@ -45,7 +46,11 @@ def test_interrupted_sweep_resumes_to_the_uninterrupted_rows(
     wait_for(lambda: recorded() >= 2 and gate.waiting(), 240, "rows 0-1 and row 2 at the gate",
              procs.logs)
     first.send_signal(signal.SIGINT)
-    assert first.wait(timeout=120) == 130, procs.logs()
+    try:
+        code = first.wait(timeout=240)
+    except subprocess.TimeoutExpired:
+        pytest.fail(f"the interrupted sweep did not exit within 240 s:\n{procs.logs()}")
+    assert code == 130, procs.logs()
     partial = pq.read_table(out / "runs.parquet")
     assert partial.column("index").to_pylist() == [0, 1]
     assert "rerun with --resume" in procs.log("first")

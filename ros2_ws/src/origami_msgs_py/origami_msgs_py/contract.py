@@ -83,6 +83,11 @@ class QosSpec:
     transient_local: bool
     depth: int
 
+    def for_reader(self) -> QosSpec:
+        """This QoS with the history of a reader that must not lose the stream
+        (:data:`READER_DEPTH`; matching is unchanged)."""
+        return QosSpec(self.reliable, self.transient_local, max(self.depth, READER_DEPTH))
+
     def to_rclpy(self) -> Any:
         """The equivalent ``rclpy.qos.QoSProfile``."""
         from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -125,6 +130,12 @@ class QosSpec:
             liveliness_lease_duration=infinite,
             avoid_ros_namespace_conventions=False,
         )
+
+
+READER_DEPTH = 5000
+"""History of a reader that must not lose a stream (the comparator, a test's probe): a burst
+(fast replay, a busy CPU) waits here instead of overwriting unread samples (50 s of a 100 Hz
+stream). Depth does not affect QoS matching."""
 
 
 STREAM_QOS = QosSpec(reliable=True, transient_local=False, depth=100)

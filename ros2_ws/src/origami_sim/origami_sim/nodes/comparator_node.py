@@ -67,17 +67,6 @@ from origami_sim.compare.session import ComparisonSession, Output  # noqa: E402
 PROGRAM = NodeProgram(NODE_NAME, SUMMARY, PARAMETERS, refusals=(OSError, ValueError, OutputError),
                       second="ignore")
 
-READER_DEPTH = 5000
-"""Reader history per input topic: a burst (fast replay, a busy CPU) waits here instead of
-overwriting unread samples (50 s of a 100 Hz stream). Depth does not affect QoS matching."""
-
-
-def reader_qos(spec: contract.QosSpec) -> object:
-    """The contract's QoS with a deeper history for this reader (see :data:`READER_DEPTH`)."""
-    return contract.QosSpec(
-        spec.reliable, spec.transient_local, max(spec.depth, READER_DEPTH)
-    ).to_rclpy()
-
 
 class ComparatorNode(Node):
     """Subscribes, compares, publishes and records (see the module docstring)."""
@@ -113,7 +102,7 @@ class ComparatorNode(Node):
         self._inputs = [  # every input raw: the bytes go into the bag
             self.create_subscription(rclpy_class(spec.msgtype), spec.name,
                                      self._receiver(spec.name, spec.msgtype),
-                                     reader_qos(spec.qos), raw=True)
+                                     spec.qos.for_reader().to_rclpy(), raw=True)
             for spec in input_topics(self.subject)
         ]
         self._flush_period_s = values["flush_period_s"]
