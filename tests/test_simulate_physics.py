@@ -252,3 +252,46 @@ def test_adaptive_output_times_come_from_the_dense_output_not_from_shorter_steps
     gap = sample_outputs(sim.system, fine).closure_gap
     print(f"closure gap of the interpolated samples: max {np.max(gap):.2e} m")
     assert np.max(gap) < 1e-12  # projected like the steps' ends (unprojected: up to 3e-10 m)
+
+
+def test_an_impact_on_the_damped_stop_converges_and_its_onset_is_predicted() -> None:
+    """The damped stop's force jumps from zero to ``c |dx/dt|`` at its onset; the adaptive loop
+    clips its steps at the onset predicted by ``forces.time_to_contact`` instead of straddling
+    the jump. Through the first impact on the deployed stop and the rebound (default hinge
+    set), rtol 1e-8 agrees with rtol 1e-11; the prediction from the last sample before the
+    impact matches the onset the reference run shows (first order: within 5 %)."""
+    from origami_sim.dynamics.equations import derivative_into
+    from origami_sim.dynamics.forces import time_to_contact
+    from origami_sim.dynamics.workspace import make_workspace
+    from origami_sim.simulate import Simulation
+
+    sim = Simulation.from_preset("cup_down")
+    ev = sim.event_index
+    rate = 2000.0
+
+    def run(rtol: float) -> np.ndarray:
+        opts = integrators.LoopOptions(integrators.DOPRI5, 1e-4, rtol, rtol * 1e-2, 0.0, 0.0,
+                                       True, 1e-12, -1, 0.0, False)
+        ys, n, status, *_ = integrators.integrate(sim.system, sim.y, 0.0, round(1.2 * rate),
+                                                  1.0 / rate, opts)
+        assert status == integrators.STATUS_DONE and n == round(1.2 * rate)
+        return ys
+
+    ref, run8 = run(1e-11), run(1e-8)
+    stop = np.radians(1.0)
+    inside = np.nonzero(np.abs(ref[:, ev]) < stop)[0]
+    assert inside.size, "the run never reached the deployed stop"
+    k = int(inside[0])  # first sample past the onset
+    err = float(np.max(np.abs(run8[:, 6:12] - ref[:, 6:12])))
+    print(f"\nfirst contact between samples {k - 1} and {k} ({(k - 1) / rate:.4f} s); "
+          f"rtol 1e-8 vs 1e-11 through the impact: max joint-coordinate error {err:.2e} rad")
+    assert err < 1e-5
+    # The onset on the reference (linear between the two samples, 0.5 ms apart) and the
+    # prediction from the sample before it.
+    a, b = abs(ref[k - 1, ev]) - stop, abs(ref[k, ev]) - stop
+    onset = (k - 1 + a / (a - b)) / rate
+    ws = make_workspace(sim.system)
+    derivative_into(sim.system, ws, ref[k - 1].copy(), 0.0, 0.0, np.empty_like(ref[k - 1]))
+    predicted = (k - 1) / rate + time_to_contact(sim.system, ws)
+    print(f"onset {onset:.6f} s, predicted from {(k - 1) / rate:.4f} s: {predicted:.6f} s")
+    assert abs(predicted - onset) < 0.05 / rate

@@ -16,7 +16,9 @@ import numpy as np
 
 from origami_sim.dynamics.system import System
 from origami_sim.dynamics.workspace import Workspace
+from origami_sim.hinges.contact import contact_penetration
 from origami_sim.hinges.kernel import hinge_load
+from origami_sim.hinges.kinds import CONTACT_STOP
 from origami_sim.numba_cache import kernel
 
 
@@ -34,6 +36,33 @@ def _law(sys: System, h: int, q6: np.ndarray, qd6: np.ndarray, out: np.ndarray) 
         qd6,
         out,
     )
+
+
+@kernel
+def time_to_contact(sys: System, ws: Workspace) -> float:
+    """Time (s) until the first open but closing contact stop engages, to first order.
+
+    From the hinge states and rates of the last load evaluation (``ws.hq``, ``ws.hqd``): the
+    smallest ``-p / (dp/dt)`` over the contact-stop laws whose penetration ``p`` is negative and
+    rising; inf when none is closing. The damping force of a stop jumps from zero to
+    ``c |dx/dt|`` at its onset, and a step straddling that jump is rejected until it is tiny
+    (about 45 attempts per impact, measured): the adaptive loop clips its step here instead.
+    """
+    best = np.inf
+    for h in range(sys.hinge_kinds.shape[0]):
+        k0 = sys.hinge_kinds[h, 0]
+        o0 = sys.hinge_offsets[h, 0]
+        p0 = sys.hinge_params[h, 0]
+        for j in range(k0, sys.hinge_kinds[h, 1]):
+            if sys.law_kinds[j] != CONTACT_STOP:
+                continue
+            a = p0 + sys.law_offsets[o0 + j - k0]
+            p = sys.law_params[a : a + 3]
+            pen = contact_penetration(p, ws.hq[h])
+            rate = -p[1] * ws.hqd[h, int(p[0])]
+            if pen < 0.0 and rate > 0.0:
+                best = min(best, -pen / rate)
+    return best
 
 
 @kernel

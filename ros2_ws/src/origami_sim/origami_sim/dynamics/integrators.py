@@ -29,6 +29,7 @@ from typing import NamedTuple
 import numpy as np
 
 from origami_sim.dynamics.equations import derivative_into, project_into
+from origami_sim.dynamics.forces import time_to_contact
 from origami_sim.dynamics.spatial import mrp_shadow_into
 from origami_sim.dynamics.system import System
 from origami_sim.dynamics.workspace import Workspace, make_workspace
@@ -58,6 +59,14 @@ PROJECTION_ITERATIONS = 20
 """Gauss-Newton iterations of the closure projection after a step."""
 MAX_HALVINGS = 6
 """RK4 retries a failed step at h/2, h/4, ... down to h/2^MAX_HALVINGS."""
+CONTACT_MARGIN = 0.05
+"""Dormand-Prince: a step clipped at a contact's predicted onset lands this fraction short of
+it (the first-order prediction errs by a few per cent at the deployed stop's approach)."""
+H_BRIDGE = 1e-10
+"""Dormand-Prince: the step (s) that crosses a contact's onset, once a prediction is below it.
+A step straddling the jump of the stop's damping force (about 20 N m at 15 rad/s) is within
+rtol 1e-8 only at this size (tighter tolerances shrink it further by rejections); before,
+the error control found the onset by about 45 rejections."""
 PI_BETA = 0.04
 """Dormand-Prince step control: the weight of the previous step's error (Hairer, Norsett and
 Wanner, Solving ODEs I, IV.2 / their dopri5's default; 0 is the plain controller). At the
@@ -338,7 +347,9 @@ def _run_adaptive_into(
     """:func:`run_into` for Dormand-Prince 5(4): steps chosen by the error estimate (RMS norm,
     ``atol + rtol |y|``) with Hairer's PI controller (:data:`PI_BETA`), output times inside a
     step filled by :func:`_dense_output_into`, the step to the last output time clipped; a
-    step whose projection fails is rejected (h / 4)."""
+    step whose projection fails is rejected (h / 4). A step is also clipped just past the
+    predicted onset of a closing contact stop (:func:`~.forces.time_to_contact`, from the
+    previous step's end), so the next step starts on the contact's side of its force jump."""
     nv = (y.shape[0] - 1) // 2
     ny = y.shape[0]
     t = t0
@@ -350,12 +361,22 @@ def _run_adaptive_into(
     hs = opts.h
     err_old = 1e-4  # PI controller memory (Hairer's dopri5 start)
     rejected_last = False
+    to_contact = np.inf  # predicted at the end of the last accepted step
     while n_done < n_out:
         remaining = t_last - t
         if remaining <= 1e-12 * max(1.0, abs(t_last)):
             break
         h_try = min(hs, remaining)
+        contact_clip = to_contact < h_try
+        if contact_clip:
+            # Approach the onset from the open side (each prediction from a step's end lands
+            # CONTACT_MARGIN short of it), then cross it in a step of at most 2 H_BRIDGE: a
+            # step whose stages mix both sides of the force jump is accepted only when tiny.
+            # (Only ever shorter: after a rejected crossing the error control's h / 5 rules.)
+            far = to_contact > H_BRIDGE
+            h_try = to_contact * (1.0 - CONTACT_MARGIN) if far else min(h_try, to_contact + H_BRIDGE)
         _rk_step_into(sys, ws, y, h_try, 7, _A, _B5, _E, opts.alpha, opts.beta)
+        to_contact_new = time_to_contact(sys, ws)  # stage 7 is evaluated at ws.y_new
         acc = 0.0
         for i in range(ny):
             sc = opts.atol + opts.rtol * max(abs(y[i]), abs(ws.y_new[i]))
@@ -388,8 +409,9 @@ def _run_adaptive_into(
             h_new = min(h_new, h_try)
         err_old = max(enorm, 1e-4)
         rejected_last = False
-        if h_try == hs or h_new < hs:
-            hs = h_new
+        to_contact = to_contact_new
+        if not contact_clip and (h_try == hs or h_new < hs):
+            hs = h_new  # a contact-clipped step keeps the proposal from before the approach
         # a step clipped at the last output time keeps its unclipped proposal
         for i in range(ny):  # the projection's correction, blended into the dense output
             ws.y_dense[i] = ws.y_new[i] - ws.y_dense[i]

@@ -16,6 +16,15 @@ from origami_sim.numba_cache import kernel
 
 
 @kernel
+def contact_penetration(p: np.ndarray, q: np.ndarray) -> float:
+    """Penetration ``x_stop - sign * q_c`` past the stop (rad or m; > 0 in contact).
+
+    Packed ``p = [component, sign, x_stop, ...]`` (SI).
+    """
+    return p[2] - p[1] * q[int(p[0])]
+
+
+@kernel
 def contact_load(p: np.ndarray, q: np.ndarray, qd: np.ndarray, out: np.ndarray) -> float:
     """Add the contact load to ``out``; return its elastic potential (J).
 
@@ -23,7 +32,7 @@ def contact_load(p: np.ndarray, q: np.ndarray, qd: np.ndarray, out: np.ndarray) 
     """
     c = int(p[0])
     sign = p[1]
-    pen = p[2] - sign * q[c]
+    pen = contact_penetration(p, q)
     if pen <= 0.0:
         return 0.0
     f = p[3] * pen - p[4] * sign * qd[c]
