@@ -7,45 +7,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 223232217705.7695 Pa
+  youngs_modulus: 223198167792.24576 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.23972296573656457 N*m
-  peak_moment_opposite: 0.4451997935107629 N*m
-  linear_stiffness: 12.301997802439477 N*m/rad
+  peak_moment_equal: 0.23974949781042126 N*m
+  peak_moment_opposite: 0.445249067362211 N*m
+  linear_stiffness: 12.30012136199711 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 3784.855225989411 N*m/rad
-  damping: 3.147629464194428 N*m*s/rad
+  stiffness: 3784.9011839811214 N*m/rad
+  damping: 3.147569965230446 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.0030017006164280197 N*m*s/rad
+    theta1: 0.0029984334824658216 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.061863578184603 rad
-  stiffness: 40.77871262791513 N*m/rad
+  stop: -3.0618629635316474 rad
+  stiffness: 40.777751457880875 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 0.001050296725075284 N*m*s/rad
+      theta1: 0.0010499323781571488 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 0.001050296725075284 N*m*s/rad
+      theta1: 0.0010499323781571488 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 0.001050296725075284 N*m*s/rad
+      theta1: 0.0010499323781571488 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -60,7 +60,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-17T18:44:58+00:00'
+  created_utc: '2026-12-17T21:38:39+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -90,224 +90,225 @@ provenance:
 parameters:
 - parameter: tape_peak_to_steady
   unit: '1'
-  value: 3.8166451561537977
-  sigma: 0.22390327190419074
+  value: 3.8176498863775388
+  sigma: 0.22327664437457606
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_onset
   unit: deg
-  value: 175.4318604748023
-  sigma: 0.04620920950428808
+  value: 175.4318252577821
+  sigma: 0.04584971709454566
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_stiffness
   unit: N*m/rad
-  value: 40.77871262791513
-  sigma: 2.7285100727944225
+  value: 40.777751457880875
+  sigma: 2.724444453290106
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_stiffness
   unit: N*m/rad
-  value: 3784.855225989411
-  sigma: 625.1852600259148
+  value: 3784.9011839811214
+  sigma: 620.4743692229343
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_damping
   unit: N*m*s/rad
-  value: 3.147629464194428
-  sigma: 0.3094838379786141
+  value: 3.147569965230446
+  sigma: 0.30594735376610854
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_02]
   unit: '1'
-  value: 1.1161610885288475
-  sigma: 0.056838709886964864
+  value: 1.1159908389612287
+  sigma: 0.05727861084732957
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_02]
   unit: N*mm*s/rad
-  value: 3.0017006164280198
-  sigma: 0.6604992937518268
+  value: 2.9984334824658214
+  sigma: 0.6606587882118582
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_02]
   unit: N*mm*s/rad
-  value: 1.050296725075284
-  sigma: 0.38923496399334434
+  value: 1.0499323781571488
+  sigma: 0.39118929720639395
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_02]
   unit: deg
-  value: 178.75364532628922
-  sigma: 0.08212679242387096
+  value: 178.75347099516227
+  sigma: 0.08206618685229533
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_02]
   unit: ms
-  value: -7.697536944443414
-  sigma: 1.4936768501456112
+  value: -7.690888423118963
+  sigma: 1.4931954216285568
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_03]
   unit: '1'
-  value: 1.0016992124952409
-  sigma: 0.048019176575334825
+  value: 1.0017157721312058
+  sigma: 0.04845083606837191
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_03]
   unit: N*mm*s/rad
-  value: 2.4831097915197073
-  sigma: 0.6800740485820402
+  value: 2.4822826454097195
+  sigma: 0.6801960343558674
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_03]
   unit: N*mm*s/rad
-  value: 0.6922748721298242
-  sigma: 0.3766293181535465
+  value: 0.6923537596512025
+  sigma: 0.37829213643075865
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_03]
   unit: deg
-  value: 178.57398892443064
-  sigma: 0.07828291352492865
+  value: 178.57404523066666
+  sigma: 0.07828726704825933
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_03]
   unit: ms
-  value: -0.43804591042450114
-  sigma: 1.5700026190902907
+  value: -0.4378298858405058
+  sigma: 1.5700103744179803
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_01]
   unit: '1'
-  value: 1.1473839726681319
-  sigma: 0.04120950256769678
+  value: 1.147369890237269
+  sigma: 0.04214996834256213
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_01]
   unit: N*mm*s/rad
-  value: 3.2465820740592233
-  sigma: 0.511497916749365
+  value: 3.2510245893485146
+  sigma: 0.5214172672402437
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_01]
   unit: N*mm*s/rad
-  value: 0.7587707210591385
-  sigma: 0.37967315013224906
+  value: 0.758445393977318
+  sigma: 0.39005091700194755
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_01]
   unit: deg
-  value: 175.88093955862308
-  sigma: 0.06438721155252213
+  value: 175.88095831582729
+  sigma: 0.06441258005820784
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_01]
   unit: ms
-  value: -9.851852422280357
-  sigma: 3.2248599250418284
+  value: -9.851508553136258
+  sigma: 3.2030265680536925
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_02]
   unit: '1'
-  value: 0.9879004657864928
-  sigma: 0.04747615252197821
+  value: 0.9879037602705779
+  sigma: 0.04746057988672425
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_02]
   unit: N*mm*s/rad
-  value: 2.1931779506966342
-  sigma: 0.5806089431103242
+  value: 2.193298905986863
+  sigma: 0.5801023277441452
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_02]
   unit: N*mm*s/rad
-  value: 0.538507726692698
-  sigma: 0.4495018913043164
+  value: 0.5384364300542579
+  sigma: 0.4490710037736754
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_02]
   unit: deg
-  value: 176.455659098449
-  sigma: 0.04908822190030739
+  value: 176.4556687419918
+  sigma: 0.04895980245609343
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_02]
   unit: ms
-  value: 0.01972463841168684
-  sigma: 2.0296843341344246
+  value: 0.019681296485319494
+  sigma: 2.027756168956309
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_03]
   unit: '1'
-  value: 1.0612784379624451
-  sigma: 0.052479249794278385
+  value: 1.0612371806603689
+  sigma: 0.052883114796606845
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_03]
   unit: N*mm*s/rad
-  value: 2.8539184244737976
-  sigma: 0.5434120602386886
+  value: 2.849928829667608
+  sigma: 0.5434379565352545
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_03]
   unit: N*mm*s/rad
-  value: 0.8977589997307001
-  sigma: 0.4008638597715312
+  value: 0.8971661933204621
+  sigma: 0.4031384407914392
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_03]
   unit: deg
-  value: 177.62023267256993
-  sigma: 0.05503497304812634
+  value: 177.62017526952016
+  sigma: 0.05500993044305078
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_03]
   unit: ms
-  value: -3.6363687833815272
-  sigma: 1.5321103069405697
+  value: -3.635935552559075
+  sigma: 1.5323983554813254
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.1198396608859205 rad
-  release_offset: -0.007697536944443414 s
+  initial_fold: 3.1198366182337667 rad
+  release_offset: -0.007690888423118963 s
 fit:
-  cost: 1293800.2291657468
-  reduced_chi2: 770.8319780689001
+  cost: 1293746.863059199
+  reduced_chi2: 770.8107574894595
   dof: 1858
+  sigma_includes_fixed: []
   simulations: 235
   penalised_candidates: 0
-  wall_s: 18.86736787499831
+  wall_s: 16.148898533996544
   engine:
     integrator: adaptive
     rtol: 1.0e-08
@@ -316,46 +317,46 @@ fit:
   trials:
   - trial: cup_down_02
     orientation: cup_down
-    theta1_rmse_deg: 15.179700916353465
+    theta1_rmse_deg: 15.175424929595524
     deploy_measured_s: 0.5589657044781837
-    deploy_predicted_s: 0.4977590871881813
-    deploy_error_ms: -61.20661729000243
+    deploy_predicted_s: 0.49778025397206077
+    deploy_error_ms: -61.185450506122955
     overshoot_measured_deg: -0.556476109670727
-    overshoot_predicted_deg: -0.9657044609561592
-    position_rmse_mm: 15.217680155453017
+    overshoot_predicted_deg: -0.9655764322832016
+    position_rmse_mm: 15.213672044800035
   - trial: cup_down_03
     orientation: cup_down
-    theta1_rmse_deg: 8.06358135583449
+    theta1_rmse_deg: 8.065618509404974
     deploy_measured_s: 0.5538336291864032
-    deploy_predicted_s: 0.5202755617596089
-    deploy_error_ms: -33.558067426794345
+    deploy_predicted_s: 0.5202664737128913
+    deploy_error_ms: -33.56715547351197
     overshoot_measured_deg: -0.8012380735788553
-    overshoot_predicted_deg: -0.9947290782190161
-    position_rmse_mm: 8.324985237469143
+    overshoot_predicted_deg: -0.99472537639413
+    position_rmse_mm: 8.327037209979675
   - trial: cup_up_01
     orientation: cup_up
-    theta1_rmse_deg: 6.939096244133573
+    theta1_rmse_deg: 6.935962442411036
     deploy_measured_s: 0.7866284638343642
-    deploy_predicted_s: 0.7495893649200772
-    deploy_error_ms: -37.039098914287024
+    deploy_predicted_s: 0.7496085921754153
+    deploy_error_ms: -37.01987165894893
     overshoot_measured_deg: -0.7310814309194362
-    overshoot_predicted_deg: -0.994190191518474
-    position_rmse_mm: 7.151081760317413
+    overshoot_predicted_deg: -0.9941899288044346
+    position_rmse_mm: 7.14785524827301
   - trial: cup_up_02
     orientation: cup_up
-    theta1_rmse_deg: 4.317217718993488
+    theta1_rmse_deg: 4.318007683493523
     deploy_measured_s: 0.7426215794346371
-    deploy_predicted_s: 0.7236338298514161
-    deploy_error_ms: -18.987749583221024
+    deploy_predicted_s: 0.7236294760579149
+    deploy_error_ms: -18.99210337672219
     overshoot_measured_deg: -0.5436702662828753
-    overshoot_predicted_deg: -0.8571895951443629
-    position_rmse_mm: 4.518414678129642
+    overshoot_predicted_deg: -0.8571285619719669
+    position_rmse_mm: 4.519282556012378
   - trial: cup_up_03
     orientation: cup_up
-    theta1_rmse_deg: 5.3438484503417065
+    theta1_rmse_deg: 5.348321503057478
     deploy_measured_s: 0.6097686339193608
-    deploy_predicted_s: 0.5941286757006252
-    deploy_error_ms: -15.63995821873554
+    deploy_predicted_s: 0.5940902127177852
+    deploy_error_ms: -15.678421201575588
     overshoot_measured_deg: -0.9341262532049552
-    overshoot_predicted_deg: -0.9896630265560866
-    position_rmse_mm: 5.58223911883953
+    overshoot_predicted_deg: -0.9897974414723983
+    position_rmse_mm: 5.5866894444483055
