@@ -350,7 +350,7 @@ def main() -> None:
 
     print(f"\nwall seconds per simulated second (best of {args.repeats}; compiled over "
           f"{args.duration:g} s; numpy twin over the first {args.numpy_span:g} s, ratio = "
-          "compiled / numpy over that span)")
+          "compiled / numpy per step over that span)")
     print(f"  {'model':<5} {'integrator':<20} {'constraint':<11} {'steps/s':>8} {'wall':>10} "
           f"{'(cpu)':>10} {'numpy':>10} {'ratio':>8}  reached")
     numpy_loop = interpreted(integrators.integrate)
@@ -372,9 +372,14 @@ def main() -> None:
                 cpu_per_s = full.cpu_s / reached if reached > 0 else float("nan")
                 short_c = best_of(args.repeats, lambda: timed(args.numpy_span))
                 short_n = timed(args.numpy_span, numpy_loop)
-                assert short_n.n_steps == short_c.n_steps, "numpy twin took different steps"
+                # The twins differ by roundoff (numpy's matmul against the compiled loops),
+                # which can flip one accept/reject decision of the adaptive loop (4-DOF
+                # Baumgarte: 5 against 4 steps over 0.01 s): the same solution, compared per step.
+                assert abs(short_n.n_steps - short_c.n_steps) <= max(1, short_c.n_steps // 10), (
+                    f"numpy twin took {short_n.n_steps} steps, compiled {short_c.n_steps}")
                 np.testing.assert_allclose(short_n.ys, short_c.ys, rtol=1e-6, atol=1e-9)
-                ratio = short_c.wall_s / short_n.wall_s
+                ratio = ((short_c.wall_s / max(short_c.n_steps, 1))
+                         / (short_n.wall_s / max(short_n.n_steps, 1)))
                 results[(variant, label.split()[0], constraint)] = (per_s, ratio, cpu_per_s)
                 note = "" if full.status == integrators.STATUS_DONE else f" ({STATUS[full.status]})"
                 print(f"  {variant:<5} {label:<20} {constraint:<11} "
