@@ -145,6 +145,10 @@ class Problem:
         """Number of unknowns."""
         return len(self.columns)
 
+    def row_offsets(self) -> np.ndarray:
+        """Where each trial's residual rows start (and, last, where the prior rows start)."""
+        return np.concatenate([[0], np.cumsum([int(m.sum()) for m in self.masks])]).astype(int)
+
     def to_x(self, z: np.ndarray) -> np.ndarray:
         """Unit box -> SI."""
         return self.lower + np.clip(z, 0.0, 1.0) * (self.upper - self.lower)
@@ -226,9 +230,14 @@ class Evaluator:
 
     def simulate(self, tasks: Sequence[tuple[int, np.ndarray]]) -> list[SimulatedTrial]:
         """Simulate each (trial index, unknowns SI) task."""
+        return self.simulate_values([(i, self.problem.values(x, i)) for i, x in tasks])
+
+    def simulate_values(self, tasks: Sequence[tuple[int, Mapping[str, float]]]
+                        ) -> list[SimulatedTrial]:
+        """Simulate each (trial index, catalogue values SI) task."""
         pb = self.problem
-        jobs = [SimulationJob(pb.trials[i], pb.values(x, i), pb.pset.law, pb.windows[i],
-                              pb.settings.engine) for i, x in tasks]
+        jobs = [SimulationJob(pb.trials[i], values, pb.pset.law, pb.windows[i],
+                              pb.settings.engine) for i, values in tasks]
         sims = self.map_fn(run_simulation_job, jobs)
         self.evaluations += len(tasks)
         for sim in sims:
@@ -247,8 +256,7 @@ class Evaluator:
         """Forward-difference Jacobian in the unit box (only the affected trials re-run)."""
         pb = self.problem
         h = pb.settings.diff_step
-        sizes = [int(m.sum()) for m in pb.masks]
-        offsets = np.concatenate([[0], np.cumsum(sizes)])
+        offsets = pb.row_offsets()
         tasks, where = [], []
         steps = np.empty(pb.n)
         for j, (_, owner) in enumerate(pb.columns):
@@ -322,23 +330,22 @@ def fixed_jacobian(result: FitResult, names: Sequence[str], map_fn: MapFn = seri
     """
     pb = result.problem
     h = pb.settings.diff_step
-    sizes = [int(m.sum()) for m in pb.masks]
-    offsets = np.concatenate([[0], np.cumsum(sizes)]).astype(int)
-    jobs, where, steps = [], [], []
+    offsets = pb.row_offsets()
+    tasks, where, steps = [], [], []
     for k, name in enumerate(names):
         if name not in pb.pset.fixed:
             raise ValueError(f"{name}: not a parameter the fit held fixed "
                              f"(fixed: {', '.join(sorted(pb.pset.fixed)) or 'none'})")
         p = CATALOGUE[name]
         span = p.upper - p.lower
-        step = h if pb.pset.fixed[name] + h * span <= p.upper else -h
-        steps.append(step)
+        steps.append(h if pb.pset.fixed[name] + h * span <= p.upper else -h)
         for i in range(len(pb.trials)):
-            values = dict(result.values(i), **{name: result.values(i)[name] + step * span})
-            jobs.append(SimulationJob(pb.trials[i], values, pb.pset.law, pb.windows[i],
-                                      pb.settings.engine))
+            values = result.values(i)
+            values[name] += steps[k] * span
+            tasks.append((i, values))
             where.append((k, i))
-    sims = map_fn(run_simulation_job, jobs)
+    # Through the fit's evaluator: a diverged candidate is logged as in the fit itself.
+    sims = Evaluator(pb, map_fn).simulate_values(tasks)
     J = np.zeros((result.residuals.size, len(names)))
     for (k, i), sim in zip(where, sims, strict=True):
         r = trial_residuals(pb, i, sim)

@@ -75,12 +75,19 @@ class Uncertainty:
         return {e.label: e for e in self.estimates}
 
 
+def _sd_and_correlation(cov: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Standard deviations and correlation matrix of ``cov`` (0 where a variance is 0)."""
+    sd = np.sqrt(np.clip(np.diag(cov), 0.0, None))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return sd, np.nan_to_num(cov / np.outer(sd, sd))
+
+
 def analyse(result: FitResult, *, prior_fraction: float = 0.7, range_fraction: float = 0.25,
             rcond: float = 1e-8) -> Uncertainty:
     """Covariance, correlation and identifiability of ``result`` (see the module docstring)."""
     pb = result.problem
     n = pb.n
-    n_data = sum(int(m.sum()) for m in pb.masks)
+    n_data = int(pb.row_offsets()[-1])
     J = result.jacobian
     Jd = J[:n_data]
     r = result.residuals[:n_data]
@@ -90,10 +97,7 @@ def analyse(result: FitResult, *, prior_fraction: float = 0.7, range_fraction: f
     span = pb.upper - pb.lower
     cov_z = s2 * np.linalg.pinv(J.T @ J, rcond=1e-12, hermitian=True)
     cov = cov_z * np.outer(span, span)
-    sd = np.sqrt(np.clip(np.diag(cov), 0.0, None))
-    with np.errstate(invalid="ignore", divide="ignore"):
-        corr = cov / np.outer(sd, sd)
-    corr = np.nan_to_num(corr)
+    sd, corr = _sd_and_correlation(cov)
     info = Jd.T @ Jd
     eigval, eigvec = np.linalg.eigh(info)
     floor = rcond * max(float(eigval.max()), 1e-300)
@@ -159,9 +163,7 @@ def propagate_fixed(result: FitResult, unc: Uncertainty, upstream: Uncertainty,
     S = fixed_sensitivity(result, names, map_fn)
     idx = [up[n] for n in names]
     cov = unc.covariance + S @ upstream.covariance[np.ix_(idx, idx)] @ S.T
-    sd = np.sqrt(np.clip(np.diag(cov), 0.0, None))
-    with np.errstate(invalid="ignore", divide="ignore"):
-        corr = np.nan_to_num(cov / np.outer(sd, sd))
+    sd, corr = _sd_and_correlation(cov)
     estimates = [replace(e, sigma=float(sd[j]) if e.identifiable else None)
                  for j, e in enumerate(unc.estimates)]
     return Uncertainty(estimates, cov, corr, unc.reduced_chi2, unc.dof,
