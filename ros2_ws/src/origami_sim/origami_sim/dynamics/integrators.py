@@ -347,9 +347,10 @@ def _run_adaptive_into(
     """:func:`run_into` for Dormand-Prince 5(4): steps chosen by the error estimate (RMS norm,
     ``atol + rtol |y|``) with Hairer's PI controller (:data:`PI_BETA`), output times inside a
     step filled by :func:`_dense_output_into`, the step to the last output time clipped; a
-    step whose projection fails is rejected (h / 4). A step is also clipped just past the
+    step whose projection fails is rejected (h / 4). A step is also clipped at the
     predicted onset of a closing contact stop (:func:`~.forces.time_to_contact`, from the
-    previous step's end), so the next step starts on the contact's side of its force jump."""
+    previous step's end): short of it by :data:`CONTACT_MARGIN`, then across it in a step of at
+    most 2 :data:`H_BRIDGE`, so no larger step straddles the jump of its force."""
     nv = (y.shape[0] - 1) // 2
     ny = y.shape[0]
     t = t0
