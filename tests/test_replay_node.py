@@ -11,7 +11,6 @@ from __future__ import annotations
 import json
 import signal
 import sys
-import time
 from pathlib import Path
 from typing import Any
 
@@ -78,7 +77,9 @@ def start_replay(ros_graph: Any, bag: Path, name: str = "replay", **params: Any)
 
 
 class Receiver:
-    """Raw subscriptions in the test's own context, with receive times."""
+    """Raw subscriptions in the test's own context, each message with its DDS source timestamp
+    (the replay's write time, system clock, s): a test process starved by a busy machine takes
+    its messages late and in bursts, which its own receive times would read as a wrong rate."""
 
     def __init__(self, ros_graph: Any, topics: dict[str, Any]) -> None:
         self.node = ros_graph.node("replay_probe")
@@ -86,8 +87,8 @@ class Receiver:
         self.subscriptions = []
         for topic, spec in topics.items():
 
-            def keep(data: bytes, topic: str = topic) -> None:
-                self.received[topic].append((time.monotonic(), data))
+            def keep(data: bytes, info: dict[str, Any], topic: str = topic) -> None:
+                self.received[topic].append((info["source_timestamp"] / 1e9, data))
 
             self.subscriptions.append(
                 self.node.create_subscription(
@@ -123,12 +124,11 @@ def pose_specs() -> dict[str, Any]:
     return {t: contract.topic_by_name(t) for t in TOPICS}
 
 
-def playback_rate(receive_s: np.ndarray, bag_ns: np.ndarray) -> float:
-    """Bag seconds played per wall second: the inverse Theil-Sen slope of receive time against
-    bag time. The median of pairwise slopes ignores a few messages received late (a garbage
-    collection in this long-lived test process, a busy machine) that a first-to-last span
-    would count as a slow replay."""
-    slope = theilslopes(np.asarray(receive_s), np.asarray(bag_ns) / 1e9).slope
+def playback_rate(sent_s: np.ndarray, bag_ns: np.ndarray) -> float:
+    """Bag seconds played per wall second: the inverse Theil-Sen slope of the write time (s)
+    against bag time. The median of pairwise slopes ignores a few messages written late (the
+    replay preempted on a busy machine) that a first-to-last span would count as a slow replay."""
+    slope = theilslopes(np.asarray(sent_s), np.asarray(bag_ns) / 1e9).slope
     return float(1.0 / slope)
 
 
