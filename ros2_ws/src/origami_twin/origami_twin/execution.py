@@ -31,6 +31,10 @@ Use::
     with open_pool() as pool:                                         # emcee / scipy map
         sampler = emcee.EnsembleSampler(n_walkers, n_dim, log_prob, pool=pool)
 
+Ctrl-C (SIGINT) while jobs run is deferred: it sets a flag that the waiting loop checks at
+least every ``INTERRUPT_POLL_S`` and raises there, between Dask calls, as KeyboardInterrupt
+(see :func:`_deferred_sigint` for why); what is left is cancelled and the caller's handler runs.
+
 Progress goes to the console as a tqdm bar counting jobs (or their weights, e.g. runs), and
 the scheduler's and dashboard's addresses are printed when the cluster is ready.
 """
@@ -42,13 +46,16 @@ import io
 import logging
 import math
 import os
+import queue
+import signal
 import sys
+import threading
 import time
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any, TypeVar
 
-from distributed import Client, LocalCluster, as_completed
+from distributed import Client, Future, LocalCluster
 from distributed.diagnostics.plugin import WorkerPlugin
 from tqdm import tqdm
 
@@ -63,6 +70,8 @@ job's own exception would recur; a job lost with its worker is rerun by the sche
 (up to ``distributed.scheduler.allowed-failures`` times, 3 by default)."""
 WORKER_WAIT_S = 60.0
 """How long to wait for a first worker on an existing scheduler (s)."""
+INTERRUPT_POLL_S = 0.2
+"""Longest wait for a job to finish before a deferred Ctrl-C is looked at (s)."""
 
 
 class ExecutionError(RuntimeError):
@@ -272,7 +281,7 @@ def map_jobs(
     bar = tqdm(total=sum(weight), unit=unit, desc=description or None, file=sys.stderr,
                disable=None if progress else True, dynamic_ncols=True)  # None: on a terminal
     try:
-        for future in as_completed(futures, loop=client.loop):
+        for future in _completed(list(futures)):
             k = futures[future]
             try:
                 outcome = JobOutcome(k, value=future.result())
@@ -284,6 +293,49 @@ def map_jobs(
     finally:
         bar.close()
         client.cancel(list(futures))
+
+
+@contextlib.contextmanager
+def _deferred_sigint() -> Iterator[threading.Event]:
+    """While inside, SIGINT sets the yielded event instead of raising KeyboardInterrupt at once.
+
+    Raised at an arbitrary bytecode, KeyboardInterrupt can land inside the Dask client between a
+    lock's acquire and its ``with`` block (``as_completed`` polls under two locks every 0.1 s),
+    so the lock is never released; the client's event loop then blocks on it and every later
+    call (cancel, close) hangs. A soak under load saw exactly that: an interrupted sweep that
+    printed nothing for 240 s. Deferred, the interrupt is raised by :func:`_completed` between
+    Dask calls. Off the main thread (where Python delivers no signal) nothing is installed.
+    """
+    interrupted = threading.Event()
+    if threading.current_thread() is not threading.main_thread():
+        yield interrupted
+        return
+    previous = signal.signal(signal.SIGINT, lambda _signum, _frame: interrupted.set())
+    try:
+        yield interrupted
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def _completed(futures: Sequence[Future]) -> Iterator[Future]:
+    """Each future once, as it finishes (done, erred or cancelled); a Ctrl-C meanwhile is raised
+    here as KeyboardInterrupt within ``INTERRUPT_POLL_S``, outside any Dask call."""
+    finished: queue.SimpleQueue[Future] = queue.SimpleQueue()
+    with _deferred_sigint() as interrupted:
+        for future in futures:
+            future.add_done_callback(finished.put)  # called on Dask's callback thread
+        for _ in range(len(futures)):
+            while True:
+                if interrupted.is_set():
+                    raise KeyboardInterrupt
+                try:
+                    future = finished.get(timeout=INTERRUPT_POLL_S)
+                    break
+                except queue.Empty:
+                    continue
+            yield future
+        if interrupted.is_set():
+            raise KeyboardInterrupt
 
 
 def run_jobs(
@@ -342,6 +394,8 @@ class DaskPool:
         """``[fn(x) for x in iterable]``, evaluated on the cluster."""
         futures = self.client.map(fn, list(iterable), pure=False, retries=self.retries)
         try:
+            for _ in _completed(futures):  # every one finished (or Ctrl-C): gather is immediate
+                pass
             return list(self.client.gather(futures))
         finally:
             self.client.cancel(futures)
