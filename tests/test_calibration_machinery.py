@@ -113,3 +113,16 @@ def test_leave_one_out_transfer_and_posterior_bands(trials) -> None:
     assert post.samples.shape[1] == warm.problem.n and 0 < post.acceptance < 1
     lo, mid, hi = post.deploy_band_s["cup_down_1"]
     assert lo <= mid <= hi
+
+
+@pytest.mark.parametrize("loss", ["linear", "soft_l1", "huber", "cauchy", "arctan"])
+def test_candidates_are_ranked_by_the_cost_least_squares_minimises(loss: str) -> None:
+    """The screening's and re-screening's cost is the one ``least_squares`` reports, so a
+    candidate is compared with a local optimum on one scale (robust loss, f_scale, priors)."""
+    from scipy.optimize import least_squares
+
+    rng = np.random.default_rng(1)
+    r = np.concatenate([rng.standard_normal(50), [40.0, -25.0]])  # two outliers
+    settings = FitSettings(loss=loss, f_scale=5.0)
+    res = least_squares(lambda z: r + 0.0 * z, np.zeros(1), loss=loss, f_scale=5.0, max_nfev=1)
+    assert fit_module._robust_cost(r, settings) == pytest.approx(res.cost, rel=1e-12)
