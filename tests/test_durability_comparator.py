@@ -120,3 +120,40 @@ def test_a_full_disk_mid_run_is_one_line_exit_1_and_readable_outputs(
     assert recorded == source_stamps[: len(recorded)]
     summary = json.loads((out / "summary.json").read_text())
     assert summary["complete"] is False and "file size limit" in summary["error"]
+
+
+def test_a_comparator_frozen_mid_replay_still_records_every_message(
+    ros_graph, tmp_path: Path
+) -> None:
+    """A comparator starved of CPU acknowledges nothing; frozen outright (SIGSTOP, its DDS
+    threads too) for 250 messages of a stream, more than the contract's depth 100, it still
+    records every message once thawed: the replay's writers keep the backlog
+    (``contract.BACKLOG_DEPTH``) instead of overwriting what it had not acknowledged (a soak
+    under load lost 38 of 301 hinge states that way). The freeze lasts until a probe of this
+    test has seen the 250 messages: an event, not a time."""
+    from origami_msgs_py.convert import rclpy_class
+
+    out = tmp_path / "out"
+    comparator = start_comparator(ros_graph, out)
+    spec = contract.topic_by_name(P1)
+    seen: list[bytes] = []
+    ros_graph.node("freeze_probe").create_subscription(
+        rclpy_class(spec.msgtype), P1, seen.append, spec.qos.for_reader().to_rclpy(), raw=True
+    )
+    replay = start_replay(ros_graph, 1.0)
+    os.kill(comparator.pid, signal.SIGSTOP)
+    try:
+        assert ros_graph.spin_until(lambda: len(seen) >= 250, 120.0), ros_graph.log("replay")
+    finally:
+        os.kill(comparator.pid, signal.SIGCONT)
+    assert replay.wait(timeout=120) == 0, ros_graph.log("replay")  # its end waits for acks
+    assert ros_graph.interrupt(comparator, signal.SIGINT) == 0, ros_graph.log("comparator")
+    source = read_samples(SHIPPED_BAG, [P1, contract.MARKERS.name])
+    expected: dict[str, list[int]] = {}
+    for topic, _, sample in source:
+        expected.setdefault(topic, []).append(sample.stamp_ns)
+    recorded: dict[str, list[int]] = {}
+    for topic, _, sample in read_samples(out / "comparison_bag", list(expected)):
+        recorded.setdefault(topic, []).append(sample.stamp_ns)
+    for topic, stamps in expected.items():
+        assert recorded.get(topic) == stamps, (topic, len(recorded.get(topic, [])), len(stamps))

@@ -19,7 +19,7 @@ from vicon_replay.qos import (
     MAX_SCALED_DEPTH,
     QosOverrideError,
     load_overrides,
-    scaled_depth,
+    publisher_qos,
     topic_qos,
 )
 
@@ -78,7 +78,10 @@ def test_override_file(tmp_path: Path) -> None:
         load_overrides(path)
 
 
-def test_depth_scales_with_rate_so_the_buffered_time_stays_the_same() -> None:
-    assert scaled_depth(contract.STREAM_QOS, 10.0).depth == 10 * contract.STREAM_QOS.depth
-    assert scaled_depth(contract.STREAM_QOS, 0.5) == contract.STREAM_QOS
-    assert scaled_depth(contract.STREAM_QOS, 1e6).depth == MAX_SCALED_DEPTH
+def test_a_stream_writer_keeps_a_backlog_scaled_with_rate_and_a_latched_topic_its_depth() -> None:
+    backlog = contract.BACKLOG_DEPTH  # a reliable KEEP_LAST writer drops what is not yet acked
+    stream = contract.STREAM_QOS
+    assert publisher_qos(stream, 0.5) == QosSpec(stream.reliable, stream.transient_local, backlog)
+    assert publisher_qos(stream, 1.5).depth == 1.5 * backlog  # the same lag of recorded time
+    assert publisher_qos(stream, 1e6).depth == MAX_SCALED_DEPTH
+    assert publisher_qos(contract.LATCHED_QOS, 1.0) == contract.LATCHED_QOS  # no late backlog

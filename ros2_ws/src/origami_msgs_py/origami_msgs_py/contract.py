@@ -85,8 +85,17 @@ class QosSpec:
 
     def for_reader(self) -> QosSpec:
         """This QoS with the history of a reader that must not lose the stream
-        (:data:`READER_DEPTH`; matching is unchanged)."""
-        return QosSpec(self.reliable, self.transient_local, max(self.depth, READER_DEPTH))
+        (:data:`BACKLOG_DEPTH`; matching is unchanged)."""
+        return QosSpec(self.reliable, self.transient_local, max(self.depth, BACKLOG_DEPTH))
+
+    def for_writer(self) -> QosSpec:
+        """This QoS with the history of a writer whose stream must reach a slow reader whole:
+        a reliable KEEP_LAST writer overwrites what a reader has not yet acknowledged once its
+        history is full, so a stream's writer keeps :data:`BACKLOG_DEPTH` too. A latched topic
+        keeps its depth: a late joiner gets what it latches, not a backlog."""
+        if self.transient_local:
+            return self
+        return QosSpec(self.reliable, self.transient_local, max(self.depth, BACKLOG_DEPTH))
 
     def to_rclpy(self) -> Any:
         """The equivalent ``rclpy.qos.QoSProfile``."""
@@ -132,10 +141,12 @@ class QosSpec:
         )
 
 
-READER_DEPTH = 5000
-"""History of a reader that must not lose a stream (the comparator, a test's probe): a burst
-(fast replay, a busy CPU) waits here instead of overwriting unread samples (50 s of a 100 Hz
-stream). Depth does not affect QoS matching."""
+BACKLOG_DEPTH = 5000
+"""History of both ends of a stream that must not be lost (the replay's and the simulator's
+writers, the comparator's and a test probe's readers): a burst (fast replay, a busy CPU) or a
+stalled reader waits here instead of overwriting unread or unacknowledged samples (50 s of a
+100 Hz stream; with depth 100 a comparator starved at load 8 lost 38 of 301 hinge states).
+Depth does not affect QoS matching."""
 
 
 STREAM_QOS = QosSpec(reliable=True, transient_local=False, depth=100)

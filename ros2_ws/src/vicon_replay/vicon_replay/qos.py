@@ -111,12 +111,14 @@ MAX_SCALED_DEPTH = 10_000
 the middleware hold huge histories."""
 
 
-def scaled_depth(qos: QosSpec, rate: float) -> QosSpec:
-    """``qos`` with its KEEP_LAST depth multiplied by ``rate`` (when > 1, up to
-    :data:`MAX_SCALED_DEPTH`).
+def publisher_qos(qos: QosSpec, rate: float) -> QosSpec:
+    """The QoS a replayed topic is published with: ``qos`` (recorded or the contract's) with
+    the history of a stream's writer (:meth:`QosSpec.for_writer`), its KEEP_LAST depth
+    multiplied by ``rate`` when > 1 (up to :data:`MAX_SCALED_DEPTH`).
 
     A history of ``depth`` messages covers ``depth / rate`` of recorded time; scaling keeps the
     time a slow reliable subscriber may lag behind the same as at the recorded rate."""
+    qos = qos.for_writer()
     if rate <= 1.0:
         return qos
     depth = max(qos.depth, min(math.ceil(qos.depth * rate), MAX_SCALED_DEPTH))

@@ -45,7 +45,7 @@ from origami_sim.measured.release import Release, relative_coordinates
 
 from vicon_replay.plausibility import ImplausibleStateError, check_release_state
 from vicon_replay.player import Player
-from vicon_replay.qos import QosOverrideError, load_overrides, scaled_depth, topic_qos
+from vicon_replay.qos import QosOverrideError, load_overrides, publisher_qos, topic_qos
 from vicon_replay.registration import RegistrationError
 from vicon_replay.replay_options import NODE_NAME, ReplayOptions
 from vicon_replay.rig import Rig, RigError, load_rig
@@ -215,13 +215,13 @@ class ReplaySession:
             else:
                 override = overrides.get(output, overrides.get(topic))
                 recorded = topic_qos(output, info.offered_qos)
-                route.qos = override or scaled_depth(recorded, self.options.rate)
+                route.qos = override or publisher_qos(recorded, self.options.rate)
         if self.rig is not None:
             for panel, name in ((p, contract.panel_pose_topic(p, subject)) for p in contract.PANELS):
                 self.rig_outputs[panel] = Route(
                     name.name, remaps.get(name.name, name.name), POSE_TYPE,
                     message_class=rclpy_class(POSE_TYPE),
-                    qos=scaled_depth(name.qos, self.options.rate), panel=panel,
+                    qos=publisher_qos(name.qos, self.options.rate), panel=panel,
                 )
         with_messages = [r for r in routes.values() if self.bag.topics[r.topic].count]
         if all(r.skip_reason is not None for r in with_messages):

@@ -95,7 +95,7 @@ class ComparatorNode(Node):
         self.record = ComparisonRecord(self.session, bag, log, summary_path, name)
         self._outputs = {
             spec.name: self.create_publisher(
-                rclpy_class(spec.msgtype), spec.name, spec.qos.to_rclpy()
+                rclpy_class(spec.msgtype), spec.name, spec.qos.for_writer().to_rclpy()
             )
             for spec in contract.COMPARISON_TOPICS
         }

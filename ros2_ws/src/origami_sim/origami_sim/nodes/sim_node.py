@@ -80,7 +80,7 @@ class SimNode(Node):
         self._wall = Clock(clock_type=ClockType.STEADY_TIME)
         self.publishers_by_topic = {
             spec.name: self.create_publisher(
-                rclpy_class(spec.msgtype), spec.name, spec.qos.to_rclpy()
+                rclpy_class(spec.msgtype), spec.name, spec.qos.for_writer().to_rclpy()
             )
             for spec in (*contract.predicted_panel_topics(self.config.subject),
                          *contract.PREDICTED_TOPICS)

@@ -89,7 +89,9 @@ class ReplayNode(Node):
     def _contract_publisher(self, spec: contract.TopicSpec, wanted: bool) -> Any:
         if not wanted:
             return None
-        return self.create_publisher(rclpy_class(spec.msgtype), spec.name, spec.qos.to_rclpy())
+        return self.create_publisher(
+            rclpy_class(spec.msgtype), spec.name, spec.qos.for_writer().to_rclpy()
+        )
 
     def _on_parameters(self, changed: list[Parameter]) -> SetParametersResult:
         for parameter in changed:
