@@ -98,12 +98,6 @@ class FitSettings:
         f_scale: residual (in noise sigmas) beyond which the robust loss tempers outliers.
         starts: local least-squares runs, from the best screened candidates.
         screen: candidates screened (the a-priori start, then Latin-hypercube draws in the box).
-        rescreen: candidates per group of shared parameters (tape, preload, stop, ...) drawn
-            around the best local optimum, the rest held there; 0: none. A better one starts
-            another local run: the deployed stop's stiffness and damping trade against the
-            release offsets and Kapton damping, and a descent from the a-priori start can settle
-            in such a trade (cost 4185 against 1621 at the truth of the shipped campaign).
-        rescreen_rounds: at most this many re-screen + local-run rounds.
         max_nfev: residual evaluations per local run.
         diff_step: forward-difference step in the unit box.
         divergence_penalty: residual (sigmas) of a sample a diverged candidate did not reach.
@@ -120,8 +114,6 @@ class FitSettings:
     f_scale: float = 5.0
     starts: int = 2
     screen: int = 6
-    rescreen: int = 6
-    rescreen_rounds: int = 2
     max_nfev: int = 30
     diff_step: float = 1e-3
     divergence_penalty: float = 1e3
@@ -379,28 +371,6 @@ def _screen_points(problem: Problem, settings: FitSettings) -> np.ndarray:
     return np.array(pts)
 
 
-def _block_points(problem: Problem, z: np.ndarray, settings: FitSettings) -> tuple[np.ndarray,
-                                                                                  list[str]]:
-    """Latin-hypercube draws of each shared group's unknowns (in the box, away from its edges)
-    with every other unknown at ``z``; returns the points and the group of each."""
-    rng = np.random.default_rng(settings.seed + 1)
-    n = settings.rescreen
-    groups: dict[str, list[int]] = {}
-    for j, (p, owner) in enumerate(problem.columns):
-        if owner is None:
-            groups.setdefault(p.group, []).append(j)
-    pts, names = [], []
-    for group, cols in groups.items() if n else ():
-        lhs = (rng.permuted(np.tile(np.arange(n), (len(cols), 1)), axis=1).T
-               + rng.random((n, len(cols)))) / n
-        for row in lhs:
-            zc = z.copy()
-            zc[cols] = 0.05 + 0.9 * row
-            pts.append(zc)
-            names.append(group)
-    return np.array(pts), names
-
-
 def _robust_cost(r: np.ndarray, settings: FitSettings) -> float:
     """``least_squares``' cost of residuals ``r``: 0.5 f^2 sum rho((r/f)^2) for its loss."""
     f2 = settings.f_scale**2
@@ -472,36 +442,16 @@ def fit(
             r0 = fun(z)
         return ev.jacobian(z, r0)
 
-    def local_run(z0: np.ndarray, name: str) -> Any:
-        res = least_squares(fun, z0, jac=jac, bounds=(0.0, 1.0), loss=settings.loss,
+    for run, c in enumerate(order):
+        res = least_squares(fun, points[c], jac=jac, bounds=(0.0, 1.0), loss=settings.loss,
                             f_scale=settings.f_scale, max_nfev=settings.max_nfev,
                             x_scale="jac", method="trf")
-        runs.append((problem.to_x(z0), float(res.cost)))
-        say(f"local run {name}: cost {res.cost:.4g} after {res.nfev} evaluations"
+        runs.append((problem.to_x(points[c]), float(res.cost)))
+        say(f"local run {run + 1}/{len(order)}: cost {res.cost:.4g} after {res.nfev} evaluations"
             f" ({res.message})")
-        cache.clear()
-        return res
-
-    for run, c in enumerate(order):
-        res = local_run(points[c], f"{run + 1}/{len(order)}")
         if best is None or res.cost < best.cost:
             best = res
-    for round_ in range(settings.rescreen_rounds):
-        block, groups = _block_points(problem, best.x, settings)
-        if not len(block):
-            break
-        block_costs = _candidate_costs(ev, block)
-        c = int(np.argmin(block_costs))
-        if block_costs[c] >= best.cost:
-            say(f"re-screened {len(block)} candidates of the shared groups: none below the "
-                f"optimum's cost {best.cost:.4g}")
-            break
-        say(f"re-screened {len(block)} candidates of the shared groups: a {groups[c]} one has "
-            f"cost {block_costs[c]:.4g} < {best.cost:.4g}")
-        res = local_run(block[c], f"from the re-screen {round_ + 1}")
-        if res.cost >= best.cost:
-            break
-        best = res
+        cache.clear()
     x = problem.to_x(best.x)
     r, sims_best = ev.residuals(x)
     J = ev.jacobian(best.x, r)
