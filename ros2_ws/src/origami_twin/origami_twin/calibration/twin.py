@@ -28,6 +28,7 @@ from origami_sim.hinges.registry import load_hinge_model
 from origami_sim.hinges.tape_spring import TapeGeometry
 from origami_sim.model.prototype import BODIES, PrototypeModel, load_model
 from origami_sim.simulate import DivergenceError, SimOptions, Simulation
+from scipy.interpolate import CubicHermiteSpline
 
 from origami_twin.calibration.parameters import SPLINE_KNOTS_DEG
 from origami_twin.calibration.trials import CalibrationTrial, deployment_time
@@ -151,9 +152,10 @@ class EngineSettings:
         rtol: relative tolerance of the adaptive integrator (its atol is the simulator's).
         step: fixed RK4 step (s), with ``integrator="rk4"``; 0.5 ms breaks the engine's
             work-energy guard at a stiff (5000 N·m/rad) deployed stop, 0.25 ms keeps it.
-        output_rate: output grid of the engine (Hz); the states are interpolated linearly from it
-            onto the measured stamps (finer than the 100 Hz capture so the release offset acts
-            continuously).
+        output_rate: output grid of the engine (Hz); the states are interpolated from it onto
+            the measured stamps by cubic Hermite with the engine's rates (finer than the 100 Hz
+            capture so the release offset acts continuously; at 500 Hz within one noise sigma
+            of an 8x finer grid through the bounce on the stop, where linear was 14 sigmas off).
     """
 
     integrator: str = "adaptive"
@@ -207,10 +209,15 @@ def simulate_trial(
         error = f"{trial.name}: {exc}"
         traj = sim.trajectory()  # what was integrated before the divergence
     hs = traj.hinge_states()
+    rates = traj.hinge_rates()
     t_sim = traj.t + offset  # since the detected release
     inside = (trial.t >= t_sim[0]) & (trial.t <= t_sim[-1])
     for j, name in enumerate(contract.HINGE_STATES):
-        states[inside, j] = np.interp(trial.t[inside], t_sim, hs[name])
+        # Cubic Hermite with the engine's rates: straight lines between 2 ms outputs cut the
+        # corner of the bounce on the deployed stop (at the campaign's truth, linear at 500 Hz
+        # costs 1621 against 1408 at 2000 Hz), a systematic residual the fit trades against.
+        states[inside, j] = (CubicHermiteSpline(t_sim, hs[name], rates[name])(trial.t[inside])
+                             if t_sim.size > 1 else hs[name][0])
     # Clamped still before the true release.
     before = trial.t < t_sim[0]
     states[before] = np.array([hs[name][0] for name in contract.HINGE_STATES])
