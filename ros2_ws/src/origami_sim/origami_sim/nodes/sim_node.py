@@ -107,7 +107,8 @@ class SimNode(Node):
 
     def _create_subscriptions(self) -> None:
         """The measured inputs of ``initial_state:=measured``: the release, the hinge states
-        and the root pose, kept for the state at the release stamp."""
+        and the root pose, kept for the state at the release stamp (read with the backlog of
+        a stream that must not be lost: a starved node must still find that state)."""
         def on_release(sample: HingeStates) -> None:
             self.release = sample
             self._release_wall_s = self._wall_s()
@@ -118,7 +119,7 @@ class SimNode(Node):
             (contract.panel_pose_topic("P4", self.config.subject), self.root_history.append),
         ):
             self.create_subscription(rclpy_class(spec.msgtype), spec.name, _decoded(spec, store),
-                                     spec.qos.to_rclpy())
+                                     spec.qos.for_reader().to_rclpy())
 
     def _wall_s(self) -> float:
         return self._wall.now().nanoseconds / 1e9
