@@ -13,7 +13,8 @@ exists, the soak waits between runs (to measure a benchmark on a quiet machine w
 cutting a run short).
 
 Run: ``.venv/bin/python benchmarks/soak.py [--runs 20] [--busy 2] [--log out/soak.jsonl]``.
-Ends with ``soak: runs=<n> passed=<p> failed=<f> busy=<b> mean_wall_s=<s> commit=<sha>``.
+Ends with ``soak: runs=<n> passed=<p> failed=<f> busy=<b> mean_wall_s=<s> commit=<sha>[,<sha>...]``
+(each run records the commit it ran, read when it starts).
 """
 
 from __future__ import annotations
@@ -73,7 +74,6 @@ def main() -> int:
     args.log.parent.mkdir(parents=True, exist_ok=True)
     log_dir = args.log.with_suffix("")
     log_dir.mkdir(exist_ok=True)
-    commit = _commit()
     results = []
     for index in range(1, args.runs + 1):
         while args.pause_file.exists():
@@ -81,6 +81,7 @@ def main() -> int:
         spinners = [multiprocessing.Process(target=_spin, daemon=True) for _ in range(args.busy)]
         for spinner in spinners:
             spinner.start()
+        commit = _commit()  # per run: the clone may be updated between runs (git pull)
         try:
             result = _one_run(index, log_dir)
         finally:
@@ -95,8 +96,9 @@ def main() -> int:
               f"{result['summary']}", flush=True)
     passed = sum(r["rc"] == 0 for r in results)
     mean_wall = sum(r["wall_s"] for r in results) / max(len(results), 1)
+    commits = ",".join(dict.fromkeys(r["commit"] for r in results))  # in order, each once
     print(f"soak: runs={len(results)} passed={passed} failed={len(results) - passed} "
-          f"busy={args.busy} mean_wall_s={mean_wall:.0f} commit={commit}")
+          f"busy={args.busy} mean_wall_s={mean_wall:.0f} commit={commits}")
     return 0 if passed == len(results) else 1
 
 
