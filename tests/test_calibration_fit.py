@@ -140,19 +140,12 @@ def test_the_residual_model_is_converged_in_its_output_rate_through_the_bounce(
     stop, where straight lines between the outputs cut the corner by up to 14 noise sigmas (a
     systematic residual the fit traded against the stop); the cubic Hermite with the engine's
     rates agrees with an eight times finer grid within one sigma in every state."""
+    from origami_twin.calibration.run import TRUTH_KEYS
     from origami_twin.calibration.twin import EngineSettings
 
     truth = base.truth
     values = {**{n: p.nominal for n, p in CATALOGUE.items()},
-              "tape_modulus_scale": truth["tape_stiffness_scale"],
-              "tape_peak_to_steady": truth["tape_peak_to_steady"],
-              "damping_4_3": truth["fold_4_3_damping_n_m_s_per_rad"],
-              "damping_kapton": truth["kapton_damping_n_m_s_per_rad"],
-              "initial_fold": truth["initial_fold_rad"],
-              "preload_onset": truth["closure_preload_from_rad"],
-              "preload_stiffness": truth["closure_preload_stiffness_n_m_per_rad"],
-              "stop_stiffness": truth["stop_stiffness_n_m_per_rad"],
-              "stop_damping": truth["stop_damping_n_m_s_per_rad"],
+              **{n: float(truth[key]) for n, key in TRUTH_KEYS.items() if key in truth},
               "release_offset": truth["release_time_s"] - base.release_s}
     coarse, fine = (simulate_trial(base, values, "tape_spring", 0.8,
                                    settings=EngineSettings(output_rate=rate)).states

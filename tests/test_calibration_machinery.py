@@ -117,8 +117,8 @@ def test_leave_one_out_transfer_and_posterior_bands(trials) -> None:
 
 @pytest.mark.parametrize("loss", ["linear", "soft_l1", "huber", "cauchy", "arctan"])
 def test_candidates_are_ranked_by_the_cost_least_squares_minimises(loss: str) -> None:
-    """The screening's and re-screening's cost is the one ``least_squares`` reports, so a
-    candidate is compared with a local optimum on one scale (robust loss, f_scale, priors)."""
+    """The screening ranks its candidates by the cost ``least_squares`` reports, so they are
+    ranked on the scale the local runs minimise (robust loss, f_scale, priors)."""
     from scipy.optimize import least_squares
 
     rng = np.random.default_rng(1)

@@ -148,12 +148,14 @@ def test_a_comparator_frozen_mid_replay_still_records_every_message(
         os.kill(comparator.pid, signal.SIGCONT)
     assert replay.wait(timeout=120) == 0, ros_graph.log("replay")  # its end waits for acks
     assert ros_graph.interrupt(comparator, signal.SIGINT) == 0, ros_graph.log("comparator")
-    source = read_samples(SHIPPED_BAG, [P1, contract.MARKERS.name])
-    expected: dict[str, list[int]] = {}
-    for topic, _, sample in source:
-        expected.setdefault(topic, []).append(sample.stamp_ns)
-    recorded: dict[str, list[int]] = {}
-    for topic, _, sample in read_samples(out / "comparison_bag", list(expected)):
-        recorded.setdefault(topic, []).append(sample.stamp_ns)
+    def stamps_by_topic(bag: Path) -> dict[str, list[int]]:
+        by_topic: dict[str, list[int]] = {}
+        for topic, _, sample in read_samples(bag, [P1, contract.MARKERS.name]):
+            by_topic.setdefault(topic, []).append(sample.stamp_ns)
+        return by_topic
+
+    expected = stamps_by_topic(SHIPPED_BAG)
+    recorded = stamps_by_topic(out / "comparison_bag")
+    assert len(expected) == 2
     for topic, stamps in expected.items():
         assert recorded.get(topic) == stamps, (topic, len(recorded.get(topic, [])), len(stamps))

@@ -86,15 +86,16 @@ class QosSpec:
     def for_reader(self) -> QosSpec:
         """This QoS with the history of a reader that must not lose the stream
         (:data:`BACKLOG_DEPTH`; matching is unchanged)."""
-        return QosSpec(self.reliable, self.transient_local, max(self.depth, BACKLOG_DEPTH))
+        return self._with_backlog()
 
     def for_writer(self) -> QosSpec:
         """This QoS with the history of a writer whose stream must reach a slow reader whole:
         a reliable KEEP_LAST writer overwrites what a reader has not yet acknowledged once its
         history is full, so a stream's writer keeps :data:`BACKLOG_DEPTH` too. A latched topic
         keeps its depth: a late joiner gets what it latches, not a backlog."""
-        if self.transient_local:
-            return self
+        return self if self.transient_local else self._with_backlog()
+
+    def _with_backlog(self) -> QosSpec:
         return QosSpec(self.reliable, self.transient_local, max(self.depth, BACKLOG_DEPTH))
 
     def to_rclpy(self) -> Any:

@@ -324,18 +324,18 @@ def _completed(futures: Sequence[Future]) -> Iterator[Future]:
     with _deferred_sigint() as interrupted:
         for future in futures:
             future.add_done_callback(finished.put)  # called on Dask's callback thread
-        for _ in range(len(futures)):
-            while True:
-                if interrupted.is_set():
-                    raise KeyboardInterrupt
-                try:
-                    future = finished.get(timeout=INTERRUPT_POLL_S)
-                    break
-                except queue.Empty:
-                    continue
+        remaining = len(futures)
+        while True:
+            if interrupted.is_set():  # also one that came while the caller handled the last
+                raise KeyboardInterrupt
+            if not remaining:
+                return
+            try:
+                future = finished.get(timeout=INTERRUPT_POLL_S)
+            except queue.Empty:
+                continue
+            remaining -= 1
             yield future
-        if interrupted.is_set():
-            raise KeyboardInterrupt
 
 
 def run_jobs(

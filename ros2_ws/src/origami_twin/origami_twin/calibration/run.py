@@ -61,16 +61,21 @@ class Calibration:
     summary: dict[str, Any] = field(default_factory=dict)
 
 
+TRUTH_KEYS = {"tape_modulus_scale": "tape_stiffness_scale",
+              "tape_peak_to_steady": "tape_peak_to_steady",
+              "damping_4_3": "fold_4_3_damping_n_m_s_per_rad",
+              "damping_kapton": "kapton_damping_n_m_s_per_rad", "initial_fold": "initial_fold_rad",
+              "preload_onset": "closure_preload_from_rad",
+              "preload_stiffness": "closure_preload_stiffness_n_m_per_rad",
+              "stop_angle": "stop_angle_rad", "stop_stiffness": "stop_stiffness_n_m_per_rad",
+              "stop_damping": "stop_damping_n_m_s_per_rad",
+              "offload_line_length": "offload_line_length_m"}
+"""Catalogue parameter -> its key (SI) in a synthetic trial's ``truth.yaml``. The release offset
+is the truth's ``release_time_s`` minus the detected release; the tapes' pre-buckling scale is 1."""
+
+
 def truth_check(result: FitResult, unc: Uncertainty) -> list[dict[str, Any]]:
     """For synthetic trials: each identifiable estimate against its truth (inside 2 sigma?)."""
-    names = {"tape_modulus_scale": "tape_stiffness_scale", "tape_peak_to_steady": "tape_peak_to_steady",
-             "damping_4_3": "fold_4_3_damping_n_m_s_per_rad",
-             "damping_kapton": "kapton_damping_n_m_s_per_rad", "initial_fold": "initial_fold_rad",
-             "preload_onset": "closure_preload_from_rad",
-             "preload_stiffness": "closure_preload_stiffness_n_m_per_rad",
-             "stop_angle": "stop_angle_rad", "stop_stiffness": "stop_stiffness_n_m_per_rad",
-             "stop_damping": "stop_damping_n_m_s_per_rad",
-             "offload_line_length": "offload_line_length_m"}
     rows = []
     pb = result.problem
     for e, (_, owner) in zip(unc.estimates, pb.columns, strict=True):
@@ -82,8 +87,8 @@ def truth_check(result: FitResult, unc: Uncertainty) -> list[dict[str, Any]]:
                 truth = float(t.truth["release_time_s"]) - t.release_s
             elif e.name == "tape_prebuckling_scale" and "tape_stiffness_scale" in t.truth:
                 truth = 1.0  # the truth tapes' pre-buckling stiffness is the default E I / L
-            elif e.name in names and names[e.name] in t.truth:
-                truth = float(t.truth[names[e.name]])
+            elif e.name in TRUTH_KEYS and TRUTH_KEYS[e.name] in t.truth:
+                truth = float(t.truth[TRUTH_KEYS[e.name]])
             else:
                 continue
             inside = None if e.sigma is None else bool(abs(e.value - truth) <= 2 * e.sigma)
