@@ -11,7 +11,6 @@ import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
 import pytest
 import yaml
 from origami_sim.hinges.registry import load_hinge_model
@@ -28,6 +27,34 @@ pytestmark = pytest.mark.timeout(900)
 
 def _doc(key: str, folder: Path = SHIPPED) -> dict:
     return yaml.safe_load((folder / key / three_twins.FILE).read_text())
+
+
+def _quantity(value: object) -> tuple[float, str] | None:
+    """``"3810.02 N*m/rad"`` -> ``(3810.02, "N*m/rad")``; None for anything else."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+        return None
+    number, _, unit = str(value).partition(" ")
+    try:
+        return float(number), unit
+    except ValueError:
+        return None
+
+
+def _assert_same_document(made: object, shipped: object, where: str) -> None:
+    """Equal structure, keys, units and strings; numbers equal to a relative 1 %."""
+    if isinstance(shipped, dict):
+        assert isinstance(made, dict) and made.keys() == shipped.keys(), where
+        for key in shipped:
+            _assert_same_document(made[key], shipped[key], f"{where}.{key}")
+    elif isinstance(shipped, list):
+        assert isinstance(made, list) and len(made) == len(shipped), where
+        for index, (a, b) in enumerate(zip(made, shipped, strict=True)):
+            _assert_same_document(a, b, f"{where}[{index}]")
+    elif (b := _quantity(shipped)) is not None and (a := _quantity(made)) is not None:
+        assert a[1] == b[1], (where, made, shipped)
+        assert a[0] == pytest.approx(b[0], rel=1e-2, abs=1e-12), (where, made, shipped)
+    else:
+        assert made == shipped, (where, made, shipped)
 
 
 def test_the_shipped_twins_carry_the_provenance_of_the_shipped_bags() -> None:
@@ -97,7 +124,7 @@ def test_the_three_twins_table_and_recording(tmp_path: Path) -> None:
 
 
 @pytest.mark.slow
-@pytest.mark.timeout(900)  # about 70 s on two Dask workers (a joint fit of five trials)
+@pytest.mark.timeout(900)  # about 2 min on two Dask workers (a joint fit of five trials)
 def test_the_shipped_twins_are_what_the_documented_command_makes_now(tmp_path: Path) -> None:
     out = tmp_path / "cup_down_01"
     # The documented command in its own process (its Dask cluster's processes end with it).
@@ -106,12 +133,17 @@ def test_the_shipped_twins_are_what_the_documented_command_makes_now(tmp_path: P
                            "--workers", "2"], capture_output=True, text=True, timeout=850,
                           check=False)
     assert done.returncode == 0, done.stderr[-2000:]
+    # The same fit, not the same last digits: numba compiles for the host CPU, whose vector width
+    # changes the rounding, and least_squares stops within its xtol of the optimum. So each
+    # parameter agrees to 1 % of its own sigma (a poorly determined one, such as the Kapton
+    # damping at sigma/value = 0.5, moves the most), every number the laws derive from them to
+    # a relative 1 %, and keys, units and strings exactly.
     for key in ("leave_one_out", "self_fit"):
         made, shipped = _doc(key, out), _doc(key)
         for part in ("laws", "other_folds", "lab_loads", "trial_start"):
-            assert made[part] == shipped[part], (key, part)
+            _assert_same_document(made[part], shipped[part], f"{key}.{part}")
         for a, b in zip(made["parameters"], shipped["parameters"], strict=True):
             assert a["parameter"] == b["parameter"]
-            np.testing.assert_allclose(a["value"], b["value"], rtol=1e-9)
+            assert abs(a["value"] - b["value"]) <= 0.01 * b["sigma"], (key, a, b)
         assert [(t["name"], t["sha256"]) for t in made["provenance"]["trials"]] == [
             (t["name"], t["sha256"]) for t in shipped["provenance"]["trials"]]

@@ -7,45 +7,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 229559286116.15085 Pa
+  youngs_modulus: 195412056420.94873 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.2463045042877136 N*m
-  peak_moment_opposite: 0.4574226508200397 N*m
-  linear_stiffness: 12.650673197417573 N*m/rad
+  peak_moment_equal: 0.13624199573901583 N*m
+  peak_moment_opposite: 0.2530208492296009 N*m
+  linear_stiffness: 10.768869804578209 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 3810.022329459296 N*m/rad
-  damping: 3.135491692271493 N*m*s/rad
+  stiffness: 2047.5925352462596 N*m/rad
+  damping: 1.5218064245697758 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.0032704635547098136 N*m*s/rad
+    theta1: 0.004302091665240639 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.0618725927187636 rad
-  stiffness: 41.20659324335435 N*m/rad
+  stop: -3.0550722320469856 rad
+  stiffness: 30.90670499148867 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 0.0008093385952526539 N*m*s/rad
+      theta1: 0.0011685167536315917 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 0.0008093385952526539 N*m*s/rad
+      theta1: 0.0011685167536315917 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 0.0008093385952526539 N*m*s/rad
+      theta1: 0.0011685167536315917 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -60,7 +60,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-18T00:37:39+00:00'
+  created_utc: '2026-12-24T02:00:14+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -90,225 +90,225 @@ provenance:
 parameters:
 - parameter: tape_peak_to_steady
   unit: '1'
-  value: 3.813348567189946
-  sigma: 0.22632959669197802
+  value: 2.4779278556771223
+  sigma: 0.011957887068817334
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_onset
   unit: deg
-  value: 175.432376969564
-  sigma: 0.05166637814076552
+  value: 175.04274500390437
+  sigma: 0.0006312154364617858
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_stiffness
   unit: N*m/rad
-  value: 41.20659324335435
-  sigma: 2.8395352614990474
+  value: 30.90670499148867
+  sigma: 0.045233776775722205
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_stiffness
   unit: N*m/rad
-  value: 3810.022329459296
-  sigma: 609.9779867354449
+  value: 2047.5925352462596
+  sigma: 4.472731107353482
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_damping
   unit: N*m*s/rad
-  value: 3.135491692271493
-  sigma: 0.32139416720192676
+  value: 1.5218064245697758
+  sigma: 0.002027689353880411
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_02]
   unit: '1'
-  value: 1.1191314872096347
-  sigma: 0.05309649348575445
+  value: 0.8617550992967986
+  sigma: 0.00046333994339212316
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_02]
   unit: N*mm*s/rad
-  value: 2.920695300523554
-  sigma: 0.6433413914443313
+  value: 3.5858704869213773
+  sigma: 0.015468765136164127
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_02]
   unit: N*mm*s/rad
-  value: 1.029021141173533
-  sigma: 0.3733716748220219
+  value: 1.1234649799709762
+  sigma: 0.006639884306927036
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_02]
   unit: deg
-  value: 178.75660637238457
-  sigma: 0.08320682211279905
+  value: 178.77340899970164
+  sigma: 0.0028828490948663616
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_02]
   unit: ms
-  value: -7.589290475642038
-  sigma: 1.5005946114811033
+  value: -1.02226869944997
+  sigma: 0.045576623312765296
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_03]
   unit: '1'
-  value: 1.0014261631738943
-  sigma: 0.0458354189200785
+  value: 0.9378250258557774
+  sigma: 0.0006169789626729297
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_03]
   unit: N*mm*s/rad
-  value: 2.481994206055484
-  sigma: 0.6672042302175001
+  value: 5.15079962809751
+  sigma: 0.020294080355742865
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_03]
   unit: N*mm*s/rad
-  value: 0.6917801140041666
-  sigma: 0.3671946186149368
+  value: 0.7661670055684621
+  sigma: 0.009179861401564435
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_03]
   unit: deg
-  value: 178.57460460295914
-  sigma: 0.0794410409316614
+  value: 178.652070099103
+  sigma: 0.0027087514867077723
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_03]
   unit: ms
-  value: -0.4752874757053688
-  sigma: 1.5667750130366405
+  value: -1.0544458621761996
+  sigma: 0.051459646904391004
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_01]
   unit: '1'
-  value: 1.1477964305807542
-  sigma: 0.049482311963722526
+  value: 0.9770602821047436
+  sigma: 0.0006399908060839159
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_01]
   unit: N*mm*s/rad
-  value: 3.2704635547098135
-  sigma: 0.6231498893471987
+  value: 4.3020916652406385
+  sigma: 0.014918098831102112
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_01]
   unit: N*mm*s/rad
-  value: 0.8093385952526538
-  sigma: 0.4926870946154185
+  value: 1.1685167536315917
+  sigma: 0.008176812904867947
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_01]
   unit: deg
-  value: 175.87649973505893
-  sigma: 0.06473205718519565
+  value: 176.05095639733406
+  sigma: 0.001278146024907968
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_01]
   unit: ms
-  value: -10.009785593961698
-  sigma: 3.59448585376114
+  value: -1.8107875594193732
+  sigma: 0.08628473630524028
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_02]
   unit: '1'
-  value: 0.9866869316103466
-  sigma: 0.04134011347666951
+  value: 0.9400990452505862
+  sigma: 0.0005213264498055698
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_02]
   unit: N*mm*s/rad
-  value: 2.194482144321637
-  sigma: 0.5637106401913662
+  value: 4.420872069075161
+  sigma: 0.013446885415693305
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_02]
   unit: N*mm*s/rad
-  value: 0.5424996545144046
-  sigma: 0.39571812902828785
+  value: 1.030476982192911
+  sigma: 0.006196001647068576
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_02]
   unit: deg
-  value: 176.45094539600888
-  sigma: 0.049863144090566684
+  value: 176.52333446320696
+  sigma: 0.001282006472390785
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_02]
   unit: ms
-  value: 0.04800436026099891
-  sigma: 2.103137705581418
+  value: -1.0886537525424191
+  sigma: 0.06573600766576451
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_03]
   unit: '1'
-  value: 1.0636033583095879
-  sigma: 0.05004186532581113
+  value: 1.051143258167434
+  sigma: 0.0005982378980588679
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_03]
   unit: N*mm*s/rad
-  value: 2.8866699297839373
-  sigma: 0.5342551720727534
+  value: 4.107499864195169
+  sigma: 0.016942406613695445
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_03]
   unit: N*mm*s/rad
-  value: 0.8985678626802217
-  sigma: 0.38582050738305435
+  value: 1.003807213344243
+  sigma: 0.007868300984258818
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_03]
   unit: deg
-  value: 177.62690811819542
-  sigma: 0.055892778000757586
+  value: 177.58743859546325
+  sigma: 0.0019914366613245395
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_03]
   unit: ms
-  value: -3.7784385331972867
-  sigma: 1.5380578620779664
+  value: -0.39086220002007566
+  sigma: 0.0535489242400497
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.069623997259713 rad
-  release_offset: -0.0100097855939617 s
+  initial_fold: 3.0726688404184537 rad
+  release_offset: -0.0018107875594193731 s
 fit:
-  cost: 1336171.3817847506
-  reduced_chi2: 781.0623562213169
+  cost: 1110.9444407754254
+  reduced_chi2: 1.2425411946429907
   dof: 1858
   sigma_includes_fixed: []
-  simulations: 235
+  simulations: 6380
   penalised_candidates: 0
-  wall_s: 130.42659578699386
+  wall_s: 117.76866661700001
   engine:
     integrator: adaptive
     rtol: 1.0e-08
@@ -317,46 +317,46 @@ fit:
   trials:
   - trial: cup_down_02
     orientation: cup_down
-    theta1_rmse_deg: 15.795183108162947
+    theta1_rmse_deg: 0.04515223707018091
     deploy_measured_s: 0.5589657044781837
-    deploy_predicted_s: 0.49380819402512927
-    deploy_error_ms: -65.15751045305446
+    deploy_predicted_s: 0.5590052508687118
+    deploy_error_ms: 0.03954639052805575
     overshoot_measured_deg: -0.556476109670727
-    overshoot_predicted_deg: -0.9177032484827599
-    position_rmse_mm: 15.815959367253294
+    overshoot_predicted_deg: -0.5930054629109294
+    position_rmse_mm: 0.11945832616848644
   - trial: cup_down_03
     orientation: cup_down
-    theta1_rmse_deg: 8.402400737157668
+    theta1_rmse_deg: 0.03649114036409946
     deploy_measured_s: 0.5538336291864032
-    deploy_predicted_s: 0.5188684420252841
-    deploy_error_ms: -34.96518716111907
+    deploy_predicted_s: 0.5538024904709665
+    deploy_error_ms: -0.031138715436695996
     overshoot_measured_deg: -0.8012380735788553
-    overshoot_predicted_deg: -0.9949616391968498
-    position_rmse_mm: 8.653913469424122
+    overshoot_predicted_deg: -0.8599790466072357
+    position_rmse_mm: 0.10662812762170143
   - trial: cup_up_01
     orientation: cup_up
-    theta1_rmse_deg: 6.597889900519599
+    theta1_rmse_deg: 0.033116960225141184
     deploy_measured_s: 0.7866284638343642
-    deploy_predicted_s: 0.75143926716599
-    deploy_error_ms: -35.18919666837428
+    deploy_predicted_s: 0.786570643880884
+    deploy_error_ms: -0.057819953480198194
     overshoot_measured_deg: -0.7310814309194362
-    overshoot_predicted_deg: -0.9937257387524364
-    position_rmse_mm: 6.804963484556041
+    overshoot_predicted_deg: -0.7310108884579726
+    position_rmse_mm: 0.10715026414906637
   - trial: cup_up_02
     orientation: cup_up
-    theta1_rmse_deg: 4.27363027709494
+    theta1_rmse_deg: 0.03166346735045005
     deploy_measured_s: 0.7426215794346371
-    deploy_predicted_s: 0.7237860859243815
-    deploy_error_ms: -18.835493510255596
+    deploy_predicted_s: 0.7426292719109359
+    deploy_error_ms: 0.00769247629872627
     overshoot_measured_deg: -0.5436702662828753
-    overshoot_predicted_deg: -0.6564159340926987
-    position_rmse_mm: 4.463397169096425
+    overshoot_predicted_deg: -0.537455499461327
+    position_rmse_mm: 0.09583665482938815
   - trial: cup_up_03
     orientation: cup_up
-    theta1_rmse_deg: 5.766959851511699
+    theta1_rmse_deg: 0.03765731438888387
     deploy_measured_s: 0.6097686339193608
-    deploy_predicted_s: 0.5908761285862989
-    deploy_error_ms: -18.89250533306186
+    deploy_predicted_s: 0.609764960335115
+    deploy_error_ms: -0.003673584245800221
     overshoot_measured_deg: -0.9341262532049552
-    overshoot_predicted_deg: -0.9946487654867991
-    position_rmse_mm: 5.987377206017506
+    overshoot_predicted_deg: -0.9767978885343687
+    position_rmse_mm: 0.09441628265651807

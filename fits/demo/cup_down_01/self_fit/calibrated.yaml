@@ -6,45 +6,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 206501224568.07068 Pa
+  youngs_modulus: 202906510545.8348 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.22156447082828787 N*m
-  peak_moment_opposite: 0.4114768743953918 N*m
-  linear_stiffness: 11.379977482398186 N*m/rad
+  peak_moment_equal: 0.14146715638493554 N*m
+  peak_moment_opposite: 0.26272471900059463 N*m
+  linear_stiffness: 11.181878102046953 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 3810.022329459296 N*m/rad
-  damping: 3.135491692271493 N*m*s/rad
+  stiffness: 2047.5925352462596 N*m/rad
+  damping: 1.5218064245697758 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.004000250810131756 N*m*s/rad
+    theta1: 0.0044078570486004096 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.0618725927187636 rad
-  stiffness: 41.20659324335435 N*m/rad
+  stop: -3.0550722320469856 rad
+  stiffness: 30.90670499148867 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 0.0010968454950729865 N*m*s/rad
+      theta1: 0.0008652877518763333 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 0.0010968454950729865 N*m*s/rad
+      theta1: 0.0008652877518763333 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 0.0010968454950729865 N*m*s/rad
+      theta1: 0.0008652877518763333 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -56,7 +56,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-18T00:38:32+00:00'
+  created_utc: '2026-12-24T02:00:19+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -70,45 +70,45 @@ provenance:
 parameters:
 - parameter: tape_modulus_scale
   unit: '1'
-  value: 1.0325061228403534
-  sigma: 0.07696539529659983
+  value: 1.014532552729174
+  sigma: 0.000599434870821124
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3
   unit: N*mm*s/rad
-  value: 4.000250810131756
-  sigma: 0.7062919817033829
+  value: 4.40785704860041
+  sigma: 0.0210158542511059
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton
   unit: N*mm*s/rad
-  value: 1.0968454950729865
-  sigma: 0.6003765302801066
+  value: 0.8652877518763332
+  sigma: 0.009330192673944623
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_01]
   unit: deg
-  value: 178.88460463114822
-  sigma: 0.10530310760544316
+  value: 178.99585436677035
+  sigma: 0.003931340273487494
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_01]
   unit: ms
-  value: 3.206961896101451
-  sigma: 1.1720183727328077
+  value: -0.4286000330850463
+  sigma: 0.03775381267457567
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.122125331941833 rad
-  release_offset: 0.003206961896101451 s
+  initial_fold: 3.1240670061204123 rad
+  release_offset: -0.0004286000330850463 s
 fit:
-  cost: 76610.41769747042
-  reduced_chi2: 223.7844323757145
+  cost: 193.44777715303798
+  reduced_chi2: 1.244602719444967
   dof: 323
   sigma_includes_fixed:
   - tape_peak_to_steady
@@ -116,9 +116,9 @@ fit:
   - preload_stiffness
   - stop_stiffness
   - stop_damping
-  simulations: 78
+  simulations: 122
   penalised_candidates: 0
-  wall_s: 42.41892817799817
+  wall_s: 3.867095527999936
   engine:
     integrator: adaptive
     rtol: 1.0e-08
@@ -127,10 +127,10 @@ fit:
   trials:
   - trial: cup_down_01
     orientation: cup_down
-    theta1_rmse_deg: 4.576940698128647
+    theta1_rmse_deg: 0.0397599586031022
     deploy_measured_s: 0.5166396084371535
-    deploy_predicted_s: 0.5167255259268998
-    deploy_error_ms: 0.08591748974628999
+    deploy_predicted_s: 0.516689445759992
+    deploy_error_ms: 0.049837322838475195
     overshoot_measured_deg: -0.4299791789165715
-    overshoot_predicted_deg: -0.6708445834477009
-    position_rmse_mm: 4.92535207592397
+    overshoot_predicted_deg: -0.48024584485749655
+    position_rmse_mm: 0.11206120031427769

@@ -18,7 +18,7 @@ position RMSE (mm). :func:`format_table` prints them, :func:`record_rerun` write
 ``twins.rrd`` (one palette colour per twin), :func:`write_json` ``twins.json``.
 
 The two calibrated files are shipped for the default trial, in
-``fits/demo/<trial>/{leave_one_out,self_fit}/calibrated.yaml`` (about 70 s on two Dask workers;
+``fits/demo/<trial>/{leave_one_out,self_fit}/calibrated.yaml`` (about 2 min on two Dask workers;
 the suite checks that they are what this command makes now), made by::
 
     python -m origami_twin.calibration.three_twins --trial bags/cup_down_01 --bags bags \\
@@ -53,13 +53,14 @@ from origami_twin.calibration.twin import SimulatedTrial, apriori_trial, simulat
 from origami_twin.calibration.validation import TrialMetrics, trial_metrics
 from origami_twin.execution import ClusterSettings, ExecutionError
 
-DEMO_SETTINGS = FitSettings(screen=1, starts=1, max_nfev=5, margin_s=0.25)
+DEMO_SETTINGS = FitSettings(screen=1, starts=1, max_nfev=200, margin_s=0.25)
 """The leave-one-out fit of the shipped demo calibration: one local run from the a-priori
-start, stopped after a few evaluations so that a fresh joint fit of five trials stays about a
-minute. It is NOT converged: it shows the drop from the a-priori residuals, not the
-calibration's best (``benchmarks/calibration.py`` measures that)."""
-DEMO_SELF_SETTINGS = FitSettings(screen=2, starts=1, max_nfev=15, margin_s=0.25)
-"""The self-fit of the demo (five unknowns of one trial: each evaluation is cheap)."""
+start, run to least_squares' own tolerance (``xtol``; about 120 evaluations), so the shipped
+file is a property of the bags and not of where a budget cut the path (a cut fit lands on
+other digits on a CPU of another vector width). ``benchmarks/calibration.py`` measures the
+multi-start calibration."""
+DEMO_SELF_SETTINGS = FitSettings(screen=2, starts=1, max_nfev=200, margin_s=0.25)
+"""The self-fit of the demo (five unknowns of one trial), likewise run to convergence."""
 TWINS: dict[str, tuple[str, palette.RGB]] = {
     "a_priori": ("a-priori", palette.A_PRIORI),
     "leave_one_out": ("leave-one-out", palette.CALIBRATED),
