@@ -75,15 +75,20 @@ class DeploymentTracker:
         """Interpolated instant theta1 first came within the threshold (ns, bag clock)."""
         self.peak_ns: int | None = None
         self.peak_theta1_rad = math.nan
-        self.frame_period_ns = math.nan
-        """Median spacing of the samples (ns): the resolution of the deployment instant."""
         self.shorter_than_frame = False
         """The first stay within the band lasted less than one frame period."""
         self._gaps: list[int] = []
+        """Spacings of the first 101 samples (ns), for :attr:`frame_period_ns`."""
         self._direction = 0.0
         self._previous: tuple[int, float] | None = None
         self._left_ns: float | None = None
         self._peak_progress = -math.inf
+
+    @property
+    def frame_period_ns(self) -> float:
+        """Median spacing of the first samples (ns): the resolution of the deployment instant
+        (NaN before two samples). Computed when read, not per sample: a sweep row feeds 750."""
+        return float(np.median(self._gaps)) if self._gaps else math.nan
 
     def add(self, stamp_ns: int, theta1_rad: float) -> None:
         """Feed one sample (stamps increasing)."""
@@ -99,7 +104,6 @@ class DeploymentTracker:
             )
         if self._previous is not None and len(self._gaps) < 101:
             self._gaps.append(stamp_ns - self._previous[0])
-            self.frame_period_ns = float(np.median(self._gaps))
         band = s.deployment_threshold_rad
         if self.deployed_ns is None:
             self.deployed_ns = self._crossing(stamp_ns, offset)

@@ -238,6 +238,18 @@ def load_model(path: str | Path | None = None, **overrides: float) -> PrototypeM
     except (OSError, UnicodeDecodeError, yaml.YAMLError, RecursionError) as exc:
         reason = " ".join(str(exc).split()) or type(exc).__name__
         raise ModelFileError(f"{source}: cannot read model file: {reason}") from exc
+    return model_from_document(doc, source, **overrides)
+
+
+def model_from_document(doc: Any, source: Path, **overrides: float) -> PrototypeModel:
+    """Validate a parsed model document, as :func:`load_model` does for a file's.
+
+    For a document built in memory (a sweep's model file with its row's values assigned):
+    ``source`` names the file it came from in every message.
+
+    Raises:
+        ModelFileError: As :func:`load_model`, for the document's content.
+    """
     try:
         model = _parse_model(doc, source, dict(overrides))
     except ModelFileError:

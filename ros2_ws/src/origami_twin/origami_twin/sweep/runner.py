@@ -26,8 +26,6 @@ from __future__ import annotations
 import copy
 import dataclasses
 import functools
-import hashlib
-import tempfile
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -40,7 +38,13 @@ from origami_sim.ensemble import Ensemble
 from origami_sim.hinges.base import HingeModel
 from origami_sim.hinges.loader import HingeFileError, law_from_spec
 from origami_sim.model.assembly import preset_request
-from origami_sim.model.prototype import DEFAULT_MODEL, ModelFileError, PrototypeModel, load_model
+from origami_sim.model.prototype import (
+    DEFAULT_MODEL,
+    ModelFileError,
+    PrototypeModel,
+    load_model,
+    model_from_document,
+)
 from origami_sim.simulate import DivergenceError, SimOptions, Simulation, Trajectory
 
 from origami_twin.sweep.design import Run
@@ -74,15 +78,7 @@ def build_model(path: str | None, overrides: Overrides) -> PrototypeModel:
     doc = _model_doc(source)
     for key, value in overrides:
         doc = assign(doc, key, value)
-    text = yaml.dump(doc, Dumper=yaml.CSafeDumper, sort_keys=False)
-    folder = Path(tempfile.gettempdir()) / "origami_sweep_models"
-    folder.mkdir(exist_ok=True)
-    target = folder / f"{hashlib.sha256(text.encode()).hexdigest()[:16]}.yaml"
-    if not target.exists():  # content-addressed: a concurrent writer writes the same bytes
-        tmp = target.with_suffix(f".{time.perf_counter_ns()}.tmp")
-        tmp.write_text(text)
-        tmp.replace(target)
-    return load_model(target)
+    return model_from_document(doc, Path(source))  # validated as the file would be
 
 
 @functools.lru_cache(maxsize=64)
