@@ -43,6 +43,14 @@ def test_diverging_and_impossible_points_are_rows_with_reasons() -> None:
     assert 0.0 < ok["deployment_time_s"] < DURATION
 
 
+def test_a_swept_model_is_validated_as_its_file_would_be() -> None:
+    rows = _grid(**{"model.parts.panel_mass_kg.P3": {"values": [-1.0, 0.36]}})
+    by = {r["model.parts.panel_mass_kg.P3"]: r for r in rows}
+    assert by[-1.0]["status"] == "invalid"
+    assert "prototype.yaml" in by[-1.0]["reason"] and "mass" in by[-1.0]["reason"]
+    assert by[0.36]["status"] == "ok"
+
+
 def test_base_point_metrics_match_the_run_api() -> None:
     (row,) = _grid(**{"initial.fold_4_3/theta1": {"unit": "deg", "values": [-179.0]}})
     traj = simulate("cup_down", options=SimOptions(duration=DURATION, integrator="adaptive"))
