@@ -8,6 +8,8 @@ Measures, on an embedded local cluster (the default of ``origami_sweep``):
    Target: 1,000 runs <= 20 s on this 2-core machine with the engine at its speed target.
 2. **Efficiency 1 -> 2 workers**: the same ``--scaling-runs`` rows on a 1-worker and on a
    2-worker cluster (cluster start excluded), ``efficiency_2w = T1 / (2 T2)``. Target >= 85 %.
+   256 rows by default (about 9 s on one worker): with 64 (1.3 s on two workers) a 0.1 s
+   hiccup moved the ratio by 7 %, and five quiet runs read 0.83..0.94.
 3. **Per-task overhead**: ``--overhead-tasks`` empty tasks through :func:`map_jobs` on the
    2-worker cluster, wall time per task (submit, schedule, run, gather, progress bar), and the
    overhead of the headline sweep: wall time beyond ``sum(run_wall_s) / workers``, per task.
@@ -52,7 +54,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--runs", type=int, default=1000, help="rows of the headline sweep")
     parser.add_argument("--workers", type=int, default=2, help="workers of the headline sweep")
-    parser.add_argument("--scaling-runs", type=int, default=64, help="rows of the 1-vs-2 test")
+    parser.add_argument("--scaling-runs", type=int, default=256, help="rows of the 1-vs-2 test")
     parser.add_argument("--overhead-tasks", type=int, default=400, help="empty tasks")
     args = parser.parse_args()
     print(f"load average at start: {os.getloadavg()}")

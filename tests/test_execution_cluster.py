@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import json
 import math
+import subprocess
 import sys
 from pathlib import Path
 
@@ -110,3 +111,18 @@ def test_campaign_jobs_run_through_the_layer_and_a_broken_worker_is_named(
     assert not any("'good'" in line for line in lines)
     with open_client(settings) as client:  # the calibration-style map on the same cluster
         assert DaskPool(client).map(abs, [-1, 2, -3]) == [1, 2, 3]
+
+
+def test_a_script_without_the_main_guard_is_told_what_it_needs(tmp_path: Path) -> None:
+    # Local workers are spawned processes that import the script again: unguarded, the
+    # script's own cluster start fails in each of them, and the error says why.
+    script = tmp_path / "unguarded.py"
+    script.write_text("from origami_twin.execution import ClusterSettings, open_client\n"
+                      "with open_client(ClusterSettings(n_workers=1, progress=False)):\n"
+                      "    pass\n")
+    done = subprocess.run([sys.executable, str(script)], capture_output=True, text=True,
+                          timeout=120, check=False)
+    assert done.returncode != 0
+    last = done.stderr.strip().splitlines()[-1]
+    assert "ExecutionError: cannot start the local Dask cluster" in last
+    assert 'if __name__ == "__main__":' in last

@@ -234,7 +234,11 @@ def open_client(settings: ClusterSettings | None = None) -> Iterator[Client]:
     except Exception as exc:
         if cluster is not None:
             cluster.close()
-        raise ExecutionError(f"cannot start the local Dask cluster: {exc}") from exc
+        hint = ""
+        if "failed to start" in str(exc):  # what a script without the guard sees (spawn)
+            hint = (" (a script that starts workers needs its code under "
+                    "`if __name__ == \"__main__\":`: each worker process imports it again)")
+        raise ExecutionError(f"cannot start the local Dask cluster: {exc}{hint}") from exc
     try:
         kind = "local cluster" if cluster is not None else "cluster"
         settings.say(
