@@ -19,7 +19,10 @@ runs the independent simulations on a local Dask cluster (:mod:`origami_twin.exe
    temporary folder unless ``--campaign`` names one) fitted to itself with the shared shape of
    step 1 held fixed, its sigmas widened by the shape's uncertainty in step 1 (two-stage
    covariance, :func:`origami_twin.calibration.uncertainty.propagate_fixed`). ``--quick``: the
-   pairs of step 1's joint fit.
+   pairs of step 1's joint fit. ``--truth-shape`` (a diagnostic, not in the headline) fits each
+   trial again with the shape held at its truth: it separates a miscalibrated per-trial fit from
+   a joint fit whose shape is off (12 cup-down trials run to convergence, ``--max-nfev 200``:
+   52/60 pairs inside, 0.867; the headline's, with the joint fit's shape, was 0.120).
 3. Leave-one-out on the shipped trials: each predicted by a joint fit of the other five, with
    its 95 % band; ``loo_scatter_ms`` is the truth's trial-to-trial scatter of the deployment
    time (pooled within-orientation sd, from ``truth.yaml``), ``loo_deploy_err_ms`` the RMS
@@ -53,6 +56,9 @@ def main() -> int:
     ap.add_argument("--coverage-trials", type=int, default=30,
                     help="campaign trials fitted for the coverage (full mode)")
     ap.add_argument("--skip-loo", action="store_true", help="skip the leave-one-out part")
+    ap.add_argument("--truth-shape", action="store_true",
+                    help="diagnostic (full mode): the coverage again with the shared shape held "
+                         "at each trial's TRUTH instead of the joint fit's estimate")
     ap.add_argument("--per-orientation", type=int, default=None,
                     help="shipped trials per orientation used (default all 3; --quick: 2)")
     ap.add_argument("--max-nfev", type=int, default=None,
@@ -174,7 +180,7 @@ def _campaign_coverage(args: argparse.Namespace, joint, joint_unc, settings, map
     sigmas carry the shape's uncertainty from the joint fit (two-stage covariance)."""
     from origami_twin.calibration.fit import fit
     from origami_twin.calibration.parameters import DEFAULT_SELF_FIT, parameter_set
-    from origami_twin.calibration.run import truth_check
+    from origami_twin.calibration.run import TRUTH_KEYS, truth_check
     from origami_twin.calibration.trials import load_trial
     from origami_twin.calibration.uncertainty import analyse, propagate_fixed
 
@@ -190,11 +196,24 @@ def _campaign_coverage(args: argparse.Namespace, joint, joint_unc, settings, map
     fixed = {p.name: shared[p.name] for p in joint.problem.pset.shared}
     pset = parameter_set(DEFAULT_SELF_FIT, fixed=fixed)
     rows: list[dict] = []
+    at_truth: list[bool] = []
     bags = sorted(p for p in folder.iterdir() if (p / "truth.yaml").is_file())
     for bag in bags[: args.coverage_trials]:
-        res = fit([load_trial(bag)], pset, replace(settings, screen=2, starts=1), map_fn)
+        trial = load_trial(bag)
+        self_settings = replace(settings, screen=2, starts=1)
+        res = fit([trial], pset, self_settings, map_fn)
         rows += truth_check(res, propagate_fixed(res, analyse(res), joint_unc, map_fn))
         print(f"  {bag.name}: fitted ({res.evaluations} simulations)")
+        if args.truth_shape:  # the same self-fit, the shape at this trial's truth
+            truth_shape = {name: float(trial.truth[TRUTH_KEYS[name]]) for name in fixed}
+            res = fit([trial], parameter_set(DEFAULT_SELF_FIT, fixed=truth_shape),
+                      self_settings, map_fn)
+            at_truth += [r["inside_2sigma"] for r in truth_check(res, analyse(res))
+                         if r["identifiable"]]
+    if at_truth:
+        print(f"  diagnostic, the shared shape held at the truth: {sum(at_truth)}/"
+              f"{len(at_truth)} pairs inside 2 sigma ({sum(at_truth) / len(at_truth):.3f}); "
+              f"the gap to the headline's coverage is the joint fit's shape")
     if tmp is not None:
         tmp.cleanup()
     return rows
