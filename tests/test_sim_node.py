@@ -138,9 +138,16 @@ def assert_matches(rec: Recorder, traj: Any, n: int) -> None:
                                    atol=ADAPTIVE_ATOL)
         np.testing.assert_allclose([p.pose.quaternion for p in poses], quaternion[:n],
                                    atol=ADAPTIVE_ATOL)
+    # The loop-closure gap is not a value to reproduce but what the projection left after the
+    # last step before each sample (|phi| <= projection_tol), and the node's steps are
+    # clock-paced: both are bounded, not equal (a soak under load saw 1.09e-12 rad against the
+    # reference's 4e-17). 10 x the tolerance allows the round-off of the output's own route to
+    # the gap (m, rad) from the projected pose (the reference's largest here: 6.6e-13).
     closure = rec.received[contract.PREDICTED_CONSTRAINT_VIOLATION.name]
-    np.testing.assert_allclose([np.r_[c.linear, c.angular] for c in closure],
-                               traj.samples.closure_pos[:n], atol=1e-12)  # both at round-off
+    bound = 10.0 * SimOptions().projection_tol
+    assert len(closure) == n
+    assert np.max(np.abs([np.r_[c.linear, c.angular] for c in closure])) <= bound
+    assert np.max(np.abs(traj.samples.closure_pos[:n])) <= bound
     energy = rec.received[contract.PREDICTED_ENERGY.name]
     np.testing.assert_allclose([e.kinetic for e in energy], traj.samples.kinetic[:n],
                                rtol=1e-6, atol=1e-12)
