@@ -282,7 +282,13 @@ def test_bad_input_is_refused_with_the_reason(ros_graph, tmp_path, params, reaso
 
 
 def test_remap_and_qos_override(ros_graph, tmp_path) -> None:
-    """A renamed topic, published best effort by a QoS override file, still carries the bytes."""
+    """A renamed topic, published best effort by a QoS override file, still carries the bytes.
+
+    Best effort promises no delivery: a soak under load (run 9 of 9) lost samples of the 30
+    the replay published. So the replay must publish all 30 (its summary), and what arrives
+    must be the bag's bytes in the bag's order; the every-message guarantee is the reliable
+    default's (``test_every_message_arrives_byte_equal_in_order_with_clock_and_release``).
+    """
     bag = deployment_bag(tmp_path / "bag", frames=30)
     overrides = tmp_path / "qos.yaml"
     overrides.write_text("/replayed/P1:\n  reliability: best_effort\n  depth: 50\n")
@@ -290,6 +296,7 @@ def test_remap_and_qos_override(ros_graph, tmp_path) -> None:
     best_effort = contract.QosSpec(reliable=False, transient_local=False, depth=50)
     renamed = contract.TopicSpec("/replayed/P1", spec.msgtype, "", "", None, best_effort, "")
     receiver = Receiver(ros_graph, {"/replayed/P1": renamed})
+    summary = tmp_path / "summary.json"
     start_replay(
         ros_graph,
         bag,
@@ -298,12 +305,20 @@ def test_remap_and_qos_override(ros_graph, tmp_path) -> None:
         topics=[TOPICS[0]],
         remap=[f"{TOPICS[0]}:=/replayed/P1"],
         qos_overrides=str(overrides),
+        summary_file=str(summary),
     )
     ros_graph.wait_until_matched(["vicon_replay"])
     infos = receiver.node.get_publishers_info_by_topic("/replayed/P1")
     assert [i.qos_profile.reliability.name for i in infos] == ["BEST_EFFORT"]
     receiver.call(ros_graph, "resume")
+    assert ros_graph.spin_until(summary.exists, timeout=30.0), ros_graph.log("replay")
+    topics = json.loads(summary.read_text())["topics"]
+    assert topics[TOPICS[0]]["published"] == 30, topics  # keyed by the bag's topic name
     got = receiver.received["/replayed/P1"]
-    assert ros_graph.spin_until(lambda: len(got) == 30, timeout=20.0), ros_graph.log("replay")
+    ros_graph.spin_until(lambda: len(got) == 30, timeout=5.0)  # what is still in flight
     with Bag(bag) as b:
-        assert [d for _, d in got] == [m.data for m in b.messages([TOPICS[0]])]
+        sent = [m.data for m in b.messages([TOPICS[0]])]
+    received = [d for _, d in got]
+    assert received, "no best-effort sample arrived"
+    positions = [sent.index(d) for d in received]  # every sample one of the bag's, in order
+    assert positions == sorted(set(positions)), f"{len(received)} of 30 arrived: {positions}"
