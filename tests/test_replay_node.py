@@ -142,6 +142,12 @@ def stamps(
     return out
 
 
+def _last_clock_ns(receiver: Receiver) -> int:
+    """The last /clock value received (ns)."""
+    clock = deserialize(receiver.received[contract.CLOCK.name][-1][1], contract.CLOCK.msgtype).clock
+    return clock.sec * 1_000_000_000 + clock.nanosec
+
+
 def test_every_message_arrives_byte_equal_in_order_with_clock_and_release(
     ros_graph, tmp_path
 ) -> None:
@@ -199,9 +205,12 @@ def test_every_message_arrives_byte_equal_in_order_with_clock_and_release(
     clock_ns = np.array([c.sec * 1_000_000_000 + c.nanosec for c in clock])
     assert len(clock_ns) > 20 and np.all(np.diff(clock_ns) >= 0)
     assert clock_ns[0] >= T0 - PERIOD and clock_ns[-1] <= T0 + 100 * PERIOD
-    # The end holds /clock at the last stamp; the 100 Hz wall timer's last tick may come just
-    # before the last message, so the final value is within one /clock period of it, never past.
-    assert T0 + 98 * PERIOD <= clock_ns[-1] <= T0 + 99 * PERIOD
+    # The end holds /clock at the last stamp, published as the replay completes (before its
+    # summary): the last value received is that stamp exactly (a timer tick alone was 13.5 ms
+    # short at rate 2 in a soak under load).
+    last = T0 + 99 * PERIOD
+    assert ros_graph.spin_until(lambda: _last_clock_ns(receiver) == last, timeout=10.0), (
+        _last_clock_ns(receiver), last)
     clock_times = np.array([t for t, _ in receiver.received[contract.CLOCK.name]])
     moving = np.flatnonzero(np.diff(clock_ns) > 0)  # the stretch while the bag time runs
     stretch = slice(moving[0], moving[-1] + 2)

@@ -77,7 +77,7 @@ class ReplayNode(Node):
             self._clock_publisher = self.create_publisher(
                 Clock, contract.CLOCK.name, contract.CLOCK.qos.to_rclpy()
             )
-            self.create_timer(1.0 / self.options.clock_frequency, self._publish_clock)
+            self.create_timer(1.0 / self.options.clock_frequency, self.publish_clock)
         self.readiness = ReadinessReporter(self)
         bag = self.session.bag
         self.get_logger().info(
@@ -120,7 +120,10 @@ class ReplayNode(Node):
             f"{(release.detected_ns - release.stamp_ns) / 1e6:.0f} ms later)"
         )
 
-    def _publish_clock(self) -> None:
+    def publish_clock(self) -> None:
+        """Publish ``/clock`` at the player's bag time (the timer's tick; once more at the end)."""
+        if self._clock_publisher is None:
+            return
         sec, nanosec = divmod(self.player.bag_time_ns(), NS_PER_S)
         message = Clock()
         message.clock.sec, message.clock.nanosec = sec, nanosec
@@ -207,6 +210,9 @@ def _replay(signals: StopSignals) -> int:
     except BagError as exc:
         node.get_logger().error(f"replay stopped: {exc}")
         code = EXIT_BAG
+    # The end holds /clock at the last stamp: say so at once, before the summary, rather than
+    # at the timer's next tick (which a subscriber that stops at the summary may never see).
+    node.publish_clock()
     node.session.finish_measurements()
     try:
         summary = node.session.summary()
