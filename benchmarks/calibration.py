@@ -198,9 +198,9 @@ def _campaign_coverage(args: argparse.Namespace, joint, joint_unc, settings, map
     rows: list[dict] = []
     at_truth: list[bool] = []
     bags = sorted(p for p in folder.iterdir() if (p / "truth.yaml").is_file())
+    self_settings = replace(settings, screen=2, starts=1)
     for bag in bags[: args.coverage_trials]:
         trial = load_trial(bag)
-        self_settings = replace(settings, screen=2, starts=1)
         res = fit([trial], pset, self_settings, map_fn)
         rows += truth_check(res, propagate_fixed(res, analyse(res), joint_unc, map_fn))
         print(f"  {bag.name}: fitted ({res.evaluations} simulations)")

@@ -229,16 +229,24 @@ def load_model(path: str | Path | None = None, **overrides: float) -> PrototypeM
     if unknown := set(overrides) - {"alpha", "fold_length", "thickness"}:
         raise TypeError(f"unknown model overrides {sorted(unknown)}")
     source = Path(path) if path is not None else DEFAULT_MODEL
+    return model_from_document(read_model_document(source), source, **overrides)
+
+
+def read_model_document(source: Path) -> Any:
+    """The parsed YAML of a model file, not yet validated (:func:`model_from_document`).
+
+    Raises:
+        ModelFileError: A file above :data:`MAX_MODEL_FILE_BYTES`, unreadable, or not YAML.
+    """
     try:
         if (size := source.stat().st_size) > MAX_MODEL_FILE_BYTES:
             raise ModelFileError(f"{source}: {size} bytes; the limit is {MAX_MODEL_FILE_BYTES}")
         # libyaml's parser (the same safe constructor): 10x pure Python's, which was most of a
         # sweep row's set-up when every row varies the model
-        doc = yaml.load(source.read_text(encoding="utf-8"), Loader=yaml.CSafeLoader)
+        return yaml.load(source.read_text(encoding="utf-8"), Loader=yaml.CSafeLoader)
     except (OSError, UnicodeDecodeError, yaml.YAMLError, RecursionError) as exc:
         reason = " ".join(str(exc).split()) or type(exc).__name__
         raise ModelFileError(f"{source}: cannot read model file: {reason}") from exc
-    return model_from_document(doc, source, **overrides)
 
 
 def model_from_document(doc: Any, source: Path, **overrides: float) -> PrototypeModel:

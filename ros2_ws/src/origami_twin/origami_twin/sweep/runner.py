@@ -23,7 +23,6 @@ design that varies only the initial state builds them once.
 
 from __future__ import annotations
 
-import copy
 import dataclasses
 import functools
 import time
@@ -33,7 +32,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 from origami_sim.ensemble import Ensemble
 from origami_sim.hinges.base import HingeModel
 from origami_sim.hinges.loader import HingeFileError, law_from_spec
@@ -44,6 +42,7 @@ from origami_sim.model.prototype import (
     PrototypeModel,
     load_model,
     model_from_document,
+    read_model_document,
 )
 from origami_sim.simulate import DivergenceError, SimOptions, Simulation, Trajectory
 
@@ -58,15 +57,10 @@ Overrides = tuple[tuple[str, Value], ...]
 
 
 @functools.lru_cache(maxsize=8)
-def _model_doc(path: str) -> dict[str, Any]:
-    """A fresh copy of the parsed model file: parsed once per process (0.1 s of pure-Python
-    YAML that every row of a sweep varying the model paid again)."""
-    return copy.deepcopy(_parsed_model_file(path))
-
-
-@functools.lru_cache(maxsize=8)
-def _parsed_model_file(path: str) -> dict[str, Any]:
-    return yaml.load(Path(path).read_text(), Loader=yaml.CSafeLoader)
+def _model_document(path: str) -> Any:
+    """The parsed model file, read once per process (every row paid the parse again); each
+    row's :func:`assign` works on a copy of it."""
+    return read_model_document(Path(path))
 
 
 @functools.lru_cache(maxsize=64)
@@ -75,7 +69,7 @@ def build_model(path: str | None, overrides: Overrides) -> PrototypeModel:
     source = path or str(DEFAULT_MODEL)
     if not overrides:
         return load_model(source)
-    doc = _model_doc(source)
+    doc = _model_document(source)
     for key, value in overrides:
         doc = assign(doc, key, value)
     return model_from_document(doc, Path(source))  # validated as the file would be
