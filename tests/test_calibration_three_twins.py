@@ -134,16 +134,19 @@ def test_the_shipped_twins_are_what_the_documented_command_makes_now(tmp_path: P
                           check=False)
     assert done.returncode == 0, done.stderr[-2000:]
     # The same fit, not the same last digits: numba compiles for the host CPU, whose vector width
-    # changes the rounding, and least_squares stops within its xtol of the optimum. So each
-    # parameter agrees to 1 % of its own sigma (a poorly determined one, such as the Kapton
-    # damping at sigma/value = 0.5, moves the most), every number the laws derive from them to
-    # a relative 1 %, and keys, units and strings exactly.
+    # changes the rounding, and least_squares stops on xtol where the integrator's noise flattens
+    # the cost, so a path that differs in the last digits stops at another point of the valley
+    # floor. Measured on one machine: two runs of the command 0.24 sigma apart along the
+    # stop's stiffness-damping valley (correlation 0.98), costs 1072.049 and 1072.053. So each
+    # parameter agrees to half its own sigma (the file the previous fit settings made, a
+    # forward-difference step of 1e-3 at rtol 1e-8, is up to 7.9 sigma off), every number the
+    # laws derive from them to a relative 1 %, and keys, units and strings exactly.
     for key in ("leave_one_out", "self_fit"):
         made, shipped = _doc(key, out), _doc(key)
         for part in ("laws", "other_folds", "lab_loads", "trial_start"):
             _assert_same_document(made[part], shipped[part], f"{key}.{part}")
         for a, b in zip(made["parameters"], shipped["parameters"], strict=True):
             assert a["parameter"] == b["parameter"]
-            assert abs(a["value"] - b["value"]) <= 0.01 * b["sigma"], (key, a, b)
+            assert abs(a["value"] - b["value"]) <= 0.5 * b["sigma"], (key, a, b)
         assert [(t["name"], t["sha256"]) for t in made["provenance"]["trials"]] == [
             (t["name"], t["sha256"]) for t in shipped["provenance"]["trials"]]

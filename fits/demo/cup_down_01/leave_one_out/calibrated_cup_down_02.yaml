@@ -7,45 +7,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 172351019859.3597 Pa
+  youngs_modulus: 172356436538.5111 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.12016375725923041 N*m
-  peak_moment_opposite: 0.22316126348142792 N*m
-  linear_stiffness: 9.498010140958462 N*m/rad
+  peak_moment_equal: 0.1206340503396589 N*m
+  peak_moment_opposite: 0.2240346649165094 N*m
+  linear_stiffness: 9.498308646146027 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 2047.5925352462596 N*m/rad
-  damping: 1.5218064245697758 N*m*s/rad
+  stiffness: 2024.7739039234557 N*m/rad
+  damping: 1.5126096128751045 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.0035858704869213775 N*m*s/rad
+    theta1: 0.003570359237009121 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.0550722320469856 rad
-  stiffness: 30.90670499148867 N*m/rad
+  stop: -3.0543227570841913 rad
+  stiffness: 30.05596130247418 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 0.0011234649799709761 N*m*s/rad
+      theta1: 0.0011282713399732506 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 0.0011234649799709761 N*m*s/rad
+      theta1: 0.0011282713399732506 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 0.0011234649799709761 N*m*s/rad
+      theta1: 0.0011282713399732506 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -60,7 +60,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-24T02:00:14+00:00'
+  created_utc: '2026-12-24T05:53:07+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -90,273 +90,273 @@ provenance:
 parameters:
 - parameter: tape_peak_to_steady
   unit: '1'
-  value: 2.4779278556771223
-  sigma: 0.011957887068817334
+  value: 2.487547711581678
+  sigma: 0.012237354674313188
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_onset
   unit: deg
-  value: 175.04274500390437
-  sigma: 0.0006312154364617858
+  value: 174.99980325168553
+  sigma: 0.005407993491721088
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_stiffness
   unit: N*m/rad
-  value: 30.90670499148867
-  sigma: 0.045233776775722205
+  value: 30.05596130247418
+  sigma: 0.1202803174964406
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_stiffness
   unit: N*m/rad
-  value: 2047.5925352462596
-  sigma: 4.472731107353482
+  value: 2024.7739039234557
+  sigma: 27.875191403786687
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_damping
   unit: N*m*s/rad
-  value: 1.5218064245697758
-  sigma: 0.002027689353880411
+  value: 1.5126096128751045
+  sigma: 0.011573384317149864
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_02]
   unit: '1'
-  value: 0.8617550992967986
-  sigma: 0.00046333994339212316
+  value: 0.8617821826925556
+  sigma: 0.0005920676890012734
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_02]
   unit: N*mm*s/rad
-  value: 3.5858704869213773
-  sigma: 0.015468765136164127
+  value: 3.570359237009121
+  sigma: 0.01784619288077289
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_02]
   unit: N*mm*s/rad
-  value: 1.1234649799709762
-  sigma: 0.006639884306927036
+  value: 1.1282713399732507
+  sigma: 0.007842932788189084
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_02]
   unit: deg
-  value: 178.77340899970164
-  sigma: 0.0028828490948663616
+  value: 178.78314837338286
+  sigma: 0.003262893196818183
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_02]
   unit: ms
-  value: -1.02226869944997
-  sigma: 0.045576623312765296
+  value: -1.3296412809407874
+  sigma: 0.0694672806804185
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_03]
   unit: '1'
-  value: 0.9378250258557774
-  sigma: 0.0006169789626729297
+  value: 0.9378492157760785
+  sigma: 0.0007015552866093026
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_03]
   unit: N*mm*s/rad
-  value: 5.15079962809751
-  sigma: 0.020294080355742865
+  value: 5.135664924704242
+  sigma: 0.01962933807713852
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_03]
   unit: N*mm*s/rad
-  value: 0.7661670055684621
-  sigma: 0.009179861401564435
+  value: 0.7706586425366627
+  sigma: 0.00900095825390328
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_03]
   unit: deg
-  value: 178.652070099103
-  sigma: 0.0027087514867077723
+  value: 178.66005422819634
+  sigma: 0.003157763802453666
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_03]
   unit: ms
-  value: -1.0544458621761996
-  sigma: 0.051459646904391004
+  value: -1.346081235979627
+  sigma: 0.06943970028913084
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_01]
   unit: '1'
-  value: 0.9770602821047436
-  sigma: 0.0006399908060839159
+  value: 0.9767599185241479
+  sigma: 0.0007424191655942916
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_01]
   unit: N*mm*s/rad
-  value: 4.3020916652406385
-  sigma: 0.014918098831102112
+  value: 4.285432239467026
+  sigma: 0.01532920844624428
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_01]
   unit: N*mm*s/rad
-  value: 1.1685167536315917
-  sigma: 0.008176812904867947
+  value: 1.1719904057250288
+  sigma: 0.008891145258494871
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_01]
   unit: deg
-  value: 176.05095639733406
-  sigma: 0.001278146024907968
+  value: 176.02916094326878
+  sigma: 0.002941351518167224
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_01]
   unit: ms
-  value: -1.8107875594193732
-  sigma: 0.08628473630524028
+  value: -1.0823987635195513
+  sigma: 0.12002618022620605
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_02]
   unit: '1'
-  value: 0.9400990452505862
-  sigma: 0.0005213264498055698
+  value: 0.939104240074419
+  sigma: 0.0007398381147866259
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_02]
   unit: N*mm*s/rad
-  value: 4.420872069075161
-  sigma: 0.013446885415693305
+  value: 4.430046499136109
+  sigma: 0.015766323165507957
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_02]
   unit: N*mm*s/rad
-  value: 1.030476982192911
-  sigma: 0.006196001647068576
+  value: 1.0209699805072494
+  sigma: 0.008772400344495637
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_02]
   unit: deg
-  value: 176.52333446320696
-  sigma: 0.001282006472390785
+  value: 176.50427756676388
+  sigma: 0.0025590939664556574
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_02]
   unit: ms
-  value: -1.0886537525424191
-  sigma: 0.06573600766576451
+  value: -0.8344129477661846
+  sigma: 0.07481788528322417
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_03]
   unit: '1'
-  value: 1.051143258167434
-  sigma: 0.0005982378980588679
+  value: 1.0510511801396252
+  sigma: 0.0007337200046326717
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_03]
   unit: N*mm*s/rad
-  value: 4.107499864195169
-  sigma: 0.016942406613695445
+  value: 4.089260561967848
+  sigma: 0.016638658770957906
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_03]
   unit: N*mm*s/rad
-  value: 1.003807213344243
-  sigma: 0.007868300984258818
+  value: 1.009256365196574
+  sigma: 0.008197491740177332
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_03]
   unit: deg
-  value: 177.58743859546325
-  sigma: 0.0019914366613245395
+  value: 177.58198044161148
+  sigma: 0.002161628949506816
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_03]
   unit: ms
-  value: -0.39086220002007566
-  sigma: 0.0535489242400497
+  value: -0.49613894025540145
+  sigma: 0.05914674711889673
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.1201846020592563 rad
-  release_offset: -0.00102226869944997 s
+  initial_fold: 3.1203545861970756 rad
+  release_offset: -0.0013296412809407875 s
 fit:
-  cost: 1110.9444407754254
-  reduced_chi2: 1.2425411946429907
+  cost: 1072.0529166972972
+  reduced_chi2: 1.1977211556220502
   dof: 1858
   sigma_includes_fixed: []
-  simulations: 6380
+  simulations: 2570
   penalised_candidates: 0
-  wall_s: 117.76866661700001
+  wall_s: 184.1143985760009
   engine:
     integrator: adaptive
-    rtol: 1.0e-08
+    rtol: 1.0e-10
     step: 0.00025
     output_rate: 500.0
   trials:
   - trial: cup_down_02
     orientation: cup_down
-    theta1_rmse_deg: 0.04515223707018091
+    theta1_rmse_deg: 0.045099970379978316
     deploy_measured_s: 0.5589657044781837
-    deploy_predicted_s: 0.5590052508687118
-    deploy_error_ms: 0.03954639052805575
+    deploy_predicted_s: 0.5589979976492762
+    deploy_error_ms: 0.03229317109243457
     overshoot_measured_deg: -0.556476109670727
-    overshoot_predicted_deg: -0.5930054629109294
-    position_rmse_mm: 0.11945832616848644
+    overshoot_predicted_deg: -0.5921859874621065
+    position_rmse_mm: 0.12002869691621892
   - trial: cup_down_03
     orientation: cup_down
-    theta1_rmse_deg: 0.03649114036409946
+    theta1_rmse_deg: 0.0361619848413489
     deploy_measured_s: 0.5538336291864032
-    deploy_predicted_s: 0.5538024904709665
-    deploy_error_ms: -0.031138715436695996
+    deploy_predicted_s: 0.5537897642073722
+    deploy_error_ms: -0.04386497903097197
     overshoot_measured_deg: -0.8012380735788553
-    overshoot_predicted_deg: -0.8599790466072357
-    position_rmse_mm: 0.10662812762170143
+    overshoot_predicted_deg: -0.8605054447835406
+    position_rmse_mm: 0.10719466872796282
   - trial: cup_up_01
     orientation: cup_up
-    theta1_rmse_deg: 0.033116960225141184
+    theta1_rmse_deg: 0.03312966110445711
     deploy_measured_s: 0.7866284638343642
-    deploy_predicted_s: 0.786570643880884
-    deploy_error_ms: -0.057819953480198194
+    deploy_predicted_s: 0.7865555500918892
+    deploy_error_ms: -0.0729137424750892
     overshoot_measured_deg: -0.7310814309194362
-    overshoot_predicted_deg: -0.7310108884579726
-    position_rmse_mm: 0.10715026414906637
+    overshoot_predicted_deg: -0.7157260975004369
+    position_rmse_mm: 0.10591342909724898
   - trial: cup_up_02
     orientation: cup_up
-    theta1_rmse_deg: 0.03166346735045005
+    theta1_rmse_deg: 0.031139791947507413
     deploy_measured_s: 0.7426215794346371
-    deploy_predicted_s: 0.7426292719109359
-    deploy_error_ms: 0.00769247629872627
+    deploy_predicted_s: 0.7426309557910652
+    deploy_error_ms: 0.009376356428059118
     overshoot_measured_deg: -0.5436702662828753
-    overshoot_predicted_deg: -0.537455499461327
-    position_rmse_mm: 0.09583665482938815
+    overshoot_predicted_deg: -0.5358117380945218
+    position_rmse_mm: 0.09586205973906112
   - trial: cup_up_03
     orientation: cup_up
-    theta1_rmse_deg: 0.03765731438888387
+    theta1_rmse_deg: 0.03764975184143411
     deploy_measured_s: 0.6097686339193608
-    deploy_predicted_s: 0.609764960335115
-    deploy_error_ms: -0.003673584245800221
+    deploy_predicted_s: 0.6097570372295628
+    deploy_error_ms: -0.011596689797999105
     overshoot_measured_deg: -0.9341262532049552
-    overshoot_predicted_deg: -0.9767978885343687
-    position_rmse_mm: 0.09441628265651807
+    overshoot_predicted_deg: -0.9750018909241984
+    position_rmse_mm: 0.0945198581145311

@@ -6,45 +6,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 202906510545.8348 Pa
+  youngs_modulus: 202868838175.9978 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.14146715638493554 N*m
-  peak_moment_opposite: 0.26272471900059463 N*m
-  linear_stiffness: 11.181878102046953 N*m/rad
+  peak_moment_equal: 0.14198999543253632 N*m
+  peak_moment_opposite: 0.2636957058032818 N*m
+  linear_stiffness: 11.179802033387553 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 2047.5925352462596 N*m/rad
-  damping: 1.5218064245697758 N*m*s/rad
+  stiffness: 2024.7739039234557 N*m/rad
+  damping: 1.5126096128751045 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.0044078570486004096 N*m*s/rad
+    theta1: 0.004402536934227568 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.0550722320469856 rad
-  stiffness: 30.90670499148867 N*m/rad
+  stop: -3.0543227570841913 rad
+  stiffness: 30.05596130247418 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 0.0008652877518763333 N*m*s/rad
+      theta1: 0.0008649485659937893 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 0.0008652877518763333 N*m*s/rad
+      theta1: 0.0008649485659937893 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 0.0008652877518763333 N*m*s/rad
+      theta1: 0.0008649485659937893 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -56,7 +56,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-24T02:00:19+00:00'
+  created_utc: '2026-12-24T05:53:19+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -70,45 +70,45 @@ provenance:
 parameters:
 - parameter: tape_modulus_scale
   unit: '1'
-  value: 1.014532552729174
-  sigma: 0.000599434870821124
+  value: 1.014344190879989
+  sigma: 0.0006996341172539119
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3
   unit: N*mm*s/rad
-  value: 4.40785704860041
-  sigma: 0.0210158542511059
+  value: 4.402536934227568
+  sigma: 0.020550759108557307
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton
   unit: N*mm*s/rad
-  value: 0.8652877518763332
-  sigma: 0.009330192673944623
+  value: 0.8649485659937893
+  sigma: 0.008983000638523598
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_01]
   unit: deg
-  value: 178.99585436677035
-  sigma: 0.003931340273487494
+  value: 179.00755494352495
+  sigma: 0.003584762212367782
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_01]
   unit: ms
-  value: -0.4286000330850463
-  sigma: 0.03775381267457567
+  value: -0.7678887270863577
+  sigma: 0.07235157346704364
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.1240670061204123 rad
-  release_offset: -0.0004286000330850463 s
+  initial_fold: 3.1242712197091627 rad
+  release_offset: -0.0007678887270863577 s
 fit:
-  cost: 193.44777715303798
-  reduced_chi2: 1.244602719444967
+  cost: 189.74023096905148
+  reduced_chi2: 1.2205568643770732
   dof: 323
   sigma_includes_fixed:
   - tape_peak_to_steady
@@ -116,21 +116,21 @@ fit:
   - preload_stiffness
   - stop_stiffness
   - stop_damping
-  simulations: 122
+  simulations: 133
   penalised_candidates: 0
-  wall_s: 3.867095527999936
+  wall_s: 10.562937767999756
   engine:
     integrator: adaptive
-    rtol: 1.0e-08
+    rtol: 1.0e-10
     step: 0.00025
     output_rate: 500.0
   trials:
   - trial: cup_down_01
     orientation: cup_down
-    theta1_rmse_deg: 0.0397599586031022
+    theta1_rmse_deg: 0.03993935448252284
     deploy_measured_s: 0.5166396084371535
-    deploy_predicted_s: 0.516689445759992
-    deploy_error_ms: 0.049837322838475195
+    deploy_predicted_s: 0.5166882289392069
+    deploy_error_ms: 0.04862050205334256
     overshoot_measured_deg: -0.4299791789165715
-    overshoot_predicted_deg: -0.48024584485749655
-    position_rmse_mm: 0.11206120031427769
+    overshoot_predicted_deg: -0.4852450182701824
+    position_rmse_mm: 0.11431325000233276

@@ -99,7 +99,13 @@ class FitSettings:
         starts: local least-squares runs, from the best screened candidates.
         screen: candidates screened (the a-priori start, then Latin-hypercube draws in the box).
         max_nfev: residual evaluations per local run.
-        diff_step: forward-difference step in the unit box.
+        diff_step: forward-difference step in the unit box. It must stay well below the sigma
+            of the best-determined unknown, whose residuals curve on that scale, and well above
+            the engine's noise (:class:`~.twin.EngineSettings` ``rtol``). On a leave-one-out fit
+            of five shipped trials: at 1e-3 the step spanned 2-7 sigmas of the initial fold,
+            tape stiffness and preload onset, and the secant Jacobian stopped the fit on
+            ``xtol`` at cost 1111 (the truth's shape: 1074) with 16 of 30 truths inside 2 sigma;
+            at 1e-5 (rtol 1e-10) it reaches cost 1072 in 62 evaluations, 29 of 30 inside.
         divergence_penalty: residual (sigmas) of a sample a diverged candidate did not reach.
         seed: seed of the screening draws.
         engine: integration settings of the residual model.
@@ -115,7 +121,7 @@ class FitSettings:
     starts: int = 2
     screen: int = 6
     max_nfev: int = 30
-    diff_step: float = 1e-3
+    diff_step: float = 1e-5
     divergence_penalty: float = 1e3
     seed: int = 0
     engine: EngineSettings = field(default_factory=EngineSettings)

@@ -146,10 +146,19 @@ class EngineSettings:
     Attributes:
         integrator: ``"adaptive"`` (Dormand-Prince 5(4) at ``rtol``) or ``"rk4"`` (fixed
             ``step``). Adaptive by default: on a shipped trial (cup_down_01, 0.77 s) it runs in
-            133 ms against RK4 0.25 ms's 366 ms, and is the more accurate of the two. Against
+            133 ms at rtol 1e-8 against RK4 0.25 ms's 366 ms, and is the more accurate. Against
             adaptive rtol 1e-10, rtol 1e-8 is within 2e-4 deg of fold 4-3's theta1 everywhere;
             RK4 0.25 ms is 1.8 deg off during the bounce on the deployed stop (0.125 ms: 0.08).
         rtol: relative tolerance of the adaptive integrator (its atol is the simulator's).
+            1e-10, not the 1e-8 that is already within 2e-4 deg of it, because a fit
+            differentiates the residuals: at 1e-8 the step-size controller's accept/reject
+            decisions make them rough on the scale of a forward difference (1e-5 of a bound
+            range, :class:`~.fit.FitSettings`), the Jacobian columns of a shipped trial's
+            per-trial unknowns changed by 10-790 % between steps 1e-5 and 1e-6, and a
+            five-trial fit took 196 evaluations (8,990 simulations) to its optimum. At 1e-10
+            they agree within 3 %, and the same fit takes 62 evaluations (2,570 simulations)
+            for 24 % more time per simulation (the stiff deployed stop, where the step is at
+            the stability limit whatever the tolerance, dominates the cost).
         step: fixed RK4 step (s), with ``integrator="rk4"``; 0.5 ms breaks the engine's
             work-energy guard at a stiff (5000 N·m/rad) deployed stop, 0.25 ms keeps it.
         output_rate: output grid of the engine (Hz); the states are interpolated from it onto
@@ -159,7 +168,7 @@ class EngineSettings:
     """
 
     integrator: str = "adaptive"
-    rtol: float = 1e-8
+    rtol: float = 1e-10
     step: float = 2.5e-4
     output_rate: float = 500.0
 
