@@ -22,7 +22,11 @@ runs the independent simulations on a local Dask cluster (:mod:`origami_twin.exe
    pairs of step 1's joint fit. ``--truth-shape`` (a diagnostic, not in the headline) fits each
    trial again with the shape held at its truth: it separates a miscalibrated per-trial fit from
    a joint fit whose shape is off (12 cup-down trials run to convergence, ``--max-nfev 200``:
-   52/60 pairs inside, 0.867; the headline's, with the joint fit's shape, was 0.120).
+   52/60 pairs inside, 0.867; the headline's, with the joint fit's shape, was 0.120; both with
+   the fit's former forward-difference step 1e-3 at rtol 1e-8, see
+   :class:`origami_twin.calibration.fit.FitSettings`). With the current step the joint fit
+   reaches its optimum (74 evaluations from the best screened start), and the first 10 campaign
+   trials (cup-down) gave 49/50 pairs inside.
 3. Leave-one-out on the shipped trials: each predicted by a joint fit of the other five, with
    its 95 % band; ``loo_scatter_ms`` is the truth's trial-to-trial scatter of the deployment
    time (pooled within-orientation sd, from ``truth.yaml``), ``loo_deploy_err_ms`` the RMS
@@ -62,7 +66,7 @@ def main() -> int:
     ap.add_argument("--per-orientation", type=int, default=None,
                     help="shipped trials per orientation used (default all 3; --quick: 2)")
     ap.add_argument("--max-nfev", type=int, default=None,
-                    help="residual evaluations per local run (default 30; --quick: 3)")
+                    help="residual evaluations per local run (default 200: to xtol; --quick: 3)")
     ap.add_argument("--workers", type=int, default=None,
                     help="run the simulations on a local Dask cluster of this many processes")
     ap.add_argument("--scheduler", help="run the simulations on an existing Dask scheduler")
@@ -70,7 +74,7 @@ def main() -> int:
     if args.per_orientation is None:
         args.per_orientation = 2 if args.quick else 3
     if args.max_nfev is None:
-        args.max_nfev = 3 if args.quick else 30
+        args.max_nfev = 3 if args.quick else 200  # full mode: every fit runs to its xtol
     from origami_twin.calibration.fit import simulation_map
     from origami_twin.execution import ClusterSettings
 
