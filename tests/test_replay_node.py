@@ -19,7 +19,7 @@ import pytest
 from origami_msgs_py import contract
 from origami_msgs_py.bag import ContractBagWriter
 from origami_msgs_py.bagio import Bag
-from origami_msgs_py.convert import deserialize, rclpy_class, serialize, typestore
+from origami_msgs_py.convert import deserialize, rclpy_class, serialize, stamp_to_ns, typestore
 from origami_msgs_py.samples import PanelPose, Pose
 from scipy.spatial.transform import Rotation
 from scipy.stats import theilslopes
@@ -137,15 +137,14 @@ def stamps(
 ) -> list[int]:
     out = []
     for _, data in items:
-        header = deserialize(data, msgtype).header.stamp
-        out.append(header.sec * 1_000_000_000 + header.nanosec)
+        out.append(stamp_to_ns(deserialize(data, msgtype).header.stamp))
     return out
 
 
 def _last_clock_ns(receiver: Receiver) -> int:
     """The last /clock value received (ns)."""
-    clock = deserialize(receiver.received[contract.CLOCK.name][-1][1], contract.CLOCK.msgtype).clock
-    return clock.sec * 1_000_000_000 + clock.nanosec
+    data = receiver.received[contract.CLOCK.name][-1][1]
+    return stamp_to_ns(deserialize(data, contract.CLOCK.msgtype).clock)
 
 
 def test_every_message_arrives_byte_equal_in_order_with_clock_and_release(
@@ -202,7 +201,7 @@ def test_every_message_arrives_byte_equal_in_order_with_clock_and_release(
         deserialize(d, contract.CLOCK.msgtype).clock
         for _, d in receiver.received[contract.CLOCK.name]
     ]
-    clock_ns = np.array([c.sec * 1_000_000_000 + c.nanosec for c in clock])
+    clock_ns = np.array([stamp_to_ns(c) for c in clock])
     assert len(clock_ns) > 20 and np.all(np.diff(clock_ns) >= 0)
     assert clock_ns[0] >= T0 - PERIOD and clock_ns[-1] <= T0 + 100 * PERIOD
     # The end holds /clock at the last stamp, published as the replay completes (before its
