@@ -111,6 +111,8 @@ def test_campaign_jobs_run_through_the_layer_and_a_broken_worker_is_named(
     assert not any("'good'" in line for line in lines)
     with open_client(settings) as client:  # the calibration-style map on the same cluster
         assert DaskPool(client).map(abs, [-1, 2, -3]) == [1, 2, 3]
+        items = list(range(-40, 40))  # several chunks per worker: the order is the items'
+        assert DaskPool(client).map(abs, items) == [abs(i) for i in items]
 
 
 def test_a_script_without_the_main_guard_is_told_what_it_needs(tmp_path: Path) -> None:

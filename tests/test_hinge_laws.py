@@ -112,6 +112,23 @@ def test_tape_law_follows_seffen_pellegrino_theory() -> None:
     assert k_minus == pytest.approx(k_theory, rel=1e-6)
 
 
+def test_tape_width_scales_exactly_with_the_steady_moment_over_the_stiffness() -> None:
+    # The branch peak depends on K, w and M* only through K w / M*, so for one peak ratio the
+    # width is M* / K times one number: a finite difference of the stiffness (a calibration's
+    # Jacobian column) sees the law change smoothly, with no root-finder noise in it.
+    g = TapeGeometry()
+    laws = [TapeSpringLaw(g, peak_moment_equal=2.5 * g.steady_moment(True),
+                          peak_moment_opposite=2.5 * g.steady_moment(False),
+                          linear_stiffness=k) for k in (3.0, 3.0 * (1 + 1e-5), 6.0)]
+    w = np.array([law.params()[[2, 4]] for law in laws])
+    np.testing.assert_allclose(w[1], w[0] / (1 + 1e-5), rtol=1e-15)
+    np.testing.assert_allclose(w[2], w[0] / 2, rtol=1e-15)
+    # and the peak is still the requested one
+    x = np.linspace(0.0, 0.2, 20001)  # the peak is near 0.036 rad
+    m = np.array([laws[2].load([-xi, 0, 0, 0, 0, 0])[0] for xi in x])
+    assert m.max() == pytest.approx(2 * 2.5 * g.steady_moment(True), rel=1e-6)
+
+
 def test_contact_is_one_sided_and_never_pulls() -> None:
     stop = ContactStop(component=0, stiffness=200.0, damping=1.0)  # engaged for theta1 > 0
     model = HingeModel([stop])

@@ -168,6 +168,13 @@ class Trajectory:
     def __len__(self) -> int:
         return int(self.t.shape[0])
 
+    def tail(self, k: int) -> Trajectory:
+        """The samples from the ``k``-th on (views, no copy)."""
+        if k == 0:
+            return self
+        return replace(self, t=self.t[k:], samples=Samples(*(a[k:] for a in self.samples)),
+                       states=self.states[k:])
+
     def hinge_states(self) -> dict[str, np.ndarray]:
         """Contract hinge states (``origami_msgs_py.contract.HINGE_STATES`` names; rad or m)."""
         return {
@@ -466,10 +473,8 @@ class Simulation:
 
     # ------------------------------------------------------------------ stepping
     def _check(self, status: int, t: float, y: np.ndarray, reason: str = "") -> None:
-        names = joint_names(self.system)
-        nv = self.system.nv
-        state = {n: float(y[coordinate_index(self.system, n)]) for n in names}
-        state.update({f"{n}_rate": float(y[nv + coordinate_index(self.system, n)]) for n in names})
+        """Raise :class:`DivergenceError` with the last good state when ``status`` or ``y``
+        says the run diverged at ``t`` (s)."""
         if status == integrators.STATUS_NONFINITE or not np.all(np.isfinite(y)):
             msg = "the state became non-finite or a rate exceeded the divergence limit"
         elif status == integrators.STATUS_STEP_UNDERFLOW:
@@ -480,6 +485,10 @@ class Simulation:
             msg = reason
         else:
             return
+        names = joint_names(self.system)
+        nv = self.system.nv
+        state = {n: float(y[coordinate_index(self.system, n)]) for n in names}
+        state.update({f"{n}_rate": float(y[nv + coordinate_index(self.system, n)]) for n in names})
         pretty = ", ".join(
             f"{k}={np.degrees(v) if 'delta' not in k else v * 1e3:.4g}{' deg' if 'delta' not in k else ' mm'}"
             + ("/s" if k.endswith("_rate") else "")
@@ -499,15 +508,21 @@ class Simulation:
         After the deployment event with ``stop_at_deployment`` the simulation is
         :attr:`stopped` and further calls return no samples.
         """
-        first = len(self._states)
+        return self._advance(t_target, len(self._states))
+
+    def _advance(self, t_target: float, since: int) -> Trajectory:
+        """:meth:`advance_to`, returning the samples from state index ``since`` (no later
+        than the first new state) on: each pass evaluates its outputs once, to judge the new
+        samples and to return them (:meth:`run` takes them all, the initial state's too)."""
         while True:
             start = len(self._states)
             h_before, deployment_before = self._h, self.deployment_time
             self._integrate_to(t_target)
-            new = self._trajectory(start)
+            out = self._trajectory(since)
+            new = out.tail(start - since)
             broken = self._energy_break(new)
             if broken is None:
-                return new if start == first else self._trajectory(first)
+                return out
             k, t_bad, reason = broken
             if self._refinements == MAX_REFINEMENTS:
                 self._check(integrators.STATUS_ENERGY, t_bad, new.states[k], reason)
@@ -597,8 +612,7 @@ class Simulation:
 
     def run(self) -> Trajectory:
         """Integrate to ``options.duration`` (or the deployment event) and return everything."""
-        self.advance_to(self.options.duration)
-        return self.trajectory()
+        return self._advance(self.options.duration, 0)
 
     def current(self) -> Trajectory:
         """The latest sample as a one-row trajectory."""

@@ -383,11 +383,19 @@ def run_campaign_jobs(
                     description="trials")
 
 
+def _map_chunk(fn: Callable[[T], R], items: list[T]) -> list[R]:
+    """``[fn(x) for x in items]`` on a worker: one task of :meth:`DaskPool.map`."""
+    return [fn(x) for x in items]
+
+
 class DaskPool:
     """A ``map``-like pool on the cluster: ``emcee``'s ``pool=``, scipy's ``workers=pool.map``.
 
     ``map(fn, iterable)`` returns the results in input order and raises the first job's
-    exception, as :meth:`multiprocessing.pool.Pool.map` does.
+    exception, as :meth:`multiprocessing.pool.Pool.map` does. The items go in consecutive
+    chunks, one task each (:func:`chunk_size`: about eight per worker): a calibration's
+    30 ms simulations cost 7 ms more each as one task apiece (scheduling, and each job's
+    pickled trial, which pickles once per chunk when the chunk's jobs share it).
     """
 
     def __init__(self, client: Client, retries: int = DEFAULT_RETRIES) -> None:
@@ -396,11 +404,14 @@ class DaskPool:
 
     def map(self, fn: Callable[[T], R], iterable: Iterable[T]) -> list[R]:
         """``[fn(x) for x in iterable]``, evaluated on the cluster."""
-        futures = self.client.map(fn, list(iterable), pure=False, retries=self.retries)
+        items = list(iterable)
+        chunks = chunked(items, chunk_size(len(items), worker_count(self.client)))
+        futures = [self.client.submit(_map_chunk, fn, chunk, pure=False, retries=self.retries)
+                   for chunk in chunks]
         try:
             for _ in _completed(futures):  # every one finished (or Ctrl-C): gather is immediate
                 pass
-            return list(self.client.gather(futures))
+            return [r for part in self.client.gather(futures) for r in part]
         finally:
             self.client.cancel(futures)
 

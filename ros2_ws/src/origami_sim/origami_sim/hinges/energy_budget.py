@@ -15,6 +15,7 @@ import numpy as np
 from scipy.integrate import cumulative_trapezoid
 
 from origami_sim.hinges.base import HingeModel
+from origami_sim.hinges.kernel import hinge_load
 from origami_sim.hinges.tape_spring import TapeGeometry
 
 REST_TOLERANCE_DEG = 2.0
@@ -89,11 +90,13 @@ def energy_budget(
     geometry = geometry or TapeGeometry()
     x_start = np.radians(start_deg)
     x = np.concatenate([[0.0], np.geomspace(1e-7, x_start, samples)])
-    q = np.zeros(6)
+    q, qd, load = np.zeros(6), np.zeros(6), np.zeros(6)
     m_x = np.empty_like(x)  # moment conjugate to the fold angle x (negative deploys)
+    packed = model.pack()  # the engine's kernel: a fifth of HingeModel.load's cost per point
     for i, xi in enumerate(x):
         q[0] = fold_sign * xi
-        m_x[i] = fold_sign * model.load(q)[0]
+        hinge_load(*packed, q, qd, load)
+        m_x[i] = fold_sign * load[0]
     # released(x) = V(x_start) - V(x) = -int_x^{x_start} M_x
     released = cumulative_trapezoid(m_x[::-1], x[::-1], initial=0.0)[::-1]
     finite = np.isfinite(released)

@@ -18,6 +18,7 @@ large ``u`` the moment settles to ``M*``. Potential (J):
 All values cover ``n_tapes`` identical tapes acting as one hinge.
 """
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -112,24 +113,38 @@ def tape_spring_load(p: np.ndarray, q: np.ndarray, qd: np.ndarray, out: np.ndarr
     return e
 
 
-def _peak_of(k: float, w: float, m_steady: float) -> float:
-    """Maximum over u of the branch moment (N·m)."""
-    res = minimize_scalar(
-        lambda s: -float(_branch(k, w, m_steady, s * w)[0]), bounds=(0.0, 6.0), method="bounded"
-    )
+def _peak_factor(a: float) -> float:
+    """A branch's peak moment over its ``M*``, with ``a = K w / M*``: the branch moment is ``M*``
+    times the unit branch (``K = a``, ``w = 1``, ``M* = 1``) at ``s = u / w``."""
+    res = minimize_scalar(lambda s: -float(_branch(a, 1.0, 1.0, s)[0]), bounds=(0.0, 6.0),
+                          method="bounded")
     return -float(res.fun)
+
+
+@functools.lru_cache(maxsize=1024)
+def _bump_for_peak_ratio(ratio: float) -> float:
+    """The ``a = K w / M*`` whose branch peak is ``ratio`` × ``M*`` (``ratio`` > 1).
+
+    The peak depends on ``K``, ``w`` and ``M*`` only through ``a``, so one root per ratio
+    serves every stiffness: cached, because a calibration builds a law per simulation with
+    the same ratio (two root searches of nested minimisations were 3 ms of a 40 ms run), and
+    ``w`` is then exactly proportional to ``M* / K`` (no solver noise in a finite difference
+    of the stiffness).
+    """
+    hi = 1.0
+    while _peak_factor(hi) < ratio:  # F(0) = tanh^3(6) < 1 < ratio; F(a) grows like 0.61 a
+        hi *= 2.0
+    return float(brentq(lambda a: _peak_factor(a) - ratio, 0.0, hi, xtol=1e-15))
 
 
 def _width_for_peak(k: float, m_steady: float, m_peak: float, name: str) -> float:
     """The width ``w`` (rad) whose branch maximum equals ``m_peak``."""
     if not m_peak > m_steady:
         raise ValueError(f"{name}: peak moment {m_peak} N·m must exceed steady {m_steady} N·m")
-    lo, hi = 1e-9, 1.0
-    while _peak_of(k, hi, m_steady) < m_peak:
-        hi *= 2.0
-        if hi > 1e3:
-            raise ValueError(f"{name}: peak moment {m_peak} N·m unreachable with K={k} N·m/rad")
-    return float(brentq(lambda w: _peak_of(k, w, m_steady) - m_peak, lo, hi, xtol=1e-14))
+    w = _bump_for_peak_ratio(m_peak / m_steady) * m_steady / k
+    if w > 1e3:
+        raise ValueError(f"{name}: peak moment {m_peak} N·m unreachable with K={k} N·m/rad")
+    return w
 
 
 class TapeSpringLaw(HingeLaw):
