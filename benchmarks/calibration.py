@@ -25,8 +25,9 @@ runs the independent simulations on a local Dask cluster (:mod:`origami_twin.exe
    52/60 pairs inside, 0.867; the headline's, with the joint fit's shape, was 0.120; both with
    the fit's former forward-difference step 1e-3 at rtol 1e-8, see
    :class:`origami_twin.calibration.fit.FitSettings`). With the current step the joint fit
-   reaches its optimum (74 evaluations from the best screened start), and the first 10 campaign
-   trials (cup-down) gave 49/50 pairs inside.
+   reaches its optimum (74 evaluations from the best screened start to ``xtol``, 64 with the
+   fit's ``ftol`` of 1e-5), and the first 10 campaign trials (cup-down) gave 49/50 pairs
+   inside.
 3. Leave-one-out on the shipped trials: each predicted by a joint fit of the other five, with
    its 95 % band; ``loo_scatter_ms`` is the truth's trial-to-trial scatter of the deployment
    time (pooled within-orientation sd, from ``truth.yaml``), ``loo_deploy_err_ms`` the RMS
@@ -66,7 +67,7 @@ def main() -> int:
     ap.add_argument("--per-orientation", type=int, default=None,
                     help="shipped trials per orientation used (default all 3; --quick: 2)")
     ap.add_argument("--max-nfev", type=int, default=None,
-                    help="residual evaluations per local run (default 200: to xtol; --quick: 3)")
+                    help="residual evaluations per local run (default 200: to convergence; --quick: 3)")
     ap.add_argument("--workers", type=int, default=None,
                     help="run the simulations on a local Dask cluster of this many processes")
     ap.add_argument("--scheduler", help="run the simulations on an existing Dask scheduler")
@@ -74,7 +75,7 @@ def main() -> int:
     if args.per_orientation is None:
         args.per_orientation = 2 if args.quick else 3
     if args.max_nfev is None:
-        args.max_nfev = 3 if args.quick else 200  # full mode: every fit runs to its xtol
+        args.max_nfev = 3 if args.quick else 200  # full mode: every fit runs to convergence
     from origami_twin.calibration.fit import simulation_map
     from origami_twin.execution import ClusterSettings
 
@@ -160,7 +161,9 @@ def _run(args: argparse.Namespace, map_fn) -> int:
     print(f"mode: {'quick' if args.quick else 'full'}, {len(trials)} shipped trials, "
           f"max_nfev {settings.max_nfev}, "
           f"{'serial' if map_fn is serial_map else 'through the Dask execution layer'}")
-    print(f"load average: {os.getloadavg()[0]:.2f} (timings inflated by other load)")
+    own = f"{args.workers} workers of its own" if args.workers else "this process"
+    print(f"load average: {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores, {own} included "
+          f"(timings inflated by any other load)")
     print(f"calibration: self_theta1_rmse_deg={self_rmse:.3f} self_deploy_err_ms={self_err:.2f} "
           f"coverage_2sigma={coverage:.3f} loo_deploy_err_ms={loo_err:.2f} "
           f"loo_scatter_ms={scatter:.2f} loo_band_coverage={loo_cov:.3f} "

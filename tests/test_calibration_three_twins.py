@@ -134,10 +134,11 @@ def test_the_shipped_twins_are_what_the_documented_command_makes_now(tmp_path: P
                           check=False)
     assert done.returncode == 0, done.stderr[-2000:]
     # The same fit, not the same last digits: numba compiles for the host CPU, whose vector width
-    # changes the rounding, and least_squares stops on xtol where the integrator's noise flattens
-    # the cost, so a path that differs in the last digits stops at another point of the valley
-    # floor. Measured on one machine: two runs of the command 0.24 sigma apart along the
-    # stop's stiffness-damping valley (correlation 0.98), costs 1072.049 and 1072.053. So each
+    # changes the rounding, and the fit stops where a step lowers the cost by less than 1e-5 of
+    # it, so a path that differs in the last digits stops at another point of the valley floor.
+    # Measured on one machine: two runs of the command 0.24 sigma apart along the stop's
+    # stiffness-damping valley (correlation 0.98), costs 1072.049 and 1072.053 (both to xtol;
+    # the ftol stop of 1e-5 moved the shipped file by at most 0.17 sigma, cost 1072.043). So each
     # parameter agrees to half its own sigma (the file the previous fit settings made, a
     # forward-difference step of 1e-3 at rtol 1e-8, is up to 7.9 sigma off), every number the
     # laws derive from them to a relative 1 %, and keys, units and strings exactly.

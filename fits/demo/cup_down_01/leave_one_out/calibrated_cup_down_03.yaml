@@ -7,45 +7,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 187569843155.2157 Pa
+  youngs_modulus: 187585028552.95572 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.1312820707820354 N*m
-  peak_moment_opposite: 0.2438095600237801 N*m
-  linear_stiffness: 10.336697014499727 N*m/rad
+  peak_moment_equal: 0.13130922354136504 N*m
+  peak_moment_opposite: 0.2438599865768208 N*m
+  linear_stiffness: 10.337533859340256 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 2024.7739039234557 N*m/rad
-  damping: 1.5126096128751045 N*m*s/rad
+  stiffness: 2019.9591405472452 N*m/rad
+  damping: 1.5106052807663686 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.005135664924704243 N*m*s/rad
+    theta1: 0.005135818299774446 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.0543227570841913 rad
-  stiffness: 30.05596130247418 N*m/rad
+  stop: -3.0543259874103743 rad
+  stiffness: 30.0588322249208 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 0.0007706586425366628 N*m*s/rad
+      theta1: 0.0007710055351938793 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 0.0007706586425366628 N*m*s/rad
+      theta1: 0.0007710055351938793 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 0.0007706586425366628 N*m*s/rad
+      theta1: 0.0007710055351938793 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -60,7 +60,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-24T05:53:07+00:00'
+  created_utc: '2026-12-25T05:46:34+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -90,225 +90,225 @@ provenance:
 parameters:
 - parameter: tape_peak_to_steady
   unit: '1'
-  value: 2.487547711581678
-  sigma: 0.012237354674313188
+  value: 2.487860791370915
+  sigma: 0.012061884178365803
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_onset
   unit: deg
-  value: 174.99980325168553
-  sigma: 0.005407993491721088
+  value: 174.99998833574224
+  sigma: 0.005257618404045061
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_stiffness
   unit: N*m/rad
-  value: 30.05596130247418
-  sigma: 0.1202803174964406
+  value: 30.0588322249208
+  sigma: 0.1171627158870473
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_stiffness
   unit: N*m/rad
-  value: 2024.7739039234557
-  sigma: 27.875191403786687
+  value: 2019.9591405472452
+  sigma: 27.83614682480402
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_damping
   unit: N*m*s/rad
-  value: 1.5126096128751045
-  sigma: 0.011573384317149864
+  value: 1.5106052807663686
+  sigma: 0.011560534352641268
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_02]
   unit: '1'
-  value: 0.8617821826925556
-  sigma: 0.0005920676890012734
+  value: 0.8618522766252372
+  sigma: 0.0005899394719121937
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_02]
   unit: N*mm*s/rad
-  value: 3.570359237009121
-  sigma: 0.01784619288077289
+  value: 3.570527370253547
+  sigma: 0.017794073948677446
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_02]
   unit: N*mm*s/rad
-  value: 1.1282713399732507
-  sigma: 0.007842932788189084
+  value: 1.128608856939098
+  sigma: 0.00784830672993087
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_02]
   unit: deg
-  value: 178.78314837338286
-  sigma: 0.003262893196818183
+  value: 178.78314104158017
+  sigma: 0.0032536468528038607
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_02]
   unit: ms
-  value: -1.3296412809407874
-  sigma: 0.0694672806804185
+  value: -1.3288522172718136
+  sigma: 0.06845814551255126
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_03]
   unit: '1'
-  value: 0.9378492157760785
-  sigma: 0.0007015552866093026
+  value: 0.9379251427647786
+  sigma: 0.0007056396064602544
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_03]
   unit: N*mm*s/rad
-  value: 5.135664924704242
-  sigma: 0.01962933807713852
+  value: 5.135818299774446
+  sigma: 0.019687154102646345
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_03]
   unit: N*mm*s/rad
-  value: 0.7706586425366627
-  sigma: 0.00900095825390328
+  value: 0.7710055351938793
+  sigma: 0.009065017046402033
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_03]
   unit: deg
-  value: 178.66005422819634
-  sigma: 0.003157763802453666
+  value: 178.66003766348078
+  sigma: 0.003103667117360075
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_03]
   unit: ms
-  value: -1.346081235979627
-  sigma: 0.06943970028913084
+  value: -1.3456808309656731
+  sigma: 0.06932648016843523
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_01]
   unit: '1'
-  value: 0.9767599185241479
-  sigma: 0.0007424191655942916
+  value: 0.9768433964604074
+  sigma: 0.0007560276250844488
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_01]
   unit: N*mm*s/rad
-  value: 4.285432239467026
-  sigma: 0.01532920844624428
+  value: 4.284750742604856
+  sigma: 0.015302701260187295
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_01]
   unit: N*mm*s/rad
-  value: 1.1719904057250288
-  sigma: 0.008891145258494871
+  value: 1.172801289375749
+  sigma: 0.008961163637217393
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_01]
   unit: deg
-  value: 176.02916094326878
-  sigma: 0.002941351518167224
+  value: 176.02922508400707
+  sigma: 0.002870037261179042
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_01]
   unit: ms
-  value: -1.0823987635195513
-  sigma: 0.12002618022620605
+  value: -1.0860668980951227
+  sigma: 0.11863134967176786
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_02]
   unit: '1'
-  value: 0.939104240074419
-  sigma: 0.0007398381147866259
+  value: 0.9391933391384228
+  sigma: 0.0007338905642435316
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_02]
   unit: N*mm*s/rad
-  value: 4.430046499136109
-  sigma: 0.015766323165507957
+  value: 4.429414348212021
+  sigma: 0.015782454424231776
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_02]
   unit: N*mm*s/rad
-  value: 1.0209699805072494
-  sigma: 0.008772400344495637
+  value: 1.0217883457873096
+  sigma: 0.008728150969369746
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_02]
   unit: deg
-  value: 176.50427756676388
-  sigma: 0.0025590939664556574
+  value: 176.50434843730724
+  sigma: 0.002512508383343961
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_02]
   unit: ms
-  value: -0.8344129477661846
-  sigma: 0.07481788528322417
+  value: -0.8358689940331232
+  sigma: 0.07457352527110059
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_03]
   unit: '1'
-  value: 1.0510511801396252
-  sigma: 0.0007337200046326717
+  value: 1.0511363890496377
+  sigma: 0.0007330668256465947
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_03]
   unit: N*mm*s/rad
-  value: 4.089260561967848
-  sigma: 0.016638658770957906
+  value: 4.089202408124313
+  sigma: 0.016632708360112963
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_03]
   unit: N*mm*s/rad
-  value: 1.009256365196574
-  sigma: 0.008197491740177332
+  value: 1.0097731041122457
+  sigma: 0.00819273344927145
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_03]
   unit: deg
-  value: 177.58198044161148
-  sigma: 0.002161628949506816
+  value: 177.58201087632983
+  sigma: 0.002166956918324935
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_03]
   unit: ms
-  value: -0.49613894025540145
-  sigma: 0.05914674711889673
+  value: -0.49628524656350825
+  sigma: 0.05891513811787585
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.1182061880736427 rad
-  release_offset: -0.0013460812359796272 s
+  initial_fold: 3.1182058989648165 rad
+  release_offset: -0.0013456808309656731 s
 fit:
-  cost: 1072.0529166972972
-  reduced_chi2: 1.1977211556220502
+  cost: 1072.0426984075118
+  reduced_chi2: 1.1976932447647375
   dof: 1858
   sigma_includes_fixed: []
-  simulations: 2570
+  simulations: 2435
   penalised_candidates: 0
-  wall_s: 184.1143985760009
+  wall_s: 79.56341392800005
   engine:
     integrator: adaptive
     rtol: 1.0e-10
@@ -317,46 +317,46 @@ fit:
   trials:
   - trial: cup_down_02
     orientation: cup_down
-    theta1_rmse_deg: 0.045099970379978316
+    theta1_rmse_deg: 0.045079596195485606
     deploy_measured_s: 0.5589657044781837
-    deploy_predicted_s: 0.5589979976492762
-    deploy_error_ms: 0.03229317109243457
+    deploy_predicted_s: 0.5589974082842321
+    deploy_error_ms: 0.03170380604833323
     overshoot_measured_deg: -0.556476109670727
-    overshoot_predicted_deg: -0.5921859874621065
-    position_rmse_mm: 0.12002869691621892
+    overshoot_predicted_deg: -0.5912145288199914
+    position_rmse_mm: 0.12000447175963114
   - trial: cup_down_03
     orientation: cup_down
-    theta1_rmse_deg: 0.0361619848413489
+    theta1_rmse_deg: 0.036142109250314046
     deploy_measured_s: 0.5538336291864032
-    deploy_predicted_s: 0.5537897642073722
-    deploy_error_ms: -0.04386497903097197
+    deploy_predicted_s: 0.5537889883860326
+    deploy_error_ms: -0.04464080037058782
     overshoot_measured_deg: -0.8012380735788553
-    overshoot_predicted_deg: -0.8605054447835406
-    position_rmse_mm: 0.10719466872796282
+    overshoot_predicted_deg: -0.860116070788856
+    position_rmse_mm: 0.10719709793126717
   - trial: cup_up_01
     orientation: cup_up
-    theta1_rmse_deg: 0.03312966110445711
+    theta1_rmse_deg: 0.033159644450426226
     deploy_measured_s: 0.7866284638343642
-    deploy_predicted_s: 0.7865555500918892
-    deploy_error_ms: -0.0729137424750892
+    deploy_predicted_s: 0.7865547355349226
+    deploy_error_ms: -0.07372829944163328
     overshoot_measured_deg: -0.7310814309194362
-    overshoot_predicted_deg: -0.7157260975004369
-    position_rmse_mm: 0.10591342909724898
+    overshoot_predicted_deg: -0.7147361347350712
+    position_rmse_mm: 0.10590973612336434
   - trial: cup_up_02
     orientation: cup_up
-    theta1_rmse_deg: 0.031139791947507413
+    theta1_rmse_deg: 0.031158077458590772
     deploy_measured_s: 0.7426215794346371
-    deploy_predicted_s: 0.7426309557910652
-    deploy_error_ms: 0.009376356428059118
+    deploy_predicted_s: 0.7426304064316481
+    deploy_error_ms: 0.0088269970109911
     overshoot_measured_deg: -0.5436702662828753
-    overshoot_predicted_deg: -0.5358117380945218
-    position_rmse_mm: 0.09586205973906112
+    overshoot_predicted_deg: -0.5352293381015135
+    position_rmse_mm: 0.09584263083322267
   - trial: cup_up_03
     orientation: cup_up
-    theta1_rmse_deg: 0.03764975184143411
+    theta1_rmse_deg: 0.037666443352241875
     deploy_measured_s: 0.6097686339193608
-    deploy_predicted_s: 0.6097570372295628
-    deploy_error_ms: -0.011596689797999105
+    deploy_predicted_s: 0.609756850687437
+    deploy_error_ms: -0.011783231923745419
     overshoot_measured_deg: -0.9341262532049552
-    overshoot_predicted_deg: -0.9750018909241984
-    position_rmse_mm: 0.0945198581145311
+    overshoot_predicted_deg: -0.9747490186508079
+    position_rmse_mm: 0.09452807530003864

@@ -6,45 +6,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 202868838175.9978 Pa
+  youngs_modulus: 202884550772.53302 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.14198999543253632 N*m
-  peak_moment_opposite: 0.2636957058032818 N*m
-  linear_stiffness: 11.179802033387553 N*m/rad
+  peak_moment_equal: 0.14201886491681953 N*m
+  peak_moment_opposite: 0.26374932055980777 N*m
+  linear_stiffness: 11.18066793137501 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 2024.7739039234557 N*m/rad
-  damping: 1.5126096128751045 N*m*s/rad
+  stiffness: 2019.9591405472452 N*m/rad
+  damping: 1.5106052807663686 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.004402536934227568 N*m*s/rad
+    theta1: 0.0044029560477039315 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.0543227570841913 rad
-  stiffness: 30.05596130247418 N*m/rad
+  stop: -3.0543259874103743 rad
+  stiffness: 30.0588322249208 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 0.0008649485659937893 N*m*s/rad
+      theta1: 0.0008652098708577977 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 0.0008649485659937893 N*m*s/rad
+      theta1: 0.0008652098708577977 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 0.0008649485659937893 N*m*s/rad
+      theta1: 0.0008652098708577977 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -56,7 +56,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-24T05:53:19+00:00'
+  created_utc: '2026-12-25T05:46:40+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -70,45 +70,45 @@ provenance:
 parameters:
 - parameter: tape_modulus_scale
   unit: '1'
-  value: 1.014344190879989
-  sigma: 0.0006996341172539119
+  value: 1.0144227538626651
+  sigma: 0.0006948572008043585
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3
   unit: N*mm*s/rad
-  value: 4.402536934227568
-  sigma: 0.020550759108557307
+  value: 4.402956047703931
+  sigma: 0.020484408074156198
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton
   unit: N*mm*s/rad
-  value: 0.8649485659937893
-  sigma: 0.008983000638523598
+  value: 0.8652098708577977
+  sigma: 0.008992159457112231
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_01]
   unit: deg
-  value: 179.00755494352495
-  sigma: 0.003584762212367782
+  value: 179.00751823294746
+  sigma: 0.0035608536283292867
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_01]
   unit: ms
-  value: -0.7678887270863577
-  sigma: 0.07235157346704364
+  value: -0.7671887650000098
+  sigma: 0.07123297178647119
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.1242712197091627 rad
-  release_offset: -0.0007678887270863577 s
+  initial_fold: 3.124270578988715 rad
+  release_offset: -0.0007671887650000098 s
 fit:
-  cost: 189.74023096905148
-  reduced_chi2: 1.2205568643770732
+  cost: 189.5549106307956
+  reduced_chi2: 1.2192783700869294
   dof: 323
   sigma_includes_fixed:
   - tape_peak_to_steady
@@ -116,9 +116,9 @@ fit:
   - preload_stiffness
   - stop_stiffness
   - stop_damping
-  simulations: 133
+  simulations: 101
   penalised_candidates: 0
-  wall_s: 10.562937767999756
+  wall_s: 4.805144937000023
   engine:
     integrator: adaptive
     rtol: 1.0e-10
@@ -127,10 +127,10 @@ fit:
   trials:
   - trial: cup_down_01
     orientation: cup_down
-    theta1_rmse_deg: 0.03993935448252284
+    theta1_rmse_deg: 0.03989980948590756
     deploy_measured_s: 0.5166396084371535
-    deploy_predicted_s: 0.5166882289392069
-    deploy_error_ms: 0.04862050205334256
+    deploy_predicted_s: 0.5166879193684926
+    deploy_error_ms: 0.048310931339057284
     overshoot_measured_deg: -0.4299791789165715
-    overshoot_predicted_deg: -0.4852450182701824
-    position_rmse_mm: 0.11431325000233276
+    overshoot_predicted_deg: -0.4847253511519131
+    position_rmse_mm: 0.11428371350039244

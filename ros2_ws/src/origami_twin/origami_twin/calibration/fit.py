@@ -99,13 +99,19 @@ class FitSettings:
         starts: local least-squares runs, from the best screened candidates.
         screen: candidates screened (the a-priori start, then Latin-hypercube draws in the box).
         max_nfev: residual evaluations per local run.
+        ftol: a local run ends when a step lowers the cost by less than this fraction of it.
+            A good fit's cost is about half its residual count (six shipped trials: 1260), so
+            1e-5 ends it at a change of about 0.01, where moving any parameter by one sigma
+            changes the cost by 0.5. (scipy's 1e-8 made the six-trial fit spend its last 14 of
+            74 evaluations, 13 s of 119, lowering the cost by 0.03 in all.)
         diff_step: forward-difference step in the unit box. It must stay well below the sigma
             of the best-determined unknown, whose residuals curve on that scale, and well above
             the engine's noise (:class:`~.twin.EngineSettings` ``rtol``). On a leave-one-out fit
             of five shipped trials: at 1e-3 the step spanned 2-7 sigmas of the initial fold,
             tape stiffness and preload onset, and the secant Jacobian stopped the fit on
             ``xtol`` at cost 1111 (the truth's shape: 1074) with 16 of 30 truths inside 2 sigma;
-            at 1e-5 (rtol 1e-10) it reaches cost 1072 in 62 evaluations, 29 of 30 inside.
+            at 1e-5 (rtol 1e-10) it reaches cost 1072 in 62 evaluations (to ``xtol``; 55 with
+            ``ftol`` 1e-5), 29 of 30 inside.
         divergence_penalty: residual (sigmas) of a sample a diverged candidate did not reach.
         seed: seed of the screening draws.
         engine: integration settings of the residual model.
@@ -121,6 +127,7 @@ class FitSettings:
     starts: int = 2
     screen: int = 6
     max_nfev: int = 30
+    ftol: float = 1e-5
     diff_step: float = 1e-5
     divergence_penalty: float = 1e3
     seed: int = 0
@@ -449,12 +456,14 @@ def fit(
         return ev.jacobian(z, r0)
 
     for run, c in enumerate(order):
+        t_run, sims_before = time.perf_counter(), ev.evaluations
         res = least_squares(fun, points[c], jac=jac, bounds=(0.0, 1.0), loss=settings.loss,
                             f_scale=settings.f_scale, max_nfev=settings.max_nfev,
-                            x_scale="jac", method="trf")
+                            ftol=settings.ftol, x_scale="jac", method="trf")
         runs.append((problem.to_x(points[c]), float(res.cost)))
         say(f"local run {run + 1}/{len(order)}: cost {res.cost:.4g} after {res.nfev} evaluations"
-            f" ({res.message})")
+            f" ({res.message}), {ev.evaluations - sims_before} simulations in "
+            f"{time.perf_counter() - t_run:.1f} s")
         if best is None or res.cost < best.cost:
             best = res
         cache.clear()

@@ -55,7 +55,7 @@ from origami_twin.execution import ClusterSettings, ExecutionError
 
 DEMO_SETTINGS = FitSettings(screen=1, starts=1, max_nfev=200, margin_s=0.25)
 """The leave-one-out fit of the shipped demo calibration: one local run from the a-priori
-start, run to least_squares' own tolerance (``xtol``; about 60 evaluations), so the shipped
+start, run to convergence (``ftol``, :class:`~.fit.FitSettings`; 55 evaluations), so the shipped
 file is a property of the bags and not of where a budget cut the path (a cut fit lands on
 other digits on a CPU of another vector width). ``benchmarks/calibration.py`` measures the
 multi-start calibration."""
