@@ -31,9 +31,10 @@ PACKAGE_ROOT = Path(__file__).resolve().parent
 """The ``origami_sim`` package directory of this install."""
 COMPILED_SUBPACKAGES = ("dynamics", "hinges")
 """Subpackages whose njit functions the locator files (and whose sources it hashes)."""
-COLD_COMPILE_ESTIMATE_S = 150
-"""CPU seconds of a cold compile of the whole engine (measured: 119 s user + sys, on the shared
-project machine at load 3.5, ``python -m origami_sim.dynamics`` on an empty cache; 234 s at load
+COLD_COMPILE_ESTIMATE_S = 100
+"""CPU seconds of a cold compile of the whole engine, with a margin for a loaded machine
+(measured, ``python -m origami_sim.dynamics`` on an empty cache: 80-117 s user on a quiet
+2-core machine, from one run to the next of the same source; 119 s at load 3.5; 234 s at load
 16 before the ABA passes applied ``Xup`` as ``(E, r)``)."""
 
 _installed = False

@@ -56,7 +56,11 @@ STATUS_NAMES = {
 VELOCITY_LIMIT = 1e6
 """Any generalized velocity above this (rad/s or m/s) is treated as divergence."""
 PROJECTION_ITERATIONS = 20
-"""Gauss-Newton iterations of the closure projection after a step."""
+"""Gauss-Newton iterations of the closure projection after a step. The kernels pass it as
+``np.int64``: numba compiles a separate specialisation of a callee for each integer literal
+argument, and ``project_into`` for the literal 20 beside the Python callers' int64 made two
+(together 14 s of a 104 s cold compile, by numba's compile events). The iteration exits early,
+so the step loop does not gain from the literal."""
 MAX_HALVINGS = 6
 """RK4 retries a failed step at h/2, h/4, ... down to h/2^MAX_HALVINGS."""
 CONTACT_MARGIN = 0.05
@@ -175,7 +179,7 @@ def _dense_output_into(sys: System, ws: Workspace, opts: LoopOptions, y: np.ndar
     for i in range(n):
         out[i] += s * ws.y_dense[i]
     if opts.projection:
-        project_into(sys, ws, out, opts.projection_tol, PROJECTION_ITERATIONS)
+        project_into(sys, ws, out, opts.projection_tol, np.int64(PROJECTION_ITERATIONS))
 
 
 @inline_kernel
@@ -207,7 +211,8 @@ def _finish_step(sys: System, ws: Workspace, opts: LoopOptions) -> bool:
     False when the projection did not converge or the state is not finite / too fast."""
     y = ws.y_new
     mrp_shadow_into(y[0:3])
-    if opts.projection and not project_into(sys, ws, y, opts.projection_tol, PROJECTION_ITERATIONS):
+    if opts.projection and not project_into(sys, ws, y, opts.projection_tol,
+                                            np.int64(PROJECTION_ITERATIONS)):
         return False
     return _healthy(y)
 
