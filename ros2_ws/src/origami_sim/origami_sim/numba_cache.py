@@ -7,10 +7,13 @@ numba's reference counting: kernels never allocate (the workspace and the output
 in Python), so the atomic incref/decref numba emits for every NamedTuple field and array view
 read (thousands per evaluation, more than half of its time) are pure cost.
 :func:`inline_kernel` (``inline="always"`` besides) declares the thin kernels of the step loop
-(stage sums, the step, its finish): inlined into their caller at numba-IR level, they are not
-compiled as units of their own, each of which would relink and re-optimise its whole call tree.
-Only kernels whose callees are ordinary kernels are inlined (nested IR inlining of the whole
-engine makes numba's untyped passes explode).
+(stage sums, the step, its finish) and the two step loops that :func:`~.integrators.run_into`
+dispatches to: inlined into their caller at numba-IR level, they are not compiled as units of
+their own, each of which would relink and re-optimise its whole call tree (numba's
+``CPUCodeLibrary.finalize`` links every callee's module in and runs the full module pipeline
+over the lot; the step loops as kernels of their own were 21 s of a 107 s cold compile, and
+inlining them saved 14 s). Kernels that other kernels share (the derivative, the projection, the
+ABA passes) stay units: inlined, each caller would type and optimise its own copy.
 """
 
 from __future__ import annotations

@@ -292,7 +292,7 @@ def run_into(
     return _run_adaptive_into(sys, ws, y, ys, t0, n_out, dt_out, opts)
 
 
-@kernel
+@inline_kernel
 def _run_fixed_into(
     sys: System, ws: Workspace, y: np.ndarray, ys: np.ndarray, t0: float, n_out: int,
     dt_out: float, opts: LoopOptions,
@@ -344,7 +344,7 @@ def _run_fixed_into(
     return n_out, STATUS_DONE, t, t_event, hs, n_steps
 
 
-@kernel
+@inline_kernel
 def _run_adaptive_into(
     sys: System, ws: Workspace, y: np.ndarray, ys: np.ndarray, t0: float, n_out: int,
     dt_out: float, opts: LoopOptions,
