@@ -299,26 +299,27 @@ def mujoco_check(duration: float) -> tuple[list[str], float]:
 
 
 def cold_compile() -> tuple[list[str], float]:
-    """CPU seconds of a cold compile: ``python -m origami_sim.dynamics`` on an empty cache.
+    """CPU seconds of a cold compile, and where they go: ``benchmarks/compile_profile.py``.
 
-    A child process with ``NUMBA_CACHE_DIR`` set to a fresh temporary folder (the cache module
-    honours it), on this process's core; its CPU time from ``RUSAGE_CHILDREN``.
+    A child process compiles every kernel into a fresh temporary numba cache, on this
+    process's core; its CPU time (interpreter start and imports included) from
+    ``RUSAGE_CHILDREN``, its per-unit profile printed below the figure.
     """
     import resource
-    import tempfile
 
-    with tempfile.TemporaryDirectory(prefix="origami_cold_") as tmp:
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
-        t = time.perf_counter()
-        out = subprocess.run([sys.executable, "-m", "origami_sim.dynamics"], capture_output=True,
-                             text=True, check=False, env={**os.environ, "NUMBA_CACHE_DIR": tmp})
-        wall = time.perf_counter() - t
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t = time.perf_counter()
+    out = subprocess.run([sys.executable, str(Path(__file__).with_name("compile_profile.py")),
+                          "--top", "6"], capture_output=True, text=True, check=False)
+    wall = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if out.returncode != 0:
         return [f"  cold compile failed: {out.stderr.strip().splitlines()[-1:]}"], np.nan
     cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    return [f"  python -m origami_sim.dynamics on an empty cache: {cpu:.1f} s cpu "
-            f"({wall:.1f} s wall), target 30 s cpu: {'meets' if cpu <= 30 else 'misses'}"], cpu
+    profile = [f"  {line}" for line in out.stdout.splitlines() if not line.startswith("compile_")]
+    return [f"  a child compiling every kernel into an empty cache: {cpu:.1f} s cpu "
+            f"({wall:.1f} s wall), target 30 s cpu: {'meets' if cpu <= 30 else 'misses'}",
+            *profile], cpu
 
 
 def main() -> None:
