@@ -129,6 +129,24 @@ def test_tape_width_scales_exactly_with_the_steady_moment_over_the_stiffness() -
     assert m.max() == pytest.approx(2 * 2.5 * g.steady_moment(True), rel=1e-6)
 
 
+@pytest.mark.parametrize("ratio", [1.001, 1.05, 1.6, 2.5, 6.0, 40.0])
+def test_tape_bump_peaks_at_the_requested_ratio_by_brute_force(ratio: float) -> None:
+    # The width comes from a closed-form peak condition; the law itself, sampled densely out to
+    # eight widths on the equal-sense branch, must reach the requested peak, once, with no other
+    # local maximum (near a ratio of 1 the peak sits far out, at 2.3 widths).
+    g = TapeGeometry()
+    m_star = g.steady_moment(True)
+    law = TapeSpringLaw(g, peak_moment_equal=ratio * m_star,
+                        peak_moment_opposite=ratio * g.steady_moment(False), n_tapes=2)
+    w, m_star_all = law.params()[2:4]  # width (rad) and M* of all the tapes (N·m)
+    x = np.linspace(0.0, 8.0 * w, 200001)
+    m = np.array([law.load([-xi, 0, 0, 0, 0, 0])[0] for xi in x])  # as in the test above
+    assert m_star_all == pytest.approx(2 * m_star)
+    assert m.max() == pytest.approx(ratio * m_star_all, rel=1e-9)
+    interior_maxima = (m[1:-1] > m[:-2]) & (m[1:-1] >= m[2:])
+    assert int(interior_maxima.sum()) == 1
+
+
 def test_contact_is_one_sided_and_never_pulls() -> None:
     stop = ContactStop(component=0, stiffness=200.0, damping=1.0)  # engaged for theta1 > 0
     model = HingeModel([stop])

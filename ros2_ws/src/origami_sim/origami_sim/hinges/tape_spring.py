@@ -18,11 +18,10 @@ large ``u`` the moment settles to ``M*``. Potential (J):
 All values cover ``n_tapes`` identical tapes acting as one hinge.
 """
 
-import functools
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq, minimize_scalar
+from scipy.optimize import brentq
 
 from origami_sim.hinges import kinds
 from origami_sim.hinges.base import HingeLaw
@@ -113,35 +112,45 @@ def tape_spring_load(p: np.ndarray, q: np.ndarray, qd: np.ndarray, out: np.ndarr
     return e
 
 
-def _peak_factor(a: float) -> float:
-    """A branch's peak moment over its ``M*``, with ``a = K w / M*``: the branch moment is ``M*``
-    times the unit branch (``K = a``, ``w = 1``, ``M* = 1``) at ``s = u / w``."""
-    res = minimize_scalar(lambda s: -float(_branch(a, 1.0, 1.0, s)[0]), bounds=(0.0, 6.0),
-                          method="bounded")
-    return -float(res.fun)
+PEAK_POSITION_BRACKET = (1.0 + 1e-12, 3.0)
+"""Where :func:`_bump_for_peak_ratio` looks for the unit branch's peak position ``s*`` (widths):
+``R`` is 3.6e11 at the start (the largest peak ratio a law can have) and below 1 at the end."""
 
 
-@functools.lru_cache(maxsize=1024)
+def _peak_ratio_at(s: float) -> float:
+    """``R(s)``: the peak-to-steady ratio of the unit branch whose maximum lies at ``s`` (> 1)."""
+    t2 = np.tanh(s) ** 2
+    return float(3.0 * s * t2 * (1.0 - t2) / (s * s - 1.0) + t2 * np.sqrt(t2))
+
+
 def _bump_for_peak_ratio(ratio: float) -> float:
     """The ``a = K w / M*`` whose branch peak is ``ratio`` × ``M*`` (``ratio`` > 1).
 
-    The peak depends on ``K``, ``w`` and ``M*`` only through ``a``, so one root per ratio
-    serves every stiffness: cached, because a calibration builds a law per simulation with
-    the same ratio (two root searches of nested minimisations were 3 ms of a 40 ms run), and
-    ``w`` is then exactly proportional to ``M* / K`` (no solver noise in a finite difference
-    of the stiffness).
+    A branch's moment is ``M*`` times the unit branch ``m(s) = a s g + T^3`` at ``s = u / w``
+    (``g = exp(-s^2 / 2)``, ``T = tanh s``), so the peak depends on ``K``, ``w`` and ``M*``
+    only through ``a``, and ``w`` is exactly proportional to ``M* / K`` for a given ratio (no
+    solver noise in a finite difference of the stiffness). At the maximum ``s*`` (> 1: the
+    bump alone peaks at 1 and the tanh term still rises there) ``m' = 0`` gives
+    ``a = 3 T^2 (1 - T^2) / (g (s*^2 - 1))``, and then the peak is
+    ``R(s*) = 3 s* T^2 (1 - T^2) / (s*^2 - 1) + T^3`` (:func:`_peak_ratio_at`), which falls
+    from +inf at ``s* -> 1`` below 1 by ``s* = 2.78`` and stays below 1 beyond (it returns to 1
+    from below): one root in :data:`PEAK_POSITION_BRACKET` for every ratio above 1. (The brute-force
+    maximum of the branch is checked in the tests; the former search, bounded minimisations
+    nested in a root search, took 1.2-1.9 ms per ratio against 45 us, and agreed to 4e-13.)
     """
-    hi = 1.0
-    while _peak_factor(hi) < ratio:  # F(0) = tanh^3(6) < 1 < ratio; F(a) grows like 0.61 a
-        hi *= 2.0
-    return float(brentq(lambda a: _peak_factor(a) - ratio, 0.0, hi, xtol=1e-15))
+    s_peak = brentq(lambda s: _peak_ratio_at(s) - ratio, *PEAK_POSITION_BRACKET, xtol=1e-15,
+                    rtol=4.0 * np.finfo(float).eps)
+    t2 = np.tanh(s_peak) ** 2
+    return float(3.0 * t2 * (1.0 - t2) / (np.exp(-0.5 * s_peak * s_peak) * (s_peak * s_peak - 1.0)))
 
 
 def _width_for_peak(k: float, m_steady: float, m_peak: float, name: str) -> float:
     """The width ``w`` (rad) whose branch maximum equals ``m_peak``."""
     if not m_peak > m_steady:
         raise ValueError(f"{name}: peak moment {m_peak} N·m must exceed steady {m_steady} N·m")
-    w = _bump_for_peak_ratio(m_peak / m_steady) * m_steady / k
+    ratio = m_peak / m_steady
+    w = (_bump_for_peak_ratio(ratio) * m_steady / k
+         if ratio < _peak_ratio_at(PEAK_POSITION_BRACKET[0]) else np.inf)
     if w > 1e3:
         raise ValueError(f"{name}: peak moment {m_peak} N·m unreachable with K={k} N·m/rad")
     return w
