@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from origami_msgs_py.readiness import fully_qualified, unmatched
+from origami_msgs_py.readiness import fully_qualified, unmatched, wait_until_acknowledged
 
 REPLAY = {"pub /vicon/origami/P1": 2, "pub /clock": 2}
 COMPARATOR = {"sub /vicon/origami/P1": 1, "sub /clock": 1, "pub /comparison/residuals": 0}
@@ -44,3 +44,34 @@ def test_endpoints_without_a_peer_are_no_stream() -> None:
 def test_names_are_fully_qualified() -> None:
     assert fully_qualified("comparator") == "/comparator"
     assert fully_qualified("/ns/node") == "/ns/node"
+
+
+class _Writer:
+    """A publisher whose readers acknowledge at its ``acked_on``-th wait (0: never)."""
+
+    def __init__(self, topic: str, acked_on: int) -> None:
+        self.topic_name, self.acked_on, self.waits_s = topic, acked_on, []
+
+    def wait_for_all_acked(self, timeout) -> bool:  # an rclpy Duration
+        self.waits_s.append(timeout.nanoseconds * 1e-9)
+        return len(self.waits_s) == self.acked_on
+
+
+def test_acknowledged_writers_end_the_wait_at_once_and_silently() -> None:
+    notices: list[str] = []
+    writers = [_Writer("/a", 1), _Writer("/b", 1)]
+    assert wait_until_acknowledged(writers, 5.0, notices.append) == []
+    assert notices == [] and [len(w.waits_s) for w in writers] == [1, 1]
+
+
+def test_a_late_reader_is_announced_then_waited_for_within_one_deadline() -> None:
+    notices: list[str] = []
+    late, never, done = _Writer("/late", 2), _Writer("/never", 0), _Writer("/done", 1)
+    assert wait_until_acknowledged([late, never, done], 2.0, notices.append) == ["/never"]
+    assert len(notices) == 1 and "/late" in notices[0] and "/never" in notices[0]
+    assert "/done" not in notices[0]
+    assert len(done.waits_s) == 1  # acknowledged: not asked again
+    # every wait is what is left of the one deadline: none exceeds it, the second round's
+    # waits are bounded by the 2 s and shrink from one writer to the next
+    assert all(0.0 <= w <= 2.0 for w in late.waits_s + never.waits_s)
+    assert never.waits_s[1] <= late.waits_s[1]

@@ -19,6 +19,8 @@ not waited for.
 - :class:`ReadinessMonitor`: the orchestrator's side (the demo, the test harness, the
   benchmarks); counts its own node's endpoints directly.
 - :func:`unmatched`: the pure rule, from the reports alone.
+- :func:`wait_until_acknowledged`: the end's counterpart: a node whose streams end waits until
+  its readers have acknowledged every sample before it exits (its writers' backlog dies with it).
 """
 
 from __future__ import annotations
@@ -38,6 +40,17 @@ MONITOR_DEPTH = 100
 """Reader history of the monitor: one latched report per writer must all be kept."""
 IGNORED_TOPICS = frozenset({"/rosout", "/parameter_events", contract.READINESS.name})
 """Endpoints every rclpy node has, and the handshake's own topic."""
+ACK_TIMEOUT_S = 10.0
+"""Longest wait (s) at the end of a node's streams for their readers to acknowledge everything.
+A reader that fell behind (starved of CPU, or frozen) learns what it missed at the writer's next
+heartbeat (Fast DDS: every 3 s) and then asks for the repairs, and a reliable reader delivers
+nothing past a gap until it is filled: with the former 3 s per writer, a replay ended while a
+comparator frozen mid-replay and thawed was still catching up, and the comparator recorded 1 of
+302 poses (suite under load; reproduced every second run with 0.2 s). Returns as soon as all is
+acknowledged, so only a reader that is gone (until DDS drops it) or stuck costs the full wait."""
+ACK_NOTICE_S = 1.0
+"""After this long (s) without every acknowledgment, :func:`wait_until_acknowledged` says that
+it is waiting, and for what."""
 
 
 class NotMatchedError(TimeoutError):
@@ -196,3 +209,34 @@ class ReadinessMonitor:
 def fully_qualified(name: str) -> str:
     """``comparator`` -> ``/comparator``; a name with a leading slash is kept."""
     return name if name.startswith("/") else f"/{name}"
+
+
+def wait_until_acknowledged(
+    publishers: Iterable[Any],
+    timeout_s: float = ACK_TIMEOUT_S,
+    notice: Callable[[str], None] | None = None,
+) -> list[str]:
+    """Wait, with one deadline for all, until every reader of each rclpy publisher has
+    acknowledged all its samples (reliable writers; best effort ones return at once).
+
+    Returns the topics still not acknowledged at the deadline (empty: every reader has
+    everything). ``notice`` is called once with a line naming the topics when the wait passes
+    :data:`ACK_NOTICE_S`, so a user sees why a node has not exited yet.
+    """
+    from rclpy.duration import Duration
+
+    start = time.monotonic()
+    pending = list(publishers)
+    for wait_s in (min(ACK_NOTICE_S, timeout_s), timeout_s):
+        late = []
+        for publisher in pending:
+            remaining = max(0.0, start + wait_s - time.monotonic())
+            if not publisher.wait_for_all_acked(Duration(seconds=remaining)):
+                late.append(publisher)
+        pending = late
+        if not pending or wait_s >= timeout_s:
+            break
+        if notice is not None:
+            notice(f"waiting up to {timeout_s:.0f} s for the readers of "
+                   f"{', '.join(p.topic_name for p in pending)} to acknowledge the last messages")
+    return [p.topic_name for p in pending]

@@ -38,10 +38,13 @@ import rclpy  # noqa: E402
 from origami_msgs_py import contract, parameters  # noqa: E402
 from origami_msgs_py.convert import from_message, rclpy_class  # noqa: E402
 from origami_msgs_py.node_program import NodeProgram  # noqa: E402
-from origami_msgs_py.readiness import ReadinessReporter  # noqa: E402
+from origami_msgs_py.readiness import (  # noqa: E402
+    ACK_TIMEOUT_S,
+    ReadinessReporter,
+    wait_until_acknowledged,
+)
 from origami_msgs_py.samples import HingeStates, PanelPose  # noqa: E402
 from rclpy.clock import Clock, ClockType  # noqa: E402
-from rclpy.duration import Duration  # noqa: E402
 from rclpy.node import Node  # noqa: E402
 
 from origami_sim.measured.measurement import measured_start  # noqa: E402
@@ -205,11 +208,17 @@ class SimNode(Node):
         self.get_logger().error(message)
         self.exit_code = code
 
-    def linger(self, timeout_s: float = 2.0) -> None:
-        """Give reliable subscribers time to acknowledge the last samples before exiting."""
-        for publisher in self.publishers_by_topic.values():
-            if self.context.ok():
-                publisher.wait_for_all_acked(Duration(seconds=timeout_s))
+    def linger(self) -> None:
+        """Wait until reliable subscribers have acknowledged the last samples, then exit
+        (:func:`~origami_msgs_py.readiness.wait_until_acknowledged`); a warning names the
+        topics whose readers still had not at the deadline."""
+        if not self.context.ok():
+            return
+        log = self.get_logger()
+        late = wait_until_acknowledged(self.publishers_by_topic.values(), notice=log.info)
+        if late:
+            log.warning(f"the readers of {', '.join(late)} did not acknowledge every sample "
+                        f"within {ACK_TIMEOUT_S:.0f} s: they may not have received the end")
 
 
 def _decoded(spec: contract.TopicSpec, store: Any) -> Any:
