@@ -201,12 +201,10 @@ def test_two_processes_round_trip_every_topic(ros_graph) -> None:
             node.create_subscription(cls, "/echo" + topic, keep, spec.qos.to_rclpy())
         )
 
-    def all_matched() -> bool:  # both ways: what the echo sends back must find our readers
-        return all(p.get_subscription_count() > 0 for p in publishers.values()) and all(
-            s.get_publisher_count() > 0 for s in subscriptions
-        )
-
-    assert ros_graph.spin_until(all_matched, timeout=30.0), ros_graph.log("echo")
+    # Every stream matched on both sides, ours and the echo's (its readiness reports): a
+    # reader that has not yet matched a writer drops what arrives, and our own counts alone
+    # (both directions, as this waited before) lost a latched mesh message on a fresh clone.
+    ros_graph.wait_until_matched(["contract_echo"], timeout=60.0)
     for topic, sample in pairs:
         publishers[topic].publish(to_rclpy(sample))
     assert ros_graph.spin_until(lambda: len(received) == len(pairs), timeout=30.0), (

@@ -11,6 +11,7 @@ import sys
 import rclpy
 from origami_msgs_py import contract
 from origami_msgs_py.convert import rclpy_class
+from origami_msgs_py.readiness import ReadinessReporter
 from rclpy.executors import ExternalShutdownException
 
 
@@ -30,6 +31,7 @@ def main() -> None:
                 cls, spec.name, publisher.publish, spec.qos.to_rclpy(), raw=True
             )
         )
+    keep.append(ReadinessReporter(node))  # its matched counts: the test waits for both sides
     print("echo ready", flush=True)
     try:
         rclpy.spin(node)
