@@ -57,19 +57,37 @@ class _Writer:
         return len(self.waits_s) == self.acked_on
 
 
+class _Log:
+    """An rclpy logger's ``info`` and ``warning``, kept."""
+
+    def __init__(self) -> None:
+        self.info_lines: list[str] = []
+        self.warnings: list[str] = []
+
+    def info(self, line: str) -> None:
+        self.info_lines.append(line)
+
+    def warning(self, line: str) -> None:
+        self.warnings.append(line)
+
+
 def test_acknowledged_writers_end_the_wait_at_once_and_silently() -> None:
-    notices: list[str] = []
+    log = _Log()
     writers = [_Writer("/a", 1), _Writer("/b", 1)]
-    assert wait_until_acknowledged(writers, 5.0, notices.append) == []
-    assert notices == [] and [len(w.waits_s) for w in writers] == [1, 1]
+    assert wait_until_acknowledged(writers, log, 5.0) == []
+    assert log.info_lines == [] and log.warnings == []
+    assert [len(w.waits_s) for w in writers] == [1, 1]
 
 
 def test_a_late_reader_is_announced_then_waited_for_within_one_deadline() -> None:
-    notices: list[str] = []
+    log = _Log()
     late, never, done = _Writer("/late", 2), _Writer("/never", 0), _Writer("/done", 1)
-    assert wait_until_acknowledged([late, never, done], 2.0, notices.append) == ["/never"]
+    assert wait_until_acknowledged([late, never, done], log, 2.0) == ["/never"]
+    notices = log.info_lines
     assert len(notices) == 1 and "/late" in notices[0] and "/never" in notices[0]
     assert "/done" not in notices[0]
+    assert len(log.warnings) == 1 and "/never" in log.warnings[0]
+    assert "/late" not in log.warnings[0]
     assert len(done.waits_s) == 1  # acknowledged: not asked again
     # every wait is what is left of the one deadline: none exceeds it, the second round's
     # waits are bounded by the 2 s and shrink from one writer to the next

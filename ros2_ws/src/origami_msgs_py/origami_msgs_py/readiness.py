@@ -212,16 +212,15 @@ def fully_qualified(name: str) -> str:
 
 
 def wait_until_acknowledged(
-    publishers: Iterable[Any],
-    timeout_s: float = ACK_TIMEOUT_S,
-    notice: Callable[[str], None] | None = None,
+    publishers: Iterable[Any], log: Any, timeout_s: float = ACK_TIMEOUT_S
 ) -> list[str]:
     """Wait, with one deadline for all, until every reader of each rclpy publisher has
     acknowledged all its samples (reliable writers; best effort ones return at once).
 
-    Returns the topics still not acknowledged at the deadline (empty: every reader has
-    everything). ``notice`` is called once with a line naming the topics when the wait passes
-    :data:`ACK_NOTICE_S`, so a user sees why a node has not exited yet.
+    ``log`` (an rclpy logger) gets one info line naming the topics when the wait passes
+    :data:`ACK_NOTICE_S`, so a user sees why the node has not exited yet, and one warning
+    naming those still not acknowledged at the deadline. Returns those topics (empty: every
+    reader has everything).
     """
     from rclpy.duration import Duration
 
@@ -236,7 +235,10 @@ def wait_until_acknowledged(
         pending = late
         if not pending or wait_s >= timeout_s:
             break
-        if notice is not None:
-            notice(f"waiting up to {timeout_s:.0f} s for the readers of "
-                   f"{', '.join(p.topic_name for p in pending)} to acknowledge the last messages")
-    return [p.topic_name for p in pending]
+        log.info(f"waiting up to {timeout_s:.0f} s for the readers of "
+                 f"{', '.join(p.topic_name for p in pending)} to acknowledge the last messages")
+    late_topics = [p.topic_name for p in pending]
+    if late_topics:
+        log.warning(f"the readers of {', '.join(late_topics)} did not acknowledge every message "
+                    f"within {timeout_s:.0f} s: they may not have received the end")
+    return late_topics

@@ -38,11 +38,7 @@ import rclpy  # noqa: E402
 from origami_msgs_py import contract, parameters  # noqa: E402
 from origami_msgs_py.convert import from_message, rclpy_class  # noqa: E402
 from origami_msgs_py.node_program import NodeProgram  # noqa: E402
-from origami_msgs_py.readiness import (  # noqa: E402
-    ACK_TIMEOUT_S,
-    ReadinessReporter,
-    wait_until_acknowledged,
-)
+from origami_msgs_py.readiness import ReadinessReporter, wait_until_acknowledged  # noqa: E402
 from origami_msgs_py.samples import HingeStates, PanelPose  # noqa: E402
 from rclpy.clock import Clock, ClockType  # noqa: E402
 from rclpy.node import Node  # noqa: E402
@@ -210,15 +206,10 @@ class SimNode(Node):
 
     def linger(self) -> None:
         """Wait until reliable subscribers have acknowledged the last samples, then exit
-        (:func:`~origami_msgs_py.readiness.wait_until_acknowledged`); a warning names the
-        topics whose readers still had not at the deadline."""
-        if not self.context.ok():
-            return
-        log = self.get_logger()
-        late = wait_until_acknowledged(self.publishers_by_topic.values(), notice=log.info)
-        if late:
-            log.warning(f"the readers of {', '.join(late)} did not acknowledge every sample "
-                        f"within {ACK_TIMEOUT_S:.0f} s: they may not have received the end")
+        (:func:`~origami_msgs_py.readiness.wait_until_acknowledged`: it logs what it waits
+        for and warns of readers still short at its deadline)."""
+        if self.context.ok():
+            wait_until_acknowledged(self.publishers_by_topic.values(), self.get_logger())
 
 
 def _decoded(spec: contract.TopicSpec, store: Any) -> Any:

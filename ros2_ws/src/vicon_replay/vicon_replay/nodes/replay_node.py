@@ -30,11 +30,7 @@ from origami_msgs_py.bagio import BagError  # noqa: E402
 from origami_msgs_py.convert import rclpy_class  # noqa: E402
 from origami_msgs_py.node_program import NodeProgram  # noqa: E402
 from origami_msgs_py.output_files import OutputError  # noqa: E402
-from origami_msgs_py.readiness import (  # noqa: E402
-    ACK_TIMEOUT_S,
-    ReadinessReporter,
-    wait_until_acknowledged,
-)
+from origami_msgs_py.readiness import ReadinessReporter, wait_until_acknowledged  # noqa: E402
 from origami_sim.measured.release import Release  # noqa: E402
 from rcl_interfaces.msg import SetParametersResult  # noqa: E402
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor  # noqa: E402
@@ -169,13 +165,9 @@ class ReplayNode(Node):
 
     def linger(self) -> None:
         """Wait until reliable subscribers have acknowledged the last messages, then exit
-        (:func:`~origami_msgs_py.readiness.wait_until_acknowledged`); a warning names the
-        topics whose readers still had not at the deadline."""
-        log = self.get_logger()
-        late = wait_until_acknowledged(self.publishers_by_topic.values(), notice=log.info)
-        if late:
-            log.warning(f"the readers of {', '.join(late)} did not acknowledge every message "
-                        f"within {ACK_TIMEOUT_S:.0f} s: they may not have received the end")
+        (:func:`~origami_msgs_py.readiness.wait_until_acknowledged`: it logs what it waits
+        for and warns of readers still short at its deadline)."""
+        wait_until_acknowledged(self.publishers_by_topic.values(), self.get_logger())
 
     def destroy_node(self) -> None:
         """Close the bag with the node."""
