@@ -114,13 +114,17 @@ def tape_spring_load(p: np.ndarray, q: np.ndarray, qd: np.ndarray, out: np.ndarr
 
 PEAK_POSITION_BRACKET = (1.0 + 1e-12, 3.0)
 """Where :func:`_bump_for_peak_ratio` looks for the unit branch's peak position ``s*`` (widths):
-``R`` is 3.6e11 at the start (the largest peak ratio a law can have) and below 1 at the end."""
+``R`` is :data:`MAX_PEAK_RATIO` at the start and below 1 at the end."""
 
 
 def _peak_ratio_at(s: float) -> float:
     """``R(s)``: the peak-to-steady ratio of the unit branch whose maximum lies at ``s`` (> 1)."""
     t2 = np.tanh(s) ** 2
     return float(3.0 * s * t2 * (1.0 - t2) / (s * s - 1.0) + t2 * np.sqrt(t2))
+
+
+MAX_PEAK_RATIO = _peak_ratio_at(PEAK_POSITION_BRACKET[0])
+"""The largest peak-to-steady ratio a law can have (3.6e11): ``R`` at the bracket's start."""
 
 
 def _bump_for_peak_ratio(ratio: float) -> float:
@@ -149,8 +153,7 @@ def _width_for_peak(k: float, m_steady: float, m_peak: float, name: str) -> floa
     if not m_peak > m_steady:
         raise ValueError(f"{name}: peak moment {m_peak} N·m must exceed steady {m_steady} N·m")
     ratio = m_peak / m_steady
-    w = (_bump_for_peak_ratio(ratio) * m_steady / k
-         if ratio < _peak_ratio_at(PEAK_POSITION_BRACKET[0]) else np.inf)
+    w = _bump_for_peak_ratio(ratio) * m_steady / k if ratio < MAX_PEAK_RATIO else np.inf
     if w > 1e3:
         raise ValueError(f"{name}: peak moment {m_peak} N·m unreachable with K={k} N·m/rad")
     return w
