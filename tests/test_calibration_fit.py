@@ -154,3 +154,28 @@ def test_the_residual_model_is_converged_in_its_output_rate_through_the_bounce(
     assert both.sum() > 50
     worst = np.max(np.abs(coarse[both] - fine[both]), axis=0) / base.sigma
     assert np.all(worst < 1.0), worst
+
+
+def test_the_release_offset_column_from_the_engines_rates_is_the_forward_difference(
+    base: CalibrationTrial,
+) -> None:
+    """The fit's release-offset Jacobian column comes from the engine's rates on the measured
+    stamps (-rate / sigma), without a simulation; through the deployed stop (where theta1
+    turns fastest) it equals the forward difference of two simulations."""
+    from origami_twin.calibration import fit as fit_module
+    from origami_twin.calibration.twin import EngineSettings
+
+    pset = parameter_set(["tape_modulus_scale", "release_offset"],
+                         fixed={k: v for k, v in TRUE.items()
+                                if k not in ("tape_modulus_scale", "release_offset")})
+    settings = FitSettings(window_s=0.8, engine=EngineSettings(output_rate=2000.0))
+    pb = fit_module.make_problem([base], pset, settings)
+    ev = fit_module.Evaluator(pb, fit_module.serial_map)
+    z = pb.to_z(pb.start)
+    r0, sims0 = ev.residuals(pb.start)
+    assert sims0[0].deployment_time is not None  # the window reaches the stop
+    j = [p.name for p, _ in pb.columns].index("release_offset")
+    fd = ev.jacobian(z, r0)[:, j]
+    analytic = ev.jacobian(z, r0, sims0)[:, j]
+    assert np.abs(fd).max() > 100  # sigmas per unit box: the column is not trivially small
+    np.testing.assert_allclose(analytic, fd, rtol=0, atol=2e-3 * np.abs(fd).max())

@@ -9,6 +9,7 @@ held-out trial's deployment time scatters like the campaign's.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from pathlib import Path
 
@@ -26,18 +27,27 @@ from origami_twin.calibration.uncertainty import analyse
 NOISE = math.radians(0.05)
 
 
-def _states(t: np.ndarray, v: dict[str, float]) -> np.ndarray:
+RATIOS = np.array([1.0, 0.0, 0.0, 0.0, -0.5, 0.3, 0.2])
+"""Each contract state of the stand-in as a multiple of theta1."""
+
+
+def _states(t: np.ndarray, v: dict[str, float], derivative: bool = False) -> np.ndarray:
+    """The stand-in's states at ``t`` (or, with ``derivative``, their time derivatives)."""
     rate = 2.0 * v["tape_modulus_scale"] / (1.0 + 100.0 * v["damping_4_3"])
-    phase = np.clip((t - v["release_offset"]) * rate, 0.0, math.pi / 2)
-    theta1 = -v["initial_fold"] * np.cos(phase)
-    return np.column_stack([theta1, 0 * theta1, 0 * theta1, 0 * theta1, -0.5 * theta1,
-                            0.3 * theta1, 0.2 * theta1])
+    raw = (t - v["release_offset"]) * rate
+    phase = np.clip(raw, 0.0, math.pi / 2)
+    moving = (raw > 0.0) & (raw < math.pi / 2)
+    theta1 = (v["initial_fold"] * rate * np.sin(phase) * moving if derivative
+              else -v["initial_fold"] * np.cos(phase))
+    return theta1[:, None] * RATIOS
 
 
 def fake_simulate(trial, values, law, window_s, *, settings=None, model=None, hinge_set=None):
     states = _states(trial.t, values)
-    states[trial.t > window_s] = np.nan
-    return SimulatedTrial(states, deployment_time(trial.t, states[:, 0], trial.deploy_threshold_rad))
+    rates = _states(trial.t, values, derivative=True)
+    states[trial.t > window_s] = rates[trial.t > window_s] = np.nan
+    return SimulatedTrial(states, deployment_time(trial.t, states[:, 0], trial.deploy_threshold_rad),
+                          rates=rates)
 
 
 def _trial(name: str, orientation: str, scale: float, fold_deg: float, offset: float,
@@ -126,3 +136,64 @@ def test_candidates_are_ranked_by_the_cost_least_squares_minimises(loss: str) ->
     settings = FitSettings(loss=loss, f_scale=5.0)
     res = least_squares(lambda z: r + 0.0 * z, np.zeros(1), loss=loss, f_scale=5.0, max_nfev=1)
     assert fit_module._robust_cost(r, settings) == pytest.approx(res.cost, rel=1e-12)
+
+
+def test_a_fit_to_the_noise_skips_its_other_starts(trials) -> None:
+    """The second start runs only while the first has not fitted the data to their noise."""
+    pset = parameter_set(**PSET, fixed={"damping_kapton": 1e-3})
+    settings = FitSettings(window_s=0.9, screen=4, starts=2, max_nfev=60)
+    res = fit(trials, pset, settings)
+    assert len(res.starts) == 1
+    assert fit_module.reduced_chi2(res.cost, res.residuals.size - res.problem.n) < 1.5
+    every = fit(trials, pset, dataclasses.replace(settings, good_fit_chi2=None))
+    assert len(every.starts) == 2
+    # Noise three times the stated sigma: reduced chi-square about 9, every start runs.
+    understated = [dataclasses.replace(t, sigma=t.sigma / 3.0) for t in trials]
+    assert len(fit(understated, pset, settings).starts) == 2
+
+
+def test_the_release_offset_column_is_the_forward_difference_without_a_simulation(trials) -> None:
+    """The analytic release-offset column (-rate / sigma) equals the forward difference."""
+    pset = parameter_set(**PSET, fixed={"damping_kapton": 1e-3})
+    pb = fit_module.make_problem(trials, pset, FitSettings(window_s=0.9))
+    ev = fit_module.Evaluator(pb, fit_module.serial_map)
+    z = pb.to_z(pb.start)
+    r0, sims0 = ev.residuals(pb.start)
+    fd = ev.jacobian(z, r0)
+    before = ev.evaluations
+    analytic = ev.jacobian(z, r0, sims0)
+    cols = [j for j, (p, i) in enumerate(pb.columns) if p.name == "release_offset"]
+    assert len(cols) == len(trials)
+    assert ev.evaluations - before == sum(
+        len(trials) if i is None else 1 for p, i in pb.columns if p.name != "release_offset")
+    for j in cols:
+        assert np.linalg.norm(fd[:, j]) > 0
+        np.testing.assert_allclose(analytic[:, j], fd[:, j], rtol=0,
+                                   atol=1e-4 * np.abs(fd[:, j]).max())
+    others = [j for j in range(pb.n) if j not in cols]
+    np.testing.assert_array_equal(analytic[:, others], fd[:, others])
+
+
+def test_the_secant_update_keeps_each_trial_to_its_own_unknowns(trials) -> None:
+    """Broyden's update per trial block: the new Jacobian maps the step onto the residual change
+    it caused (the secant condition) in every trial's rows, and a trial's rows never gain a
+    column of another trial's unknowns; the prior rows stay as they are."""
+    pset = parameter_set(["tape_modulus_scale", "damping_4_3", "initial_fold"],
+                         per_trial=["tape_modulus_scale"])
+    pb = fit_module.make_problem(trials, pset, FitSettings(window_s=0.9))
+    ev = fit_module.Evaluator(pb, fit_module.serial_map)
+    z0 = pb.to_z(pb.start)
+    r0, sims0 = ev.residuals(pb.start)
+    J0 = ev.jacobian(z0, r0, sims0)
+    dz = 0.01 * np.random.default_rng(2).standard_normal(pb.n)
+    r1, sims1 = ev.residuals(pb.to_x(z0 + dz))
+    J1 = fit_module.broyden_update(pb, J0, dz, r1 - r0, sims1)
+    offsets = pb.row_offsets()
+    for i in range(len(trials)):
+        rows = slice(offsets[i], offsets[i + 1])
+        own = [j for j, (_, owner) in enumerate(pb.columns) if owner in (None, i)]
+        other = [j for j in range(pb.n) if j not in own]
+        np.testing.assert_allclose(J1[rows][:, own] @ dz[own], (r1 - r0)[rows], atol=1e-9)
+        assert not np.any(J1[rows][:, other])
+        assert not np.allclose(J1[rows], J0[rows])  # the step did move this block
+    np.testing.assert_array_equal(J1[offsets[-1]:], J0[offsets[-1]:])

@@ -8,12 +8,18 @@ common to all, the ``trial`` parameters (initial fold, release offset) belong to
 Gaussian priors add one residual ``(x - nominal) / prior_sd`` each.
 
 The optimiser (``scipy.optimize.least_squares``, trust-region reflective, robust loss) works in
-the unit box ``z = (x - lower) / (upper - lower)``; its Jacobian is a forward difference whose
-columns are independent simulations: a shared parameter's column re-simulates every trial, a
-trial parameter's column only its own trial. Those simulations, and the multi-start screening,
-go through ``map_fn`` (a ``map``-like callable, serial by default) so a parallel executor can
-run them. A candidate whose simulation diverges gets a large constant residual on the samples
-it did not reach (``divergence_penalty`` sigmas), is logged, and never stops the fit.
+the unit box ``z = (x - lower) / (upper - lower)``. Its Jacobian is a forward difference whose
+columns are independent simulations (a shared parameter's column re-simulates every trial, a
+trial parameter's column only its own trial; a release offset's column is analytic, from the
+engine's rates) at each local run's start and after a rejected step, and Broyden's secant update
+of the last one (no simulation) after a step accepted at once (:attr:`FitSettings.broyden_steps`).
+The fit's own Jacobian, from which the uncertainty follows, is a forward difference at the
+estimate. The simulations, and the multi-start screening, go through ``map_fn`` (a
+``map``-like callable, serial by default) so a parallel executor can run them. Local runs
+after the first are skipped once one has fitted the data to their noise
+(:attr:`FitSettings.good_fit_chi2`). A candidate whose simulation diverges gets a large
+constant residual on the samples it did not reach (``divergence_penalty`` sigmas), is logged,
+and never stops the fit.
 """
 
 from __future__ import annotations
@@ -97,6 +103,16 @@ class FitSettings:
         loss: robust loss of ``least_squares`` (``linear``, ``soft_l1``, ``huber``, ``cauchy``).
         f_scale: residual (in noise sigmas) beyond which the robust loss tempers outliers.
         starts: local least-squares runs, from the best screened candidates.
+        good_fit_chi2: the remaining starts are skipped once a local run fits the data to
+            their noise: its reduced chi-square ``2 cost / m`` (``m``: residuals less unknowns;
+            the robust cost is at most half the sum of squares) at or below this. Another
+            optimum could then lower the cost by little more than the noise does, and each
+            start is a whole local run: the six shipped trials' first run ends at 1.14, their
+            second spends 164 s of 380 reaching a basin at 50. Not the strict chi-square bound
+            (1 + 3 sqrt(2 / m), 1.09 there): each trial's sigmas are a median absolute
+            deviation of a short clamped segment (:mod:`.trials`), uncertain by about 20 %, so
+            a correct model's reduced chi-square sits a few tens of per cent either side of 1.
+            A model that misses the data stays above and runs every start. None: every start.
         screen: candidates screened (the a-priori start, then Latin-hypercube draws in the box).
         max_nfev: residual evaluations per local run.
         ftol: a local run ends when a step lowers the cost by less than this fraction of it.
@@ -113,6 +129,17 @@ class FitSettings:
             at 1e-5 (rtol 1e-10) it reaches cost 1072 in 62 evaluations (to ``xtol``; 55 with
             ``ftol`` 1e-5), 29 of 30 inside.
         divergence_penalty: residual (sigmas) of a sample a diverged candidate did not reach.
+        broyden_steps: most consecutive Jacobians by Broyden's secant update (no simulation,
+            :func:`broyden_update`) before a forward difference again; one is also taken at
+            each local run's start and after every rejected step (the secant model failed).
+            0: a forward difference at every accepted step. On the six shipped trials (a
+            local run from the best screened start) the forward differences were 88 % of the
+            simulations: 62 evaluations and 51 differences, 3,126 simulations. With the secant
+            updates it takes 77 evaluations and 16 differences of 61 Jacobians, 1,326
+            simulations (60 s instead of 181 on 2 workers), and ends at the same cost
+            (1259.66) and estimates (within 0.13 % of each value). A difference at every third
+            step instead took 1,710 simulations; at every fifth, 1,308 to a higher cost
+            (1259.94, ``xtol``).
         seed: seed of the screening draws.
         engine: integration settings of the residual model.
     """
@@ -125,11 +152,13 @@ class FitSettings:
     loss: str = "soft_l1"
     f_scale: float = 5.0
     starts: int = 2
+    good_fit_chi2: float | None = 2.0
     screen: int = 6
     max_nfev: int = 30
     ftol: float = 1e-5
     diff_step: float = 1e-5
     divergence_penalty: float = 1e3
+    broyden_steps: int = 10
     seed: int = 0
     engine: EngineSettings = field(default_factory=EngineSettings)
 
@@ -227,6 +256,49 @@ def trial_residuals(problem: Problem, i: int, sim: SimulatedTrial) -> np.ndarray
     return np.where(np.isfinite(r), r, problem.settings.divergence_penalty)
 
 
+def broyden_update(problem: Problem, J: np.ndarray, dz: np.ndarray, dr: np.ndarray,
+                   sims: Sequence[SimulatedTrial]) -> np.ndarray:
+    """The Jacobian after the step ``dz`` (unit box) that changed the residuals by ``dr``:
+    Broyden's rank-one secant update ``J + (dr - J dz) dz^T / |dz|^2`` of each trial's block
+    (its rows; the shared columns and its own), so a trial's rows never gain a column of
+    another trial's unknowns. The prior rows are linear (left as they are) and the
+    release-offset columns are analytic at the new point (``sims``, :func:`set_offset_columns`).
+    """
+    J = J.copy()
+    offsets = problem.row_offsets()
+    for i in range(len(problem.trials)):
+        cols = [j for j, (_, owner) in enumerate(problem.columns) if owner is None or owner == i]
+        rows = slice(offsets[i], offsets[i + 1])
+        d = dz[cols]
+        nn = float(d @ d)
+        if nn > 0.0:
+            block = J[rows][:, cols]
+            J[rows, cols] = block + np.outer(dr[rows] - block @ d, d) / nn
+    set_offset_columns(problem, J, sims)
+    return J
+
+
+def set_offset_columns(problem: Problem, J: np.ndarray, sims: Sequence[SimulatedTrial]
+                       ) -> set[int]:
+    """Write the analytic release-offset columns of ``J`` (unit box) from the trials simulated
+    at its point; returns the columns written. The prediction at stamp t is the run's state at
+    ``t - offset``, so d(residual)/d(offset) = ``-rate / sigma`` (0 where the run did not reach:
+    those rows carry the constant divergence penalty). A trial simulated without rates (a
+    rejected candidate, a stand-in) keeps its column as it was."""
+    offsets = problem.row_offsets()
+    done = set()
+    for j, (p, i) in enumerate(problem.columns):
+        if p.name != "release_offset" or i is None or sims[i].rates is None:
+            continue
+        t = problem.trials[i]
+        idx = problem.state_index
+        d = (-sims[i].rates[:, idx] / t.sigma[idx])[problem.masks[i]]
+        J[offsets[i]:offsets[i + 1], j] = (np.where(np.isfinite(d), d, 0.0)
+                                           * (problem.upper[j] - problem.lower[j]))
+        done.add(j)
+    return done
+
+
 def _prior(problem: Problem, x: np.ndarray) -> np.ndarray:
     has = np.isfinite(problem.prior_sd)
     return (x[has] - problem.start[has]) / problem.prior_sd[has]
@@ -265,14 +337,24 @@ class Evaluator:
         parts = [trial_residuals(self.problem, i, s) for i, s in enumerate(sims)]
         return np.concatenate([*parts, _prior(self.problem, x)]), sims
 
-    def jacobian(self, z: np.ndarray, r0: np.ndarray) -> np.ndarray:
-        """Forward-difference Jacobian in the unit box (only the affected trials re-run)."""
+    def jacobian(self, z: np.ndarray, r0: np.ndarray,
+                 sims0: Sequence[SimulatedTrial] | None = None) -> np.ndarray:
+        """Forward-difference Jacobian in the unit box (only the affected trials re-run).
+
+        With ``sims0``, the trials simulated at ``z``, a trial's release-offset column is
+        analytic instead: the offset shifts the prediction in time, so its derivative is
+        ``-rates / sigma`` (:attr:`~.twin.SimulatedTrial.rates`), without a simulation.
+        """
         pb = self.problem
         h = pb.settings.diff_step
         offsets = pb.row_offsets()
         tasks, where = [], []
         steps = np.empty(pb.n)
+        J = np.zeros((r0.size, pb.n))
+        analytic = set_offset_columns(pb, J, sims0) if sims0 is not None else set()
         for j, (_, owner) in enumerate(pb.columns):
+            if j in analytic:
+                continue
             zj = z.copy()
             steps[j] = h if z[j] + h <= 1.0 else -h
             zj[j] += steps[j]
@@ -280,7 +362,6 @@ class Evaluator:
                 tasks.append((i, pb.to_x(zj)))
                 where.append((j, i))
         sims = self.simulate(tasks)
-        J = np.zeros((r0.size, pb.n))
         for (j, i), sim in zip(where, sims, strict=True):
             r = trial_residuals(pb, i, sim)
             J[offsets[i]:offsets[i + 1], j] = (r - r0[offsets[i]:offsets[i + 1]]) / steps[j]
@@ -367,6 +448,12 @@ def fixed_jacobian(result: FitResult, names: Sequence[str], map_fn: MapFn = seri
     return J
 
 
+def reduced_chi2(cost: float, dof: int) -> float:
+    """``2 cost / dof`` for ``dof`` residuals less unknowns (inf without a degree of freedom):
+    about 1 for a model that fits normalised residuals to their noise."""
+    return 2.0 * cost / dof if dof > 0 else np.inf
+
+
 def _screen_points(problem: Problem, settings: FitSettings) -> np.ndarray:
     """The a-priori start, then Latin-hypercube points of the unit box (per-trial at their start)."""
     rng = np.random.default_rng(settings.seed)
@@ -403,6 +490,26 @@ def _candidate_costs(ev: Evaluator, points: np.ndarray) -> list[float]:
                                            for i in range(k)), _prior(pb, pb.to_x(z))]),
                          pb.settings)
             for c, z in enumerate(points)]
+
+
+@dataclass
+class _LastJacobian:
+    """A local run's last Jacobian, where it was taken, and what happened since."""
+
+    J: np.ndarray | None = None
+    z: np.ndarray | None = None
+    r: np.ndarray | None = None
+    evaluations: int = 0
+    """Residual evaluations since (the local run's first counts as one)."""
+    updates: int = 0
+    """Consecutive Broyden updates that made it."""
+    differences: int = 0
+    """Forward-difference Jacobians of this local run."""
+
+    def restart(self) -> None:
+        """Forget everything (a new local run)."""
+        self.J = self.z = self.r = None
+        self.evaluations = self.updates = self.differences = 0
 
 
 def fit(
@@ -442,33 +549,55 @@ def fit(
         f"best cost {costs[order[0]]:.4g}")
     best: Any = None
     runs: list[tuple[np.ndarray, float]] = []
-    cache: dict[bytes, np.ndarray] = {}
+    cache: dict[bytes, tuple[np.ndarray, list[SimulatedTrial]]] = {}
+    last = _LastJacobian()
 
     def fun(z: np.ndarray) -> np.ndarray:
-        r, _ = ev.residuals(problem.to_x(z))
-        cache[z.tobytes()] = r
+        r, sims = ev.residuals(problem.to_x(z))
+        cache[z.tobytes()] = (r, sims)
+        last.evaluations += 1
         return r
 
     def jac(z: np.ndarray) -> np.ndarray:
-        r0 = cache.get(z.tobytes())
-        if r0 is None:
-            r0 = fun(z)
-        return ev.jacobian(z, r0)
+        if z.tobytes() not in cache:
+            fun(z)
+        r, sims = cache[z.tobytes()]
+        # least_squares evaluates the residuals at each trial step and the Jacobian at each
+        # accepted one: more than one evaluation since the last Jacobian means a rejection.
+        secant = (last.J is not None and last.evaluations == 1
+                  and last.updates < settings.broyden_steps)
+        if secant:
+            J = broyden_update(problem, last.J, z - last.z, r - last.r, sims)
+            last.updates += 1
+        else:
+            J = ev.jacobian(z, r, sims)
+            last.updates = 0
+            last.differences += 1
+        last.J, last.z, last.r, last.evaluations = J, z.copy(), r, 0
+        return J
 
     for run, c in enumerate(order):
         t_run, sims_before = time.perf_counter(), ev.evaluations
+        last.restart()
         res = least_squares(fun, points[c], jac=jac, bounds=(0.0, 1.0), loss=settings.loss,
                             f_scale=settings.f_scale, max_nfev=settings.max_nfev,
                             ftol=settings.ftol, x_scale="jac", method="trf")
         runs.append((problem.to_x(points[c]), float(res.cost)))
         say(f"local run {run + 1}/{len(order)}: cost {res.cost:.4g} after {res.nfev} evaluations"
-            f" ({res.message}), {ev.evaluations - sims_before} simulations in "
-            f"{time.perf_counter() - t_run:.1f} s")
+            f" ({res.message}), {res.njev} Jacobians ({last.differences} by forward difference)"
+            f", {ev.evaluations - sims_before} simulations in {time.perf_counter() - t_run:.1f} s")
         if best is None or res.cost < best.cost:
             best = res
         cache.clear()
+        chi2 = reduced_chi2(best.cost, res.fun.size - problem.n)
+        if (run + 1 < len(order) and settings.good_fit_chi2 is not None
+                and chi2 <= settings.good_fit_chi2):
+            say(f"reduced chi-square {chi2:.3g} <= {settings.good_fit_chi2:g} ({res.fun.size} "
+                f"residuals, {problem.n} unknowns): fitted to the noise, "
+                f"{len(order) - run - 1} more start(s) skipped")
+            break
     x = problem.to_x(best.x)
     r, sims_best = ev.residuals(x)
-    J = ev.jacobian(best.x, r)
+    J = ev.jacobian(best.x, r, sims_best)
     return FitResult(problem, x, J, r, sims_best, float(best.cost), ev.evaluations,
                      ev.rejected, runs, time.perf_counter() - t_wall)

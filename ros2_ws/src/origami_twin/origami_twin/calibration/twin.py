@@ -124,12 +124,17 @@ class SimulatedTrial:
         panel_positions: (n, 4, 3) origins of the panels :data:`origami_msgs_py.contract.PANELS`
             in world (m) at ``trial.t``, NaN where the run did not reach (held still before the
             release); None when the candidate was rejected before it ran.
+        rates: (n, 7) time derivatives of ``states`` (rad/s, m/s) at ``trial.t``: the engine's
+            rates, 0 while held before the release, NaN where the run did not reach; None when
+            the candidate was rejected before it ran (or a stand-in gives none). The
+            residuals' derivative with respect to the release offset is ``-rates / sigma``.
     """
 
     states: np.ndarray
     deployment_time: float | None
     error: str | None = None
     panel_positions: np.ndarray | None = None
+    rates: np.ndarray | None = None
 
 
 @functools.cache
@@ -221,15 +226,22 @@ def simulate_trial(
     rates = traj.hinge_rates()
     t_sim = traj.t + offset  # since the detected release
     inside = (trial.t >= t_sim[0]) & (trial.t <= t_sim[-1])
+    state_rates = np.full_like(states, np.nan)
     for j, name in enumerate(contract.HINGE_STATES):
         # Cubic Hermite with the engine's rates: straight lines between 2 ms outputs cut the
         # corner of the bounce on the deployed stop (at the campaign's truth, linear at 500 Hz
         # costs 1621 against 1408 at 2000 Hz), a systematic residual the fit trades against.
-        states[inside, j] = (CubicHermiteSpline(t_sim, hs[name], rates[name])(trial.t[inside])
-                             if t_sim.size > 1 else hs[name][0])
+        if t_sim.size > 1:
+            spline = CubicHermiteSpline(t_sim, hs[name], rates[name])
+            states[inside, j] = spline(trial.t[inside])
+            state_rates[inside, j] = spline(trial.t[inside], 1)
+        else:
+            states[inside, j] = hs[name][0]
+            state_rates[inside, j] = rates[name][0]
     # Clamped still before the true release.
     before = trial.t < t_sim[0]
     states[before] = np.array([hs[name][0] for name in contract.HINGE_STATES])
+    state_rates[before] = 0.0
     positions = np.full((n, len(contract.PANELS), 3), np.nan)
     for k, panel in enumerate(contract.PANELS):
         p = traj.samples.position[:, BODIES.index(panel)]  # (the rotations are not needed)
@@ -237,7 +249,7 @@ def simulate_trial(
             positions[inside, k, axis] = np.interp(trial.t[inside], t_sim, p[:, axis])
         positions[before, k] = p[0]
     deployment = deployment_time(trial.t, states[:, 0], trial.deploy_threshold_rad)
-    return SimulatedTrial(states, deployment, error, positions)
+    return SimulatedTrial(states, deployment, error, positions, state_rates)
 
 
 APRIORI_HINGE_SET = "physical"

@@ -63,9 +63,15 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--window", type=float, help="fitted time after the release (s); default: "
                    "each trial's deployment time + margin")
     p.add_argument("--margin", type=float, default=0.25, help="see --window (s)")
-    p.add_argument("--starts", type=int, default=2, help="local least-squares runs")
+    p.add_argument("--starts", type=int, default=2,
+                   help="local least-squares runs (the later ones are skipped once one fits "
+                        "the data to their noise: reduced chi-square <= 2)")
     p.add_argument("--screen", type=int, default=6, help="screened start candidates")
     p.add_argument("--max-nfev", type=int, default=30, help="evaluations per local run")
+    p.add_argument("--broyden-steps", type=int, default=FitSettings.broyden_steps,
+                   help="most consecutive Jacobians by Broyden's update between forward "
+                        "differences (0: a forward difference at every step; default "
+                        "%(default)s)")
     p.add_argument("--loss", default="soft_l1", choices=("linear", "soft_l1", "huber", "cauchy"))
     p.add_argument("--validate", nargs="*", default=[], choices=("loo", "transfer"),
                    help="leave-one-trial-out and/or orientation transfer")
@@ -124,7 +130,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 1
     settings = replace(FitSettings(), window_s=args.window, margin_s=args.margin,
                        starts=args.starts, screen=args.screen, max_nfev=args.max_nfev,
-                       loss=args.loss, seed=args.seed)
+                       loss=args.loss, seed=args.seed, broyden_steps=args.broyden_steps)
+    if args.broyden_steps < 0:
+        print(f"origami_calibrate: --broyden-steps must be 0 or more, got {args.broyden_steps}",
+              file=sys.stderr)
+        return 2
     if args.workers is not None and args.workers < 1:
         print(f"origami_calibrate: --workers must be at least 1, got {args.workers}",
               file=sys.stderr)
