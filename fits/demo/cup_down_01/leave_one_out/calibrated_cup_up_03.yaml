@@ -7,45 +7,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 210227277809.92755 Pa
+  youngs_modulus: 210224697515.27667 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.14715876223908522 N*m
-  peak_moment_opposite: 0.2732948441583012 N*m
-  linear_stiffness: 11.585314773153915 N*m/rad
+  peak_moment_equal: 0.1471438949013849 N*m
+  peak_moment_opposite: 0.2732672333882863 N*m
+  linear_stiffness: 11.585172576926814 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 2019.9591405472452 N*m/rad
-  damping: 1.5106052807663686 N*m*s/rad
+  stiffness: 2021.3100293786893 N*m/rad
+  damping: 1.5111683518187549 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.004089202408124313 N*m*s/rad
+    theta1: 0.004089417367823358 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.0543259874103743 rad
-  stiffness: 30.0588322249208 N*m/rad
+  stop: -3.0543196638384384 rad
+  stiffness: 30.048071683720362 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 0.0010097731041122458 N*m*s/rad
+      theta1: 0.0010096249219902018 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 0.0010097731041122458 N*m*s/rad
+      theta1: 0.0010096249219902018 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 0.0010097731041122458 N*m*s/rad
+      theta1: 0.0010096249219902018 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -60,7 +60,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-25T05:46:35+00:00'
+  created_utc: '2026-12-25T10:54:10+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -90,225 +90,225 @@ provenance:
 parameters:
 - parameter: tape_peak_to_steady
   unit: '1'
-  value: 2.487860791370915
-  sigma: 0.012061884178365803
+  value: 2.4876399775688895
+  sigma: 0.01202790718804163
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_onset
   unit: deg
-  value: 174.99998833574224
-  sigma: 0.005257618404045061
+  value: 174.9996260217589
+  sigma: 0.005378931729873085
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_stiffness
   unit: N*m/rad
-  value: 30.0588322249208
-  sigma: 0.1171627158870473
+  value: 30.048071683720362
+  sigma: 0.11959122432342971
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_stiffness
   unit: N*m/rad
-  value: 2019.9591405472452
-  sigma: 27.83614682480402
+  value: 2021.3100293786893
+  sigma: 27.792618348420213
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_damping
   unit: N*m*s/rad
-  value: 1.5106052807663686
-  sigma: 0.011560534352641268
+  value: 1.5111683518187549
+  sigma: 0.011536817482617923
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_02]
   unit: '1'
-  value: 0.8618522766252372
-  sigma: 0.0005899394719121937
+  value: 0.8618416736879804
+  sigma: 0.0005907737265118099
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_02]
   unit: N*mm*s/rad
-  value: 3.570527370253547
-  sigma: 0.017794073948677446
+  value: 3.570919980714123
+  sigma: 0.017816954245628385
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_02]
   unit: N*mm*s/rad
-  value: 1.128608856939098
-  sigma: 0.00784830672993087
+  value: 1.128401562626082
+  sigma: 0.007841986069366202
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_02]
   unit: deg
-  value: 178.78314104158017
-  sigma: 0.0032536468528038607
+  value: 178.7833956899082
+  sigma: 0.0032550290077308633
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_02]
   unit: ms
-  value: -1.3288522172718136
-  sigma: 0.06845814551255126
+  value: -1.3357439191340157
+  sigma: 0.0692672896424923
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_03]
   unit: '1'
-  value: 0.9379251427647786
-  sigma: 0.0007056396064602544
+  value: 0.9378993954243154
+  sigma: 0.0006994477817855226
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_03]
   unit: N*mm*s/rad
-  value: 5.135818299774446
-  sigma: 0.019687154102646345
+  value: 5.136157773561435
+  sigma: 0.01964301261564981
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_03]
   unit: N*mm*s/rad
-  value: 0.7710055351938793
-  sigma: 0.009065017046402033
+  value: 0.7707619158687673
+  sigma: 0.008972111357581075
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_03]
   unit: deg
-  value: 178.66003766348078
-  sigma: 0.003103667117360075
+  value: 178.66029928656337
+  sigma: 0.0031229720160982194
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_03]
   unit: ms
-  value: -1.3456808309656731
-  sigma: 0.06932648016843523
+  value: -1.3516041870009419
+  sigma: 0.06882110418865148
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_01]
   unit: '1'
-  value: 0.9768433964604074
-  sigma: 0.0007560276250844488
+  value: 0.9768267014065612
+  sigma: 0.0007429603570797662
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_01]
   unit: N*mm*s/rad
-  value: 4.284750742604856
-  sigma: 0.015302701260187295
+  value: 4.285109275945814
+  sigma: 0.015327358681094964
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_01]
   unit: N*mm*s/rad
-  value: 1.172801289375749
-  sigma: 0.008961163637217393
+  value: 1.1725814862931943
+  sigma: 0.008899243336368
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_01]
   unit: deg
-  value: 176.02922508400707
-  sigma: 0.002870037261179042
+  value: 176.02908424429435
+  sigma: 0.002934047501131957
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_01]
   unit: ms
-  value: -1.0860668980951227
-  sigma: 0.11863134967176786
+  value: -1.0832760211784385
+  sigma: 0.11984362501135733
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_02]
   unit: '1'
-  value: 0.9391933391384228
-  sigma: 0.0007338905642435316
+  value: 0.9391782196183394
+  sigma: 0.0007378233368763881
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_02]
   unit: N*mm*s/rad
-  value: 4.429414348212021
-  sigma: 0.015782454424231776
+  value: 4.429658926030102
+  sigma: 0.015778979933927097
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_02]
   unit: N*mm*s/rad
-  value: 1.0217883457873096
-  sigma: 0.008728150969369746
+  value: 1.0216057653781097
+  sigma: 0.00876107268548406
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_02]
   unit: deg
-  value: 176.50434843730724
-  sigma: 0.002512508383343961
+  value: 176.5042536743664
+  sigma: 0.0025525801028147966
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_02]
   unit: ms
-  value: -0.8358689940331232
-  sigma: 0.07457352527110059
+  value: -0.837852047952621
+  sigma: 0.07484796444222462
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_03]
   unit: '1'
-  value: 1.0511363890496377
-  sigma: 0.0007330668256465947
+  value: 1.0511234875763833
+  sigma: 0.0007340832355814247
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_03]
   unit: N*mm*s/rad
-  value: 4.089202408124313
-  sigma: 0.016632708360112963
+  value: 4.0894173678233585
+  sigma: 0.016625775646874914
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_03]
   unit: N*mm*s/rad
-  value: 1.0097731041122457
-  sigma: 0.00819273344927145
+  value: 1.0096249219902018
+  sigma: 0.008191968779482889
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_03]
   unit: deg
-  value: 177.58201087632983
-  sigma: 0.002166956918324935
+  value: 177.58208952249805
+  sigma: 0.0021733202375655443
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_03]
   unit: ms
-  value: -0.49628524656350825
-  sigma: 0.05891513811787585
+  value: -0.500782053759457
+  sigma: 0.05914719950049575
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.0993907821043365 rad
-  release_offset: -0.0004962852465635083 s
+  initial_fold: 3.099392154738916 rad
+  release_offset: -0.0005007820537594569 s
 fit:
-  cost: 1072.0426984075118
-  reduced_chi2: 1.1976932447647375
+  cost: 1072.0643779951577
+  reduced_chi2: 1.1977318710248264
   dof: 1858
   sigma_includes_fixed: []
-  simulations: 2435
+  simulations: 1290
   penalised_candidates: 0
-  wall_s: 79.56341392800005
+  wall_s: 58.85029233000023
   engine:
     integrator: adaptive
     rtol: 1.0e-10
@@ -317,46 +317,46 @@ fit:
   trials:
   - trial: cup_down_02
     orientation: cup_down
-    theta1_rmse_deg: 0.045079596195485606
+    theta1_rmse_deg: 0.045081381406609805
     deploy_measured_s: 0.5589657044781837
-    deploy_predicted_s: 0.5589974082842321
-    deploy_error_ms: 0.03170380604833323
+    deploy_predicted_s: 0.5589978103047742
+    deploy_error_ms: 0.032105826590522746
     overshoot_measured_deg: -0.556476109670727
-    overshoot_predicted_deg: -0.5912145288199914
-    position_rmse_mm: 0.12000447175963114
+    overshoot_predicted_deg: -0.5915411685228708
+    position_rmse_mm: 0.12000861513602722
   - trial: cup_down_03
     orientation: cup_down
-    theta1_rmse_deg: 0.036142109250314046
+    theta1_rmse_deg: 0.03616249846210313
     deploy_measured_s: 0.5538336291864032
-    deploy_predicted_s: 0.5537889883860326
-    deploy_error_ms: -0.04464080037058782
+    deploy_predicted_s: 0.5537894107257165
+    deploy_error_ms: -0.04421846068669577
     overshoot_measured_deg: -0.8012380735788553
-    overshoot_predicted_deg: -0.860116070788856
-    position_rmse_mm: 0.10719709793126717
+    overshoot_predicted_deg: -0.8607563702550994
+    position_rmse_mm: 0.1072021288069603
   - trial: cup_up_01
     orientation: cup_up
-    theta1_rmse_deg: 0.033159644450426226
+    theta1_rmse_deg: 0.033147001134247164
     deploy_measured_s: 0.7866284638343642
-    deploy_predicted_s: 0.7865547355349226
-    deploy_error_ms: -0.07372829944163328
+    deploy_predicted_s: 0.7865550772920068
+    deploy_error_ms: -0.07338654235744535
     overshoot_measured_deg: -0.7310814309194362
-    overshoot_predicted_deg: -0.7147361347350712
-    position_rmse_mm: 0.10590973612336434
+    overshoot_predicted_deg: -0.7149732778962365
+    position_rmse_mm: 0.10590494324705492
   - trial: cup_up_02
     orientation: cup_up
-    theta1_rmse_deg: 0.031158077458590772
+    theta1_rmse_deg: 0.03115658727771268
     deploy_measured_s: 0.7426215794346371
-    deploy_predicted_s: 0.7426304064316481
-    deploy_error_ms: 0.0088269970109911
+    deploy_predicted_s: 0.7426306204312435
+    deploy_error_ms: 0.0090409966063687
     overshoot_measured_deg: -0.5436702662828753
-    overshoot_predicted_deg: -0.5352293381015135
-    position_rmse_mm: 0.09584263083322267
+    overshoot_predicted_deg: -0.5353704297864577
+    position_rmse_mm: 0.09584167724926908
   - trial: cup_up_03
     orientation: cup_up
-    theta1_rmse_deg: 0.037666443352241875
+    theta1_rmse_deg: 0.03766097108963214
     deploy_measured_s: 0.6097686339193608
-    deploy_predicted_s: 0.609756850687437
-    deploy_error_ms: -0.011783231923745419
+    deploy_predicted_s: 0.6097569774144315
+    deploy_error_ms: -0.0116565049292916
     overshoot_measured_deg: -0.9341262532049552
-    overshoot_predicted_deg: -0.9747490186508079
-    position_rmse_mm: 0.09452807530003864
+    overshoot_predicted_deg: -0.9749082955292795
+    position_rmse_mm: 0.09452443574554209
