@@ -139,7 +139,9 @@ class FitSettings:
             simulations (60 s instead of 181 on 2 workers), and ends at the same cost
             (1259.66) and estimates (within 0.13 % of each value). A difference at every third
             step instead took 1,710 simulations; at every fifth, 1,308 to a higher cost
-            (1259.94, ``xtol``).
+            (1259.94, ``xtol``). The secant update after a rejected step too (from the accepted
+            point only, or from every tried one) stopped the fit on ``ftol`` far from the
+            optimum (cost 3560, 2235): a rejection says the secant model has drifted.
         seed: seed of the screening draws.
         engine: integration settings of the residual model.
     """
