@@ -7,45 +7,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 195365340281.31226 Pa
+  youngs_modulus: 195367762241.65182 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.1367432915232889 N*m
-  peak_moment_opposite: 0.2539518271146794 N*m
-  linear_stiffness: 10.766295347122862 N*m/rad
+  peak_moment_equal: 0.13670406265129548 N*m
+  peak_moment_opposite: 0.25387897349526306 N*m
+  linear_stiffness: 10.766428817779925 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 2021.3100293786893 N*m/rad
-  damping: 1.5111683518187549 N*m*s/rad
+  stiffness: 2021.6888059865587 N*m/rad
+  damping: 1.5114249020739865 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.004285109275945814 N*m*s/rad
+    theta1: 0.004284969274090684 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.0543196638384384 rad
-  stiffness: 30.048071683720362 N*m/rad
+  stop: -3.0543294944373782 rad
+  stiffness: 30.06542014560207 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 0.0011725814862931943 N*m*s/rad
+      theta1: 0.0011727003027891271 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 0.0011725814862931943 N*m*s/rad
+      theta1: 0.0011727003027891271 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 0.0011725814862931943 N*m*s/rad
+      theta1: 0.0011727003027891271 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -60,7 +60,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-25T10:54:10+00:00'
+  created_utc: '2026-12-25T11:13:53+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -90,225 +90,225 @@ provenance:
 parameters:
 - parameter: tape_peak_to_steady
   unit: '1'
-  value: 2.4876399775688895
-  sigma: 0.01202790718804163
+  value: 2.4868954939532313
+  sigma: 0.01153006179247021
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_onset
   unit: deg
-  value: 174.9996260217589
-  sigma: 0.005378931729873085
+  value: 175.00018927358823
+  sigma: 0.005282955915568388
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_stiffness
   unit: N*m/rad
-  value: 30.048071683720362
-  sigma: 0.11959122432342971
+  value: 30.06542014560207
+  sigma: 0.11749135157289847
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_stiffness
   unit: N*m/rad
-  value: 2021.3100293786893
-  sigma: 27.792618348420213
+  value: 2021.6888059865587
+  sigma: 14.777713418854223
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_damping
   unit: N*m*s/rad
-  value: 1.5111683518187549
-  sigma: 0.011536817482617923
+  value: 1.5114249020739865
+  sigma: 0.00585293331536122
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_02]
   unit: '1'
-  value: 0.8618416736879804
-  sigma: 0.0005907737265118099
+  value: 0.8618540545186297
+  sigma: 0.000523520877683911
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_02]
   unit: N*mm*s/rad
-  value: 3.570919980714123
-  sigma: 0.017816954245628385
+  value: 3.569825419077415
+  sigma: 0.017764335341115513
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_02]
   unit: N*mm*s/rad
-  value: 1.128401562626082
-  sigma: 0.007841986069366202
+  value: 1.1288764641240774
+  sigma: 0.007749132730666335
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_02]
   unit: deg
-  value: 178.7833956899082
-  sigma: 0.0032550290077308633
+  value: 178.78299422181888
+  sigma: 0.00322829270642345
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_02]
   unit: ms
-  value: -1.3357439191340157
-  sigma: 0.0692672896424923
+  value: -1.3243402572104581
+  sigma: 0.06828203303069132
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_03]
   unit: '1'
-  value: 0.9378993954243154
-  sigma: 0.0006994477817855226
+  value: 0.9379175221983351
+  sigma: 0.0006391239900959476
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_03]
   unit: N*mm*s/rad
-  value: 5.136157773561435
-  sigma: 0.01964301261564981
+  value: 5.135289491382014
+  sigma: 0.019860441188783273
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_03]
   unit: N*mm*s/rad
-  value: 0.7707619158687673
-  sigma: 0.008972111357581075
+  value: 0.7711857717904792
+  sigma: 0.009030472052323922
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_03]
   unit: deg
-  value: 178.66029928656337
-  sigma: 0.0031229720160982194
+  value: 178.65990752913916
+  sigma: 0.0031284250314536463
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_03]
   unit: ms
-  value: -1.3516041870009419
-  sigma: 0.06882110418865148
+  value: -1.341124469670999
+  sigma: 0.06898151139055875
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_01]
   unit: '1'
-  value: 0.9768267014065612
-  sigma: 0.0007429603570797662
+  value: 0.9768388112082591
+  sigma: 0.0006777432230279355
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_01]
   unit: N*mm*s/rad
-  value: 4.285109275945814
-  sigma: 0.015327358681094964
+  value: 4.284969274090684
+  sigma: 0.014979167182583528
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_01]
   unit: N*mm*s/rad
-  value: 1.1725814862931943
-  sigma: 0.008899243336368
+  value: 1.1727003027891272
+  sigma: 0.008306518858540777
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_01]
   unit: deg
-  value: 176.02908424429435
-  sigma: 0.002934047501131957
+  value: 176.0292877868361
+  sigma: 0.002856850542363793
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_01]
   unit: ms
-  value: -1.0832760211784385
-  sigma: 0.11984362501135733
+  value: -1.0877263672118345
+  sigma: 0.11892192225585152
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_02]
   unit: '1'
-  value: 0.9391782196183394
-  sigma: 0.0007378233368763881
+  value: 0.9391844283501434
+  sigma: 0.0006741569599826423
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_02]
   unit: N*mm*s/rad
-  value: 4.429658926030102
-  sigma: 0.015778979933927097
+  value: 4.429599944115082
+  sigma: 0.015620908158340751
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_02]
   unit: N*mm*s/rad
-  value: 1.0216057653781097
-  sigma: 0.00876107268548406
+  value: 1.0216700200344695
+  sigma: 0.008255648631811876
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_02]
   unit: deg
-  value: 176.5042536743664
-  sigma: 0.0025525801028147966
+  value: 176.50437500264576
+  sigma: 0.0025054819268083848
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_02]
   unit: ms
-  value: -0.837852047952621
-  sigma: 0.07484796444222462
+  value: -0.8354293444612325
+  sigma: 0.07461751738707392
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_03]
   unit: '1'
-  value: 1.0511234875763833
-  sigma: 0.0007340832355814247
+  value: 1.051121471573967
+  sigma: 0.0006379656925362067
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_03]
   unit: N*mm*s/rad
-  value: 4.0894173678233585
-  sigma: 0.016625775646874914
+  value: 4.089191784704695
+  sigma: 0.016566607445819215
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_03]
   unit: N*mm*s/rad
-  value: 1.0096249219902018
-  sigma: 0.008191968779482889
+  value: 1.0096922860512523
+  sigma: 0.007757524479217115
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_03]
   unit: deg
-  value: 177.58208952249805
-  sigma: 0.0021733202375655443
+  value: 177.5819410615454
+  sigma: 0.002166478797409928
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_03]
   unit: ms
-  value: -0.500782053759457
-  sigma: 0.05914719950049575
+  value: -0.49360167927037235
+  sigma: 0.058939079653310876
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.0722870993334106 rad
-  release_offset: -0.0010832760211784385 s
+  initial_fold: 3.072290651820932 rad
+  release_offset: -0.0010877263672118345 s
 fit:
-  cost: 1072.0643779951577
-  reduced_chi2: 1.1977318710248264
+  cost: 1072.034981783336
+  reduced_chi2: 1.1976744763858802
   dof: 1858
   sigma_includes_fixed: []
-  simulations: 1290
+  simulations: 1090
   penalised_candidates: 0
-  wall_s: 58.85029233000023
+  wall_s: 54.428444199000296
   engine:
     integrator: adaptive
     rtol: 1.0e-10
@@ -317,46 +317,46 @@ fit:
   trials:
   - trial: cup_down_02
     orientation: cup_down
-    theta1_rmse_deg: 0.045081381406609805
+    theta1_rmse_deg: 0.045077610511925735
     deploy_measured_s: 0.5589657044781837
-    deploy_predicted_s: 0.5589978103047742
-    deploy_error_ms: 0.032105826590522746
+    deploy_predicted_s: 0.5589974943246496
+    deploy_error_ms: 0.03178984646590166
     overshoot_measured_deg: -0.556476109670727
-    overshoot_predicted_deg: -0.5915411685228708
-    position_rmse_mm: 0.12000861513602722
+    overshoot_predicted_deg: -0.5915353481083663
+    position_rmse_mm: 0.11999124099647665
   - trial: cup_down_03
     orientation: cup_down
-    theta1_rmse_deg: 0.03616249846210313
+    theta1_rmse_deg: 0.03615173380303947
     deploy_measured_s: 0.5538336291864032
-    deploy_predicted_s: 0.5537894107257165
-    deploy_error_ms: -0.04421846068669577
+    deploy_predicted_s: 0.5537892639890367
+    deploy_error_ms: -0.044365197366502684
     overshoot_measured_deg: -0.8012380735788553
-    overshoot_predicted_deg: -0.8607563702550994
-    position_rmse_mm: 0.1072021288069603
+    overshoot_predicted_deg: -0.8599696894120629
+    position_rmse_mm: 0.10718594391615185
   - trial: cup_up_01
     orientation: cup_up
-    theta1_rmse_deg: 0.033147001134247164
+    theta1_rmse_deg: 0.03315016771318221
     deploy_measured_s: 0.7866284638343642
-    deploy_predicted_s: 0.7865550772920068
-    deploy_error_ms: -0.07338654235744535
+    deploy_predicted_s: 0.7865550418378792
+    deploy_error_ms: -0.07342199648507908
     overshoot_measured_deg: -0.7310814309194362
-    overshoot_predicted_deg: -0.7149732778962365
-    position_rmse_mm: 0.10590494324705492
+    overshoot_predicted_deg: -0.7150800762323261
+    position_rmse_mm: 0.10591774613951944
   - trial: cup_up_02
     orientation: cup_up
-    theta1_rmse_deg: 0.03115658727771268
+    theta1_rmse_deg: 0.031155104744111338
     deploy_measured_s: 0.7426215794346371
-    deploy_predicted_s: 0.7426306204312435
-    deploy_error_ms: 0.0090409966063687
+    deploy_predicted_s: 0.7426306318663671
+    deploy_error_ms: 0.009052431729994481
     overshoot_measured_deg: -0.5436702662828753
-    overshoot_predicted_deg: -0.5353704297864577
-    position_rmse_mm: 0.09584167724926908
+    overshoot_predicted_deg: -0.5354558681860407
+    position_rmse_mm: 0.09585147133854519
   - trial: cup_up_03
     orientation: cup_up
-    theta1_rmse_deg: 0.03766097108963214
+    theta1_rmse_deg: 0.037663144714715775
     deploy_measured_s: 0.6097686339193608
-    deploy_predicted_s: 0.6097569774144315
-    deploy_error_ms: -0.0116565049292916
+    deploy_predicted_s: 0.6097569175104581
+    deploy_error_ms: -0.011716408902628928
     overshoot_measured_deg: -0.9341262532049552
-    overshoot_predicted_deg: -0.9749082955292795
-    position_rmse_mm: 0.09452443574554209
+    overshoot_predicted_deg: -0.9748558651170137
+    position_rmse_mm: 0.09452470897761105

@@ -7,7 +7,11 @@ fills them from its continuous extension (the 4th-order dense output of Dormand 
 Shampine, scipy's ``RK45`` coefficients); only the step to the last output time is clipped,
 so the call ends on a true state. Clipping at every output time instead cost 54 % more steps
 at a 500 Hz grid on a 1.5 s deployment (1189 against 770 accepted steps at 2 Hz), 10 % at
-100 Hz. After every step the root MRP switches to its shadow set when ``|sigma| > 1``
+100 Hz. Its last stage, the derivative at the candidate, serves as the next step's
+first (first same as last: six derivatives per step, not seven; a rejected step reuses it too),
+although the projection then moves the state by about the local error: the calibration's
+shipped trials take 13 % fewer derivatives for the same accepted steps, within 1e-12 s of the
+same deployment time. After every step the root MRP switches to its shadow set when ``|sigma| > 1``
 and, with ``projection`` on, the state is projected onto the closure manifolds
 (:func:`origami_sim.dynamics.equations.project_into`). A step whose projection does not
 converge (or that leaves the finite range) is retried: RK4 halves its step (down to 1/64 of
@@ -185,15 +189,17 @@ def _dense_output_into(sys: System, ws: Workspace, opts: LoopOptions, y: np.ndar
 @inline_kernel
 def _rk_step_into(
     sys: System, ws: Workspace, y: np.ndarray, h: float, n_stages: int, A: np.ndarray,
-    B: np.ndarray, E: np.ndarray, alpha: float, beta: float
+    B: np.ndarray, E: np.ndarray, alpha: float, beta: float, first_stage: int
 ) -> None:
     """One explicit Runge-Kutta step of size ``h`` (s) from ``y`` with the tableau ``(A, B, E)``.
 
     ``k_s = f(y + h sum_{j<s} A[s, j] k_j)``; ``ws.y_new = y + h sum_s B[s] k_s``;
-    ``ws.y_err = h sum_s E[s] k_s``. One call site of the derivative serves both methods
-    (RK4: 4 stages; Dormand-Prince: 7), so the step loop compiles it once.
+    ``ws.y_err = h sum_s E[s] k_s``. Stages before ``first_stage`` are already in ``ws.k``
+    (Dormand-Prince's first stage is the last step's last, see :func:`_run_adaptive_into`).
+    One call site of the derivative serves both methods (RK4: 4 stages; Dormand-Prince: 7),
+    so the step loop compiles it once.
     """
-    for s in range(n_stages):
+    for s in range(first_stage, n_stages):
         _stage_state(y, ws.k, A[s], s, h, ws.y_stage)
         derivative_into(sys, ws, ws.y_stage, alpha, beta, ws.k[s])
     _stage_state(y, ws.k, B, n_stages, h, ws.y_new)
@@ -314,7 +320,7 @@ def _run_fixed_into(
         halved = 0
         while sub < nsub:
             h_try = hs / (1 << halved)
-            _rk_step_into(sys, ws, y, h_try, 4, _A_RK4, _B_RK4, _E_RK4, opts.alpha, opts.beta)
+            _rk_step_into(sys, ws, y, h_try, 4, _A_RK4, _B_RK4, _E_RK4, opts.alpha, opts.beta, 0)
             if not _finish_step(sys, ws, opts):
                 if halved < MAX_HALVINGS:
                     halved += 1
@@ -368,6 +374,7 @@ def _run_adaptive_into(
     err_old = 1e-4  # PI controller memory (Hairer's dopri5 start)
     rejected_last = False
     to_contact = np.inf  # predicted at the end of the last accepted step
+    first_stage_known = False  # ws.k[0] = f(y): after a rejection, or first-same-as-last
     while n_done < n_out:
         remaining = t_last - t
         if remaining <= 1e-12 * max(1.0, abs(t_last)):
@@ -381,7 +388,8 @@ def _run_adaptive_into(
             # (Only ever shorter: after a rejected crossing the error control's h / 5 rules.)
             far = to_contact > H_BRIDGE
             h_try = to_contact * (1.0 - CONTACT_MARGIN) if far else min(h_try, to_contact + H_BRIDGE)
-        _rk_step_into(sys, ws, y, h_try, 7, _A, _B5, _E, opts.alpha, opts.beta)
+        _rk_step_into(sys, ws, y, h_try, 7, _A, _B5, _E, opts.alpha, opts.beta,
+                      1 if first_stage_known else 0)
         to_contact_new = time_to_contact(sys, ws)  # stage 7 is evaluated at ws.y_new
         acc = 0.0
         for i in range(ny):
@@ -393,11 +401,15 @@ def _run_adaptive_into(
             enorm = 1e10
         fac11 = enorm ** (0.2 - 0.75 * PI_BETA)
         accepted = False
+        switched = False
         if enorm <= 1.0:
             for i in range(ny):  # the candidate, in the set the finish switches it to
                 ws.y_dense[i] = ws.y_new[i]
+            switched = ws.y_new[0] ** 2 + ws.y_new[1] ** 2 + ws.y_new[2] ** 2 > 1.0
             mrp_shadow_into(ws.y_dense[0:3])
             accepted = _finish_step(sys, ws, opts)
+        # a rejected step starts again from y, whose derivative ws.k[0] still holds
+        first_stage_known = True
         if not accepted:  # error too large: shrink by the error (at most 5x); projection: 4x
             hs = h_try / min(5.0, fac11 / 0.9) if enorm > 1.0 else h_try * 0.25
             rejected_last = True
@@ -442,6 +454,15 @@ def _run_adaptive_into(
                 _dense_output_into(sys, ws, opts, y, h_try, (t_out - t) / h_try,
                                    ys[n_done + 1])
             n_done += 1
+        # First same as last (after the dense output, which needs this step's stages): stage
+        # 7 is f(candidate), the next step's stage 1 up to the projection's correction (about
+        # the step's local error in size, so the difference it makes to the next step is a
+        # fraction of that), unless the root MRP switched to its shadow set, whose attitude
+        # rate differs.
+        first_stage_known = not switched
+        if first_stage_known:
+            for i in range(ny):
+                ws.k[0, i] = ws.k[6, i]
         for i in range(ny):
             y[i] = ws.y_new[i]
         t = t_new
