@@ -15,6 +15,7 @@ import pytest
 import yaml
 from origami_sim.hinges.registry import load_hinge_model
 from origami_twin.calibration import three_twins
+from origami_twin.calibration.parameters import CATALOGUE
 from origami_twin.calibration.trials import load_trial
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -144,10 +145,24 @@ def test_the_shipped_twins_are_what_the_documented_command_makes_now(tmp_path: P
     # laws derive from them to a relative 1 %, and keys, units and strings exactly.
     for key in ("leave_one_out", "self_fit"):
         made, shipped = _doc(key, out), _doc(key)
-        for part in ("laws", "other_folds", "lab_loads", "trial_start"):
+        for part in ("laws", "other_folds", "lab_loads"):
             _assert_same_document(made[part], shipped[part], f"{key}.{part}")
         for a, b in zip(made["parameters"], shipped["parameters"], strict=True):
             assert a["parameter"] == b["parameter"]
             assert abs(a["value"] - b["value"]) <= 0.5 * b["sigma"], (key, a, b)
+        # The trial's start is its estimated initial fold and release offset: compared as the
+        # parameters are (a relative 1 % of the offset, -0.77 ms, is a tenth of its sigma).
+        sigmas = {}  # SI, by parameter name
+        for b in shipped["parameters"]:
+            name = b["parameter"].split("[")[0]
+            if b["sigma"] is not None:
+                sigmas[name] = b["sigma"] * CATALOGUE[name].display_scale
+        assert made["trial_start"].keys() == shipped["trial_start"].keys()
+        for name, value in shipped["trial_start"].items():
+            v_made, u_made = _quantity(made["trial_start"][name])
+            v_shipped, u_shipped = _quantity(value)
+            assert u_made == u_shipped, (key, name)
+            bound = 0.5 * sigmas[name] if name in sigmas else 1e-2 * abs(v_shipped)
+            assert abs(v_made - v_shipped) <= bound, (key, name, v_made, v_shipped, bound)
         assert [(t["name"], t["sha256"]) for t in made["provenance"]["trials"]] == [
             (t["name"], t["sha256"]) for t in shipped["provenance"]["trials"]]

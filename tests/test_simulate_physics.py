@@ -295,3 +295,21 @@ def test_an_impact_on_the_damped_stop_converges_and_its_onset_is_predicted() -> 
     predicted = (k - 1) / rate + time_to_contact(sim.system, ws)
     print(f"onset {onset:.6f} s, predicted from {(k - 1) / rate:.4f} s: {predicted:.6f} s")
     assert abs(predicted - onset) < 0.05 / rate
+
+
+def test_unprojected_dense_outputs_stay_on_the_closure_to_the_interpolants_accuracy() -> None:
+    """``project_outputs=False`` leaves Dormand-Prince's interpolated output states as the
+    interpolant gives them: the steps (and so the run) are the same, the outputs differ from
+    the projected ones by the interpolant's closure error only (rtol 1e-10, 500 Hz, through the
+    deployment and the impact on the deployed stop: 8e-12 m against 5e-13 projected)."""
+    options = SimOptions(duration=1.0, integrator="adaptive", rtol=1e-10, output_rate=500.0)
+    on = simulate("cup_down", hinge_set="physical", options=options)
+    off = simulate("cup_down", hinge_set="physical", options=replace(options, project_outputs=False))
+    assert on.deployment_time is not None and off.deployment_time == on.deployment_time
+    gap_on = float(np.max(on.samples.closure_gap))
+    gap_off = float(np.max(off.samples.closure_gap))
+    print(f"closure gap of the outputs: projected {gap_on:.2e} m, unprojected {gap_off:.2e} m")
+    assert gap_on <= 1e-12 and gap_on < gap_off <= 1e-10
+    diff = np.max(np.abs(off.states - on.states))
+    assert 0.0 < diff <= 1e-7, diff
+    np.testing.assert_array_equal(off.states[-1], on.states[-1])  # the last output is a step's end

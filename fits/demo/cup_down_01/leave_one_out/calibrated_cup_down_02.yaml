@@ -7,45 +7,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 172370810903.72595 Pa
+  youngs_modulus: 172365990129.18018 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.12061247906341543 N*m
-  peak_moment_opposite: 0.2239946039749144 N*m
-  linear_stiffness: 9.499100796181994 N*m/rad
+  peak_moment_equal: 0.12063778856065839 N*m
+  peak_moment_opposite: 0.22404160732693704 N*m
+  linear_stiffness: 9.498835130417088 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 2021.6888059865587 N*m/rad
-  damping: 1.5114249020739865 N*m*s/rad
+  stiffness: 2021.671337088934 N*m/rad
+  damping: 1.511349340903263 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.0035698254190774147 N*m*s/rad
+    theta1: 0.0035705036452386737 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.0543294944373782 rad
-  stiffness: 30.06542014560207 N*m/rad
+  stop: -3.054323049512751 rad
+  stiffness: 30.055372028196498 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 0.0011288764641240775 N*m*s/rad
+      theta1: 0.0011284898408727747 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 0.0011288764641240775 N*m*s/rad
+      theta1: 0.0011284898408727747 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 0.0011288764641240775 N*m*s/rad
+      theta1: 0.0011284898408727747 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -60,7 +60,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-25T11:13:53+00:00'
+  created_utc: '2026-12-25T11:21:32+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -90,273 +90,274 @@ provenance:
 parameters:
 - parameter: tape_peak_to_steady
   unit: '1'
-  value: 2.4868954939532313
-  sigma: 0.01153006179247021
+  value: 2.4874869164066764
+  sigma: 0.012023863184611896
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_onset
   unit: deg
-  value: 175.00018927358823
-  sigma: 0.005282955915568388
+  value: 174.9998200066078
+  sigma: 0.005412409582191559
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_stiffness
   unit: N*m/rad
-  value: 30.06542014560207
-  sigma: 0.11749135157289847
+  value: 30.055372028196498
+  sigma: 0.12051111395087016
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_stiffness
   unit: N*m/rad
-  value: 2021.6888059865587
-  sigma: 14.777713418854223
+  value: 2021.671337088934
+  sigma: 27.798889090125524
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_damping
   unit: N*m*s/rad
-  value: 1.5114249020739865
-  sigma: 0.00585293331536122
+  value: 1.511349340903263
+  sigma: 0.011528843345233875
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_02]
   unit: '1'
-  value: 0.8618540545186297
-  sigma: 0.000523520877683911
+  value: 0.8618299506459008
+  sigma: 0.0005919040616260523
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_02]
   unit: N*mm*s/rad
-  value: 3.569825419077415
-  sigma: 0.017764335341115513
+  value: 3.5705036452386736
+  sigma: 0.01781153465336383
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_02]
   unit: N*mm*s/rad
-  value: 1.1288764641240774
-  sigma: 0.007749132730666335
+  value: 1.1284898408727746
+  sigma: 0.007843010612981736
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_02]
   unit: deg
-  value: 178.78299422181888
-  sigma: 0.00322829270642345
+  value: 178.78318567471266
+  sigma: 0.00326909733401155
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_02]
   unit: ms
-  value: -1.3243402572104581
-  sigma: 0.06828203303069132
+  value: -1.33049547947282
+  sigma: 0.06959182496237303
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_03]
   unit: '1'
-  value: 0.9379175221983351
-  sigma: 0.0006391239900959476
+  value: 0.9379021419265159
+  sigma: 0.0007036573094637673
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_03]
   unit: N*mm*s/rad
-  value: 5.135289491382014
-  sigma: 0.019860441188783273
+  value: 5.135615306221612
+  sigma: 0.019623476209908754
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_03]
   unit: N*mm*s/rad
-  value: 0.7711857717904792
-  sigma: 0.009030472052323922
+  value: 0.7709704134256862
+  sigma: 0.008991393080049542
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_03]
   unit: deg
-  value: 178.65990752913916
-  sigma: 0.0031284250314536463
+  value: 178.6601036961257
+  sigma: 0.0031633152991128815
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_03]
   unit: ms
-  value: -1.341124469670999
-  sigma: 0.06898151139055875
+  value: -1.3467155143123966
+  sigma: 0.06966940921945532
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_01]
   unit: '1'
-  value: 0.9768388112082591
-  sigma: 0.0006777432230279355
+  value: 0.9768249148948426
+  sigma: 0.0007412359479231357
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_01]
   unit: N*mm*s/rad
-  value: 4.284969274090684
-  sigma: 0.014979167182583528
+  value: 4.284869318731066
+  sigma: 0.015328939977923357
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_01]
   unit: N*mm*s/rad
-  value: 1.1727003027891272
-  sigma: 0.008306518858540777
+  value: 1.1726358096370477
+  sigma: 0.008884896354523792
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_01]
   unit: deg
-  value: 176.0292877868361
-  sigma: 0.002856850542363793
+  value: 176.02915284980318
+  sigma: 0.002938755099663277
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_01]
   unit: ms
-  value: -1.0877263672118345
-  sigma: 0.11892192225585152
+  value: -1.0831199153602082
+  sigma: 0.12000670406230295
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_02]
   unit: '1'
-  value: 0.9391844283501434
-  sigma: 0.0006741569599826423
+  value: 0.9391696781079875
+  sigma: 0.0007358836910496413
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_02]
   unit: N*mm*s/rad
-  value: 4.429599944115082
-  sigma: 0.015620908158340751
+  value: 4.429541291175203
+  sigma: 0.015781873177952658
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_02]
   unit: N*mm*s/rad
-  value: 1.0216700200344695
-  sigma: 0.008255648631811876
+  value: 1.0215850317327597
+  sigma: 0.008747791971264358
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_02]
   unit: deg
-  value: 176.50437500264576
-  sigma: 0.0025054819268083848
+  value: 176.5042850964963
+  sigma: 0.002558526338303888
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_02]
   unit: ms
-  value: -0.8354293444612325
-  sigma: 0.07461751738707392
+  value: -0.8351718664516457
+  sigma: 0.07480070140162041
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_03]
   unit: '1'
-  value: 1.051121471573967
-  sigma: 0.0006379656925362067
+  value: 1.051112816745353
+  sigma: 0.0007360308142490111
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_03]
   unit: N*mm*s/rad
-  value: 4.089191784704695
-  sigma: 0.016566607445819215
+  value: 4.089181645328037
+  sigma: 0.016627088495756077
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_03]
   unit: N*mm*s/rad
-  value: 1.0096922860512523
-  sigma: 0.007757524479217115
+  value: 1.0096421884856852
+  sigma: 0.008196972424776312
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_03]
   unit: deg
-  value: 177.5819410615454
-  sigma: 0.002166478797409928
+  value: 177.58200077641283
+  sigma: 0.0021641610517496197
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_03]
   unit: ms
-  value: -0.49360167927037235
-  sigma: 0.058939079653310876
+  value: -0.49696492197494335
+  sigma: 0.059204369987666795
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.120351895744737 rad
-  release_offset: -0.001324340257210458 s
+  initial_fold: 3.120355237228096 rad
+  release_offset: -0.00133049547947282 s
 fit:
-  cost: 1072.034981783336
-  reduced_chi2: 1.1976744763858802
+  cost: 1072.0459308475552
+  reduced_chi2: 1.1977036772667338
   dof: 1858
   sigma_includes_fixed: []
-  simulations: 1090
+  simulations: 1195
   penalised_candidates: 0
-  wall_s: 54.428444199000296
+  wall_s: 47.086208066000836
   engine:
     integrator: adaptive
     rtol: 1.0e-10
     step: 0.00025
     output_rate: 500.0
+    project_outputs: false
   trials:
   - trial: cup_down_02
     orientation: cup_down
-    theta1_rmse_deg: 0.045077610511925735
+    theta1_rmse_deg: 0.04508391143225645
     deploy_measured_s: 0.5589657044781837
-    deploy_predicted_s: 0.5589974943246496
-    deploy_error_ms: 0.03178984646590166
+    deploy_predicted_s: 0.5589976592678411
+    deploy_error_ms: 0.03195478965734022
     overshoot_measured_deg: -0.556476109670727
-    overshoot_predicted_deg: -0.5915353481083663
-    position_rmse_mm: 0.11999124099647665
+    overshoot_predicted_deg: -0.5915790919679408
+    position_rmse_mm: 0.12001379567400053
   - trial: cup_down_03
     orientation: cup_down
-    theta1_rmse_deg: 0.03615173380303947
+    theta1_rmse_deg: 0.036153391689852286
     deploy_measured_s: 0.5538336291864032
-    deploy_predicted_s: 0.5537892639890367
-    deploy_error_ms: -0.044365197366502684
+    deploy_predicted_s: 0.5537892973134314
+    deploy_error_ms: -0.04433187297181451
     overshoot_measured_deg: -0.8012380735788553
-    overshoot_predicted_deg: -0.8599696894120629
-    position_rmse_mm: 0.10718594391615185
+    overshoot_predicted_deg: -0.8603469307998722
+    position_rmse_mm: 0.10719563327211153
   - trial: cup_up_01
     orientation: cup_up
-    theta1_rmse_deg: 0.03315016771318221
+    theta1_rmse_deg: 0.03315080368120047
     deploy_measured_s: 0.7866284638343642
-    deploy_predicted_s: 0.7865550418378792
-    deploy_error_ms: -0.07342199648507908
+    deploy_predicted_s: 0.7865549992769107
+    deploy_error_ms: -0.07346455745349534
     overshoot_measured_deg: -0.7310814309194362
-    overshoot_predicted_deg: -0.7150800762323261
-    position_rmse_mm: 0.10591774613951944
+    overshoot_predicted_deg: -0.7151117744406759
+    position_rmse_mm: 0.1059079798982104
   - trial: cup_up_02
     orientation: cup_up
-    theta1_rmse_deg: 0.031155104744111338
+    theta1_rmse_deg: 0.03115230646106599
     deploy_measured_s: 0.7426215794346371
-    deploy_predicted_s: 0.7426306318663671
-    deploy_error_ms: 0.009052431729994481
+    deploy_predicted_s: 0.742630580913079
+    deploy_error_ms: 0.009001478441850175
     overshoot_measured_deg: -0.5436702662828753
-    overshoot_predicted_deg: -0.5354558681860407
-    position_rmse_mm: 0.09585147133854519
+    overshoot_predicted_deg: -0.5354424269481459
+    position_rmse_mm: 0.09585418417169528
   - trial: cup_up_03
     orientation: cup_up
-    theta1_rmse_deg: 0.037663144714715775
+    theta1_rmse_deg: 0.03766017588679538
     deploy_measured_s: 0.6097686339193608
-    deploy_predicted_s: 0.6097569175104581
-    deploy_error_ms: -0.011716408902628928
+    deploy_predicted_s: 0.6097568978431598
+    deploy_error_ms: -0.011736076200974388
     overshoot_measured_deg: -0.9341262532049552
-    overshoot_predicted_deg: -0.9748558651170137
-    position_rmse_mm: 0.09452470897761105
+    overshoot_predicted_deg: -0.9748744077334279
+    position_rmse_mm: 0.09452462781789797

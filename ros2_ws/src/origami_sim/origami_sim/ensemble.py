@@ -203,6 +203,7 @@ class Ensemble:
             float(opts.baumgarte_beta) if baum else 0.0,
             not baum, float(opts.projection_tol), int(sim.event_index),
             float(opts.deploy_threshold), bool(opts.stop_at_deployment),
+            bool(opts.project_outputs),
         )
         private = self.system._replace(law_params=self.system.law_params.copy())
 

@@ -114,6 +114,9 @@ class SimOptions:
     deploy_threshold: float = float(np.radians(1.0))
     output_rate: float = 100.0
     projection_tol: float = 1e-12
+    project_outputs: bool = True
+    """Project the adaptive integrator's interpolated outputs onto the closure too (within
+    1e-12 instead of 3e-10 m; see :class:`~origami_sim.dynamics.integrators.LoopOptions`)."""
     backend: str = "compiled"
     energy_guard: float = 0.01
     allow_hinge_set_mismatch: bool = False
@@ -568,6 +571,7 @@ class Simulation:
             event_index=watch,
             event_threshold=opts.deploy_threshold,
             stop_at_event=opts.stop_at_deployment,
+            project_outputs=opts.project_outputs,
         )
         try:
             ys, n_done, status, t_end, t_event, y_end, h_next, _ = self._integrate(

@@ -107,6 +107,11 @@ class LoopOptions(NamedTuple):
     """Event when ``|q[event_index]|`` falls to this (rad)."""
     stop_at_event: bool
     """Stop the loop at the event."""
+    project_outputs: bool = True
+    """With ``projection``: project Dormand-Prince's interpolated output states onto the
+    closure manifolds too (the interpolant alone is up to 3e-10 m off them; each step's own
+    state is projected either way). A calibration's 500 Hz residual model has more output times
+    than steps, and each projection costs about a derivative."""
 
 
 # Butcher tableaux, padded to N_STAGES = 7 stages: A[s, :s] stage coefficients, B the weights,
@@ -167,8 +172,8 @@ def _dense_output_into(sys: System, ws: Workspace, opts: LoopOptions, y: np.ndar
     """``out`` = the state at ``t + s h`` (``0 < s <= 1``) of the accepted Dormand-Prince step
     of size ``h`` from ``y`` (its stages in ``ws.k``), with the step's projection and shadow-set
     correction ``ws.y_dense`` blended in linearly (``s = 1``: the step's final state), then, with
-    the projection on, projected onto the closure manifolds like a step's end (the interpolant
-    alone is up to 3e-10 m off them). Uses the workspace's closure arrays, not the stages."""
+    the projection and ``opts.project_outputs`` on, projected onto the closure manifolds like a
+    step's end. Uses the workspace's closure arrays, not the stages."""
     n = y.shape[0]
     for i in range(n):
         out[i] = y[i]
@@ -182,7 +187,7 @@ def _dense_output_into(sys: System, ws: Workspace, opts: LoopOptions, y: np.ndar
     mrp_shadow_into(out[0:3])
     for i in range(n):
         out[i] += s * ws.y_dense[i]
-    if opts.projection:
+    if opts.projection and opts.project_outputs:
         project_into(sys, ws, out, opts.projection_tol, np.int64(PROJECTION_ITERATIONS))
 
 

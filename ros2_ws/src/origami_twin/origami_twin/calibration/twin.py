@@ -170,12 +170,18 @@ class EngineSettings:
             the measured stamps by cubic Hermite with the engine's rates (finer than the 100 Hz
             capture so the release offset acts continuously; at 500 Hz within one noise sigma
             of an 8x finer grid through the bounce on the stop, where linear was 14 sigmas off).
+        project_outputs: project the interpolated output states onto the closure as well
+            (:class:`~origami_sim.simulate.SimOptions`). Off: the interpolant's 1e-11 m off the
+            closure (at rtol 1e-10) is below 1e-6 of a noise sigma, and at 500 Hz there are more outputs than
+            steps, each projection costing about a derivative (a shipped trial's run: 24 ms
+            with them, 19 without).
     """
 
     integrator: str = "adaptive"
     rtol: float = 1e-10
     step: float = 2.5e-4
     output_rate: float = 500.0
+    project_outputs: bool = False
 
 
 def simulate_trial(
@@ -202,7 +208,7 @@ def simulate_trial(
     states = np.full((n, len(contract.HINGE_STATES)), np.nan)
     gravity = trial.gravity_m_per_s2
     options = SimOptions(integrator=settings.integrator, step=settings.step, rtol=settings.rtol,
-                         output_rate=settings.output_rate,
+                         output_rate=settings.output_rate, project_outputs=settings.project_outputs,
                          duration=max(0.0, window_s - offset) + 2.0 / settings.output_rate)
     error = None
     try:
