@@ -151,7 +151,8 @@ def test_the_shipped_twins_are_what_the_documented_command_makes_now(tmp_path: P
             assert a["parameter"] == b["parameter"]
             assert abs(a["value"] - b["value"]) <= 0.5 * b["sigma"], (key, a, b)
         # The trial's start is its estimated initial fold and release offset: compared as the
-        # parameters are (a relative 1 % of the offset, -0.77 ms, is a tenth of its sigma).
+        # parameters are (a relative 1 % of the offset, -0.77 ms, is a tenth of its sigma); the
+        # leave-one-out twin's held-out trial has no estimate of its own: a fitted trial's sigma.
         sigmas = {}  # SI, by parameter name
         for b in shipped["parameters"]:
             name = b["parameter"].split("[")[0]
@@ -159,6 +160,9 @@ def test_the_shipped_twins_are_what_the_documented_command_makes_now(tmp_path: P
                 sigmas[name] = b["sigma"] * CATALOGUE[name].display_scale
         assert made["trial_start"].keys() == shipped["trial_start"].keys()
         for name, value in shipped["trial_start"].items():
+            if _quantity(value) is None:  # a word ("measured"): the same word
+                assert made["trial_start"][name] == value, (key, name)
+                continue
             v_made, u_made = _quantity(made["trial_start"][name])
             v_shipped, u_shipped = _quantity(value)
             assert u_made == u_shipped, (key, name)
