@@ -233,20 +233,22 @@ def simulate_trial(
     t_sim = traj.t + offset  # since the detected release
     inside = (trial.t >= t_sim[0]) & (trial.t <= t_sim[-1])
     state_rates = np.full_like(states, np.nan)
-    for j, name in enumerate(contract.HINGE_STATES):
-        # Cubic Hermite with the engine's rates: straight lines between 2 ms outputs cut the
-        # corner of the bounce on the deployed stop (at the campaign's truth, linear at 500 Hz
-        # costs 1621 against 1408 at 2000 Hz), a systematic residual the fit trades against.
-        if t_sim.size > 1:
-            spline = CubicHermiteSpline(t_sim, hs[name], rates[name])
-            states[inside, j] = spline(trial.t[inside])
-            state_rates[inside, j] = spline(trial.t[inside], 1)
-        else:
-            states[inside, j] = hs[name][0]
-            state_rates[inside, j] = rates[name][0]
+    values = np.column_stack([hs[name] for name in contract.HINGE_STATES])
+    slopes = np.column_stack([rates[name] for name in contract.HINGE_STATES])
+    # Cubic Hermite with the engine's rates (one spline of all the states): straight lines
+    # between 2 ms outputs cut the corner of the bounce on the deployed stop (at the campaign's
+    # truth, linear at 500 Hz costs 1621 against 1408 at 2000 Hz), a systematic residual the
+    # fit trades against.
+    if t_sim.size > 1:
+        spline = CubicHermiteSpline(t_sim, values, slopes)
+        states[inside] = spline(trial.t[inside])
+        state_rates[inside] = spline(trial.t[inside], 1)
+    else:
+        states[inside] = values[0]
+        state_rates[inside] = slopes[0]
     # Clamped still before the true release.
     before = trial.t < t_sim[0]
-    states[before] = np.array([hs[name][0] for name in contract.HINGE_STATES])
+    states[before] = values[0]
     state_rates[before] = 0.0
     positions = np.full((n, len(contract.PANELS), 3), np.nan)
     for k, panel in enumerate(contract.PANELS):
