@@ -144,7 +144,7 @@ def test_a_fit_to_the_noise_skips_its_other_starts(trials) -> None:
     settings = FitSettings(window_s=0.9, screen=4, starts=2, max_nfev=60)
     res = fit(trials, pset, settings)
     assert len(res.starts) == 1
-    assert fit_module.reduced_chi2(res.cost, res.residuals.size - res.problem.n) < 1.5
+    assert fit_module.reduced_chi2(res.problem, res.residuals)[0] < 1.5
     every = fit(trials, pset, dataclasses.replace(settings, good_fit_chi2=None))
     assert len(every.starts) == 2
     # Noise three times the stated sigma: reduced chi-square about 9, every start runs.

@@ -104,12 +104,12 @@ class FitSettings:
         f_scale: residual (in noise sigmas) beyond which the robust loss tempers outliers.
         starts: local least-squares runs, from the best screened candidates.
         good_fit_chi2: the remaining starts are skipped once a local run fits the data to
-            their noise: its reduced chi-square ``2 cost / m`` (``m``: residuals less unknowns;
-            the robust cost is at most half the sum of squares) at or below this. Another
-            optimum could then lower the cost by little more than the noise does, and each
-            start is a whole local run: the six shipped trials' first run ends at 1.14, their
-            second spends 164 s of 380 reaching a basin at 50. Not the strict chi-square bound
-            (1 + 3 sqrt(2 / m), 1.09 there): each trial's sigmas are a median absolute
+            their noise: its reduced chi-square (:func:`reduced_chi2`, the one the uncertainty
+            analysis reports) at or below this. Another optimum could then lower the cost by
+            little more than the noise does, and each start is a whole local run: the six
+            shipped trials' first run ends at 1.20, their second spent 164 s of 380 reaching a
+            basin whose cost (5.6e4, against 1260) puts it above 50. Not the strict chi-square
+            bound (1 + 3 sqrt(2 / dof), 1.09 there): each trial's sigmas are a median absolute
             deviation of a short clamped segment (:mod:`.trials`), uncertain by about 20 %, so
             a correct model's reduced chi-square sits a few tens of per cent either side of 1.
             A model that misses the data stays above and runs every start. None: every start.
@@ -450,10 +450,14 @@ def fixed_jacobian(result: FitResult, names: Sequence[str], map_fn: MapFn = seri
     return J
 
 
-def reduced_chi2(cost: float, dof: int) -> float:
-    """``2 cost / dof`` for ``dof`` residuals less unknowns (inf without a degree of freedom):
-    about 1 for a model that fits normalised residuals to their noise."""
-    return 2.0 * cost / dof if dof > 0 else np.inf
+def reduced_chi2(problem: Problem, residuals: np.ndarray) -> tuple[float, int]:
+    """``(chi2, dof)``: the sum of the squared data residuals (the prior rows left out, each
+    square capped at ``divergence_penalty``) over ``dof`` = data residuals less unknowns (at
+    least 1). About 1 for a model that fits the normalised residuals to their noise."""
+    n_data = int(problem.row_offsets()[-1])
+    r = residuals[:n_data]
+    dof = max(1, n_data - problem.n)
+    return float(np.sum(np.minimum(r * r, problem.settings.divergence_penalty)) / dof), dof
 
 
 def _screen_points(problem: Problem, settings: FitSettings) -> np.ndarray:
@@ -591,12 +595,11 @@ def fit(
         if best is None or res.cost < best.cost:
             best = res
         cache.clear()
-        chi2 = reduced_chi2(best.cost, res.fun.size - problem.n)
+        chi2, dof = reduced_chi2(problem, best.fun)
         if (run + 1 < len(order) and settings.good_fit_chi2 is not None
                 and chi2 <= settings.good_fit_chi2):
-            say(f"reduced chi-square {chi2:.3g} <= {settings.good_fit_chi2:g} ({res.fun.size} "
-                f"residuals, {problem.n} unknowns): fitted to the noise, "
-                f"{len(order) - run - 1} more start(s) skipped")
+            say(f"reduced chi-square {chi2:.3g} <= {settings.good_fit_chi2:g} ({dof} degrees of "
+                f"freedom): fitted to the noise, {len(order) - run - 1} more start(s) skipped")
             break
     x = problem.to_x(best.x)
     r, sims_best = ev.residuals(x)

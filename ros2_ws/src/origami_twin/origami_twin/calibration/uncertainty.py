@@ -26,7 +26,13 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from origami_twin.calibration.fit import FitResult, MapFn, fixed_jacobian, serial_map
+from origami_twin.calibration.fit import (
+    FitResult,
+    MapFn,
+    fixed_jacobian,
+    reduced_chi2,
+    serial_map,
+)
 from origami_twin.calibration.parameters import CATALOGUE
 
 
@@ -86,13 +92,10 @@ def analyse(result: FitResult, *, prior_fraction: float = 0.7, range_fraction: f
             rcond: float = 1e-8) -> Uncertainty:
     """Covariance, correlation and identifiability of ``result`` (see the module docstring)."""
     pb = result.problem
-    n = pb.n
     n_data = int(pb.row_offsets()[-1])
     J = result.jacobian
     Jd = J[:n_data]
-    r = result.residuals[:n_data]
-    dof = max(1, n_data - n)
-    chi2 = float(np.sum(np.minimum(r * r, pb.settings.divergence_penalty)) / dof)
+    chi2, dof = reduced_chi2(pb, result.residuals)
     s2 = max(1.0, chi2)
     span = pb.upper - pb.lower
     cov_z = s2 * np.linalg.pinv(J.T @ J, rcond=1e-12, hermitian=True)
