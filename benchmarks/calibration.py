@@ -26,9 +26,10 @@ runs the independent simulations on a local Dask cluster (:mod:`origami_twin.exe
    the fit's former forward-difference step 1e-3 at rtol 1e-8, see
    :class:`origami_twin.calibration.fit.FitSettings`). With the current step the joint fit
    reaches its optimum (74 evaluations from the best screened start to ``xtol``, 64 with the
-   fit's ``ftol`` of 1e-5; with the secant Jacobian 95 evaluations, 16 forward differences and
-   1,518 simulations where the forward differences alone took 3,126 and the skipped second
-   start another 3,354), and the first 10 campaign trials (cup-down) gave 49/50 pairs inside.
+   fit's ``ftol`` of 1e-5; with the secant Jacobian its local run takes 95 evaluations, 16
+   forward differences and 1,434 simulations, where a forward difference at every step took
+   3,126, and the skipped second start another 3,354), and the first 10 campaign trials
+   (cup-down) gave 49/50 pairs inside.
 3. Leave-one-out on the shipped trials: each predicted by a joint fit of the other five, with
    its 95 % band; ``loo_scatter_ms`` is the truth's trial-to-trial scatter of the deployment
    time (pooled within-orientation sd, from ``truth.yaml``), ``loo_deploy_err_ms`` the RMS
