@@ -410,8 +410,7 @@ def _run_adaptive_into(
         if enorm <= 1.0:
             for i in range(ny):  # the candidate, in the set the finish switches it to
                 ws.y_dense[i] = ws.y_new[i]
-            switched = ws.y_new[0] ** 2 + ws.y_new[1] ** 2 + ws.y_new[2] ** 2 > 1.0
-            mrp_shadow_into(ws.y_dense[0:3])
+            switched = mrp_shadow_into(ws.y_dense[0:3])
             accepted = _finish_step(sys, ws, opts)
         # a rejected step starts again from y, whose derivative ws.k[0] still holds
         first_stage_known = True

@@ -152,12 +152,15 @@ def mrp_rate_into(sigma: np.ndarray, omega: np.ndarray, out: np.ndarray) -> None
 
 
 @kernel
-def mrp_shadow_into(sigma: np.ndarray) -> None:
-    """Switch ``sigma`` in place to its shadow set ``-sigma / |sigma|^2`` when ``|sigma| > 1``."""
+def mrp_shadow_into(sigma: np.ndarray) -> bool:
+    """Switch ``sigma`` in place to its shadow set ``-sigma / |sigma|^2`` when ``|sigma| > 1``;
+    returns whether it switched."""
     s2 = dot(sigma, sigma)
     if s2 > 1.0:
         for k in range(3):
             sigma[k] = -sigma[k] / s2
+        return True
+    return False
 
 
 @kernel
