@@ -172,9 +172,9 @@ class EngineSettings:
             of an 8x finer grid through the bounce on the stop, where linear was 14 sigmas off).
         project_outputs: project the interpolated output states onto the closure as well
             (:class:`~origami_sim.simulate.SimOptions`). Off: the interpolant's 1e-11 m off the
-            closure (at rtol 1e-10) is below 1e-6 of a noise sigma, and at 500 Hz there are more outputs than
-            steps, each projection costing about a derivative (a shipped trial's run: 24 ms
-            with them, 19 without).
+            closure (at rtol 1e-10) is below 1e-6 of a noise sigma, and at 500 Hz there are
+            more outputs than steps, each projection costing about a derivative (a shipped
+            trial's run: 24 ms with them, 19 without).
     """
 
     integrator: str = "adaptive"

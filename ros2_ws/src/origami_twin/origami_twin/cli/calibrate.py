@@ -65,7 +65,8 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--margin", type=float, default=0.25, help="see --window (s)")
     p.add_argument("--starts", type=int, default=2,
                    help="local least-squares runs (the later ones are skipped once one fits "
-                        "the data to their noise: reduced chi-square <= 2)")
+                        f"the data to their noise: reduced chi-square <= "
+                        f"{FitSettings.good_fit_chi2:g})")
     p.add_argument("--screen", type=int, default=6, help="screened start candidates")
     p.add_argument("--max-nfev", type=int, default=30, help="evaluations per local run")
     p.add_argument("--broyden-steps", type=int, default=FitSettings.broyden_steps,
