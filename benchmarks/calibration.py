@@ -28,8 +28,11 @@ runs the independent simulations on a local Dask cluster (:mod:`origami_twin.exe
    reaches its optimum (74 evaluations from the best screened start to ``xtol``, 64 with the
    fit's ``ftol`` of 1e-5; with the secant Jacobian its local run takes 95 evaluations, 16
    forward differences and 1,434 simulations, where a forward difference at every step took
-   3,126, and the skipped second start another 3,354), and the first 10 campaign trials
-   (cup-down) gave 49/50 pairs inside.
+   3,126, and the skipped second start another 3,354; with the horizon continuation,
+   :attr:`~origami_twin.calibration.fit.FitSettings.horizons_s`, 87 + 12 + 14 evaluations and
+   1,542 simulations, most of them short: 32-38 s of ``wall_s`` against 47-49 s without it,
+   alternated on one machine, to the same cost), and the first 10 campaign trials (cup-down)
+   gave 49/50 pairs inside.
 3. Leave-one-out on the shipped trials: each predicted by a joint fit of the other five, with
    its 95 % band; ``loo_scatter_ms`` is the truth's trial-to-trial scatter of the deployment
    time (pooled within-orientation sd, from ``truth.yaml``), ``loo_deploy_err_ms`` the RMS

@@ -1,5 +1,5 @@
 """``origami_calibrate`` end to end on one shipped bag (one parameter, short window), and its
-refusals: a parameter file with a wrong unit, a bag with no release."""
+refusals: a parameter file with a wrong unit, a bag with no release, a horizon that is no time."""
 
 from __future__ import annotations
 
@@ -60,3 +60,10 @@ def test_cli_refuses_a_directory_that_is_not_a_bag(tmp_path: Path,
     (tmp_path / "empty").mkdir()
     assert main([str(tmp_path / "empty"), "--out", str(tmp_path / "o")]) == 1
     assert "empty" in capsys.readouterr().err
+
+
+def test_cli_refuses_a_horizon_that_is_not_a_finite_time(tmp_path: Path,
+                                                         capsys: pytest.CaptureFixture) -> None:
+    assert main([str(BAG), "--horizons", "0.03", "nan", "--out", str(tmp_path / "o")]) == 2
+    assert "--horizons must be finite times in seconds, got 0.03 nan" in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()

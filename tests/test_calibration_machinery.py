@@ -197,3 +197,39 @@ def test_the_secant_update_keeps_each_trial_to_its_own_unknowns(trials) -> None:
         assert not np.any(J1[rows][:, other])
         assert not np.allclose(J1[rows], J0[rows])  # the step did move this block
     np.testing.assert_array_equal(J1[offsets[-1]:], J0[offsets[-1]:])
+
+
+def test_the_horizon_continuation_fits_the_shorter_windows_first(trials, monkeypatch) -> None:
+    """Each local run simulates its trials through ``deployment + horizon`` first (shorter
+    than the full window), then over the full window, and reaches the optimum of the fit
+    without horizons; a horizon at or past every full window adds no stage."""
+    windows: list[tuple[str, float]] = []
+
+    def recording(trial, values, law, window_s, **kwargs):
+        windows.append((trial.name, window_s))
+        return fake_simulate(trial, values, law, window_s, **kwargs)
+
+    monkeypatch.setattr(fit_module, "simulate_trial", recording)
+    pset = parameter_set(["tape_modulus_scale", "initial_fold", "release_offset"],
+                         per_trial=["tape_modulus_scale"], fixed={"damping_4_3": 4e-3})
+    plain = fit(trials, pset, FitSettings(screen=2, starts=1, max_nfev=60, horizons_s=()))
+    full = {t.name: w for t, w in zip(trials, plain.problem.windows, strict=True)}
+    assert {w for name, w in windows} == set(full.values())
+    windows.clear()
+    staged = fit(trials, pset, FitSettings(screen=2, starts=1, max_nfev=60, horizons_s=(0.0,)))
+    short = {t.name: t.deployment_time for t in trials}  # the data end 0.04-0.13 s after it
+    assert all(short[t.name] < full[t.name] for t in trials)
+    kinds = [("short" if w == pytest.approx(short[n]) else "full" if w == full[n] else "other")
+             for n, w in windows]
+    assert "other" not in kinds
+    n_screen = 2 * len(trials)  # the screening runs over the full window
+    assert kinds[:n_screen] == ["full"] * n_screen
+    first_full = kinds.index("full", n_screen)
+    assert first_full > n_screen and set(kinds[n_screen:first_full]) == {"short"}
+    assert set(kinds[first_full:]) == {"full"}  # then the full window to the end
+    assert staged.evaluations == len(windows)
+    np.testing.assert_allclose(staged.x, plain.x, rtol=1e-3)
+    assert staged.cost == pytest.approx(plain.cost, rel=1e-3)
+    windows.clear()
+    fit(trials, pset, FitSettings(screen=2, starts=1, max_nfev=60, horizons_s=(5.0,)))
+    assert {w for name, w in windows} == set(full.values())

@@ -7,45 +7,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 195364982978.9685 Pa
+  youngs_modulus: 195366029987.77097 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.13673462781787768 N*m
-  peak_moment_opposite: 0.25393573737605857 N*m
-  linear_stiffness: 10.766275656718436 N*m/rad
+  peak_moment_equal: 0.13661623680412865 N*m
+  peak_moment_opposite: 0.2537158683505247 N*m
+  linear_stiffness: 10.7663333558271 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 2021.671337088934 N*m/rad
-  damping: 1.511349340903263 N*m*s/rad
+  stiffness: 2023.5945790414514 N*m/rad
+  damping: 1.5124350486387053 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.004284869318731066 N*m*s/rad
+    theta1: 0.004284894826617379 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.054323049512751 rad
-  stiffness: 30.055372028196498 N*m/rad
+  stop: -3.0543239349742906 rad
+  stiffness: 30.057610536344658 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 0.0011726358096370477 N*m*s/rad
+      theta1: 0.0011726737585666636 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 0.0011726358096370477 N*m*s/rad
+      theta1: 0.0011726737585666636 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 0.0011726358096370477 N*m*s/rad
+      theta1: 0.0011726737585666636 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -60,7 +60,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-25T11:21:32+00:00'
+  created_utc: '2026-12-25T13:29:59+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -90,225 +90,225 @@ provenance:
 parameters:
 - parameter: tape_peak_to_steady
   unit: '1'
-  value: 2.4874869164066764
-  sigma: 0.012023863184611896
+  value: 2.485319818497306
+  sigma: 0.011954123532352156
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_onset
   unit: deg
-  value: 174.9998200066078
-  sigma: 0.005412409582191559
+  value: 174.99987073981694
+  sigma: 0.005373879941560351
   identifiable: true
   reason: null
   at_bound: false
 - parameter: preload_stiffness
   unit: N*m/rad
-  value: 30.055372028196498
-  sigma: 0.12051111395087016
+  value: 30.057610536344658
+  sigma: 0.11908784835425623
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_stiffness
   unit: N*m/rad
-  value: 2021.671337088934
-  sigma: 27.798889090125524
+  value: 2023.5945790414514
+  sigma: 27.834420052924408
   identifiable: true
   reason: null
   at_bound: false
 - parameter: stop_damping
   unit: N*m*s/rad
-  value: 1.511349340903263
-  sigma: 0.011528843345233875
+  value: 1.5124350486387053
+  sigma: 0.01153768827164795
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_02]
   unit: '1'
-  value: 0.8618299506459008
-  sigma: 0.0005919040616260523
+  value: 0.8618192504848086
+  sigma: 0.0005908597738149277
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_02]
   unit: N*mm*s/rad
-  value: 3.5705036452386736
-  sigma: 0.01781153465336383
+  value: 3.5695503710984724
+  sigma: 0.017798425821887596
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_02]
   unit: N*mm*s/rad
-  value: 1.1284898408727746
-  sigma: 0.007843010612981736
+  value: 1.128737979272095
+  sigma: 0.007841460005846962
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_02]
   unit: deg
-  value: 178.78318567471266
-  sigma: 0.00326909733401155
+  value: 178.7831583676547
+  sigma: 0.0032415973295572506
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_02]
   unit: ms
-  value: -1.33049547947282
-  sigma: 0.06959182496237303
+  value: -1.3282889465310102
+  sigma: 0.06886830104851799
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_down_03]
   unit: '1'
-  value: 0.9379021419265159
-  sigma: 0.0007036573094637673
+  value: 0.9378683760939965
+  sigma: 0.0006990913505716371
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_down_03]
   unit: N*mm*s/rad
-  value: 5.135615306221612
-  sigma: 0.019623476209908754
+  value: 5.135687280666734
+  sigma: 0.01960905630371475
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_down_03]
   unit: N*mm*s/rad
-  value: 0.7709704134256862
-  sigma: 0.008991393080049542
+  value: 0.7707457644420719
+  sigma: 0.008963299035547488
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_03]
   unit: deg
-  value: 178.6601036961257
-  sigma: 0.0031633152991128815
+  value: 178.66000397427536
+  sigma: 0.0031507861110603207
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_03]
   unit: ms
-  value: -1.3467155143123966
-  sigma: 0.06966940921945532
+  value: -1.3460659842597194
+  sigma: 0.06859592010352063
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_01]
   unit: '1'
-  value: 0.9768249148948426
-  sigma: 0.0007412359479231357
+  value: 0.9768301499388548
+  sigma: 0.0007453197837391979
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_01]
   unit: N*mm*s/rad
-  value: 4.284869318731066
-  sigma: 0.015328939977923357
+  value: 4.2848948266173785
+  sigma: 0.015323177651531494
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_01]
   unit: N*mm*s/rad
-  value: 1.1726358096370477
-  sigma: 0.008884896354523792
+  value: 1.1726737585666636
+  sigma: 0.00891348247915665
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_01]
   unit: deg
-  value: 176.02915284980318
-  sigma: 0.002938755099663277
+  value: 176.02916145210247
+  sigma: 0.002929937227204408
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_01]
   unit: ms
-  value: -1.0831199153602082
-  sigma: 0.12000670406230295
+  value: -1.0828041166028
+  sigma: 0.11986128902680232
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_02]
   unit: '1'
-  value: 0.9391696781079875
-  sigma: 0.0007358836910496413
+  value: 0.9391661129561104
+  sigma: 0.0007363467296336352
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_02]
   unit: N*mm*s/rad
-  value: 4.429541291175203
-  sigma: 0.015781873177952658
+  value: 4.429688077729513
+  sigma: 0.01578345146065887
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_02]
   unit: N*mm*s/rad
-  value: 1.0215850317327597
-  sigma: 0.008747791971264358
+  value: 1.0215182896192465
+  sigma: 0.00875001874943741
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_02]
   unit: deg
-  value: 176.5042850964963
-  sigma: 0.002558526338303888
+  value: 176.50427732494387
+  sigma: 0.0025568950357374586
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_02]
   unit: ms
-  value: -0.8351718664516457
-  sigma: 0.07480070140162041
+  value: -0.83462035737418
+  sigma: 0.07482525407346308
   identifiable: true
   reason: null
   at_bound: false
 - parameter: tape_modulus_scale[cup_up_03]
   unit: '1'
-  value: 1.051112816745353
-  sigma: 0.0007360308142490111
+  value: 1.0510878737167177
+  sigma: 0.000733736429219551
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3[cup_up_03]
   unit: N*mm*s/rad
-  value: 4.089181645328037
-  sigma: 0.016627088495756077
+  value: 4.089043985091727
+  sigma: 0.016632915679079284
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton[cup_up_03]
   unit: N*mm*s/rad
-  value: 1.0096421884856852
-  sigma: 0.008196972424776312
+  value: 1.0095354858946286
+  sigma: 0.008191633274562403
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_up_03]
   unit: deg
-  value: 177.58200077641283
-  sigma: 0.0021641610517496197
+  value: 177.58197328862116
+  sigma: 0.0021626151046333733
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_up_03]
   unit: ms
-  value: -0.49696492197494335
-  sigma: 0.059204369987666795
+  value: -0.4956709449192749
+  sigma: 0.058818714688600164
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.072288296725425 rad
-  release_offset: -0.0010831199153602082 s
+  initial_fold: 3.0722884468638707 rad
+  release_offset: -0.0010828041166028 s
 fit:
-  cost: 1072.0459308475552
-  reduced_chi2: 1.1977036772667338
+  cost: 1072.0652879060801
+  reduced_chi2: 1.1977196471045997
   dof: 1858
   sigma_includes_fixed: []
-  simulations: 1195
+  simulations: 990
   penalised_candidates: 0
-  wall_s: 47.086208066000836
+  wall_s: 25.870816872000432
   engine:
     integrator: adaptive
     rtol: 1.0e-10
@@ -318,46 +318,46 @@ fit:
   trials:
   - trial: cup_down_02
     orientation: cup_down
-    theta1_rmse_deg: 0.04508391143225645
+    theta1_rmse_deg: 0.045068481454767675
     deploy_measured_s: 0.5589657044781837
-    deploy_predicted_s: 0.5589976592678411
-    deploy_error_ms: 0.03195478965734022
+    deploy_predicted_s: 0.5589976049188873
+    deploy_error_ms: 0.03190044070355835
     overshoot_measured_deg: -0.556476109670727
-    overshoot_predicted_deg: -0.5915790919679408
-    position_rmse_mm: 0.12001379567400053
+    overshoot_predicted_deg: -0.5920772554821219
+    position_rmse_mm: 0.12001539264936192
   - trial: cup_down_03
     orientation: cup_down
-    theta1_rmse_deg: 0.036153391689852286
+    theta1_rmse_deg: 0.036189188371794974
     deploy_measured_s: 0.5538336291864032
-    deploy_predicted_s: 0.5537892973134314
-    deploy_error_ms: -0.04433187297181451
+    deploy_predicted_s: 0.5537896091389988
+    deploy_error_ms: -0.044020047404447205
     overshoot_measured_deg: -0.8012380735788553
-    overshoot_predicted_deg: -0.8603469307998722
-    position_rmse_mm: 0.10719563327211153
+    overshoot_predicted_deg: -0.8608119390245378
+    position_rmse_mm: 0.1071919804283322
   - trial: cup_up_01
     orientation: cup_up
-    theta1_rmse_deg: 0.03315080368120047
+    theta1_rmse_deg: 0.033142991110250514
     deploy_measured_s: 0.7866284638343642
-    deploy_predicted_s: 0.7865549992769107
-    deploy_error_ms: -0.07346455745349534
+    deploy_predicted_s: 0.7865553069062494
+    deploy_error_ms: -0.07315692811482588
     overshoot_measured_deg: -0.7310814309194362
-    overshoot_predicted_deg: -0.7151117744406759
-    position_rmse_mm: 0.1059079798982104
+    overshoot_predicted_deg: -0.7155377854539428
+    position_rmse_mm: 0.10591404315429401
   - trial: cup_up_02
     orientation: cup_up
-    theta1_rmse_deg: 0.03115230646106599
+    theta1_rmse_deg: 0.031152104462279544
     deploy_measured_s: 0.7426215794346371
-    deploy_predicted_s: 0.742630580913079
-    deploy_error_ms: 0.009001478441850175
+    deploy_predicted_s: 0.7426308065379118
+    deploy_error_ms: 0.009227103274667137
     overshoot_measured_deg: -0.5436702662828753
-    overshoot_predicted_deg: -0.5354424269481459
-    position_rmse_mm: 0.09585418417169528
+    overshoot_predicted_deg: -0.5357214236189004
+    position_rmse_mm: 0.09586726328206928
   - trial: cup_up_03
     orientation: cup_up
-    theta1_rmse_deg: 0.03766017588679538
+    theta1_rmse_deg: 0.037664030754365835
     deploy_measured_s: 0.6097686339193608
-    deploy_predicted_s: 0.6097568978431598
-    deploy_error_ms: -0.011736076200974388
+    deploy_predicted_s: 0.6097568537336505
+    deploy_error_ms: -0.011780185710241753
     overshoot_measured_deg: -0.9341262532049552
-    overshoot_predicted_deg: -0.9748744077334279
-    position_rmse_mm: 0.09452462781789797
+    overshoot_predicted_deg: -0.9749105826033005
+    position_rmse_mm: 0.0945210452245736

@@ -6,45 +6,45 @@ laws:
   sign_map:
     theta1: -1
   n_tapes: 2
-  youngs_modulus: 202874070773.2573 Pa
+  youngs_modulus: 202876888393.50882 Pa
   poisson_ratio: 0.3
   thickness: 0.00015 m
   radius: 0.02246 m
   arc_length: 0.02921 m
   length: 0.15 m
-  peak_moment_equal: 0.14199018748444484 N*m
-  peak_moment_opposite: 0.2636960624711119 N*m
-  linear_stiffness: 11.180090394093945 N*m/rad
+  peak_moment_equal: 0.14186845598790787 N*m
+  peak_moment_opposite: 0.26346998969182894 N*m
+  linear_stiffness: 11.180245668984366 N*m/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: -1
   stop: 0.017453292519943295 rad
-  stiffness: 2021.671337088934 N*m/rad
-  damping: 1.511349340903263 N*m*s/rad
+  stiffness: 2023.5945790414514 N*m/rad
+  damping: 1.5124350486387053 N*m*s/rad
 - law: spring_damper
   damping:
-    theta1: 0.004402738055467684 N*m*s/rad
+    theta1: 0.004401257563426588 N*m*s/rad
 - law: contact_stop
   component: theta1
   sign_map:
     theta1: 1
-  stop: -3.054323049512751 rad
-  stiffness: 30.055372028196498 N*m/rad
+  stop: -3.0543239349742906 rad
+  stiffness: 30.057610536344658 N*m/rad
   damping: 0 N*m*s/rad
 other_folds:
   fold_1_4:
   - law: spring_damper
     damping:
-      theta1: 0.000865168304587956 N*m*s/rad
+      theta1: 0.0008655544726854298 N*m*s/rad
   fold_2_1:
   - law: spring_damper
     damping:
-      theta1: 0.000865168304587956 N*m*s/rad
+      theta1: 0.0008655544726854298 N*m*s/rad
   fold_3_2:
   - law: spring_damper
     damping:
-      theta1: 0.000865168304587956 N*m*s/rad
+      theta1: 0.0008655544726854298 N*m*s/rad
 lab_loads:
   gravity: 9.81 m/s^2
   offload_line_length: 1.83 m
@@ -56,7 +56,7 @@ provenance:
   hinge_set: calibrated tape_spring (4dof)
   software_version: origami_msgs_py 0.1.0, origami_sim 0.1.0, vicon_replay 0.1.0, origami_twin 0.1.0
   command_line: origami_twin.calibration.run.demo_twins
-  created_utc: '2026-12-25T11:21:36+00:00'
+  created_utc: '2026-12-25T13:30:04+00:00'
   generator: origami_calibrate (origami_twin.calibration)
   variant: 4dof
   law: tape_spring
@@ -70,45 +70,45 @@ provenance:
 parameters:
 - parameter: tape_modulus_scale
   unit: '1'
-  value: 1.0143703538662865
-  sigma: 0.0007059783013026613
+  value: 1.014384441967544
+  sigma: 0.0007046603855936939
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_4_3
   unit: N*mm*s/rad
-  value: 4.402738055467684
-  sigma: 0.020732283502748656
+  value: 4.401257563426588
+  sigma: 0.020670457509556223
   identifiable: true
   reason: null
   at_bound: false
 - parameter: damping_kapton
   unit: N*mm*s/rad
-  value: 0.865168304587956
-  sigma: 0.00899858918765215
+  value: 0.8655544726854297
+  sigma: 0.008978612109268924
   identifiable: true
   reason: null
   at_bound: false
 - parameter: initial_fold[cup_down_01]
   unit: deg
-  value: 179.00771435320678
-  sigma: 0.0036000793835198218
+  value: 179.00756763358356
+  sigma: 0.0035536454006300034
   identifiable: true
   reason: null
   at_bound: false
 - parameter: release_offset[cup_down_01]
   unit: ms
-  value: -0.7654322665309292
-  sigma: 0.07256187625105552
+  value: -0.7670581953144774
+  sigma: 0.07173381648204116
   identifiable: true
   reason: null
   at_bound: false
 trial_start:
-  initial_fold: 3.12427400193297 rad
-  release_offset: -0.0007654322665309292 s
+  initial_fold: 3.1242714411924677 rad
+  release_offset: -0.0007670581953144774 s
 fit:
-  cost: 189.5757802686348
-  reduced_chi2: 1.2193475009112578
+  cost: 189.3944520892843
+  reduced_chi2: 1.218315384206147
   dof: 323
   sigma_includes_fixed:
   - tape_peak_to_steady
@@ -116,9 +116,9 @@ fit:
   - preload_stiffness
   - stop_stiffness
   - stop_damping
-  simulations: 44
+  simulations: 84
   penalised_candidates: 0
-  wall_s: 2.604050678999556
+  wall_s: 3.9980015920009464
   engine:
     integrator: adaptive
     rtol: 1.0e-10
@@ -128,10 +128,10 @@ fit:
   trials:
   - trial: cup_down_01
     orientation: cup_down
-    theta1_rmse_deg: 0.03992018853584628
+    theta1_rmse_deg: 0.03989548247862977
     deploy_measured_s: 0.5166396084371535
-    deploy_predicted_s: 0.5166881730421818
-    deploy_error_ms: 0.04856460502833393
+    deploy_predicted_s: 0.5166878675882848
+    deploy_error_ms: 0.04825915113126911
     overshoot_measured_deg: -0.4299791789165715
-    overshoot_predicted_deg: -0.4849287176226705
-    position_rmse_mm: 0.11429587381737379
+    overshoot_predicted_deg: -0.4850416329112582
+    position_rmse_mm: 0.11428086011974616

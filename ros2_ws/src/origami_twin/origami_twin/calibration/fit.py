@@ -14,7 +14,9 @@ trial parameter's column only its own trial; a release offset's column is analyt
 engine's rates) at each local run's start and after a rejected step, and Broyden's secant update
 of the last one (no simulation) after a step accepted at once (:attr:`FitSettings.broyden_steps`).
 The fit's own Jacobian, from which the uncertainty follows, is a forward difference at the
-estimate. The simulations, and the multi-start screening, go through ``map_fn`` (a
+estimate. Each local run fits shorter windows first, through the arrival on the deployed
+stop and its first bounce (:attr:`FitSettings.horizons_s`), each from the last one's estimate.
+The simulations, and the multi-start screening, go through ``map_fn`` (a
 ``map``-like callable, serial by default) so a parallel executor can run them. Local runs
 after the first are skipped once one has fitted the data to their noise
 (:attr:`FitSettings.good_fit_chi2`). A candidate whose simulation diverges gets a large
@@ -142,6 +144,21 @@ class FitSettings:
             (1259.94, ``xtol``). The secant update after a rejected step too (from the accepted
             point only, or from every tried one) stopped the fit on ``ftol`` far from the
             optimum (cost 3560, 2235): a rejection says the secant model has drifted.
+        horizons_s: horizon continuation: each local run first fits shorter windows, ending
+            these times (s) after each trial's measured deployment, in order, each from the
+            last one's estimate, and then the full window. The bounce and the settling on the
+            deployed stop make a trial's residuals vary far from linearly with the parameters
+            while its deployment is mistimed, and they cost most of its simulation (a shipped
+            trial at the fit's estimate: 14 ms to its deployment, 21 ms to 0.1 s past it, 41
+            ms to the 0.25 s past it of the default window; its settling on the stop takes
+            steps at rtol 1e-10). Through the arrival on the stop (0.03 s) the fit times the
+            deployment; through the first bounce (0.12 s) it brings the stop near. The six
+            shipped trials' local run (2 workers, runs alternated on one machine): the full
+            window at once, 95 evaluations and 1,434 simulations in 44-47 s; with these
+            horizons, 87 + 12 + 14 evaluations and 1,542 simulations, most of them short, in
+            29-34 s, to the same cost (1260) and estimates within 0.2 sigma (the demo's
+            three-twins command: 46 s, about 80 s before). A horizon at or past a trial's
+            full window is that window, no stage; (): the full window at once.
         seed: seed of the screening draws.
         engine: integration settings of the residual model.
     """
@@ -161,6 +178,7 @@ class FitSettings:
     diff_step: float = 1e-5
     divergence_penalty: float = 1e3
     broyden_steps: int = 10
+    horizons_s: tuple[float, ...] = (0.03, 0.12)
     seed: int = 0
     engine: EngineSettings = field(default_factory=EngineSettings)
 
@@ -216,8 +234,10 @@ class Problem:
 
 
 def make_problem(trials: Sequence[CalibrationTrial], pset: ParameterSet,
-                 settings: FitSettings) -> Problem:
-    """Lay out the unknowns (shared, then per trial) and the residual masks."""
+                 settings: FitSettings, horizon_s: float | None = None) -> Problem:
+    """Lay out the unknowns (shared, then per trial) and the residual masks; with
+    ``horizon_s``, each trial's window ends at most that long (s) after its measured deployment
+    (a stage of the horizon continuation, :attr:`FitSettings.horizons_s`)."""
     trials = list(trials)
     if not trials:
         raise ValueError("a fit needs at least one trial")
@@ -240,6 +260,8 @@ def make_problem(trials: Sequence[CalibrationTrial], pset: ParameterSet,
     windows, masks = [], []
     for t in trials:
         w = settings.window_s if settings.window_s is not None else t.deployment_time + settings.margin_s
+        if horizon_s is not None:
+            w = min(w, t.deployment_time + horizon_s)
         w = min(w, float(t.t[-1]))
         windows.append(w)
         inside = (t.t >= -settings.pre_release_s) & (t.t <= w)
@@ -512,10 +534,42 @@ class _LastJacobian:
     differences: int = 0
     """Forward-difference Jacobians of this local run."""
 
-    def restart(self) -> None:
-        """Forget everything (a new local run)."""
-        self.J = self.z = self.r = None
-        self.evaluations = self.updates = self.differences = 0
+
+def _local_run(ev: Evaluator, z0: np.ndarray) -> tuple[Any, int]:
+    """One ``least_squares`` run on ``ev``'s problem from ``z0`` (unit box): its result and
+    the forward-difference Jacobians it took (the others: Broyden updates)."""
+    problem, settings = ev.problem, ev.problem.settings
+    cache: dict[bytes, tuple[np.ndarray, list[SimulatedTrial]]] = {}
+    last = _LastJacobian()
+
+    def fun(z: np.ndarray) -> np.ndarray:
+        r, sims = ev.residuals(problem.to_x(z))
+        cache[z.tobytes()] = (r, sims)
+        last.evaluations += 1
+        return r
+
+    def jac(z: np.ndarray) -> np.ndarray:
+        if z.tobytes() not in cache:
+            fun(z)
+        r, sims = cache[z.tobytes()]
+        # least_squares evaluates the residuals at each trial step and the Jacobian at each
+        # accepted one: more than one evaluation since the last Jacobian means a rejection.
+        secant = (last.J is not None and last.evaluations == 1
+                  and last.updates < settings.broyden_steps)
+        if secant:
+            J = broyden_update(problem, last.J, z - last.z, r - last.r, sims)
+            last.updates += 1
+        else:
+            J = ev.jacobian(z, r, sims)
+            last.updates = 0
+            last.differences += 1
+        last.J, last.z, last.r, last.evaluations = J, z.copy(), r, 0
+        return J
+
+    res = least_squares(fun, z0, jac=jac, bounds=(0.0, 1.0), loss=settings.loss,
+                        f_scale=settings.f_scale, max_nfev=settings.max_nfev,
+                        ftol=settings.ftol, x_scale="jac", method="trf")
+    return res, last.differences
 
 
 def fit(
@@ -553,48 +607,32 @@ def fit(
     order = np.argsort(costs)[: max(1, settings.starts)]
     say(f"screened {len(points)} candidates x {len(problem.trials)} trials: "
         f"best cost {costs[order[0]]:.4g}")
+    # Horizon continuation: the shorter windows first (the same unknowns, fewer residuals).
+    stages = []
+    for h in settings.horizons_s:
+        short = make_problem(trials, pset, settings, horizon_s=h)
+        if short.windows != problem.windows:
+            stages.append((h, Evaluator(short, map_fn)))
     best: Any = None
     runs: list[tuple[np.ndarray, float]] = []
-    cache: dict[bytes, tuple[np.ndarray, list[SimulatedTrial]]] = {}
-    last = _LastJacobian()
-
-    def fun(z: np.ndarray) -> np.ndarray:
-        r, sims = ev.residuals(problem.to_x(z))
-        cache[z.tobytes()] = (r, sims)
-        last.evaluations += 1
-        return r
-
-    def jac(z: np.ndarray) -> np.ndarray:
-        if z.tobytes() not in cache:
-            fun(z)
-        r, sims = cache[z.tobytes()]
-        # least_squares evaluates the residuals at each trial step and the Jacobian at each
-        # accepted one: more than one evaluation since the last Jacobian means a rejection.
-        secant = (last.J is not None and last.evaluations == 1
-                  and last.updates < settings.broyden_steps)
-        if secant:
-            J = broyden_update(problem, last.J, z - last.z, r - last.r, sims)
-            last.updates += 1
-        else:
-            J = ev.jacobian(z, r, sims)
-            last.updates = 0
-            last.differences += 1
-        last.J, last.z, last.r, last.evaluations = J, z.copy(), r, 0
-        return J
-
     for run, c in enumerate(order):
-        t_run, sims_before = time.perf_counter(), ev.evaluations
-        last.restart()
-        res = least_squares(fun, points[c], jac=jac, bounds=(0.0, 1.0), loss=settings.loss,
-                            f_scale=settings.f_scale, max_nfev=settings.max_nfev,
-                            ftol=settings.ftol, x_scale="jac", method="trf")
+        t_run = time.perf_counter()
+        sims_before = ev.evaluations + sum(e.evaluations for _, e in stages)
+        z, done = points[c], ""
+        for k, (h, stage) in enumerate(stages):
+            res, _ = _local_run(stage, z)
+            z = res.x
+            done += (f"through {h:g} s past the deployment" if k == 0 else f", {h:g} s")
+            done += f" cost {res.cost:.4g} ({res.nfev} evaluations)"
+        res, differences = _local_run(ev, z)
         runs.append((problem.to_x(points[c]), float(res.cost)))
-        say(f"local run {run + 1}/{len(order)}: cost {res.cost:.4g} after {res.nfev} evaluations"
-            f" ({res.message}), {res.njev} Jacobians ({last.differences} by forward difference)"
-            f", {ev.evaluations - sims_before} simulations in {time.perf_counter() - t_run:.1f} s")
+        sims = ev.evaluations + sum(e.evaluations for _, e in stages) - sims_before
+        say(f"local run {run + 1}/{len(order)}: {done + ', full window: ' if done else ''}cost "
+            f"{res.cost:.4g} after {res.nfev} evaluations ({res.message}), {res.njev} Jacobians "
+            f"({differences} by forward difference), {sims} simulations in "
+            f"{time.perf_counter() - t_run:.1f} s")
         if best is None or res.cost < best.cost:
             best = res
-        cache.clear()
         chi2, dof = reduced_chi2(problem, best.fun)
         if (run + 1 < len(order) and settings.good_fit_chi2 is not None
                 and chi2 <= settings.good_fit_chi2):
@@ -604,5 +642,7 @@ def fit(
     x = problem.to_x(best.x)
     r, sims_best = ev.residuals(x)
     J = ev.jacobian(best.x, r, sims_best)
-    return FitResult(problem, x, J, r, sims_best, float(best.cost), ev.evaluations,
-                     ev.rejected, runs, time.perf_counter() - t_wall)
+    return FitResult(problem, x, J, r, sims_best, float(best.cost),
+                     ev.evaluations + sum(e.evaluations for _, e in stages),
+                     [m for e in [*(e for _, e in stages), ev] for m in e.rejected], runs,
+                     time.perf_counter() - t_wall)

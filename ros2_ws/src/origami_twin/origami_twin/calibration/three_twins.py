@@ -55,10 +55,10 @@ from origami_twin.execution import ClusterSettings, ExecutionError
 
 DEMO_SETTINGS = FitSettings(screen=1, starts=1, max_nfev=200, margin_s=0.25)
 """The leave-one-out fit of the shipped demo calibration: one local run from the a-priori
-start, run to convergence (``ftol``, :class:`~.fit.FitSettings`; 55 evaluations), so the shipped
-file is a property of the bags and not of where a budget cut the path (a cut fit lands on
-other digits on a CPU of another vector width). ``benchmarks/calibration.py`` measures the
-multi-start calibration."""
+start, run to convergence (``ftol``, :class:`~.fit.FitSettings`; 52 + 10 + 17 evaluations
+through its horizons), so the shipped file is a property of the bags and not of where a budget
+cut the path (a cut fit lands on other digits on a CPU of another vector width).
+``benchmarks/calibration.py`` measures the multi-start calibration."""
 DEMO_SELF_SETTINGS = FitSettings(screen=2, starts=1, max_nfev=200, margin_s=0.25)
 """The self-fit of the demo (five unknowns of one trial), likewise run to convergence."""
 TWINS: dict[str, tuple[str, palette.RGB]] = {

@@ -25,6 +25,7 @@ from __future__ import annotations
 import argparse
 import contextlib
 import logging
+import math
 import shlex
 import sys
 from collections.abc import Callable, Iterator, Sequence
@@ -68,11 +69,17 @@ def _parser() -> argparse.ArgumentParser:
                         f"the data to their noise: reduced chi-square <= "
                         f"{FitSettings.good_fit_chi2:g})")
     p.add_argument("--screen", type=int, default=6, help="screened start candidates")
-    p.add_argument("--max-nfev", type=int, default=30, help="evaluations per local run")
+    p.add_argument("--max-nfev", type=int, default=30,
+                   help="evaluations per local run (per horizon of it)")
     p.add_argument("--broyden-steps", type=int, default=FitSettings.broyden_steps,
                    help="most consecutive Jacobians by Broyden's update between forward "
                         "differences (0: a forward difference at every step; default "
                         "%(default)s)")
+    p.add_argument("--horizons", nargs="*", type=float, default=list(FitSettings.horizons_s),
+                   metavar="S",
+                   help="each local run first fits the windows ending these times (s) after each "
+                        "trial's measured deployment, in order, then the full window (none "
+                        "given: the full window at once; default %(default)s)")
     p.add_argument("--loss", default="soft_l1", choices=("linear", "soft_l1", "huber", "cauchy"))
     p.add_argument("--validate", nargs="*", default=[], choices=("loo", "transfer"),
                    help="leave-one-trial-out and/or orientation transfer")
@@ -131,10 +138,15 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 1
     settings = replace(FitSettings(), window_s=args.window, margin_s=args.margin,
                        starts=args.starts, screen=args.screen, max_nfev=args.max_nfev,
-                       loss=args.loss, seed=args.seed, broyden_steps=args.broyden_steps)
+                       loss=args.loss, seed=args.seed, broyden_steps=args.broyden_steps,
+                       horizons_s=tuple(args.horizons))
     if args.broyden_steps < 0:
         print(f"origami_calibrate: --broyden-steps must be 0 or more, got {args.broyden_steps}",
               file=sys.stderr)
+        return 2
+    if not all(math.isfinite(h) for h in args.horizons):
+        print(f"origami_calibrate: --horizons must be finite times in seconds, got "
+              f"{' '.join(map(str, args.horizons))}", file=sys.stderr)
         return 2
     if args.workers is not None and args.workers < 1:
         print(f"origami_calibrate: --workers must be at least 1, got {args.workers}",
