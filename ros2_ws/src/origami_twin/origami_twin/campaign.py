@@ -154,13 +154,11 @@ def campaign_table(results: list[TrialResult]) -> str:
             row.append(_stat(values, factor, 2 if factor == DEG else 3))
         stats.append(row)
     lines += _table(stats)
-    means = {
-        g: np.nanmean(
-            [r.metrics["measured/deployment_time_s"] for r in results if r.orientation == g]
-            or [math.nan]
-        )
-        for g in ("cup_up", "cup_down")
-    }
+    means = {}
+    for g in ("cup_up", "cup_down"):  # over the trials that deployed (none: NaN, no warning)
+        times = [t for r in results if r.orientation == g
+                 and math.isfinite(t := r.metrics["measured/deployment_time_s"])]
+        means[g] = float(np.mean(times)) if times else math.nan
     if all(math.isfinite(v) for v in means.values()):
         faster = "cup-down" if means["cup_down"] < means["cup_up"] else "cup-up"
         lines += ["", f"measured: {faster} trials deploy faster on average"]
