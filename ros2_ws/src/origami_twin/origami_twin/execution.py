@@ -406,8 +406,10 @@ class DaskPool:
         """``[fn(x) for x in iterable]``, evaluated on the cluster."""
         items = list(iterable)
         chunks = chunked(items, chunk_size(len(items), worker_count(self.client)))
-        futures = [self.client.submit(_map_chunk, fn, chunk, pure=False, retries=self.retries)
-                   for chunk in chunks]
+        # One graph for all chunks: one message to the scheduler, not one per chunk (six
+        # 25 ms simulations on 2 workers: 116 ms a call against 126 with a submit each).
+        futures = self.client.map(_map_chunk, [fn] * len(chunks), chunks, pure=False,
+                                  retries=self.retries)
         try:
             for _ in _completed(futures):  # every one finished (or Ctrl-C): gather is immediate
                 pass
