@@ -149,16 +149,17 @@ class FitSettings:
             last one's estimate, and then the full window. The bounce and the settling on the
             deployed stop make a trial's residuals vary far from linearly with the parameters
             while its deployment is mistimed, and they cost most of its simulation (a shipped
-            trial at the fit's estimate: 14 ms to its deployment, 21 ms to 0.1 s past it, 41
-            ms to the 0.25 s past it of the default window; its settling on the stop takes
-            steps at rtol 1e-10). Through the arrival on the stop (0.03 s) the fit times the
-            deployment; through the first bounce (0.12 s) it brings the stop near. The six
-            shipped trials' local run (2 workers, runs alternated on one machine): the full
-            window at once, 95 evaluations and 1,434 simulations in 44-47 s; with these
-            horizons, 87 + 12 + 14 evaluations and 1,542 simulations, most of them short, in
-            29-34 s, to the same cost (1260) and estimates within 0.2 sigma (the demo's
-            three-twins command: 46 s, about 80 s before). A horizon at or past a trial's
-            full window is that window, no stage; (): the full window at once.
+            trial at the fit's estimate: 14 ms of CPU to its deployment, 21 ms to 0.1 s past
+            it, 41 ms to 0.25 s past it, the default window: after its first bounce the fold
+            lands again and settles on the stop in steps of about 0.1 ms). Through the
+            arrival on the stop (0.03 s) the fit times the deployment; through the first
+            bounce (0.12 s) it brings the stop near. The six shipped trials' local run (2
+            workers, runs alternated on one machine): the full window at once, 95
+            evaluations and 1,434 simulations in 44-47 s; with these horizons, 87 + 12 + 14
+            evaluations and 1,542 simulations, most of them short, in 29-34 s, to the same
+            cost (1260) and estimates within 0.2 sigma (the demo's three-twins command: 46
+            s, about 80 s before). A horizon at or past a trial's full window is that
+            window, no stage; (): the full window at once.
         seed: seed of the screening draws.
         engine: integration settings of the residual model.
     """
