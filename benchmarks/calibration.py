@@ -3,10 +3,11 @@
 Run: ``.venv/bin/python benchmarks/calibration.py [--quick] [--workers N | --scheduler ADDR]
 [--campaign DIR] [--coverage-trials N] [--per-orientation K] [--max-nfev N] [--skip-loo]``
 
-``--quick`` (what runs in tens of minutes with today's engine on a loaded 2-core machine): two
-shipped trials per orientation, one local run of 3 evaluations (leave-one-out: 2) from the
-a-priori start, a 0.1 s margin, coverage from the joint fit's own pairs; its figures are those
-of an unconverged fit and its ``wall_s`` is for 4 trials, not the target's 6. ``--workers N``
+``--quick`` (a smoke run: 22 s on 2 workers): two shipped trials per orientation, one local
+run of 3 evaluations per horizon (leave-one-out: 2) from the a-priori start, a 0.1 s margin
+(so only the 0.03 s horizon is shorter), coverage from the joint fit's own pairs; its figures
+are those of an unconverged fit and its ``wall_s`` is for 4 trials, not the target's 6.
+``--workers N``
 runs the independent simulations on a local Dask cluster (:mod:`origami_twin.execution`).
 
 1. Joint calibration of the 6 shipped trials (shared hinge shape: peak ratio, fold-closure
