@@ -7,8 +7,8 @@ Run: ``.venv/bin/python benchmarks/calibration.py [--quick] [--workers N | --sch
 run of 3 evaluations per horizon (leave-one-out: 2) from the a-priori start, a 0.1 s margin
 (so only the 0.03 s horizon is shorter), coverage from the joint fit's own pairs; its figures
 are those of an unconverged fit and its ``wall_s`` is for 4 trials, not the target's 6.
-``--workers N``
-runs the independent simulations on a local Dask cluster (:mod:`origami_twin.execution`).
+``--workers N`` runs the independent simulations on a local Dask cluster
+(:mod:`origami_twin.execution`).
 
 1. Joint calibration of the 6 shipped trials (shared hinge shape: peak ratio, fold-closure
    preload, stop; per trial: tape stiffness, damping of fold 4-3 and of the Kapton folds,
