@@ -158,7 +158,7 @@ def _p_project(sys: Any, ws: Any, y: np.ndarray, work: np.ndarray, n: int) -> fl
     for _ in range(n):
         for i in range(y.shape[0]):
             work[i] = y[i]
-        project_into(sys, ws, work, PROJECTION_TOL, 20)
+        project_into(sys, ws, work, PROJECTION_TOL, 20, False)
         acc += work[0]
     return acc
 

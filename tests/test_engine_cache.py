@@ -12,7 +12,7 @@ import origami_sim
 
 SOURCE_PACKAGE = Path(origami_sim.__file__).resolve().parent
 
-_COUNT_COMPILES = """
+_LISTEN = """
 import sys
 from numba.core import event
 import origami_sim
@@ -31,8 +31,24 @@ class Count(event.Listener):
 event.register("numba:compile", Count())
 from origami_sim.dynamics.__main__ import warm_up
 warm_up()
+"""
+_COUNT_COMPILES = _LISTEN + """
 print(origami_sim.__file__)
 print(numba_cache.cache_dir())
+print(len(compiles), compiles[:5])
+"""
+_AFTER_WARM_UP = _LISTEN + """
+compiles.clear()
+import numpy as np
+from origami_sim.ensemble import Ensemble
+from origami_sim.simulate import SimOptions, Simulation, simulate
+for opts in (SimOptions(duration=0.05), SimOptions(duration=0.05, integrator="adaptive"),
+             SimOptions(duration=0.05, integrator="adaptive", project_outputs=False)):
+    simulate("cup_down", options=opts)
+Simulation.from_hinge_states({"fold_4_3/theta1": -3.0}, options=SimOptions(duration=0.02),
+                             root_pose=(np.eye(3), np.zeros(3))).run()
+ens = Ensemble.from_preset("cup_down", options=SimOptions(duration=0.05, integrator="adaptive"))
+ens.run(law_params=np.repeat(ens.system.law_params[None, :], 2, axis=0))
 print(len(compiles), compiles[:5])
 """
 
@@ -57,6 +73,16 @@ def test_a_second_install_location_loads_the_cache_without_compiling(tmp_path: P
     assert cache == first.stdout.strip().splitlines()[-2], "the two installs key different caches"
     assert count.startswith("0 "), f"the second install compiled: {count}"
     assert "compiling" not in second.stderr
+
+
+def test_after_the_warm_up_a_simulation_compiles_nothing() -> None:
+    """``python -m origami_sim.dynamics`` compiles every signature the simulator, the assembly
+    of a start and the ensemble call (a kernel called from Python with a plain int has a
+    specialisation apart from its callers' literal one), so nothing compiles later."""
+    out = _run(str(SOURCE_PACKAGE.parent), _AFTER_WARM_UP)
+    assert out.returncode == 0, out.stderr
+    count = out.stdout.strip().splitlines()[-1]
+    assert count.startswith("0 "), f"compiled after the warm-up: {count}"
 
 
 def test_a_compile_is_announced_at_once_on_stderr(tmp_path: Path) -> None:

@@ -35,7 +35,7 @@ Entry points most callers need::
 
     ws = make_workspace(sys)                                     # workspace
     derivative_into(sys, ws, y, alpha, beta, dy)                 # equations
-    project_into(sys, ws, y, tol, max_iter) -> converged         # equations (in place)
+    project_into(sys, ws, y, tol, max_iter, False) -> converged  # equations (in place)
     integrate(sys, y0, t0, n_out, dt_out, LoopOptions(...))      # integrators
     sample_outputs(sys, ys) -> Samples                           # outputs
 

@@ -20,6 +20,7 @@ def warm_up() -> float:
     from origami_sim.dynamics.ensemble_kernels import run_ensemble_kernel
     from origami_sim.dynamics.equations import project, state_derivative
     from origami_sim.dynamics.outputs import sample_outputs
+    from origami_sim.dynamics.spatial import rot_axis
     from origami_sim.dynamics.testbeds import synthetic_system
 
     system = synthetic_system(4, closed=True)
@@ -31,6 +32,9 @@ def warm_up() -> float:
     sample_outputs(system, ys)
     state_derivative(system, y0, 0.0, 0.0)
     project(system, y0, 1e-12, 5)
+    # The assembly's start guess calls it from Python (an int64 axis); the closure kernels
+    # call it with a literal axis, a specialisation of its own.
+    rot_axis(0, 0.0)
     params = np.repeat(system.law_params[None, :], 2, axis=0)
     run_ensemble_kernel(system, np.repeat(y0[None, :], 2, axis=0), params, 2, 0.01, opts, 6,
                         False, 0.01)

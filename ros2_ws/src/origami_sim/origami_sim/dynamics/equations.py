@@ -222,13 +222,18 @@ def apply_increment_into(ws: Workspace, q: np.ndarray, dv: np.ndarray) -> None:
 
 
 @kernel
-def project_into(sys: System, ws: Workspace, y: np.ndarray, tol: float, max_iter: int) -> bool:
+def project_into(sys: System, ws: Workspace, y: np.ndarray, tol: float, max_iter: int,
+                 operators_current: bool) -> bool:
     """Project ``y`` in place onto the position and velocity closure manifolds (tree: no-op).
 
     ``tol`` bounds the dimensionless residual ``max|phi|`` (rad, or m per m of fold length).
     Returns whether the position iteration converged within ``max_iter`` Gauss-Newton steps
     (or stalled within :data:`STALLED_TOL_FACTOR` of ``tol``). The velocity is projected with
-    the operators of the final configuration.
+    the operators of the final configuration. ``operators_current``: ``ws`` already holds the
+    closure operators at ``y``'s configuration, because the last :func:`derivative_into` was
+    evaluated at this very ``q`` (it computes the same kernels on it: the first iteration
+    then skips them with the same result to the bit; Dormand-Prince's last stage is at the
+    step's candidate).
     """
     if sys.cut_bodies[0] < 0:
         return True
@@ -238,7 +243,8 @@ def project_into(sys: System, ws: Workspace, y: np.ndarray, tol: float, max_iter
     dv = ws.sv[0]
     ok = False
     for iteration in range(max_iter + 1):
-        closure_operators_into(sys, ws, q)
+        if iteration > 0 or not operators_current:
+            closure_operators_into(sys, ws, q)
         worst = 0.0
         for r in range(NC):
             worst = max(worst, abs(ws.phi[r]))
@@ -284,5 +290,5 @@ def state_derivative(sys: System, y: np.ndarray, alpha: float = 0.0, beta: float
 def project(sys: System, y: np.ndarray, tol: float, max_iter: int) -> tuple[np.ndarray, bool]:
     """``(projected copy of y, converged)`` (allocates a workspace: for assembly and tests)."""
     out = np.array(y, float)
-    ok = project_into(sys, make_workspace(sys), out, float(tol), int(max_iter))
+    ok = project_into(sys, make_workspace(sys), out, float(tol), int(max_iter), False)
     return out, bool(ok)

@@ -13,7 +13,8 @@ although the projection then moves the state by about the local error: the calib
 shipped trials take 13 % fewer derivatives for the same accepted steps, within 1e-12 s of the
 same deployment time. After every step the root MRP switches to its shadow set when ``|sigma| > 1``
 and, with ``projection`` on, the state is projected onto the closure manifolds
-(:func:`origami_sim.dynamics.equations.project_into`). A step whose projection does not
+(:func:`origami_sim.dynamics.equations.project_into`; after a Dormand-Prince step from the
+closure operators its last stage left in the workspace). A step whose projection does not
 converge (or that leaves the finite range) is retried: RK4 halves its step (down to 1/64 of
 it) for the rest of that sub-interval, Dormand-Prince treats it as a rejected step.
 
@@ -188,7 +189,8 @@ def _dense_output_into(sys: System, ws: Workspace, opts: LoopOptions, y: np.ndar
     for i in range(n):
         out[i] += s * ws.y_dense[i]
     if opts.projection and opts.project_outputs:
-        project_into(sys, ws, out, opts.projection_tol, np.int64(PROJECTION_ITERATIONS))
+        project_into(sys, ws, out, opts.projection_tol, np.int64(PROJECTION_ITERATIONS),
+                     np.bool_(False))
 
 
 @inline_kernel
@@ -217,13 +219,18 @@ def _rk_step_into(
 
 
 @inline_kernel
-def _finish_step(sys: System, ws: Workspace, opts: LoopOptions) -> bool:
+def _finish_step(sys: System, ws: Workspace, opts: LoopOptions, last_stage_at_new: bool) -> bool:
     """Shadow-set switch of ``ws.y_new``'s root MRP, then the optional closure projection;
-    False when the projection did not converge or the state is not finite / too fast."""
+    False when the projection did not converge or the state is not finite / too fast.
+    ``last_stage_at_new``: the step's last derivative was evaluated at ``ws.y_new``
+    (Dormand-Prince), so the projection starts from its closure operators unless the switch
+    changed ``q``: the same result to the bit, one operator evaluation fewer per step (1.5 s
+    adaptive runs of the physical law, ensemble, alternated: 41.5 against 37.8 ms per run)."""
     y = ws.y_new
-    mrp_shadow_into(y[0:3])
+    switched = mrp_shadow_into(y[0:3])
     if opts.projection and not project_into(sys, ws, y, opts.projection_tol,
-                                            np.int64(PROJECTION_ITERATIONS)):
+                                            np.int64(PROJECTION_ITERATIONS),
+                                            last_stage_at_new and not switched):
         return False
     return _healthy(y)
 
@@ -326,7 +333,7 @@ def _run_fixed_into(
         while sub < nsub:
             h_try = hs / (1 << halved)
             _rk_step_into(sys, ws, y, h_try, 4, _A_RK4, _B_RK4, _E_RK4, opts.alpha, opts.beta, 0)
-            if not _finish_step(sys, ws, opts):
+            if not _finish_step(sys, ws, opts, np.bool_(False)):
                 if halved < MAX_HALVINGS:
                     halved += 1
                     continue
@@ -411,7 +418,7 @@ def _run_adaptive_into(
             for i in range(ny):  # the candidate, in the set the finish switches it to
                 ws.y_dense[i] = ws.y_new[i]
             switched = mrp_shadow_into(ws.y_dense[0:3])
-            accepted = _finish_step(sys, ws, opts)
+            accepted = _finish_step(sys, ws, opts, np.bool_(True))
         # a rejected step starts again from y, whose derivative ws.k[0] still holds
         first_stage_known = True
         if not accepted:  # error too large: shrink by the error (at most 5x); projection: 4x
