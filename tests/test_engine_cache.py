@@ -1,6 +1,7 @@
 """The compiled engine's disk cache is keyed on source content: a second install location of
 the same sources (a ``pip install --target``-style copy of the package) loads every kernel
-from the cache the source tree filled, and compiles nothing; a compile announces itself."""
+from the cache the source tree filled, and compiles nothing; after the warm-up, simulations
+and ensembles compile nothing either; a compile announces itself."""
 
 import os
 import shutil
