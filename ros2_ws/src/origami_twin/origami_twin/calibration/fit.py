@@ -614,11 +614,12 @@ def fit(
         short = make_problem(trials, pset, settings, horizon_s=h)
         if short.windows != problem.windows:
             stages.append((h, Evaluator(short, map_fn)))
+    evaluators = [*(e for _, e in stages), ev]  # each simulation of the fit counts in one
     best: Any = None
     runs: list[tuple[np.ndarray, float]] = []
     for run, c in enumerate(order):
         t_run = time.perf_counter()
-        sims_before = ev.evaluations + sum(e.evaluations for _, e in stages)
+        sims_before = sum(e.evaluations for e in evaluators)
         z, done = points[c], ""
         for k, (h, stage) in enumerate(stages):
             res, _ = _local_run(stage, z)
@@ -627,7 +628,7 @@ def fit(
             done += f" cost {res.cost:.4g} ({res.nfev} evaluations)"
         res, differences = _local_run(ev, z)
         runs.append((problem.to_x(points[c]), float(res.cost)))
-        sims = ev.evaluations + sum(e.evaluations for _, e in stages) - sims_before
+        sims = sum(e.evaluations for e in evaluators) - sims_before
         say(f"local run {run + 1}/{len(order)}: {done + ', full window: ' if done else ''}cost "
             f"{res.cost:.4g} after {res.nfev} evaluations ({res.message}), {res.njev} Jacobians "
             f"({differences} by forward difference), {sims} simulations in "
@@ -644,6 +645,5 @@ def fit(
     r, sims_best = ev.residuals(x)
     J = ev.jacobian(best.x, r, sims_best)
     return FitResult(problem, x, J, r, sims_best, float(best.cost),
-                     ev.evaluations + sum(e.evaluations for _, e in stages),
-                     [m for e in [*(e for _, e in stages), ev] for m in e.rejected], runs,
-                     time.perf_counter() - t_wall)
+                     sum(e.evaluations for e in evaluators),
+                     [m for e in evaluators for m in e.rejected], runs, time.perf_counter() - t_wall)
